@@ -1,0 +1,2 @@
+//! The `shipsim` command-line program: a thin shell over hydro-coeffs and timesim.
+fn main() {}

@@ -1,0 +1,2 @@
+//! Placeholder; the section helper writes the real benchmark.
+fn main() {}
