@@ -1,2 +1,31 @@
-//! The `shipsim` command-line program: a thin shell over hydro-coeffs and timesim.
-fn main() {}
+//! The `shipsim` binary: parses the command line, runs it (see the `shipsim_cli` library), prints
+//! the output, and maps failures to exit codes (2 bad input, 1 runtime failure).
+
+use std::io::Write as _;
+use std::process::ExitCode;
+
+use clap::Parser as _;
+
+fn main() -> ExitCode {
+    let cli = shipsim_cli::cli::Cli::parse();
+    match shipsim_cli::run(cli) {
+        Ok(text) => write_stdout(&text),
+        Err(e) => {
+            eprintln!("error: {:#}", e.error);
+            ExitCode::from(e.kind.exit_code())
+        }
+    }
+}
+
+/// Writes the command's output; a closed pipe (`shipsim … | head`) is not an error.
+fn write_stdout(text: &str) -> ExitCode {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|_| out.flush()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: writing standard output: {e}");
+            ExitCode::from(1)
+        }
+    }
+}

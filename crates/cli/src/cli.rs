@@ -1,0 +1,278 @@
+//! Raw command-line arguments (clap derive). Nothing here is validated beyond clap's own number
+//! parsing; [`crate::config`] turns these into ready, checked configurations.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::output::Format;
+
+/// shipsim — time-domain seakeeping: heave and pitch of a ship in head waves
+/// (strip theory, Cummins equations, nonlinear hydrostatics over the wetted surface).
+#[derive(Debug, Parser)]
+#[command(name = "shipsim", version, about, long_about = None)]
+pub struct Cli {
+    /// The command to run.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The commands of shipsim.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// 2-D heave added mass, damping and wave-amplitude ratio of one section (Frank close-fit).
+    Section(SectionArgs),
+    /// Hull files: hydrostatics, body plan, form generator.
+    #[command(subcommand)]
+    Hull(HullCommand),
+    /// Strip-theory heave/pitch added mass and damping at encounter frequencies.
+    Coeffs(CoeffsArgs),
+    /// Frequency-domain heave and pitch transfer functions (RAOs) in head waves.
+    Rao(RaoArgs),
+    /// Retardation kernels and constant matrices of the time-domain radiation model.
+    Kernels(KernelsArgs),
+    /// One time-domain simulation in regular head waves; prints a steady-state summary.
+    Simulate(SimulateArgs),
+    /// Pseudo-transfer functions from time-domain runs over a range of λ/L (parallel).
+    Sweep(SweepArgs),
+    /// Merge sharded `shipsim sweep --format csv` outputs into the CSV of one unsharded run.
+    Merge(MergeArgs),
+}
+
+/// `shipsim section`.
+#[derive(Debug, Args)]
+pub struct SectionArgs {
+    /// Offsets CSV with header `y,z`: half-breadth and height (waterline z = 0), keel → waterline;
+    /// points above z = 0 are clipped.
+    #[arg(long, value_name = "FILE")]
+    pub offsets: PathBuf,
+    /// Frequencies ω [rad/s]: `A:B:N`, a comma-separated list, or `inf`.
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub omega: String,
+    /// Water density ρ [kg/m³].
+    #[arg(long, default_value_t = 1025.0, allow_negative_numbers = true)]
+    pub rho: f64,
+    /// Gravitational acceleration g [m/s²].
+    #[arg(long, default_value_t = 9.81, allow_negative_numbers = true)]
+    pub g: f64,
+    /// Panels per half contour.
+    #[arg(long, default_value_t = 32)]
+    pub segments: usize,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+}
+
+/// `shipsim hull …`.
+#[derive(Debug, Subcommand)]
+pub enum HullCommand {
+    /// Hydrostatics at the design draft, even keel (SI; lcb, lcf from midship, + forward).
+    Info(HullInfoArgs),
+    /// Draw the body plan (fore body right, aft body left, design waterline) as PNG or SVG.
+    Plot(HullPlotArgs),
+    /// Generate a hull file from form parameters (tanker / containership generator).
+    Design(HullDesignArgs),
+}
+
+/// `shipsim hull info`.
+#[derive(Debug, Args)]
+pub struct HullInfoArgs {
+    /// Hull TOML file.
+    #[arg(long, value_name = "FILE")]
+    pub hull: PathBuf,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `shipsim hull plot`.
+#[derive(Debug, Args)]
+pub struct HullPlotArgs {
+    /// Hull TOML file.
+    #[arg(long, value_name = "FILE")]
+    pub hull: PathBuf,
+    /// Output image; the extension (.png or .svg) selects the format.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+}
+
+/// `shipsim hull design`.
+#[derive(Debug, Args)]
+pub struct HullDesignArgs {
+    /// Form-parameter TOML file.
+    #[arg(long, value_name = "FILE")]
+    pub params: PathBuf,
+    /// Hull TOML file to write.
+    #[arg(long, value_name = "HULL.toml")]
+    pub out: PathBuf,
+}
+
+/// Hull and speed selection shared by the hull-based commands.
+#[derive(Debug, Args)]
+pub struct ShipArgs {
+    /// Hull TOML file.
+    #[arg(long, value_name = "FILE")]
+    pub hull: PathBuf,
+    /// Forward speed [knots]; defaults to the hull file's speed. 0 is allowed.
+    #[arg(long, value_name = "U", allow_negative_numbers = true)]
+    pub speed_knots: Option<f64>,
+}
+
+/// `shipsim coeffs`.
+#[derive(Debug, Args)]
+pub struct CoeffsArgs {
+    /// Hull and speed.
+    #[command(flatten)]
+    pub ship: ShipArgs,
+    /// Encounter frequencies ω_e [rad/s]: `A:B:N` or a list.
+    #[arg(
+        long,
+        value_name = "SPEC",
+        default_value = "0.2:2.0:37",
+        allow_hyphen_values = true
+    )]
+    pub omega: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+}
+
+/// `shipsim rao`.
+#[derive(Debug, Args)]
+pub struct RaoArgs {
+    /// Hull and speed.
+    #[command(flatten)]
+    pub ship: ShipArgs,
+    /// Wave lengths λ/Lpp: `A:B:N` or a list.
+    #[arg(
+        long,
+        value_name = "SPEC",
+        default_value = "0.5:3.0:26",
+        allow_hyphen_values = true
+    )]
+    pub lambda: String,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Also draw heave and pitch RAOs against λ/L (PNG or SVG by extension).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+}
+
+/// `shipsim kernels`.
+#[derive(Debug, Args)]
+pub struct KernelsArgs {
+    /// Hull and speed.
+    #[command(flatten)]
+    pub ship: ShipArgs,
+    /// Output format (JSON also carries A∞, B∞ and C^R).
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+}
+
+/// Hydrostatics model of the time-domain runs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum HydrostaticsArg {
+    /// Linear restoring C·x.
+    Linear,
+    /// Hydrostatic pressure over the instantaneous wetted surface (the paper's model).
+    Nonlinear,
+}
+
+impl HydrostaticsArg {
+    /// The lower-case name used in summaries and metadata.
+    pub fn name(self) -> &'static str {
+        match self {
+            HydrostaticsArg::Linear => "linear",
+            HydrostaticsArg::Nonlinear => "nonlinear",
+        }
+    }
+}
+
+/// Wave height selection shared by `simulate` and `sweep`.
+#[derive(Debug, Args)]
+pub struct WaveArgs {
+    /// Wave steepness H/λ, as a fraction `1/40` or a number `0.025` (default 1/40).
+    #[arg(
+        long,
+        value_name = "H/λ",
+        conflicts_with = "amplitude",
+        allow_hyphen_values = true
+    )]
+    pub steepness: Option<String>,
+    /// Wave amplitude ζa [m] (instead of the steepness); 0 = still water.
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
+    pub amplitude: Option<f64>,
+}
+
+/// `shipsim simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Hull and speed.
+    #[command(flatten)]
+    pub ship: ShipArgs,
+    /// Wave length over ship length λ/Lpp.
+    #[arg(long, value_name = "λ/L", allow_negative_numbers = true)]
+    pub lambda: f64,
+    /// Wave height.
+    #[command(flatten)]
+    pub wave: WaveArgs,
+    /// Simulated duration [s]; default 30 encounter periods.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Time step [s]; default from the encounter period.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Write the time series to an MCAP file while running.
+    #[arg(long, value_name = "FILE.mcap")]
+    pub out: Option<PathBuf>,
+    /// Print the summary as one JSON object.
+    #[arg(long)]
+    pub json: bool,
+    /// Hydrostatics model.
+    #[arg(long, value_enum, default_value_t = HydrostaticsArg::Nonlinear)]
+    pub hydrostatics: HydrostaticsArg,
+}
+
+/// `shipsim sweep`.
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Hull and speed.
+    #[command(flatten)]
+    pub ship: ShipArgs,
+    /// Wave lengths λ/Lpp: `A:B:N` or a list.
+    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
+    pub lambda: String,
+    /// Wave height.
+    #[command(flatten)]
+    pub wave: WaveArgs,
+    /// Hydrostatics model.
+    #[arg(long, value_enum, default_value_t = HydrostaticsArg::Nonlinear)]
+    pub hydrostatics: HydrostaticsArg,
+    /// Simulated duration of each run [s]; default 30 encounter periods.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Time step of each run [s]; default from the encounter period.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    pub format: Format,
+    /// Draw the paper's Fig. 14–15 layout (PNG or SVG by extension).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+    /// Worker threads (default: all cores). Output does not depend on it.
+    #[arg(long, value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Run only cases i with i mod N = K − 1 (K in 1..=N); merge shards with `shipsim merge`.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+}
+
+/// `shipsim merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Sweep CSV files (shards) to merge.
+    #[arg(value_name = "CSV", required = true)]
+    pub files: Vec<PathBuf>,
+}

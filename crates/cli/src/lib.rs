@@ -1,0 +1,36 @@
+//! The `shipsim` command-line program as a library: a thin shell over `hydro-coeffs` and
+//! `timesim`. Raw arguments are parsed by clap ([`cli`]), validated into ready configurations
+//! ([`config`]), run by one module per command ([`commands`]), and their text returned to
+//! `main`, which prints it. Exit codes: 0 success, 2 bad input (malformed file, SPEC or number;
+//! also clap usage errors), 1 runtime failure.
+
+pub mod cli;
+pub mod commands;
+pub mod config;
+pub mod error;
+pub mod mcap_out;
+pub mod output;
+pub mod plot;
+
+use crate::cli::{Cli, Command};
+use crate::error::{CliError, CliResult};
+
+fn not_landed(command: &str, library: &str) -> CliError {
+    CliError::runtime(format!(
+        "`shipsim {command}` needs the {library}, which is not in this build yet"
+    ))
+}
+
+/// Runs one parsed command line; returns the text for standard output.
+pub fn run(cli: Cli) -> CliResult<String> {
+    match cli.command {
+        Command::Merge(args) => commands::merge::run(&args.files),
+        Command::Section(_) => Err(not_landed("section", "section solver")),
+        Command::Hull(_) => Err(not_landed("hull", "hull library")),
+        Command::Coeffs(_) => Err(not_landed("coeffs", "strip-theory library")),
+        Command::Rao(_) => Err(not_landed("rao", "strip-theory library")),
+        Command::Kernels(_) => Err(not_landed("kernels", "kernel library")),
+        Command::Simulate(_) => Err(not_landed("simulate", "simulation library")),
+        Command::Sweep(_) => Err(not_landed("sweep", "simulation library")),
+    }
+}

@@ -1,0 +1,530 @@
+//! Streaming MCAP output of a time-domain run.
+//!
+//! The file is written while the simulation runs (one chunked, zstd-compressed message per channel
+//! and step), to a temporary file `.<name>.<random>.partial` in the target directory that is
+//! renamed to the requested name only after the summary section has been written and the data
+//! synced; on any error, or if the recorder is dropped unfinished, the temporary file is removed,
+//! so a half-written file is never presented as complete.
+//!
+//! Layout:
+//! * a metadata record `shipsim` (hull, speed, wave, hydrostatics mode, dt, program version);
+//! * the hull file as an attachment (`application/toml`);
+//! * channels, all `json` messages with JSON-Schema (`jsonschema`) schemas so Foxglove plots them:
+//!   - `/heave` `{ "heave": m }` — heave x3, positive up;
+//!   - `/pitch` `{ "pitch": rad }` — pitch x5, positive bow down;
+//!   - `/wetted_volume` `{ "wetted_volume": m³ }` — instantaneous immersed volume;
+//!   - `/state` — all of the above plus velocities, wave elevation at O and time;
+//! * `log_time` = `publish_time` = simulated time in nanoseconds.
+//!
+//! Each step costs four small JSON messages formatted into a reused buffer (no allocation per step).
+
+use std::collections::BTreeMap;
+use std::fs::File;
+use std::io::{BufWriter, Write as _};
+use std::path::{Path, PathBuf};
+
+use mcap::records::{MessageHeader, Metadata};
+use mcap::{Attachment, Compression, WriteOptions, Writer};
+
+/// Errors of the MCAP recorder.
+#[derive(Debug, thiserror::Error)]
+pub enum McapOutError {
+    /// File-system error on the temporary or final file.
+    #[error("{path}: {source}")]
+    Io {
+        /// File concerned.
+        path: PathBuf,
+        /// Underlying error.
+        source: std::io::Error,
+    },
+    /// Error of the MCAP writer.
+    #[error("{path}: MCAP writer: {source}")]
+    Mcap {
+        /// File concerned (the final name).
+        path: PathBuf,
+        /// Underlying error.
+        source: mcap::McapError,
+    },
+    /// A sample carried a non-finite value (never written to the file).
+    #[error("sample at t = {time} s: `{field}` is not finite ({value})")]
+    NonFinite {
+        /// Simulated time [s].
+        time: f64,
+        /// Field name.
+        field: &'static str,
+        /// The value.
+        value: f64,
+    },
+    /// Samples must have non-decreasing, non-negative times.
+    #[error("sample time {time} s is negative or earlier than the previous sample ({previous} s)")]
+    Time {
+        /// Offending time [s].
+        time: f64,
+        /// Previous time [s].
+        previous: f64,
+    },
+}
+
+/// Description of the run, written as the MCAP metadata record `shipsim`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunMetadata {
+    /// Hull name from the hull file.
+    pub hull_name: String,
+    /// Path of the hull file as given.
+    pub hull_file: String,
+    /// Forward speed [m/s].
+    pub speed: f64,
+    /// Wave description: λ/L, λ [m], ζa [m], ω0, ω_e [rad/s].
+    pub lambda_over_l: f64,
+    /// Wave length λ [m].
+    pub wavelength: f64,
+    /// Wave amplitude ζa [m].
+    pub wave_amplitude: f64,
+    /// Absolute wave frequency ω0 [rad/s].
+    pub omega0: f64,
+    /// Encounter frequency ω_e [rad/s].
+    pub omega_e: f64,
+    /// `linear` or `nonlinear`.
+    pub hydrostatics: String,
+    /// Time step [s].
+    pub dt: f64,
+    /// Simulated duration [s].
+    pub duration: f64,
+}
+
+impl RunMetadata {
+    fn to_map(&self) -> BTreeMap<String, String> {
+        let mut m = BTreeMap::new();
+        let mut put = |k: &str, v: String| {
+            m.insert(k.to_string(), v);
+        };
+        put("program", "shipsim".into());
+        put("program_version", env!("CARGO_PKG_VERSION").into());
+        put("hull", self.hull_name.clone());
+        put("hull_file", self.hull_file.clone());
+        put("speed_m_per_s", self.speed.to_string());
+        put(
+            "speed_knots",
+            (self.speed / crate::config::KNOT).to_string(),
+        );
+        put("wave", "regular head wave".into());
+        put("lambda_over_l", self.lambda_over_l.to_string());
+        put("wavelength_m", self.wavelength.to_string());
+        put("wave_amplitude_m", self.wave_amplitude.to_string());
+        put("omega0_rad_per_s", self.omega0.to_string());
+        put("omega_e_rad_per_s", self.omega_e.to_string());
+        put("hydrostatics", self.hydrostatics.clone());
+        put("dt_s", self.dt.to_string());
+        put("duration_s", self.duration.to_string());
+        m
+    }
+}
+
+/// One step of the run as recorded (SI; pitch positive bow down).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Sample {
+    /// Simulated time [s] (≥ 0, non-decreasing).
+    pub time: f64,
+    /// Heave x3 [m], positive up.
+    pub heave: f64,
+    /// Pitch x5 [rad], positive bow down.
+    pub pitch: f64,
+    /// Heave velocity [m/s].
+    pub heave_velocity: f64,
+    /// Pitch velocity [rad/s].
+    pub pitch_velocity: f64,
+    /// Instantaneous immersed volume [m³].
+    pub wetted_volume: f64,
+    /// Incident-wave elevation at O [m].
+    pub wave_elevation: f64,
+}
+
+/// Topic names, in channel order.
+pub const TOPICS: [&str; 4] = ["/heave", "/pitch", "/wetted_volume", "/state"];
+
+fn scalar_schema(title: &str, field: &str, unit: &str, description: &str) -> String {
+    serde_json::json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": title,
+        "type": "object",
+        "properties": {
+            field: { "type": "number", "description": format!("{description} [{unit}]") }
+        },
+        "required": [field]
+    })
+    .to_string()
+}
+
+fn state_schema() -> String {
+    let num = |d: &str| serde_json::json!({ "type": "number", "description": d });
+    serde_json::json!({
+        "$schema": "https://json-schema.org/draft/2020-12/schema",
+        "title": "shipsim.State",
+        "type": "object",
+        "properties": {
+            "time": num("simulated time [s]"),
+            "heave": num("heave x3, positive up [m]"),
+            "pitch": num("pitch x5, positive bow down [rad]"),
+            "heave_velocity": num("heave velocity [m/s]"),
+            "pitch_velocity": num("pitch velocity [rad/s]"),
+            "wetted_volume": num("instantaneous immersed volume [m^3]"),
+            "wave_elevation": num("incident wave elevation at the origin O [m]")
+        },
+        "required": ["time", "heave", "pitch", "heave_velocity", "pitch_velocity",
+                     "wetted_volume", "wave_elevation"]
+    })
+    .to_string()
+}
+
+/// A streaming MCAP writer for one run; see the module docs.
+pub struct McapRecorder {
+    writer: Option<Writer<BufWriter<File>>>,
+    temp: Option<tempfile::TempPath>,
+    path: PathBuf,
+    channels: [u16; 4],
+    sequence: u32,
+    last_time: f64,
+    buffer: Vec<u8>,
+    messages_per_channel: u64,
+}
+
+impl McapRecorder {
+    /// Creates the temporary file next to `path`, writes metadata, the hull attachment
+    /// (`hull_bytes`, named `hull_attachment_name`) and the channel definitions.
+    pub fn create(
+        path: &Path,
+        metadata: &RunMetadata,
+        hull_attachment_name: &str,
+        hull_bytes: &[u8],
+    ) -> Result<Self, McapOutError> {
+        let io = |source| McapOutError::Io {
+            path: path.to_path_buf(),
+            source,
+        };
+        let dir = match path.parent() {
+            Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+            _ => PathBuf::from("."),
+        };
+        let name = path
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "out.mcap".to_string());
+        let temp = tempfile::Builder::new()
+            .prefix(&format!(".{name}."))
+            .suffix(".partial")
+            .tempfile_in(&dir)
+            .map_err(io)?;
+        let (file, temp_path) = temp.into_parts();
+        let mut recorder = McapRecorder {
+            writer: None,
+            temp: Some(temp_path),
+            path: path.to_path_buf(),
+            channels: [0; 4],
+            sequence: 0,
+            last_time: 0.0,
+            buffer: Vec::with_capacity(512),
+            messages_per_channel: 0,
+        };
+        let mcap_err = |source| McapOutError::Mcap {
+            path: path.to_path_buf(),
+            source,
+        };
+        let mut writer = WriteOptions::new()
+            .compression(Some(Compression::Zstd))
+            .chunk_size(Some(1 << 20))
+            .profile("")
+            .library(concat!("shipsim ", env!("CARGO_PKG_VERSION")))
+            .create(BufWriter::new(file))
+            .map_err(mcap_err)?;
+        writer
+            .write_metadata(&Metadata {
+                name: "shipsim".to_string(),
+                metadata: metadata.to_map(),
+            })
+            .map_err(mcap_err)?;
+        writer
+            .attach(&Attachment {
+                log_time: 0,
+                create_time: 0,
+                name: hull_attachment_name.to_string(),
+                media_type: "application/toml".to_string(),
+                data: std::borrow::Cow::Borrowed(hull_bytes),
+            })
+            .map_err(mcap_err)?;
+        let schemas = [
+            scalar_schema("shipsim.Heave", "heave", "m", "heave x3, positive up"),
+            scalar_schema(
+                "shipsim.Pitch",
+                "pitch",
+                "rad",
+                "pitch x5, positive bow down",
+            ),
+            scalar_schema(
+                "shipsim.WettedVolume",
+                "wetted_volume",
+                "m^3",
+                "instantaneous immersed volume",
+            ),
+            state_schema(),
+        ];
+        let schema_names = [
+            "shipsim.Heave",
+            "shipsim.Pitch",
+            "shipsim.WettedVolume",
+            "shipsim.State",
+        ];
+        let no_meta = BTreeMap::new();
+        for (i, (schema, schema_name)) in schemas.iter().zip(schema_names).enumerate() {
+            let schema_id = writer
+                .add_schema(schema_name, "jsonschema", schema.as_bytes())
+                .map_err(mcap_err)?;
+            recorder.channels[i] = writer
+                .add_channel(schema_id, TOPICS[i], "json", &no_meta)
+                .map_err(mcap_err)?;
+        }
+        recorder.writer = Some(writer);
+        Ok(recorder)
+    }
+
+    /// The final file name.
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    /// Messages written so far on each channel (= samples recorded).
+    pub fn samples(&self) -> u64 {
+        self.messages_per_channel
+    }
+
+    /// Records one sample: one message on each channel. Allocation-free after the first call.
+    pub fn record(&mut self, s: &Sample) -> Result<(), McapOutError> {
+        let fields = [
+            ("time", s.time),
+            ("heave", s.heave),
+            ("pitch", s.pitch),
+            ("heave_velocity", s.heave_velocity),
+            ("pitch_velocity", s.pitch_velocity),
+            ("wetted_volume", s.wetted_volume),
+            ("wave_elevation", s.wave_elevation),
+        ];
+        for (field, value) in fields {
+            if !value.is_finite() {
+                return Err(McapOutError::NonFinite {
+                    time: s.time,
+                    field,
+                    value,
+                });
+            }
+        }
+        if s.time < 0.0 || s.time < self.last_time {
+            return Err(McapOutError::Time {
+                time: s.time,
+                previous: self.last_time,
+            });
+        }
+        self.last_time = s.time;
+        let log_time = (s.time * 1e9).round() as u64;
+        let path = &self.path;
+        let Some(writer) = self.writer.as_mut() else {
+            return Err(McapOutError::Io {
+                path: path.clone(),
+                source: std::io::Error::other("recorder already finished"),
+            });
+        };
+        for (channel, message) in self.channels.iter().enumerate() {
+            self.buffer.clear();
+            // Writing into a Vec cannot fail.
+            let _ = match channel {
+                0 => write!(self.buffer, "{{\"heave\":{}}}", s.heave),
+                1 => write!(self.buffer, "{{\"pitch\":{}}}", s.pitch),
+                2 => write!(self.buffer, "{{\"wetted_volume\":{}}}", s.wetted_volume),
+                _ => write!(
+                    self.buffer,
+                    "{{\"time\":{},\"heave\":{},\"pitch\":{},\"heave_velocity\":{},\
+                     \"pitch_velocity\":{},\"wetted_volume\":{},\"wave_elevation\":{}}}",
+                    s.time,
+                    s.heave,
+                    s.pitch,
+                    s.heave_velocity,
+                    s.pitch_velocity,
+                    s.wetted_volume,
+                    s.wave_elevation
+                ),
+            };
+            writer
+                .write_to_known_channel(
+                    &MessageHeader {
+                        channel_id: *message,
+                        sequence: self.sequence,
+                        log_time,
+                        publish_time: log_time,
+                    },
+                    &self.buffer,
+                )
+                .map_err(|source| McapOutError::Mcap {
+                    path: path.clone(),
+                    source,
+                })?;
+        }
+        self.sequence = self.sequence.wrapping_add(1);
+        self.messages_per_channel += 1;
+        Ok(())
+    }
+
+    /// Writes the summary section, syncs, and renames the temporary file to the final name.
+    pub fn finish(mut self) -> Result<PathBuf, McapOutError> {
+        let path = self.path.clone();
+        let mcap_err = |source| McapOutError::Mcap {
+            path: path.clone(),
+            source,
+        };
+        let io = |source| McapOutError::Io {
+            path: path.clone(),
+            source,
+        };
+        let mut writer = self
+            .writer
+            .take()
+            .ok_or_else(|| io(std::io::Error::other("recorder already finished")))?;
+        writer.finish().map_err(mcap_err)?;
+        let file = writer
+            .into_inner()
+            .into_inner()
+            .map_err(|e| io(e.into_error()))?;
+        file.sync_all().map_err(io)?;
+        drop(file);
+        let temp = self
+            .temp
+            .take()
+            .ok_or_else(|| io(std::io::Error::other("temporary file missing")))?;
+        temp.persist(&path).map_err(|e| io(e.error))?;
+        Ok(path)
+    }
+}
+
+impl Drop for McapRecorder {
+    fn drop(&mut self) {
+        // Unfinished: drop the writer (its own Drop may try to finish into the temporary file),
+        // then the TempPath removes the temporary file.
+        self.writer.take();
+        self.temp.take();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn metadata() -> RunMetadata {
+        RunMetadata {
+            hull_name: "test".into(),
+            hull_file: "hull.toml".into(),
+            speed: 7.2,
+            lambda_over_l: 2.4,
+            wavelength: 400.0,
+            wave_amplitude: 5.0,
+            omega0: 0.39,
+            omega_e: 0.5,
+            hydrostatics: "nonlinear".into(),
+            dt: 0.1,
+            duration: 10.0,
+        }
+    }
+
+    /// A fake sample stream: a harmonic heave/pitch oscillation.
+    fn fake(i: usize) -> Sample {
+        let t = i as f64 * 0.1;
+        Sample {
+            time: t,
+            heave: (0.5 * t).cos(),
+            pitch: 0.01 * (0.5 * t).sin(),
+            heave_velocity: -0.5 * (0.5 * t).sin(),
+            pitch_velocity: 0.005 * (0.5 * t).cos(),
+            wetted_volume: 42_000.0 + (0.5 * t).cos(),
+            wave_elevation: 5.0 * (0.5 * t).cos(),
+        }
+    }
+
+    #[test]
+    fn writes_readable_file_and_no_temp() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("run.mcap");
+        let mut rec =
+            McapRecorder::create(&path, &metadata(), "hull.toml", b"name = 'x'\n").unwrap();
+        let steps = 101;
+        for i in 0..steps {
+            rec.record(&fake(i)).unwrap();
+        }
+        rec.finish().unwrap();
+        let entries: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        assert_eq!(entries.len(), 1, "only the final file remains");
+        let bytes = std::fs::read(&path).unwrap();
+        let summary = mcap::Summary::read(&bytes)
+            .unwrap()
+            .expect("summary present");
+        assert_eq!(summary.channels.len(), 4);
+        let stats = summary.stats.expect("statistics");
+        assert_eq!(stats.message_count, 4 * steps as u64);
+        assert_eq!(stats.attachment_count, 1);
+        assert_eq!(stats.metadata_count, 1);
+        let mut last = [0u64; 4];
+        let mut count = [0usize; 4];
+        for m in mcap::MessageStream::new(&bytes).unwrap() {
+            let m = m.unwrap();
+            let k = TOPICS.iter().position(|t| *t == m.channel.topic).unwrap();
+            assert!(m.log_time >= last[k]);
+            last[k] = m.log_time;
+            count[k] += 1;
+            let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+            assert!(v.is_object());
+        }
+        assert_eq!(count, [steps; 4]);
+        python_check(&path, steps);
+    }
+
+    /// The official Python reader, when importable (CI installs it); the Rust checks above always run.
+    fn python_check(path: &Path, samples: usize) {
+        let have = std::process::Command::new("python3")
+            .args(["-c", "import mcap"])
+            .status()
+            .map(|s| s.success())
+            .unwrap_or(false);
+        if !have {
+            println!("python mcap reader not importable; Rust reader checks only");
+            return;
+        }
+        let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/check_mcap.py");
+        let out = std::process::Command::new("python3")
+            .arg(script)
+            .arg(path)
+            .arg(samples.to_string())
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "python mcap check failed: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        println!(
+            "python mcap reader: {}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+    }
+
+    #[test]
+    fn unfinished_or_bad_sample_leaves_nothing() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("bad.mcap");
+        {
+            let mut rec = McapRecorder::create(&path, &metadata(), "h.toml", b"").unwrap();
+            rec.record(&fake(0)).unwrap();
+            let mut s = fake(1);
+            s.heave = f64::NAN;
+            assert!(matches!(
+                rec.record(&s),
+                Err(McapOutError::NonFinite { .. })
+            ));
+        }
+        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
+    }
+}

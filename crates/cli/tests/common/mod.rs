@@ -1,0 +1,119 @@
+//! Shared harness of the CLI integration tests: runs the built `shipsim` binary and checks output.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// Result of one run of the binary.
+pub struct Run {
+    /// Exit code (-1 if killed by a signal).
+    pub code: i32,
+    /// Standard output.
+    pub stdout: String,
+    /// Standard error.
+    pub stderr: String,
+}
+
+impl Run {
+    /// Panics with the full output unless the run succeeded.
+    pub fn ok(self) -> Self {
+        assert_eq!(
+            self.code, 0,
+            "expected success\nstdout:\n{}\nstderr:\n{}",
+            self.stdout, self.stderr
+        );
+        self
+    }
+
+    /// Asserts exit code `code` and that stderr contains every needle (case-sensitive).
+    pub fn fails_with(self, code: i32, needles: &[&str]) -> Self {
+        assert_eq!(
+            self.code, code,
+            "exit code\nstdout:\n{}\nstderr:\n{}",
+            self.stdout, self.stderr
+        );
+        for n in needles {
+            assert!(
+                self.stderr.contains(n),
+                "stderr lacks `{n}`:\n{}",
+                self.stderr
+            );
+        }
+        assert!(!self.stderr.contains("panicked"), "panic:\n{}", self.stderr);
+        println!("exit {} with message: {}", self.code, self.stderr.trim());
+        self
+    }
+}
+
+/// Runs `shipsim` with `args` from the workspace root.
+pub fn shipsim(args: &[&str]) -> Run {
+    let out: Output = Command::new(env!("CARGO_BIN_EXE_shipsim"))
+        .args(args)
+        .current_dir(workspace_root())
+        .output()
+        .expect("start shipsim");
+    Run {
+        code: out.status.code().unwrap_or(-1),
+        stdout: String::from_utf8_lossy(&out.stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&out.stderr).into_owned(),
+    }
+}
+
+/// The workspace root (two levels above this crate).
+pub fn workspace_root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .expect("root")
+}
+
+/// A file under `crates/cli/tests/data/`, as an absolute path string.
+pub fn data(name: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// A file under the workspace's `hulls/`, as an absolute path string.
+pub fn hull(name: &str) -> String {
+    workspace_root()
+        .join("hulls")
+        .join(name)
+        .to_string_lossy()
+        .into_owned()
+}
+
+/// Parses a CSV text into its header and rows of numbers; asserts every field is a number.
+pub fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
+    let mut lines = text.lines();
+    let header: Vec<String> = lines
+        .next()
+        .expect("header")
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .filter(|l| !l.is_empty())
+        .map(|l| {
+            let row: Vec<f64> = l
+                .split(',')
+                .map(|f| {
+                    f.parse::<f64>()
+                        .unwrap_or_else(|_| panic!("field `{f}` in `{l}`"))
+                })
+                .collect();
+            assert_eq!(row.len(), header.len(), "row `{l}`");
+            row
+        })
+        .collect();
+    (header, rows)
+}
+
+/// Asserts the CSV header is exactly `columns`.
+pub fn assert_columns(text: &str, columns: &[&str]) -> Vec<Vec<f64>> {
+    let (header, rows) = parse_csv(text);
+    assert_eq!(header, columns, "CSV header");
+    rows
+}
