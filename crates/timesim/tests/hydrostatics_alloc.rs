@@ -1,0 +1,76 @@
+//! `restoring_force` allocates nothing per call (CONTRACT: hot paths allocation-free), checked with a
+//! counting global allocator; also prints the time per call.
+
+#[path = "hydrostatics_support/mod.rs"]
+mod support;
+
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use support::*;
+use timesim::hydrostatics::{PressureVariant, WettedSurface};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn restoring_force_allocates_nothing_and_is_fast() {
+    // 41 stations, 37 offset points each (flared Wigley, full scale).
+    let hull = wigley_flared(175.0, 25.4, 9.5, 19.0, 0.8, 41, 24, 12);
+    let ws = WettedSurface::new(&hull, 0.0).unwrap();
+    let wave = Regular {
+        amplitude: 3.0,
+        k: 2.0 * std::f64::consts::PI / 175.0,
+        omega_e: 0.6,
+    };
+    let n = 200_000;
+    let mut acc = 0.0;
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    let start = Instant::now();
+    for i in 0..n {
+        let t = i as f64 * 0.01;
+        let variant = if i % 2 == 0 {
+            PressureVariant::Paper
+        } else {
+            PressureVariant::Buoyancy
+        };
+        // Motions large enough to emerge the ends and immerse the deck now and then.
+        let f = ws.restoring_force(
+            4.0 * (0.6 * t).sin(),
+            0.06 * (0.6 * t + 1.0).cos(),
+            &wave,
+            t,
+            variant,
+        );
+        acc += f.heave + f.pitch + f.wetted_volume + f.emerged_sections as f64;
+    }
+    let elapsed = start.elapsed();
+    let after = ALLOCATIONS.load(Ordering::SeqCst);
+    println!(
+        "restoring_force: {} calls, 41 stations: {:.1} ns per call ({:.2} ns per station); allocations during the loop: {}; checksum {acc:.3e}",
+        n,
+        elapsed.as_nanos() as f64 / n as f64,
+        elapsed.as_nanos() as f64 / n as f64 / 41.0,
+        after - before
+    );
+    assert!(acc.is_finite());
+    assert_eq!(after - before, 0);
+}
