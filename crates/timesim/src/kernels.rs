@@ -1,12 +1,325 @@
 //! Retardation kernels and constant radiation matrices from the zero-speed moments (THEORY §6.2).
 //! OWNER: kernel helper.
+//!
+//! # Model
+//!
+//! The radiation force on the hull in the time domain is (THEORY §6.2, index order (heave, pitch) =
+//! (3, 5), x3 in m positive up, x5 in rad positive bow down, `e^{+iωt}`)
+//!
+//! ```text
+//! F^R(t) = −A∞ ẍ − B∞ ẋ − C^R x − ∫₀^{t_m} K^v(τ) ẋ(t−τ) dτ − ∫₀^{t_m} K^d(τ) x(t−τ) dτ
+//! ```
+//!
+//! with, from the zero-speed sectional moments `A^(m)`, `B^(m)` (m = 0, 1, 2, about O) and the speed U:
+//!
+//! ```text
+//! A∞  = [[A0∞, −A1∞], [−A1∞, A2∞]]      B∞ = [[0, U·A0∞], [−U·A0∞, 0]]      C^R = [[0, 0], [0, −U²·A0∞]]
+//! K^v = [[K0, −K1], [−K1, K2]]          K^d = [[0, U·K0], [−U·K0, −U²·Λ]]
+//! K^(m)(t) = (2/π) ∫₀^∞ B^(m)(ω) cos ωt dω,     Λ(t) = ∫₀ᵗ K0 = (2/π) ∫₀^∞ B^(0)(ω)/ω · sin ωt dω
+//! ```
+//!
+//! This is an exact image of the Salvesen–Tuck–Faltinsen table without end terms (THEORY §3): every
+//! kernel comes from a zero-speed damping moment, which vanishes linearly at ω → 0, so no
+//! low-frequency cut-off is needed (the `U²B^(0)/ω²` part of B55 is carried by Λ).
+//!
+//! # Numerical recipe (THEORY §6.3)
+//!
+//! * **Frequency data.** `B^(m)(ω)` is given on any strictly ascending grid ω₁ < … < ω_N (the
+//!   recommended one is [`KernelOptions::frequency_grid`]). It is extended linearly to `B = 0` at
+//!   ω = 0 and interpolated linearly between the nodes.
+//! * **High-frequency tail.** Beyond ω_N, `B^(m)(ω) ≈ c ω^{-n}`. The exponent n is found by
+//!   least-squares regression of `ln|B|` on `ln ω` over the last [`KernelOptions::tail_fit_fraction`]
+//!   (default 20 %) of the frequency range; the factor c is then set so that the tail is continuous
+//!   with the last data point (a jump at ω_N would put a spurious `sin(ω_N t)/t` ripple into K).
+//!   If the moment changes sign inside the fit window (possible for the odd moment B^(1)) the
+//!   exponent of B^(0) is used. The exponent must exceed 1 (otherwise `K(0)` diverges): a
+//!   [`KernelError::TailFit`] is returned if it does not. The tail is integrated out to
+//!   `tail_extent·ω_N` (default 1000·ω_N) on a geometric grid of `tail_segments` nodes; what lies
+//!   beyond is neglected and reported ([`KernelReport::neglected_tail`]).
+//! * **Transform.** The integrals over ω are evaluated *exactly* for the piecewise-linear
+//!   interpolant (Filon-type quadrature: on a segment of centre ω̄ and half-width h,
+//!   `∫(f̄ + s(ω−ω̄)) cos ωt dω = 2h[f̄ cos ω̄t · sinc(ht) − s h sin ω̄t · j₁(ht)]`), so the integrand's
+//!   oscillation at large t costs no accuracy. Λ uses the piecewise-linear interpolant of `B^(0)/ω`
+//!   (equal to the constant `B^(0)(ω₁)/ω₁` on the first segment, where B is linear).
+//! * **Sampling and truncation.** The kernels are sampled at `t_j = j·dt`, j = 0…n with
+//!   `n = ⌈t_m/dt⌉`, dt the simulation step, and are zero beyond `t_n ≥ t_m`. Strip-theory K0 decays
+//!   like `−(2β/π)/t²` and Λ only like `(2β/π)/t` (β = ρ∫b²dx), so t_m must be long: the default is
+//!   `t_m = 30·√(L/g)` (127 s for the S-175, 16.6 s for a 3 m model). The truncation error of the
+//!   rebuilt B55, A55 at speed is about `2/(π ω t_m)` of their `U²/ω²` part.
+//! * **What the discrete model realises.** The simulator evaluates the memory integrals by the
+//!   trapezoidal rule `dt Σ_j w_j K(t_j) ẋ(t − t_j)` with `w_0 = w_n = ½`, `w_j = 1` otherwise.
+//!   [`RadiationKernels::rebuild`] returns the A(ω), B(ω) of *that* sum, including truncation and
+//!   sampling (aliasing) effects, so a history filled with the rebuilt frequency-domain solution is
+//!   an exact periodic solution of the discrete model.
 
+use hydro_coeffs::strip::RadiationMoments;
 use nalgebra::Matrix2;
+use num_complex::Complex64;
+use rayon::prelude::*;
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// Errors of the kernel generator. Every variant names the offending field and value.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum KernelError {
+    /// A [`KernelOptions`] field is out of range or not finite.
+    #[error("kernel options: `{field}` = {value} is invalid: {reason}")]
+    InvalidOption {
+        /// Field name.
+        field: &'static str,
+        /// Offending value.
+        value: f64,
+        /// What is required.
+        reason: &'static str,
+    },
+    /// The frequency grid of the moments is unusable.
+    #[error("radiation moments: frequency grid invalid at index {index} (omega = {value} rad/s): {reason}")]
+    BadGrid {
+        /// Index into `RadiationMoments::omega`.
+        index: usize,
+        /// Offending frequency [rad/s].
+        value: f64,
+        /// What is wrong.
+        reason: &'static str,
+    },
+    /// A per-frequency table does not have one row per frequency.
+    #[error(
+        "radiation moments: `{field}` has {len} rows, expected {expected} (one per frequency)"
+    )]
+    LengthMismatch {
+        /// Field name.
+        field: &'static str,
+        /// Rows found.
+        len: usize,
+        /// Rows expected.
+        expected: usize,
+    },
+    /// NaN or infinity in the input.
+    #[error("non-finite value in `{field}` at index {index}: {value}")]
+    NonFinite {
+        /// Field name (with the moment index where relevant).
+        field: &'static str,
+        /// Index of the frequency (or 0 for scalars).
+        index: usize,
+        /// Offending value.
+        value: f64,
+    },
+    /// B^(0) or B^(2) is negative: the kernel would not be passive.
+    #[error("negative damping moment B^({moment}) = {value} at omega = {omega} rad/s: passivity requires B^(0), B^(2) >= 0")]
+    NegativeDamping {
+        /// Moment index m (0 or 2).
+        moment: usize,
+        /// Frequency [rad/s].
+        omega: f64,
+        /// Offending value.
+        value: f64,
+    },
+    /// The high-frequency tail `c ω^{-n}` could not be fitted with n > 1.
+    #[error("high-frequency tail of B^({moment}): fitted exponent n = {exponent} ({reason})")]
+    TailFit {
+        /// Moment index m.
+        moment: usize,
+        /// Fitted exponent (NaN if none could be fitted).
+        exponent: f64,
+        /// What went wrong.
+        reason: &'static str,
+    },
+    /// The forward speed is not finite.
+    #[error("speed U = {0} m/s is not finite")]
+    InvalidSpeed(f64),
+    /// `rebuild` needs a positive, finite frequency.
+    #[error("rebuild frequency omega = {0} rad/s must be positive and finite")]
+    InvalidFrequency(f64),
+}
+
+/// Non-dimensional default memory length `t_m·√(g/L)`; 30 gives 127 s for the 175 m S-175.
+pub const MEMORY_LENGTH_NONDIM: f64 = 30.0;
+/// Non-dimensional default highest frequency `ω_max·√(L/g)`; 25 gives 5.9 rad/s for the S-175.
+pub const OMEGA_MAX_NONDIM: f64 = 25.0;
+/// Non-dimensional default frequency step `Δω·√(L/g)`; 0.1 gives 0.024 rad/s for the S-175.
+pub const D_OMEGA_NONDIM: f64 = 0.1;
+
+/// Settings of the kernel generator.
+///
+/// Frequencies in rad/s (encounter frequency), times in s. [`KernelOptions::for_ship`] scales the
+/// frequency and time settings with `√(L/g)` so that a 3 m model and a 175 m ship are treated alike.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct KernelOptions {
+    /// Kernel sampling step [s]; must equal the simulation time step.
+    pub dt: f64,
+    /// Memory length t_m [s]: kernels are zero beyond the first sample at or after t_m.
+    pub memory_length: f64,
+    /// Highest frequency of the recommended grid [rad/s].
+    pub omega_max: f64,
+    /// Step of the recommended uniform grid [rad/s]; also its lowest frequency.
+    pub d_omega: f64,
+    /// Fraction of the data's frequency range (at its top) used for the tail regression (0.2).
+    pub tail_fit_fraction: f64,
+    /// The fitted tail is integrated from ω_N to `tail_extent·ω_N` (1000).
+    pub tail_extent: f64,
+    /// Number of geometric segments of the tail quadrature (1024).
+    pub tail_segments: usize,
+}
+
+impl Default for KernelOptions {
+    /// Full-scale defaults for a 175 m ship with a 0.05 s time step.
+    fn default() -> Self {
+        Self::for_ship(175.0, 9.81, 0.05)
+    }
+}
+
+impl KernelOptions {
+    /// Options scaled with the ship: `t_m = 30√(L/g)`, `ω_max = 25√(g/L)`, `Δω = 0.1√(g/L)`.
+    ///
+    /// `lpp` [m], `g` [m/s²], `dt` the simulation time step [s]. For the S-175 (L = 175 m) this
+    /// gives t_m = 127 s, ω_max = 5.92 rad/s, Δω = 0.0237 rad/s (THEORY §6.3: t_m ≥ 100 s at full
+    /// scale, ω_max ≈ 6–8 rad/s, Δω ≤ 0.02–0.05 rad/s); for a 3 m model t_m = 16.6 s,
+    /// ω_max = 45 rad/s. Invalid arguments are reported by [`KernelOptions::validate`].
+    pub fn for_ship(lpp: f64, g: f64, dt: f64) -> Self {
+        let time_scale = (lpp / g).sqrt();
+        Self {
+            dt,
+            memory_length: MEMORY_LENGTH_NONDIM * time_scale,
+            omega_max: OMEGA_MAX_NONDIM / time_scale,
+            d_omega: D_OMEGA_NONDIM / time_scale,
+            tail_fit_fraction: 0.2,
+            tail_extent: 1000.0,
+            tail_segments: 1024,
+        }
+    }
+
+    /// Check every field (finite, positive, consistent); the first violation is returned.
+    pub fn validate(&self) -> Result<(), KernelError> {
+        let positive = |field: &'static str, value: f64| {
+            if value.is_finite() && value > 0.0 {
+                Ok(())
+            } else {
+                Err(KernelError::InvalidOption {
+                    field,
+                    value,
+                    reason: "must be positive and finite",
+                })
+            }
+        };
+        positive("dt", self.dt)?;
+        positive("memory_length", self.memory_length)?;
+        positive("omega_max", self.omega_max)?;
+        positive("d_omega", self.d_omega)?;
+        if self.memory_length < self.dt {
+            return Err(KernelError::InvalidOption {
+                field: "memory_length",
+                value: self.memory_length,
+                reason: "must be at least one time step dt",
+            });
+        }
+        if self.d_omega * 4.0 > self.omega_max {
+            return Err(KernelError::InvalidOption {
+                field: "d_omega",
+                value: self.d_omega,
+                reason: "must be at most omega_max / 4 (a grid needs several points)",
+            });
+        }
+        if !(self.tail_fit_fraction > 0.0 && self.tail_fit_fraction < 1.0) {
+            return Err(KernelError::InvalidOption {
+                field: "tail_fit_fraction",
+                value: self.tail_fit_fraction,
+                reason: "must lie strictly between 0 and 1",
+            });
+        }
+        if !(self.tail_extent.is_finite() && self.tail_extent > 1.0) {
+            return Err(KernelError::InvalidOption {
+                field: "tail_extent",
+                value: self.tail_extent,
+                reason: "must be finite and greater than 1",
+            });
+        }
+        if self.tail_segments < 8 {
+            return Err(KernelError::InvalidOption {
+                field: "tail_segments",
+                value: self.tail_segments as f64,
+                reason: "must be at least 8",
+            });
+        }
+        Ok(())
+    }
+
+    /// Recommended frequencies [rad/s] for `StripModel::radiation_moments`: the uniform grid
+    /// `Δω, 2Δω, …, ω_max` (ω = 0 is added by the generator as B = 0). Empty if the options are
+    /// invalid (see [`KernelOptions::validate`]).
+    pub fn frequency_grid(&self) -> Vec<f64> {
+        if self.validate().is_err() {
+            return Vec::new();
+        }
+        let n = (self.omega_max / self.d_omega).round() as usize;
+        (1..=n).map(|k| k as f64 * self.d_omega).collect()
+    }
+
+    /// Number of kernel samples, `⌈t_m/dt⌉ + 1` (t = 0 included).
+    pub fn samples(&self) -> usize {
+        (self.memory_length / self.dt - 1e-9).ceil().max(1.0) as usize + 1
+    }
+}
+
+/// Fitted high-frequency tail `B^(m)(ω) ≈ coefficient · ω^{-exponent}` for ω > `omega_start`.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct TailFit {
+    /// Moment index m of `B^(m)`.
+    pub moment: usize,
+    /// Decay exponent n (> 1).
+    pub exponent: f64,
+    /// Factor c [kg·m^m/s · (rad/s)^n]; chosen for continuity at `omega_start`.
+    pub coefficient: f64,
+    /// Last data frequency ω_N [rad/s], where the tail starts.
+    pub omega_start: f64,
+    /// `true` if the exponent was fitted to this moment, `false` if borrowed from B^(0).
+    pub own_fit: bool,
+}
+
+/// Diagnostics of a kernel generation: tails, quadrature extent and what was neglected.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct KernelReport {
+    /// Tail fits for m = 0, 1, 2.
+    pub tails: [TailFit; 3],
+    /// Upper end of the tail quadrature [rad/s].
+    pub omega_end: f64,
+    /// `∫_{ω_end}^∞ B^(m) dω / ∫_0^∞ |B^(m)| dω` for m = 0, 1, 2: the neglected relative part of K(0).
+    pub neglected_tail: [f64; 3],
+    /// Share of `∫_0^∞ |B^(m)| dω` carried by the fitted tail (beyond the data), m = 0, 1, 2.
+    pub tail_share: [f64; 3],
+    /// Memory length actually used, `(samples − 1)·dt` [s].
+    pub memory_length: f64,
+}
+
+/// Serialisable summary of the constant matrices (what `shipsim kernels --format json` prints).
+///
+/// Matrices are nested arrays `[[m33, m35], [m53, m55]]` (row = force/moment, column = motion).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct KernelSummary {
+    /// Sampling step [s].
+    pub dt: f64,
+    /// Forward speed [m/s].
+    pub speed: f64,
+    /// Memory length `(samples − 1)·dt` [s].
+    pub memory_length: f64,
+    /// Number of kernel samples.
+    pub samples: usize,
+    /// A∞ [kg, kg·m; kg·m, kg·m²].
+    pub added_mass_inf: [[f64; 2]; 2],
+    /// B∞ [kg/s …], antisymmetric.
+    pub damping_inf: [[f64; 2]; 2],
+    /// C^R [N/m …].
+    pub restoring: [[f64; 2]; 2],
+}
+
+/// CSV header of [`RadiationKernels::csv_row`]: time, velocity kernels K^v, displacement kernels K^d.
+pub const KERNEL_CSV_HEADER: &str = "t,K33,K35,K53,K55,Kd33,Kd35,Kd53,Kd55";
 
 /// The time-domain radiation model: `F^R(t) = −A∞ ẍ − B∞ ẋ − C^R x − ∫K^v(τ) ẋ(t−τ)dτ − ∫K^d(τ) x(t−τ)dτ`.
 ///
 /// Index order of every 2×2 matrix: (heave, pitch) = (3, 5). Units follow from x3 [m], x5 [rad].
 /// Kernels are sampled at `t_j = j·dt`, j = 0..len, and are zero beyond the memory length.
+/// The memory integrals are meant to be evaluated with the trapezoidal rule (end weights ½); see
+/// the module documentation and [`RadiationKernels::rebuild`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct RadiationKernels {
     /// Kernel sampling step [s]; equals the simulation time step.
@@ -23,4 +336,502 @@ pub struct RadiationKernels {
     pub velocity: Vec<Matrix2<f64>>,
     /// Displacement kernels K^d(t_j).
     pub displacement: Vec<Matrix2<f64>>,
+}
+
+/// One segment of the piecewise-linear interpolant: centre, half width, and for each of the four
+/// transformed functions (B0, B1, B2 for cosine; B0/ω for sine) its mean value and slope·half-width.
+#[derive(Clone, Copy)]
+struct Segment {
+    mid: f64,
+    half: f64,
+    mean: [f64; 4],
+    slope_half: [f64; 4],
+}
+
+/// sin(x)/x, accurate near 0.
+fn sinc(x: f64) -> f64 {
+    if x.abs() < 0.1 {
+        let x2 = x * x;
+        1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0))
+    } else {
+        x.sin() / x
+    }
+}
+
+/// Spherical Bessel j₁(x) = (sin x − x cos x)/x², accurate near 0.
+fn bessel_j1(x: f64) -> f64 {
+    if x.abs() < 0.1 {
+        let x2 = x * x;
+        x / 3.0 * (1.0 - x2 / 10.0 * (1.0 - x2 / 28.0 * (1.0 - x2 / 54.0)))
+    } else {
+        let (s, c) = x.sin_cos();
+        (s / x - c) / x
+    }
+}
+
+/// Validate moments; returns the nodes (ω = 0 prepended) and node values of B0, B1, B2.
+fn checked_nodes(m: &RadiationMoments) -> Result<(Vec<f64>, [Vec<f64>; 3]), KernelError> {
+    let n = m.omega.len();
+    if n < 4 {
+        return Err(KernelError::BadGrid {
+            index: n,
+            value: m.omega.last().copied().unwrap_or(f64::NAN),
+            reason: "at least 4 frequencies are needed",
+        });
+    }
+    if m.damping.len() != n {
+        return Err(KernelError::LengthMismatch {
+            field: "damping",
+            len: m.damping.len(),
+            expected: n,
+        });
+    }
+    if m.added_mass.len() != n {
+        return Err(KernelError::LengthMismatch {
+            field: "added_mass",
+            len: m.added_mass.len(),
+            expected: n,
+        });
+    }
+    let mut prev = 0.0;
+    for (i, &w) in m.omega.iter().enumerate() {
+        if !w.is_finite() {
+            return Err(KernelError::NonFinite {
+                field: "omega",
+                index: i,
+                value: w,
+            });
+        }
+        if w <= prev {
+            return Err(KernelError::BadGrid {
+                index: i,
+                value: w,
+                reason: if i == 0 {
+                    "frequencies must be positive"
+                } else {
+                    "frequencies must be strictly ascending"
+                },
+            });
+        }
+        prev = w;
+    }
+    const B_FIELDS: [&str; 3] = ["damping[B^(0)]", "damping[B^(1)]", "damping[B^(2)]"];
+    const A_FIELDS: [&str; 3] = [
+        "added_mass[A^(0)]",
+        "added_mass[A^(1)]",
+        "added_mass[A^(2)]",
+    ];
+    for (i, (b, a)) in m.damping.iter().zip(&m.added_mass).enumerate() {
+        for k in 0..3 {
+            if !b[k].is_finite() {
+                return Err(KernelError::NonFinite {
+                    field: B_FIELDS[k],
+                    index: i,
+                    value: b[k],
+                });
+            }
+            if !a[k].is_finite() {
+                return Err(KernelError::NonFinite {
+                    field: A_FIELDS[k],
+                    index: i,
+                    value: a[k],
+                });
+            }
+        }
+    }
+    for (k, &a) in m.added_mass_inf.iter().enumerate() {
+        if !a.is_finite() {
+            return Err(KernelError::NonFinite {
+                field: "added_mass_inf",
+                index: k,
+                value: a,
+            });
+        }
+    }
+    // Passivity of the even moments. A relative tolerance of 1e-6 of the peak admits round-off of
+    // the sectional solver at high frequency, where B is many orders below its peak.
+    for k in [0usize, 2] {
+        let peak = m.damping.iter().map(|b| b[k].abs()).fold(0.0, f64::max);
+        for (i, b) in m.damping.iter().enumerate() {
+            if b[k] < -1e-6 * peak {
+                return Err(KernelError::NegativeDamping {
+                    moment: k,
+                    omega: m.omega[i],
+                    value: b[k],
+                });
+            }
+        }
+    }
+    let mut nodes = Vec::with_capacity(n + 1);
+    nodes.push(0.0);
+    nodes.extend_from_slice(&m.omega);
+    let column = |k: usize| {
+        let mut v = Vec::with_capacity(n + 1);
+        v.push(0.0);
+        v.extend(m.damping.iter().map(|b| b[k]));
+        v
+    };
+    Ok((nodes, [column(0), column(1), column(2)]))
+}
+
+/// Log–log regression of |B| on ω over the fit window; `None` if the window changes sign or has zeros.
+fn fit_exponent(omega: &[f64], values: &[f64]) -> Option<f64> {
+    let sign = values[0].signum();
+    if values.iter().any(|v| *v == 0.0 || v.signum() != sign) {
+        return None;
+    }
+    let npts = omega.len() as f64;
+    let (mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0);
+    for (w, v) in omega.iter().zip(values) {
+        let x = w.ln();
+        let y = v.abs().ln();
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+    }
+    let denom = npts * sxx - sx * sx;
+    if denom <= 0.0 {
+        return None;
+    }
+    Some(-(npts * sxy - sx * sy) / denom)
+}
+
+impl RadiationKernels {
+    /// Build the kernels and constant matrices of THEORY §6.2 from zero-speed moments.
+    ///
+    /// `m`: moments on a strictly ascending positive grid (at least 4 points, spacing below
+    /// `2π/t_m` so that the interpolant's kinks put no echo inside the memory). `speed`: U [m/s].
+    /// `options`: see [`KernelOptions`]; `options.omega_max`/`d_omega` only define the recommended
+    /// grid, the data's own range is used here.
+    pub fn from_moments(
+        m: &RadiationMoments,
+        speed: f64,
+        options: &KernelOptions,
+    ) -> Result<RadiationKernels, KernelError> {
+        Self::from_moments_with_report(m, speed, options).map(|(k, _)| k)
+    }
+
+    /// As [`RadiationKernels::from_moments`], also returning the [`KernelReport`] (tail fits etc.).
+    pub fn from_moments_with_report(
+        m: &RadiationMoments,
+        speed: f64,
+        options: &KernelOptions,
+    ) -> Result<(RadiationKernels, KernelReport), KernelError> {
+        options.validate()?;
+        if !speed.is_finite() {
+            return Err(KernelError::InvalidSpeed(speed));
+        }
+        let (mut nodes, mut values) = checked_nodes(m)?;
+        let n_data = nodes.len() - 1; // index of ω_N
+        let samples = options.samples();
+        let t_last = (samples - 1) as f64 * options.dt;
+        let max_step = nodes.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
+        if max_step * t_last > 2.0 * PI {
+            let idx = nodes
+                .windows(2)
+                .position(|w| w[1] - w[0] == max_step)
+                .unwrap_or(0);
+            return Err(KernelError::BadGrid {
+                index: idx,
+                value: nodes[idx + 1],
+                reason: "frequency spacing exceeds 2*pi/memory_length: the grid would echo inside the memory",
+            });
+        }
+
+        // --- tail fits ---
+        let omega_n = nodes[n_data];
+        let window_start = {
+            let lo = (1.0 - options.tail_fit_fraction) * omega_n;
+            let first = nodes.iter().position(|&w| w >= lo).unwrap_or(n_data);
+            first.clamp(1, n_data.saturating_sub(2).max(1))
+        };
+        let fit_window = |k: usize| {
+            fit_exponent(
+                &nodes[window_start..=n_data],
+                &values[k][window_start..=n_data],
+            )
+        };
+        let n0 = match fit_window(0) {
+            Some(n) => n,
+            None if values[0][n_data] == 0.0 => f64::INFINITY,
+            None => {
+                return Err(KernelError::TailFit {
+                    moment: 0,
+                    exponent: f64::NAN,
+                    reason: "B^(0) has zeros in the fit window",
+                })
+            }
+        };
+        let mut tails = [TailFit {
+            moment: 0,
+            exponent: n0,
+            coefficient: 0.0,
+            omega_start: omega_n,
+            own_fit: true,
+        }; 3];
+        for (k, tail) in tails.iter_mut().enumerate() {
+            let (exponent, own) = match fit_window(k) {
+                Some(e) => (e, true),
+                None => (n0, false),
+            };
+            let last = values[k][n_data];
+            if last != 0.0 && !(exponent.is_finite() && exponent > 1.0) {
+                return Err(KernelError::TailFit {
+                    moment: k,
+                    exponent,
+                    reason: "the exponent must be finite and exceed 1 for a finite K(0); extend omega_max",
+                });
+            }
+            *tail = TailFit {
+                moment: k,
+                exponent: if last == 0.0 { f64::INFINITY } else { exponent },
+                coefficient: if last == 0.0 {
+                    0.0
+                } else {
+                    last * omega_n.powf(exponent)
+                },
+                omega_start: omega_n,
+                own_fit: own,
+            };
+        }
+
+        // Data-range integrals of |B| (trapezoid of the interpolant) for the report.
+        let data_abs: [f64; 3] = std::array::from_fn(|k| {
+            nodes
+                .windows(2)
+                .zip(values[k].windows(2))
+                .map(|(w, v)| 0.5 * (w[1] - w[0]) * (v[0].abs() + v[1].abs()))
+                .sum()
+        });
+
+        // --- tail nodes (geometric) ---
+        let ratio = options.tail_extent.powf(1.0 / options.tail_segments as f64);
+        let mut w = omega_n;
+        for _ in 0..options.tail_segments {
+            w *= ratio;
+            nodes.push(w);
+            for (k, tail) in tails.iter().enumerate() {
+                let v = if tail.coefficient == 0.0 {
+                    0.0
+                } else {
+                    tail.coefficient * w.powf(-tail.exponent)
+                };
+                values[k].push(v);
+            }
+        }
+        let omega_end = *nodes.last().unwrap_or(&omega_n);
+        let integral_tail = |tail: &TailFit, from: f64| {
+            if tail.coefficient == 0.0 {
+                0.0
+            } else {
+                tail.coefficient * from.powf(1.0 - tail.exponent) / (tail.exponent - 1.0)
+            }
+        };
+        let mut neglected_tail = [0.0; 3];
+        let mut tail_share = [0.0; 3];
+        for k in 0..3 {
+            let total = data_abs[k] + integral_tail(&tails[k], omega_n).abs();
+            if total > 0.0 {
+                neglected_tail[k] = integral_tail(&tails[k], omega_end).abs() / total;
+                tail_share[k] = integral_tail(&tails[k], omega_n).abs() / total;
+            }
+        }
+
+        // --- B0/ω for Λ: constant B0(ω1)/ω1 on [0, ω1] (B linear there) ---
+        let g_values: Vec<f64> = nodes
+            .iter()
+            .zip(&values[0])
+            .enumerate()
+            .map(|(i, (w, b))| {
+                if i == 0 {
+                    values[0][1] / nodes[1]
+                } else {
+                    b / w
+                }
+            })
+            .collect();
+
+        let segments: Vec<Segment> = (0..nodes.len() - 1)
+            .map(|i| {
+                let (a, b) = (nodes[i], nodes[i + 1]);
+                let half = 0.5 * (b - a);
+                let f = |v: &[f64]| (0.5 * (v[i] + v[i + 1]), 0.5 * (v[i + 1] - v[i]));
+                let (m0, s0) = f(&values[0]);
+                let (m1, s1) = f(&values[1]);
+                let (m2, s2) = f(&values[2]);
+                let (mg, sg) = f(&g_values);
+                Segment {
+                    mid: 0.5 * (a + b),
+                    half,
+                    mean: [m0, m1, m2, mg],
+                    slope_half: [s0, s1, s2, sg],
+                }
+            })
+            .collect();
+
+        // --- transforms at t_j = j dt ---
+        let dt = options.dt;
+        let raw: Vec<[f64; 4]> = (0..samples)
+            .into_par_iter()
+            .map(|j| transform_at(&segments, j as f64 * dt))
+            .collect();
+
+        let u = speed;
+        let a_inf = m.added_mass_inf;
+        let added_mass_inf = Matrix2::new(a_inf[0], -a_inf[1], -a_inf[1], a_inf[2]);
+        let damping_inf = Matrix2::new(0.0, u * a_inf[0], -u * a_inf[0], 0.0);
+        let restoring = Matrix2::new(0.0, 0.0, 0.0, -u * u * a_inf[0]);
+        let velocity = raw
+            .iter()
+            .map(|r| Matrix2::new(r[0], -r[1], -r[1], r[2]))
+            .collect();
+        let displacement = raw
+            .iter()
+            .map(|r| Matrix2::new(0.0, u * r[0], -u * r[0], -u * u * r[3]))
+            .collect();
+        let kernels = RadiationKernels {
+            dt,
+            speed,
+            added_mass_inf,
+            damping_inf,
+            restoring,
+            velocity,
+            displacement,
+        };
+        let report = KernelReport {
+            tails,
+            omega_end,
+            neglected_tail,
+            tail_share,
+            memory_length: t_last,
+        };
+        Ok((kernels, report))
+    }
+
+    /// Number of kernel samples (t = 0 … t_m).
+    pub fn len(&self) -> usize {
+        self.velocity.len()
+    }
+
+    /// `true` if there are no samples (memory switched off).
+    pub fn is_empty(&self) -> bool {
+        self.velocity.is_empty()
+    }
+
+    /// Memory length `(len − 1)·dt` [s].
+    pub fn memory_length(&self) -> f64 {
+        self.len().saturating_sub(1) as f64 * self.dt
+    }
+
+    /// Trapezoidal weight `w_j` of sample j in the memory sum `dt Σ w_j K(t_j) ẋ(t − t_j)`:
+    /// ½ at both ends, 1 inside (a single sample gets weight ½).
+    pub fn trapezoid_weight(&self, j: usize) -> f64 {
+        if j == 0 || j + 1 == self.len() {
+            0.5
+        } else {
+            1.0
+        }
+    }
+
+    /// Zero-speed kernel K^(m)(t_j) of moment m = 0, 1, 2, read back from K^v (None if out of range).
+    pub fn moment_kernel(&self, moment: usize, j: usize) -> Option<f64> {
+        let k = self.velocity.get(j)?;
+        match moment {
+            0 => Some(k[(0, 0)]),
+            1 => Some(-k[(0, 1)]),
+            2 => Some(k[(1, 1)]),
+            _ => None,
+        }
+    }
+
+    /// Complex impedance `Z(ω) = B(ω) + iω A(ω)` that the discretised model realises:
+    /// `Z = iωA∞ + B∞ + C^R/(iω) + K̂^v + K̂^d/(iω)` with the trapezoid sums
+    /// `K̂ = dt Σ_j w_j K(t_j) e^{−iω t_j}`. ω [rad/s] must be positive and finite.
+    pub fn impedance(&self, omega: f64) -> Result<Matrix2<Complex64>, KernelError> {
+        if !(omega.is_finite() && omega > 0.0) {
+            return Err(KernelError::InvalidFrequency(omega));
+        }
+        let mut kv = Matrix2::<Complex64>::zeros();
+        let mut kd = Matrix2::<Complex64>::zeros();
+        for (j, (v, d)) in self.velocity.iter().zip(&self.displacement).enumerate() {
+            let t = j as f64 * self.dt;
+            let (s, c) = (omega * t).sin_cos();
+            let e = Complex64::new(c, -s) * (self.trapezoid_weight(j) * self.dt);
+            kv += v.map(|x| e * x);
+            kd += d.map(|x| e * x);
+        }
+        let iw = Complex64::new(0.0, omega);
+        let c = |m: &Matrix2<f64>| m.map(|x| Complex64::new(x, 0.0));
+        Ok(c(&self.added_mass_inf) * iw
+            + c(&self.damping_inf)
+            + c(&self.restoring) / iw
+            + kv
+            + kd / iw)
+    }
+
+    /// A(ω), B(ω) [2×2, (3,5) order] realised by the truncated, discretised kernels and the
+    /// constant matrices (THEORY §6.1–6.2 with the trapezoid sums of [`RadiationKernels::impedance`]):
+    /// `B = Re Z`, `A = Im Z / ω`. Use it for the no-transient initialisation. For ω ≤ 0 or
+    /// non-finite ω the result is undefined and both matrices are NaN; use
+    /// [`RadiationKernels::try_rebuild`] to get the error instead.
+    pub fn rebuild(&self, omega: f64) -> (Matrix2<f64>, Matrix2<f64>) {
+        self.try_rebuild(omega)
+            .unwrap_or_else(|_| (Matrix2::repeat(f64::NAN), Matrix2::repeat(f64::NAN)))
+    }
+
+    /// As [`RadiationKernels::rebuild`], with an error for ω ≤ 0 or non-finite ω.
+    pub fn try_rebuild(&self, omega: f64) -> Result<(Matrix2<f64>, Matrix2<f64>), KernelError> {
+        let z = self.impedance(omega)?;
+        Ok((z.map(|x| x.im / omega), z.map(|x| x.re)))
+    }
+
+    /// Serialisable summary of the constant matrices (for `shipsim kernels --format json`).
+    pub fn summary(&self) -> KernelSummary {
+        let nested = |m: &Matrix2<f64>| [[m[(0, 0)], m[(0, 1)]], [m[(1, 0)], m[(1, 1)]]];
+        KernelSummary {
+            dt: self.dt,
+            speed: self.speed,
+            memory_length: self.memory_length(),
+            samples: self.len(),
+            added_mass_inf: nested(&self.added_mass_inf),
+            damping_inf: nested(&self.damping_inf),
+            restoring: nested(&self.restoring),
+        }
+    }
+
+    /// Row j of the kernel table, columns as in [`KERNEL_CSV_HEADER`]:
+    /// `t, K^v_33, K^v_35, K^v_53, K^v_55, K^d_33, K^d_35, K^d_53, K^d_55` (None if out of range).
+    pub fn csv_row(&self, j: usize) -> Option<[f64; 9]> {
+        let v = self.velocity.get(j)?;
+        let d = self.displacement.get(j)?;
+        Some([
+            j as f64 * self.dt,
+            v[(0, 0)],
+            v[(0, 1)],
+            v[(1, 0)],
+            v[(1, 1)],
+            d[(0, 0)],
+            d[(0, 1)],
+            d[(1, 0)],
+            d[(1, 1)],
+        ])
+    }
+}
+
+/// `[K0, K1, K2, Λ](t)`: exact transforms of the piecewise-linear interpolants, times 2/π.
+fn transform_at(segments: &[Segment], t: f64) -> [f64; 4] {
+    let mut acc = [0.0f64; 4];
+    for s in segments {
+        let x = s.half * t;
+        let sc = sinc(x);
+        let j1 = bessel_j1(x);
+        let (sin_m, cos_m) = (s.mid * t).sin_cos();
+        let w = 2.0 * s.half;
+        for ((a, mean), slope_half) in acc.iter_mut().zip(&s.mean).zip(&s.slope_half).take(3) {
+            *a += w * (mean * cos_m * sc - slope_half * sin_m * j1);
+        }
+        acc[3] += w * (s.mean[3] * sin_m * sc + s.slope_half[3] * cos_m * j1);
+    }
+    acc.map(|a| a * (2.0 / PI))
 }
