@@ -363,6 +363,8 @@ struct SectionTable {
     area0: f64,
     moment0: f64,
     breadth0: f64,
+    /// Whether the section has any area up to the deck (a stem/stern line of zero breadth has none).
+    has_area: bool,
     /// Index (in the hull's station list).
     index: usize,
 }
@@ -406,7 +408,7 @@ pub struct HydrostaticForce {
     pub wetted_volume: f64,
     /// Stations wet at rest whose keel is out of the water in this evaluation.
     pub emerged_sections: u32,
-    /// Stations whose local water level is above the deck (immersion clamped at the deck).
+    /// Stations (with any area) whose local water level is above the deck (immersion clamped at the deck).
     pub deck_immersed_sections: u32,
     /// Stations whose immersion was not finite (NaN/∞ motion or wave elevation); they contributed nothing.
     pub non_finite_sections: u32,
@@ -600,6 +602,7 @@ impl WettedSurface {
                 area0: 0.0,
                 moment0: 0.0,
                 breadth0: 0.0,
+                has_area: area > 0.0,
                 index: i,
             };
             if z_keel < 0.0 {
@@ -657,7 +660,9 @@ impl WettedSurface {
                 continue;
             }
             let z = if z_star > s.z_deck {
-                deck += 1;
+                if s.has_area {
+                    deck += 1;
+                }
                 s.z_deck
             } else {
                 z_star
@@ -789,6 +794,26 @@ impl WettedSurface {
             pitch -= e * s.x;
         }
         [heave * rg, pitch * rg]
+    }
+
+    /// The linear wave excitation [N, N·m per unit wave amplitude] to use with `variant` for a wave
+    /// component of wave number `wavenumber` [rad/m]: unchanged for [`PressureVariant::Paper`]; for
+    /// [`PressureVariant::Buoyancy`] reduced by [`WettedSurface::long_wave_froude_krylov`] (the
+    /// dynamic, Smith-type remainder of Froude–Krylov plus the unchanged diffraction, THEORY §7.3).
+    /// For an irregular sea apply it per component.
+    pub fn excitation_for(
+        &self,
+        variant: PressureVariant,
+        excitation: [C64; 2],
+        wavenumber: f64,
+    ) -> [C64; 2] {
+        match variant {
+            PressureVariant::Paper => excitation,
+            PressureVariant::Buoyancy => {
+                let lw = self.long_wave_froude_krylov(wavenumber);
+                [excitation[0] - lw[0], excitation[1] - lw[1]]
+            }
+        }
     }
 
     /// Immersed area `a_s` [m²], first moment about the still waterline `q_s` [m³] and waterline

@@ -5,6 +5,7 @@
 mod support;
 
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -14,16 +15,27 @@ use timesim::hydrostatics::{PressureVariant, WettedSurface};
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 
+thread_local! {
+    // Count only on the thread under test (the harness's other threads allocate on their own).
+    static COUNTING: Cell<bool> = const { Cell::new(false) };
+}
+
+fn count() {
+    if COUNTING.with(|c| c.get()) {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+    }
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        count();
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -44,6 +56,7 @@ fn restoring_force_allocates_nothing_and_is_fast() {
     let n = 200_000;
     let mut acc = 0.0;
     let before = ALLOCATIONS.load(Ordering::SeqCst);
+    COUNTING.with(|c| c.set(true));
     let start = Instant::now();
     for i in 0..n {
         let t = i as f64 * 0.01;
@@ -63,6 +76,7 @@ fn restoring_force_allocates_nothing_and_is_fast() {
         acc += f.heave + f.pitch + f.wetted_volume + f.emerged_sections as f64;
     }
     let elapsed = start.elapsed();
+    COUNTING.with(|c| c.set(false));
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     println!(
         "restoring_force: {} calls, 41 stations: {:.1} ns per call ({:.2} ns per station); allocations during the loop: {}; checksum {acc:.3e}",
@@ -73,4 +87,9 @@ fn restoring_force_allocates_nothing_and_is_fast() {
     );
     assert!(acc.is_finite());
     assert_eq!(after - before, 0);
+    // The counter itself works: building the tables allocates.
+    COUNTING.with(|c| c.set(true));
+    let other = WettedSurface::new(&hull, 1.0).unwrap();
+    COUNTING.with(|c| c.set(false));
+    assert!(ALLOCATIONS.load(Ordering::SeqCst) > after && other.station_count() == 41);
 }

@@ -168,8 +168,11 @@ fn buoyancy_first_order_wave_term_equals_long_wave_froude_krylov() {
         };
         let fk3 = fine_integral(|x| C64::from_polar(fk_sec(x), k * x));
         let fk5 = fine_integral(|x| -C64::from_polar(x * fk_sec(x), k * x));
-        let total3 = fk3 - lw[0] + fd[0];
-        let total5 = fk5 - lw[1] + fd[1];
+        let reduced = ws.excitation_for(PressureVariant::Buoyancy, [fk3, fk5], k);
+        let unchanged = ws.excitation_for(PressureVariant::Paper, [fk3, fk5], k);
+        assert_eq!(unchanged, [fk3, fk5]);
+        let total3 = reduced[0] + fd[0];
+        let total5 = reduced[1] + fd[1];
         let e_id = ((total3 - fk3).norm() / s3).max((total5 - fk5).norm() / s5);
         println!("  FK_linear = ({:.5e}, {:.5e}); |FK − X_lw + B_lin − FK| rel {e_id:.1e}; dynamic remainder |FK − X_lw|/|FK| = {:.3}", fk3.re, fk3.im, (fk3 - lw[0]).norm() / fk3.norm().max(1.0));
         assert!(e_id < 1e-6);
