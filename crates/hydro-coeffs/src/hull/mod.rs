@@ -6,20 +6,238 @@
 //! along the girth from the keel (or the lowest point) up to the deck. The design waterline is at
 //! `z = draft`.
 //!
-//! OWNER: hull helper. The types below are the agreed interface; extend, don't rename.
+//! The file format is described in `docs/hull-format.md`. Submodules:
+//! * [`hydrostatics`]: [`Hydrostatics`] at any draft and trim, the equilibrium solver and the
+//!   quadrature rules used along the hull;
+//! * [`design`]: the Wigley formula hulls and the form generator ([`design::FormParameters`] →
+//!   [`Hull`]) for the paper's tanker and containership.
+//!
+//! OWNER: hull helper.
 
+pub mod design;
+pub mod hydrostatics;
+
+use std::fmt;
+use std::path::Path;
+
+use serde::Deserialize;
 use thiserror::Error;
 
-/// Errors of hull loading and validation; every variant names the file and the offending item.
+pub use hydrostatics::{simpson_uneven, Equilibrium, Hydrostatics, SectionProperties};
+
+/// Metres per second in one knot (exact, 1852 m / 3600 s).
+pub const KNOT: f64 = 1852.0 / 3600.0;
+
+/// Default water density [kg/m³] (sea water) used when a hull file gives no `rho`.
+pub const DEFAULT_RHO: f64 = 1025.0;
+
+/// Default gravitational acceleration [m/s²] used when a hull file gives no `g`.
+pub const DEFAULT_G: f64 = 9.81;
+
+/// What is wrong with one station of a hull (the station itself is named by [`HullError::Station`]).
+#[derive(Debug, Clone, PartialEq)]
+pub enum StationProblem {
+    /// The station's `x` is NaN or infinite.
+    NonFiniteX,
+    /// Stations must be strictly ascending in x; this one is not greater than its predecessor.
+    NotAscending {
+        /// x of the previous station [m].
+        previous_x: f64,
+    },
+    /// Fewer than two offset points.
+    TooFewPoints {
+        /// Number of points given.
+        count: usize,
+    },
+    /// An offset coordinate is NaN or infinite.
+    NonFinite {
+        /// Point index (0 = keel).
+        point: usize,
+        /// `"y"` or `"z"`.
+        field: &'static str,
+        /// The value found.
+        value: f64,
+    },
+    /// A half-breadth is negative.
+    NegativeHalfBreadth {
+        /// Point index (0 = keel).
+        point: usize,
+        /// The value found [m].
+        value: f64,
+    },
+    /// The first point (the keel) is not on the centreline `y = 0`.
+    KeelOffCentreline {
+        /// The half-breadth of point 0 [m].
+        y: f64,
+    },
+    /// z decreases along the girth (points must run keel → deck with z non-decreasing).
+    ZDecreasing {
+        /// Index of the point whose z is below its predecessor's.
+        point: usize,
+        /// Its z [m].
+        z: f64,
+        /// The predecessor's z [m].
+        previous_z: f64,
+    },
+    /// Two consecutive points coincide.
+    DuplicatePoint {
+        /// Index of the second of the two equal points.
+        point: usize,
+        /// The repeated `[y, z]`.
+        value: [f64; 2],
+    },
+}
+
+impl fmt::Display for StationProblem {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::NonFiniteX => write!(f, "field `x` is not a finite number"),
+            Self::NotAscending { previous_x } => write!(
+                f,
+                "field `x` is not greater than the previous station's x = {previous_x} m (stations must be strictly ascending)"
+            ),
+            Self::TooFewPoints { count } => {
+                write!(f, "field `offsets` has {count} point(s), at least 2 needed")
+            }
+            Self::NonFinite { point, field, value } => {
+                write!(f, "point {point}: field `{field}` = {value} is not a finite number")
+            }
+            Self::NegativeHalfBreadth { point, value } => {
+                write!(f, "point {point}: field `y` = {value} is negative (half-breadths must be >= 0)")
+            }
+            Self::KeelOffCentreline { y } => write!(
+                f,
+                "point 0: field `y` = {y}: the first point (keel) must lie on the centreline y = 0"
+            ),
+            Self::ZDecreasing { point, z, previous_z } => write!(
+                f,
+                "point {point}: field `z` = {z} is below the previous point's z = {previous_z} (points must run keel -> deck)"
+            ),
+            Self::DuplicatePoint { point, value } => write!(
+                f,
+                "point {point}: [{}, {}] repeats the previous point",
+                value[0], value[1]
+            ),
+        }
+    }
+}
+
+/// Errors of hull loading, validation and design; every variant names the file (or `"<string>"`,
+/// `"<design>"`) and the offending item.
 #[derive(Debug, Error)]
 pub enum HullError {
-    /// Catch-all placeholder until the hull module lands.
-    #[error("{file}: {message}")]
-    Invalid {
-        /// File (or "<string>") the hull came from.
+    /// The file could not be read.
+    #[error("{file}: cannot read file: {source}")]
+    Io {
+        /// Path of the file.
         file: String,
-        /// What is wrong, naming station/point/field/value.
+        /// Underlying I/O error.
+        #[source]
+        source: std::io::Error,
+    },
+    /// TOML syntax error, wrong type or unknown field (reported by the TOML parser with its span).
+    #[error("{file}:{line}:{column}: {message}")]
+    Toml {
+        /// File the text came from.
+        file: String,
+        /// 1-based line of the error (0 if the parser gave no position).
+        line: usize,
+        /// 1-based column of the error (0 if unknown).
+        column: usize,
+        /// The parser's message (names the unknown or mistyped field).
         message: String,
+    },
+    /// A required field is absent.
+    #[error("{file}: missing field `{field}`")]
+    MissingField {
+        /// File the hull came from.
+        file: String,
+        /// Dotted path of the field, e.g. `mass.kyy` or `station[3].offsets`.
+        field: String,
+    },
+    /// A scalar field has an invalid value (non-finite, non-positive, …).
+    #[error("{file}: field `{field}` = {value}: {reason}")]
+    InvalidValue {
+        /// File the hull came from.
+        file: String,
+        /// Dotted path of the field, e.g. `lpp` or `mass.kyy`.
+        field: String,
+        /// The value found.
+        value: f64,
+        /// Why it is rejected.
+        reason: String,
+    },
+    /// Two fields that exclude each other are both given.
+    #[error("{file}: fields `{first}` and `{second}` are mutually exclusive; give one")]
+    ConflictingFields {
+        /// File the hull came from.
+        file: String,
+        /// First field.
+        first: String,
+        /// Second field.
+        second: String,
+    },
+    /// Not enough stations.
+    #[error("{file}: {count} station(s) given, at least 3 needed")]
+    TooFewStations {
+        /// File the hull came from.
+        file: String,
+        /// Number of stations found.
+        count: usize,
+    },
+    /// A station is invalid; `problem` names the point and field.
+    #[error("{file}: station {station} (x = {x} m): {problem}")]
+    Station {
+        /// File the hull came from.
+        file: String,
+        /// 0-based station index in file order.
+        station: usize,
+        /// The station's x [m from midship].
+        x: f64,
+        /// What is wrong.
+        problem: StationProblem,
+    },
+    /// Hull without any immersed volume at its design draft (so mass = ρ∇ or LCG = LCB is undefined).
+    #[error("{file}: no immersed volume at the design draft {draft} m")]
+    NoDisplacement {
+        /// File the hull came from.
+        file: String,
+        /// The design draft [m].
+        draft: f64,
+    },
+    /// Offsets CSV problem.
+    #[error("{file}:{line}: field `{field}` = `{value}`: {reason}")]
+    Csv {
+        /// Path of the CSV file.
+        file: String,
+        /// 1-based line number (1 = header).
+        line: usize,
+        /// Column name (`y`, `z`) or `header`.
+        field: String,
+        /// The offending text.
+        value: String,
+        /// Why it is rejected.
+        reason: String,
+    },
+    /// Invalid form parameter or a design iteration that did not converge.
+    #[error("{file}: design parameter `{field}` = {value}: {reason}")]
+    Design {
+        /// Parameter file (or `"<design>"`).
+        file: String,
+        /// Parameter name.
+        field: String,
+        /// Its value.
+        value: f64,
+        /// Why the design failed.
+        reason: String,
+    },
+    /// The equilibrium (free-floating) iteration did not converge.
+    #[error("{name}: equilibrium iteration did not converge: {reason}")]
+    NoEquilibrium {
+        /// Hull name.
+        name: String,
+        /// Last state and residual.
+        reason: String,
     },
 }
 
@@ -64,4 +282,561 @@ pub struct Hull {
     pub speed: f64,
     /// Stations, strictly ascending in x.
     pub stations: Vec<Station>,
+}
+
+// ---------------------------------------------------------------------------------------------
+// Station geometry
+// ---------------------------------------------------------------------------------------------
+
+impl Station {
+    /// Index of the first point above `z` (all points `< idx` have `z ≤ z_cut`) — points are ordered
+    /// with z non-decreasing.
+    fn first_above(&self, z_cut: f64) -> usize {
+        self.points.partition_point(|p| p[1] <= z_cut)
+    }
+
+    /// The half contour below the local waterline `waterline_z` (height above the baseline [m]),
+    /// as `[y, z - waterline_z]` (so every z ≤ 0), ordered keel (on the centreline) → waterline and
+    /// clipped exactly at the waterline by linear interpolation along the girth.
+    ///
+    /// Empty when the station is dry (waterline at or below the keel, so also for a flat bottom
+    /// exactly at the waterline) or has no width below the
+    /// waterline (all immersed half-breadths zero, e.g. the ends of a Wigley hull): such a section
+    /// has no area, no beam and no hydrodynamic coefficients. If the waterline is above the highest
+    /// point (deck immersed) the contour ends at that point, below z = 0.
+    pub fn wetted_contour(&self, waterline_z: f64) -> Vec<[f64; 2]> {
+        let pts = self.clipped(waterline_z);
+        if pts.len() < 2 || pts.iter().all(|p| p[0] == 0.0) || pts[0][1] >= waterline_z {
+            return Vec::new();
+        }
+        pts.into_iter()
+            .map(|p| [p[0], p[1] - waterline_z])
+            .collect()
+    }
+
+    /// Offset points at or below `z_cut` plus the exact crossing point (baseline heights).
+    fn clipped(&self, z_cut: f64) -> Vec<[f64; 2]> {
+        let mut out = Vec::with_capacity(self.points.len() + 1);
+        let n = self.first_above(z_cut);
+        if n == 0 {
+            return out;
+        }
+        out.extend_from_slice(&self.points[..n]);
+        if n < self.points.len() {
+            let a = self.points[n - 1];
+            let b = self.points[n];
+            if a[1] < z_cut {
+                let t = (z_cut - a[1]) / (b[1] - a[1]);
+                out.push([a[0] + t * (b[0] - a[0]), z_cut]);
+            }
+        }
+        out
+    }
+
+    /// Half-breadth [m] at height `z` above the baseline: the outermost crossing of the offset
+    /// polyline with the horizontal line at `z` (linear interpolation between points). Zero below
+    /// the keel and above the highest point.
+    pub fn half_breadth_at(&self, z: f64) -> f64 {
+        let pts = &self.points;
+        let mut best: Option<f64> = None;
+        for w in pts.windows(2) {
+            let (a, b) = (w[0], w[1]);
+            if z < a[1] || z > b[1] {
+                continue;
+            }
+            let y = if b[1] > a[1] {
+                a[0] + (z - a[1]) / (b[1] - a[1]) * (b[0] - a[0])
+            } else {
+                a[0].max(b[0])
+            };
+            best = Some(best.map_or(y, |m: f64| m.max(y)));
+        }
+        match best {
+            Some(y) => y,
+            None if pts.len() == 1 && pts[0][1] == z => pts[0][0],
+            None => 0.0,
+        }
+    }
+
+    /// Lowest point (keel) height above baseline [m].
+    pub fn keel_z(&self) -> f64 {
+        self.points.first().map_or(0.0, |p| p[1])
+    }
+
+    /// Highest point (deck edge) height above baseline [m].
+    pub fn deck_z(&self) -> f64 {
+        self.points.last().map_or(0.0, |p| p[1])
+    }
+
+    /// Immersed properties of the full section (both sides) below the waterline `waterline_z`
+    /// (height above baseline [m]): area [m²], its first moment about the baseline ∫z dA [m³]
+    /// and the waterline half-breadth [m]. Exact for the polygon of the offsets; a waterline above
+    /// the deck clamps the area at the deck (no green water), and gives zero half-breadth.
+    pub fn immersed(&self, waterline_z: f64) -> SectionProperties {
+        let pts = self.clipped(waterline_z);
+        if pts.len() < 2 {
+            return SectionProperties::default();
+        }
+        // Closed polygon: keel → … → top (waterline or deck) → centreline at the top → keel.
+        let top_z = pts[pts.len() - 1][1];
+        let mut area2 = 0.0; // twice the half-section area (shoelace)
+        let mut mz6 = 0.0; // six times ∫ z dA of the half section
+        let mut prev = pts[0];
+        for &p in pts[1..].iter().chain(std::iter::once(&[0.0, top_z])) {
+            let cross = prev[0] * p[1] - p[0] * prev[1];
+            area2 += cross;
+            mz6 += (prev[1] + p[1]) * cross;
+            prev = p;
+        }
+        // Close back to the keel point (on the centreline: y = 0, so the cross term vanishes).
+        let p0 = pts[0];
+        let cross = prev[0] * p0[1] - p0[0] * prev[1];
+        area2 += cross;
+        mz6 += (prev[1] + p0[1]) * cross;
+        let half_breadth = if waterline_z <= self.deck_z() {
+            self.half_breadth_at(waterline_z)
+        } else {
+            0.0
+        };
+        SectionProperties {
+            area: area2, // full section = 2 × half = 2 × area2/2
+            moment_z: mz6 / 3.0,
+            half_breadth,
+        }
+    }
+
+    /// Check one station's points; `x_prev` is the previous station's x.
+    fn check(&self, x_prev: Option<f64>) -> Result<(), StationProblem> {
+        if !self.x.is_finite() {
+            return Err(StationProblem::NonFiniteX);
+        }
+        if let Some(px) = x_prev {
+            if self.x <= px {
+                return Err(StationProblem::NotAscending { previous_x: px });
+            }
+        }
+        if self.points.len() < 2 {
+            return Err(StationProblem::TooFewPoints {
+                count: self.points.len(),
+            });
+        }
+        for (i, p) in self.points.iter().enumerate() {
+            for (k, field) in ["y", "z"].into_iter().enumerate() {
+                if !p[k].is_finite() {
+                    return Err(StationProblem::NonFinite {
+                        point: i,
+                        field,
+                        value: p[k],
+                    });
+                }
+            }
+            if p[0] < 0.0 {
+                return Err(StationProblem::NegativeHalfBreadth {
+                    point: i,
+                    value: p[0],
+                });
+            }
+            if i == 0 && p[0] != 0.0 {
+                return Err(StationProblem::KeelOffCentreline { y: p[0] });
+            }
+            if i > 0 {
+                let q = self.points[i - 1];
+                if p[1] < q[1] {
+                    return Err(StationProblem::ZDecreasing {
+                        point: i,
+                        z: p[1],
+                        previous_z: q[1],
+                    });
+                }
+                if p == &q {
+                    return Err(StationProblem::DuplicatePoint {
+                        point: i,
+                        value: *p,
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// TOML file
+// ---------------------------------------------------------------------------------------------
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct HullFile {
+    name: Option<String>,
+    lpp: Option<f64>,
+    draft: Option<f64>,
+    rho: Option<f64>,
+    g: Option<f64>,
+    speed_knots: Option<f64>,
+    mass: Option<MassFile>,
+    station: Option<Vec<StationFile>>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct MassFile {
+    mass: Option<f64>,
+    displacement: Option<f64>,
+    lcg: Option<f64>,
+    vcg: Option<f64>,
+    kyy: Option<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StationFile {
+    x: Option<f64>,
+    offsets: Option<Vec<[f64; 2]>>,
+}
+
+/// 1-based (line, column) of byte offset `pos` in `text`.
+fn line_col(text: &str, pos: usize) -> (usize, usize) {
+    let pos = pos.min(text.len());
+    let before = &text.as_bytes()[..pos];
+    let line = before.iter().filter(|&&b| b == b'\n').count() + 1;
+    let col = pos
+        - before
+            .iter()
+            .rposition(|&b| b == b'\n')
+            .map_or(0, |i| i + 1)
+        + 1;
+    (line, col)
+}
+
+fn require<T>(v: Option<T>, file: &str, field: &str) -> Result<T, HullError> {
+    v.ok_or_else(|| HullError::MissingField {
+        file: file.to_string(),
+        field: field.to_string(),
+    })
+}
+
+fn check_positive(value: f64, file: &str, field: &str) -> Result<f64, HullError> {
+    if !value.is_finite() || value <= 0.0 {
+        return Err(HullError::InvalidValue {
+            file: file.to_string(),
+            field: field.to_string(),
+            value,
+            reason: "must be a finite number > 0".into(),
+        });
+    }
+    Ok(value)
+}
+
+fn check_finite(value: f64, file: &str, field: &str) -> Result<f64, HullError> {
+    if !value.is_finite() {
+        return Err(HullError::InvalidValue {
+            file: file.to_string(),
+            field: field.to_string(),
+            value,
+            reason: "must be a finite number".into(),
+        });
+    }
+    Ok(value)
+}
+
+/// Shortest round-tripping float literal valid in TOML (always with `.` or exponent).
+fn fmt_f64(v: f64) -> String {
+    format!("{v:?}")
+}
+
+fn toml_string_literal(s: &str) -> String {
+    let mut out = String::with_capacity(s.len() + 2);
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\t' => out.push_str("\\t"),
+            c if (c as u32) < 0x20 || c as u32 == 0x7f => {
+                out.push_str(&format!("\\u{:04X}", c as u32))
+            }
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+    out
+}
+
+impl Hull {
+    /// Load and validate a hull TOML file (format: `docs/hull-format.md`).
+    pub fn from_toml_file(path: &Path) -> Result<Hull, HullError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| HullError::Io {
+            file: file.clone(),
+            source,
+        })?;
+        Hull::from_toml_str(&text, &file)
+    }
+
+    /// Parse and validate hull TOML text; `file` names the source in errors.
+    ///
+    /// If `[mass]` gives neither `mass` (kg) nor `displacement` (t), the mass is ρ∇ at the design
+    /// draft; if it gives no `lcg`, the LCG is the LCB at the design draft (so the hull floats at
+    /// its design draft on even keel).
+    pub fn from_toml_str(text: &str, file: &str) -> Result<Hull, HullError> {
+        let raw: HullFile = toml::from_str(text).map_err(|e| {
+            let (line, column) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+            HullError::Toml {
+                file: file.to_string(),
+                line,
+                column,
+                message: e.message().trim().to_string(),
+            }
+        })?;
+        let name = require(raw.name, file, "name")?;
+        let lpp = check_positive(require(raw.lpp, file, "lpp")?, file, "lpp")?;
+        let draft = check_positive(require(raw.draft, file, "draft")?, file, "draft")?;
+        let rho = check_positive(raw.rho.unwrap_or(DEFAULT_RHO), file, "rho")?;
+        let g = check_positive(raw.g.unwrap_or(DEFAULT_G), file, "g")?;
+        let speed_knots = check_finite(raw.speed_knots.unwrap_or(0.0), file, "speed_knots")?;
+        if speed_knots < 0.0 {
+            return Err(HullError::InvalidValue {
+                file: file.to_string(),
+                field: "speed_knots".into(),
+                value: speed_knots,
+                reason: "must be >= 0 (forward speed in head waves)".into(),
+            });
+        }
+        let m = require(raw.mass, file, "mass")?;
+        let vcg = check_finite(require(m.vcg, file, "mass.vcg")?, file, "mass.vcg")?;
+        let kyy = check_positive(require(m.kyy, file, "mass.kyy")?, file, "mass.kyy")?;
+        let mass_given = match (m.mass, m.displacement) {
+            (Some(_), Some(_)) => {
+                return Err(HullError::ConflictingFields {
+                    file: file.to_string(),
+                    first: "mass.mass".into(),
+                    second: "mass.displacement".into(),
+                })
+            }
+            (Some(v), None) => Some(check_positive(v, file, "mass.mass")?),
+            (None, Some(t)) => Some(1000.0 * check_positive(t, file, "mass.displacement")?),
+            (None, None) => None,
+        };
+        let lcg_given = match m.lcg {
+            Some(v) => Some(check_finite(v, file, "mass.lcg")?),
+            None => None,
+        };
+        let raw_stations = require(raw.station, file, "station")?;
+        let mut stations = Vec::with_capacity(raw_stations.len());
+        for (i, s) in raw_stations.into_iter().enumerate() {
+            let x = require(s.x, file, &format!("station[{i}].x"))?;
+            let points = require(s.offsets, file, &format!("station[{i}].offsets"))?;
+            stations.push(Station { x, points });
+        }
+        let mut hull = Hull {
+            name,
+            lpp,
+            draft,
+            rho,
+            g,
+            mass: MassProperties {
+                mass: mass_given.unwrap_or(1.0),
+                lcg: lcg_given.unwrap_or(0.0),
+                vcg,
+                kyy,
+            },
+            speed: speed_knots * KNOT,
+            stations,
+        };
+        hull.validate(file)?;
+        if mass_given.is_none() || lcg_given.is_none() {
+            let h = hull.hydrostatics();
+            if h.volume <= 0.0 {
+                return Err(HullError::NoDisplacement {
+                    file: file.to_string(),
+                    draft,
+                });
+            }
+            if mass_given.is_none() {
+                hull.mass.mass = h.displacement;
+            }
+            if lcg_given.is_none() {
+                hull.mass.lcg = h.lcb;
+            }
+        }
+        Ok(hull)
+    }
+
+    /// Validate everything a hull file must satisfy (see `docs/hull-format.md`); `file` names the
+    /// source in the error.
+    pub fn validate(&self, file: &str) -> Result<(), HullError> {
+        check_positive(self.lpp, file, "lpp")?;
+        check_positive(self.draft, file, "draft")?;
+        check_positive(self.rho, file, "rho")?;
+        check_positive(self.g, file, "g")?;
+        check_finite(self.speed, file, "speed_knots")?;
+        check_positive(self.mass.mass, file, "mass.mass")?;
+        check_finite(self.mass.lcg, file, "mass.lcg")?;
+        check_finite(self.mass.vcg, file, "mass.vcg")?;
+        check_positive(self.mass.kyy, file, "mass.kyy")?;
+        if self.stations.len() < 3 {
+            return Err(HullError::TooFewStations {
+                file: file.to_string(),
+                count: self.stations.len(),
+            });
+        }
+        let mut prev = None;
+        for (i, s) in self.stations.iter().enumerate() {
+            s.check(prev).map_err(|problem| HullError::Station {
+                file: file.to_string(),
+                station: i,
+                x: s.x,
+                problem,
+            })?;
+            prev = Some(s.x);
+        }
+        Ok(())
+    }
+
+    /// Serialise to the TOML hull format (mass written explicitly in kg, speed in knots); the text
+    /// loads back to an equal hull (floats are written in shortest round-trip form).
+    pub fn to_toml_string(&self) -> String {
+        use std::fmt::Write;
+        let mut s = String::new();
+        let _ = writeln!(s, "name = {}", toml_string_literal(&self.name));
+        let _ = writeln!(s, "lpp = {}", fmt_f64(self.lpp));
+        let _ = writeln!(s, "draft = {}", fmt_f64(self.draft));
+        let _ = writeln!(s, "rho = {}", fmt_f64(self.rho));
+        let _ = writeln!(s, "g = {}", fmt_f64(self.g));
+        let _ = writeln!(s, "speed_knots = {}", fmt_f64(self.speed / KNOT));
+        let _ = writeln!(s, "\n[mass]");
+        let _ = writeln!(s, "mass = {}", fmt_f64(self.mass.mass));
+        let _ = writeln!(s, "lcg = {}", fmt_f64(self.mass.lcg));
+        let _ = writeln!(s, "vcg = {}", fmt_f64(self.mass.vcg));
+        let _ = writeln!(s, "kyy = {}", fmt_f64(self.mass.kyy));
+        for st in &self.stations {
+            let _ = writeln!(s, "\n[[station]]\nx = {}\noffsets = [", fmt_f64(st.x));
+            for p in &st.points {
+                let _ = writeln!(s, "  [{}, {}],", fmt_f64(p[0]), fmt_f64(p[1]));
+            }
+            let _ = writeln!(s, "]");
+        }
+        s
+    }
+
+    /// Forward speed [knots] (the file's `speed_knots`).
+    pub fn speed_knots(&self) -> f64 {
+        self.speed / KNOT
+    }
+
+    /// x of the reference origin O (above the LCG) from midship [m]; station x relative to O is
+    /// `station.x - hull.origin_x()`.
+    pub fn origin_x(&self) -> f64 {
+        self.mass.lcg
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Offsets CSV
+// ---------------------------------------------------------------------------------------------
+
+/// Read a section offsets CSV: header `y,z`, then one `y,z` pair per line (half-breadth [m] and
+/// height [m] with the waterline at z = 0, z up), ordered from the keel on the centreline (y = 0)
+/// to the waterline. Blank lines and lines starting with `#` are skipped. Points above z = 0 are
+/// returned as given (the consumer clips them).
+///
+/// Errors name the file, the 1-based line number, the field and the value: unreadable file, bad
+/// header, wrong number of columns, unparsable or non-finite numbers, negative y, first point off
+/// the centreline, z decreasing, fewer than two points.
+pub fn read_offsets_csv(path: &Path) -> Result<Vec<[f64; 2]>, HullError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|source| HullError::Io {
+        file: file.clone(),
+        source,
+    })?;
+    parse_offsets_csv(&text, &file)
+}
+
+/// Parse offsets CSV text (see [`read_offsets_csv`]); `file` names the source in errors.
+pub fn parse_offsets_csv(text: &str, file: &str) -> Result<Vec<[f64; 2]>, HullError> {
+    let err = |line: usize, field: &str, value: &str, reason: &str| HullError::Csv {
+        file: file.to_string(),
+        line,
+        field: field.to_string(),
+        value: value.to_string(),
+        reason: reason.to_string(),
+    };
+    let mut header_seen = false;
+    let mut points: Vec<[f64; 2]> = Vec::new();
+    let mut last_line = 0;
+    for (i, raw_line) in text.lines().enumerate() {
+        let line_no = i + 1;
+        last_line = line_no;
+        let line = raw_line.trim().trim_start_matches('\u{feff}');
+        if line.is_empty() || line.starts_with('#') {
+            continue;
+        }
+        let cols: Vec<&str> = line.split(',').map(str::trim).collect();
+        if !header_seen {
+            if cols != ["y", "z"] {
+                return Err(err(line_no, "header", line, "expected the header `y,z`"));
+            }
+            header_seen = true;
+            continue;
+        }
+        if cols.len() != 2 {
+            return Err(err(
+                line_no,
+                "row",
+                line,
+                &format!("expected 2 columns `y,z`, found {}", cols.len()),
+            ));
+        }
+        let mut v = [0.0; 2];
+        for (k, name) in ["y", "z"].into_iter().enumerate() {
+            let val: f64 = cols[k]
+                .parse()
+                .map_err(|_| err(line_no, name, cols[k], "not a number"))?;
+            if !val.is_finite() {
+                return Err(err(line_no, name, cols[k], "not a finite number"));
+            }
+            v[k] = val;
+        }
+        if v[0] < 0.0 {
+            return Err(err(line_no, "y", cols[0], "half-breadth must be >= 0"));
+        }
+        if points.is_empty() && v[0] != 0.0 {
+            return Err(err(
+                line_no,
+                "y",
+                cols[0],
+                "the first point (keel) must lie on the centreline y = 0",
+            ));
+        }
+        if let Some(prev) = points.last() {
+            if v[1] < prev[1] {
+                return Err(err(
+                    line_no,
+                    "z",
+                    cols[1],
+                    &format!(
+                        "z below the previous point's z = {} (points must run keel -> waterline)",
+                        prev[1]
+                    ),
+                ));
+            }
+            if v == *prev {
+                return Err(err(line_no, "row", line, "repeats the previous point"));
+            }
+        }
+        points.push(v);
+    }
+    if !header_seen {
+        return Err(err(last_line.max(1), "header", "", "missing header `y,z`"));
+    }
+    if points.len() < 2 {
+        return Err(err(
+            last_line.max(1),
+            "row",
+            &points.len().to_string(),
+            "at least 2 points needed",
+        ));
+    }
+    Ok(points)
 }
