@@ -34,7 +34,7 @@
 //!   If the moment changes sign inside the fit window (possible for the odd moment B^(1)) the
 //!   exponent of B^(0) is used. The exponent must exceed 1 (otherwise `K(0)` diverges): a
 //!   [`KernelError::TailFit`] is returned if it does not. The tail is integrated out to
-//!   `tail_extent·ω_N` (default 1000·ω_N) on a geometric grid of `tail_segments` nodes; what lies
+//!   `tail_extent·ω_N` (default 1000·ω_N) on a geometric grid of `tail_segments` (256) nodes, where the linear interpolant of `ω^{-n}` is within `n²·9e-5` of it; what lies
 //!   beyond is neglected and reported ([`KernelReport::neglected_tail`]).
 //! * **Transform.** The integrals over ω are evaluated *exactly* for the piecewise-linear
 //!   interpolant (Filon-type quadrature: on a segment of centre ω̄ and half-width h,
@@ -157,7 +157,7 @@ pub struct KernelOptions {
     pub tail_fit_fraction: f64,
     /// The fitted tail is integrated from ω_N to `tail_extent·ω_N` (1000).
     pub tail_extent: f64,
-    /// Number of geometric segments of the tail quadrature (1024).
+    /// Number of geometric segments of the tail quadrature (256; ratio 1000^(1/256) = 1.027 per segment).
     pub tail_segments: usize,
 }
 
@@ -184,7 +184,7 @@ impl KernelOptions {
             d_omega: D_OMEGA_NONDIM / time_scale,
             tail_fit_fraction: 0.2,
             tail_extent: 1000.0,
-            tail_segments: 1024,
+            tail_segments: 256,
         }
     }
 
@@ -672,10 +672,7 @@ impl RadiationKernels {
 
         // --- transforms at t_j = j dt ---
         let dt = options.dt;
-        let raw: Vec<[f64; 4]> = (0..samples)
-            .into_par_iter()
-            .map(|j| transform_at(&segments, j as f64 * dt))
-            .collect();
+        let raw = transforms(&segments, dt, samples);
 
         let u = speed;
         let a_inf = m.added_mass_inf;
@@ -819,19 +816,60 @@ impl RadiationKernels {
     }
 }
 
-/// `[K0, K1, K2, Λ](t)`: exact transforms of the piecewise-linear interpolants, times 2/π.
-fn transform_at(segments: &[Segment], t: f64) -> [f64; 4] {
-    let mut acc = [0.0f64; 4];
-    for s in segments {
-        let x = s.half * t;
-        let sc = sinc(x);
-        let j1 = bessel_j1(x);
-        let (sin_m, cos_m) = (s.mid * t).sin_cos();
-        let w = 2.0 * s.half;
-        for ((a, mean), slope_half) in acc.iter_mut().zip(&s.mean).zip(&s.slope_half).take(3) {
-            *a += w * (mean * cos_m * sc - slope_half * sin_m * j1);
-        }
-        acc[3] += w * (s.mean[3] * sin_m * sc + s.slope_half[3] * cos_m * j1);
+/// `[K0, K1, K2, Λ](t_j)`, t_j = j·dt: exact transforms of the piecewise-linear interpolants,
+/// times 2/π. Segments are processed in parallel chunks; along t the phases `e^{iω̄t_j}` and
+/// `e^{iht_j}` advance by complex rotation, recomputed exactly every 64 samples (drift ≤ 64 ulp).
+fn transforms(segments: &[Segment], dt: f64, samples: usize) -> Vec<[f64; 4]> {
+    const RESYNC: usize = 64;
+    let zero = || vec![[0.0f64; 4]; samples];
+    let mut out = segments
+        .par_chunks(32)
+        .fold(zero, |mut acc, chunk| {
+            for s in chunk {
+                let w = 2.0 * s.half;
+                let (rot_ms, rot_mc) = (s.mid * dt).sin_cos();
+                let (rot_hs, rot_hc) = (s.half * dt).sin_cos();
+                let (mut sin_m, mut cos_m, mut sin_h, mut cos_h) = (0.0, 1.0, 0.0, 1.0);
+                for (j, a) in acc.iter_mut().enumerate() {
+                    let t = j as f64 * dt;
+                    if j % RESYNC == 0 && j > 0 {
+                        (sin_m, cos_m) = (s.mid * t).sin_cos();
+                        (sin_h, cos_h) = (s.half * t).sin_cos();
+                    }
+                    let x = s.half * t;
+                    let (sc, j1) = if x.abs() < 0.1 {
+                        (sinc(x), bessel_j1(x))
+                    } else {
+                        let sc = sin_h / x;
+                        (sc, (sc - cos_h) / x)
+                    };
+                    let (cs, sj) = (w * cos_m * sc, w * sin_m * j1);
+                    a[0] += s.mean[0] * cs - s.slope_half[0] * sj;
+                    a[1] += s.mean[1] * cs - s.slope_half[1] * sj;
+                    a[2] += s.mean[2] * cs - s.slope_half[2] * sj;
+                    a[3] += w * (s.mean[3] * sin_m * sc + s.slope_half[3] * cos_m * j1);
+                    (sin_m, cos_m) = (
+                        sin_m * rot_mc + cos_m * rot_ms,
+                        cos_m * rot_mc - sin_m * rot_ms,
+                    );
+                    (sin_h, cos_h) = (
+                        sin_h * rot_hc + cos_h * rot_hs,
+                        cos_h * rot_hc - sin_h * rot_hs,
+                    );
+                }
+            }
+            acc
+        })
+        .reduce(zero, |mut a, b| {
+            for (x, y) in a.iter_mut().zip(&b) {
+                for k in 0..4 {
+                    x[k] += y[k];
+                }
+            }
+            a
+        });
+    for a in out.iter_mut() {
+        *a = a.map(|v| v * (2.0 / PI));
     }
-    acc.map(|a| a * (2.0 / PI))
+    out
 }

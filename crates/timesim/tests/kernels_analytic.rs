@@ -433,3 +433,28 @@ fn summary_and_csv_rows() {
         row.len()
     );
 }
+
+#[test]
+fn timing_full_scale_defaults() {
+    // Cost of one kernel generation and one rebuild at the S-175 defaults (synthetic moments).
+    let opts = KernelOptions::for_ship(175.0, 9.81, 0.05);
+    let grid = opts.frequency_grid();
+    let m = moments_from(&grid, |_, w| 1.0e6 * w * (-w).exp(), |k, _| A_INF[k]);
+    let t0 = std::time::Instant::now();
+    let kern = RadiationKernels::from_moments(&m, 10.0, &opts).unwrap();
+    let build = t0.elapsed().as_secs_f64();
+    let t0 = std::time::Instant::now();
+    let mut acc = 0.0;
+    for i in 1..=100 {
+        acc += kern.rebuild(0.01 * i as f64).1[(0, 0)];
+    }
+    let rebuild = t0.elapsed().as_secs_f64() / 100.0;
+    println!(
+        "S-175 defaults: {} frequencies, {} samples: from_moments {:.1} ms, rebuild {:.1} µs (checksum {acc:.3e})",
+        grid.len(),
+        kern.len(),
+        build * 1e3,
+        rebuild * 1e6
+    );
+    assert!(acc.is_finite());
+}
