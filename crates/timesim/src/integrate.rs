@@ -1,1 +1,576 @@
-//! OWNER: simulation helper.
+//! Classical fourth-order Runge–Kutta with the memory convolution on a ring-buffer history
+//! (THEORY §8). OWNER: simulation helper.
+//!
+//! * Fixed step Δt equal to the kernel step. Default from the encounter period T_e:
+//!   `Δt = T_e / n` with `n = max(60, ⌈T_e / Δt_max⌉)` and `Δt_max = 0.1 s · min(1, √(L/100 m))`
+//!   (0.1 s at full scale, Froude-scaled for models: 0.017 s for a 3 m model), so
+//!   `Δt ≤ T_e/60`, `Δt ≤ Δt_max` and a period holds a whole number of steps; see
+//!   [`default_time_step`].
+//! * Memory within a step: with `H_k = Σ_{j≥1} Δt w_j [K^v_j v_{k−j} + K^d_j x_{k−j}]` (the fixed
+//!   past part of the trapezoid sum at t_k), stage 1 (t_n) uses `H_n`, stage 4 (t_{n+1}) `H_{n+1}`,
+//!   stages 2–3 (t_n + Δt/2) the quadratic interpolation `(3H_{n+1} + 6H_n − H_{n−1})/8`; the
+//!   τ ∈ [0, Δt] end weight `Δt/2 K(0)` always multiplies the stage value. One convolution per step.
+//! * The history is a pre-allocated, mirrored ring buffer (each sample stored twice so the window
+//!   of the last `len` samples is one contiguous slice). The step loop allocates nothing.
+//! * Initialisation: the history for t ∈ [−t_m, 0] is the frequency-domain solution that the
+//!   discretised model realises ([`CumminsModel::harmonic_response`]), so a linear regular-wave
+//!   run is periodic from t = 0. Irregular seas start from rest with a `tanh(t/T_r)` ramp.
+//! * Every step's state is checked; a non-finite value stops the run with [`SimError::NonFinite`].
+
+use std::f64::consts::PI;
+
+use nalgebra::Vector2;
+use num_complex::Complex64 as C64;
+use thiserror::Error;
+
+use crate::model::{CumminsModel, ModelError, RestoringSample};
+use crate::observe::{
+    MotionStatistics, Observer, ObserverError, PeakStatistics, RunInfo, StatisticsError,
+    StepSample, Summary,
+};
+use crate::wave::{ramp_factor, RampedWave, Wave, WaveError, WaveField};
+
+/// Errors of a time-domain run.
+#[derive(Debug, Error)]
+pub enum SimError {
+    /// Wave construction.
+    #[error(transparent)]
+    Wave(#[from] WaveError),
+    /// Model assembly.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// An observer failed.
+    #[error(transparent)]
+    Observer(#[from] ObserverError),
+    /// Steady-state statistics could not be formed.
+    #[error(transparent)]
+    Statistics(#[from] StatisticsError),
+    /// The frequency-domain stage failed.
+    #[error(transparent)]
+    Strip(#[from] hydro_coeffs::strip::StripError),
+    /// The kernel generator failed.
+    #[error("kernels: {0}")]
+    Kernels(String),
+    /// The hydrostatics tables could not be built.
+    #[error("hydrostatics: {0}")]
+    Hydrostatics(String),
+    /// The state became non-finite (the run is stopped, nothing is propagated).
+    #[error("non-finite {field} = {value} at step {step} (t = {time} s)")]
+    NonFinite {
+        /// Step number (1-based).
+        step: usize,
+        /// Time [s].
+        time: f64,
+        /// Which quantity.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A run option is invalid.
+    #[error("option `{field}` = {value}: {reason}")]
+    InvalidOption {
+        /// Option name.
+        field: &'static str,
+        /// Value given.
+        value: f64,
+        /// Why.
+        reason: &'static str,
+    },
+}
+
+/// Default time step [s] for encounter period `encounter_period` [s] and ship length `lpp` [m]
+/// (module docs): a whole number n ≥ 60 of steps per period, Δt ≤ 0.1 s · min(1, √(L/100)).
+pub fn default_time_step(encounter_period: f64, lpp: f64) -> f64 {
+    let dt_max = 0.1 * (lpp / 100.0).sqrt().min(1.0);
+    let n = (encounter_period / dt_max).ceil().max(60.0);
+    encounter_period / n
+}
+
+/// How the motion before t = 0 is set.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum InitialCondition {
+    /// At rest at x = 0 for t ≤ 0 (use with a ramp).
+    Rest,
+    /// Held at a displacement for t < 0 and released at t = 0 with zero velocity (free decay).
+    Displaced {
+        /// Heave [m].
+        heave: f64,
+        /// Pitch [rad].
+        pitch: f64,
+    },
+    /// `x(t) = Re[ξ e^{iωt}]` for t ≤ 0.
+    Harmonic {
+        /// Frequency [rad/s].
+        omega: f64,
+        /// Complex amplitudes (heave m, pitch rad).
+        xi: [C64; 2],
+    },
+    /// The frequency-domain solution of the discretised model for the (single-component) wave.
+    FrequencyDomain,
+}
+
+/// Options of one run of an assembled model.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunOptions {
+    /// Time step [s] (must equal the kernel step).
+    pub dt: f64,
+    /// Number of steps.
+    pub steps: usize,
+    /// Initial condition.
+    pub initial: InitialCondition,
+    /// Ramp time T_r [s] on excitation and elevation (0: none).
+    pub ramp_time: f64,
+    /// Compute steady-state peak statistics (requires ≥ `discard + analyse` encounter periods).
+    pub statistics: bool,
+    /// Leading encounter periods discarded by the statistics (≥ 5).
+    pub discard_periods: usize,
+    /// Minimum analysed periods (≥ 5).
+    pub min_analysed_periods: usize,
+    /// Frequency-domain reference amplitudes (strip theory) to put beside the peaks.
+    pub reference: Option<[C64; 2]>,
+}
+
+impl RunOptions {
+    /// `steps` steps of `dt`, frequency-domain start, statistics on (5 discarded, ≥ 5 analysed).
+    pub fn new(dt: f64, steps: usize) -> Self {
+        RunOptions {
+            dt,
+            steps,
+            initial: InitialCondition::FrequencyDomain,
+            ramp_time: 0.0,
+            statistics: true,
+            discard_periods: 5,
+            min_analysed_periods: 5,
+            reference: None,
+        }
+    }
+}
+
+/// Pre-allocated mirrored ring buffer of the last `len` states (x3, x5, v3, v5).
+#[derive(Debug, Clone)]
+pub struct History {
+    len: usize,
+    pos: usize,
+    buf: [Vec<f64>; 4],
+}
+
+impl History {
+    /// A history of `len` samples, all zero.
+    pub fn new(len: usize) -> Self {
+        History {
+            len,
+            pos: 0,
+            buf: [
+                vec![0.0; 2 * len],
+                vec![0.0; 2 * len],
+                vec![0.0; 2 * len],
+                vec![0.0; 2 * len],
+            ],
+        }
+    }
+
+    /// Push the newest sample (x3, x5, v3, v5); the oldest is dropped.
+    #[inline]
+    pub fn push(&mut self, s: [f64; 4]) {
+        if self.len == 0 {
+            return;
+        }
+        self.pos = (self.pos + 1) % self.len;
+        for (b, v) in self.buf.iter_mut().zip(s) {
+            b[self.pos] = v;
+            b[self.pos + self.len] = v;
+        }
+    }
+
+    /// Window of component `c` (0: x3, 1: x5, 2: v3, 3: v5), oldest first, newest last.
+    #[inline]
+    pub fn window(&self, c: usize) -> &[f64] {
+        &self.buf[c][self.pos + 1..self.pos + 1 + self.len]
+    }
+}
+
+/// Past part of the convolution `H` for the current history (allocation-free).
+#[inline]
+fn convolve(model: &CumminsModel, h: &History) -> Vector2<f64> {
+    let m = &model.memory;
+    let n = m.len;
+    if n == 0 {
+        return Vector2::zeros();
+    }
+    let (x3, x5, v3, v5) = (h.window(0), h.window(1), h.window(2), h.window(3));
+    let (pv, pd) = (&m.past_velocity, &m.past_displacement);
+    let (a33, a35, a53, a55) = (&pv[0][..n], &pv[1][..n], &pv[2][..n], &pv[3][..n]);
+    let (d33, d35, d53, d55) = (&pd[0][..n], &pd[1][..n], &pd[2][..n], &pd[3][..n]);
+    let (x3, x5, v3, v5) = (&x3[..n], &x5[..n], &v3[..n], &v5[..n]);
+    let (mut s3, mut s5) = (0.0, 0.0);
+    for i in 0..n {
+        s3 += a33[i] * v3[i] + a35[i] * v5[i] + d33[i] * x3[i] + d35[i] * x5[i];
+        s5 += a53[i] * v3[i] + a55[i] * v5[i] + d53[i] * x3[i] + d55[i] * x5[i];
+    }
+    Vector2::new(s3, s5)
+}
+
+/// The RK4 integrator over an assembled model and a wave.
+pub struct Integrator<'a> {
+    model: &'a CumminsModel,
+    wave: RampedWave<'a>,
+    dt: f64,
+    step: usize,
+    x: Vector2<f64>,
+    v: Vector2<f64>,
+    history: History,
+    h_prev: Vector2<f64>,
+    h_cur: Vector2<f64>,
+    h_next: Vector2<f64>,
+    /// Acceleration and restoring sample at the current state (FSAL: stage 1 of the next step).
+    a_cur: Vector2<f64>,
+    rest_cur: RestoringSample,
+}
+
+impl<'a> Integrator<'a> {
+    /// Set up the history and the state at t = 0. `initial` must not be `FrequencyDomain` (resolve
+    /// it to `Harmonic` first, see [`simulate`]).
+    pub fn new(
+        model: &'a CumminsModel,
+        wave: &'a dyn WaveField,
+        dt: f64,
+        initial: InitialCondition,
+        ramp_time: f64,
+    ) -> Result<Self, SimError> {
+        if dt <= 0.0 || !dt.is_finite() {
+            return Err(SimError::InvalidOption {
+                field: "dt",
+                value: dt,
+                reason: "must be finite and > 0",
+            });
+        }
+        if (model.memory.dt - dt).abs() > 1e-9 * dt {
+            return Err(ModelError::KernelStep {
+                kernel_dt: model.memory.dt,
+                dt,
+            }
+            .into());
+        }
+        let state_at = |t: f64| -> [f64; 4] {
+            match initial {
+                InitialCondition::Rest | InitialCondition::FrequencyDomain => [0.0; 4],
+                InitialCondition::Displaced { heave, pitch } => [heave, pitch, 0.0, 0.0],
+                InitialCondition::Harmonic { omega, xi } => {
+                    let e = C64::from_polar(1.0, omega * t);
+                    let iw = C64::new(0.0, omega);
+                    [
+                        (xi[0] * e).re,
+                        (xi[1] * e).re,
+                        (iw * xi[0] * e).re,
+                        (iw * xi[1] * e).re,
+                    ]
+                }
+            }
+        };
+        let len = model.memory.len;
+        let mut history = History::new(len);
+        // Fill samples t_{−len−1} … t_{−2}; then H_{−1}; push t_{−1}: H_0; push t_0: H_1.
+        let first = -(len as isize) - 1;
+        for j in first..=-2 {
+            history.push(state_at(j as f64 * dt));
+        }
+        let h_prev = convolve(model, &history);
+        history.push(state_at(-dt));
+        let h_cur = convolve(model, &history);
+        let s0 = state_at(0.0);
+        history.push(s0);
+        let h_next = convolve(model, &history);
+        let mut it = Integrator {
+            model,
+            wave: RampedWave { wave, ramp_time },
+            dt,
+            step: 0,
+            x: Vector2::new(s0[0], s0[1]),
+            v: Vector2::new(s0[2], s0[3]),
+            history,
+            h_prev,
+            h_cur,
+            h_next,
+            a_cur: Vector2::zeros(),
+            rest_cur: RestoringSample::default(),
+        };
+        let (a, r) = it.derivative(0.0, &it.x.clone(), &it.v.clone(), &it.h_cur.clone());
+        it.a_cur = a;
+        it.rest_cur = r;
+        Ok(it)
+    }
+
+    /// Acceleration at time `t` for stage state (x, v) and past-memory part `h`.
+    #[inline]
+    fn derivative(
+        &self,
+        t: f64,
+        x: &Vector2<f64>,
+        v: &Vector2<f64>,
+        h: &Vector2<f64>,
+    ) -> (Vector2<f64>, RestoringSample) {
+        let m = self.model;
+        let ramp = ramp_factor(self.wave.ramp_time, t);
+        let f_exc = if ramp == 0.0 {
+            Vector2::zeros()
+        } else {
+            m.excitation_force(t) * ramp
+        };
+        let r = m.restoring.restoring(x[0], x[1], &self.wave, t);
+        let mu = h + m.memory.velocity_end * v + m.memory.displacement_end * x;
+        let a = m.acceleration(x, v, &f_exc, &Vector2::new(r.heave, r.pitch), &mu);
+        (a, r)
+    }
+
+    /// Current time [s].
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.dt
+    }
+    /// Current displacement (x3 [m], x5 [rad]).
+    pub fn displacement(&self) -> Vector2<f64> {
+        self.x
+    }
+    /// Current velocity.
+    pub fn velocity(&self) -> Vector2<f64> {
+        self.v
+    }
+
+    /// Advance one step of Δt (allocation-free).
+    pub fn step(&mut self) -> Result<StepSample, SimError> {
+        let dt = self.dt;
+        let t = self.time();
+        let (x, v) = (self.x, self.v);
+        let h_mid = (self.h_next * 3.0 + self.h_cur * 6.0 - self.h_prev) * 0.125;
+        let a1 = self.a_cur;
+        let v1 = v;
+        let x2 = x + v1 * (0.5 * dt);
+        let v2 = v + a1 * (0.5 * dt);
+        let (a2, _) = self.derivative(t + 0.5 * dt, &x2, &v2, &h_mid);
+        let x3 = x + v2 * (0.5 * dt);
+        let v3 = v + a2 * (0.5 * dt);
+        let (a3, _) = self.derivative(t + 0.5 * dt, &x3, &v3, &h_mid);
+        let x4 = x + v3 * dt;
+        let v4 = v + a3 * dt;
+        let (a4, _) = self.derivative(t + dt, &x4, &v4, &self.h_next);
+        let xn = x + (v1 + v2 * 2.0 + v3 * 2.0 + v4) * (dt / 6.0);
+        let vn = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0);
+        self.step += 1;
+        let time = self.time();
+        for (field, value) in [
+            ("heave", xn[0]),
+            ("pitch", xn[1]),
+            ("heave velocity", vn[0]),
+            ("pitch velocity", vn[1]),
+        ] {
+            if !value.is_finite() {
+                return Err(SimError::NonFinite {
+                    step: self.step,
+                    time,
+                    field,
+                    value,
+                });
+            }
+        }
+        self.x = xn;
+        self.v = vn;
+        self.history.push([xn[0], xn[1], vn[0], vn[1]]);
+        self.h_prev = self.h_cur;
+        self.h_cur = self.h_next;
+        self.h_next = convolve(self.model, &self.history);
+        let (a, r) = self.derivative(time, &xn, &vn, &self.h_cur);
+        for (field, value) in [
+            ("heave acceleration", a[0]),
+            ("pitch acceleration", a[1]),
+            ("restoring heave force", r.heave),
+            ("restoring pitch moment", r.pitch),
+            ("wetted volume", r.wetted_volume),
+        ] {
+            if !value.is_finite() {
+                return Err(SimError::NonFinite {
+                    step: self.step,
+                    time,
+                    field,
+                    value,
+                });
+            }
+        }
+        self.a_cur = a;
+        self.rest_cur = r;
+        Ok(StepSample {
+            step: self.step,
+            time,
+            heave: xn[0],
+            pitch: xn[1],
+            heave_velocity: vn[0],
+            pitch_velocity: vn[1],
+            wetted_volume: r.wetted_volume,
+            wave_elevation_at_origin: self.wave.elevation(0.0, time),
+            restoring_heave: r.heave,
+            restoring_pitch: r.pitch,
+            emerged_sections: r.emerged_sections,
+            deck_immersed_sections: r.deck_immersed_sections,
+        })
+    }
+}
+
+/// Run an assembled model in `wave` and stream every step to `observers`; returns the summary.
+///
+/// For `InitialCondition::FrequencyDomain` the wave must have a single component (regular wave);
+/// the history is the discretised model's own harmonic solution.
+pub fn simulate(
+    model: &CumminsModel,
+    wave: &Wave,
+    options: &RunOptions,
+    observers: &mut [&mut dyn Observer],
+) -> Result<Summary, SimError> {
+    let dt = options.dt;
+    if options.steps == 0 {
+        return Err(SimError::InvalidOption {
+            field: "steps",
+            value: 0.0,
+            reason: "at least one step is needed",
+        });
+    }
+    if options.discard_periods < 5 || options.min_analysed_periods < 5 {
+        return Err(SimError::InvalidOption {
+            field: "discard_periods/min_analysed_periods",
+            value: options.discard_periods.min(options.min_analysed_periods) as f64,
+            reason: "THEORY §10 asks for ≥ 5 discarded and ≥ 5 analysed periods",
+        });
+    }
+    let comps = wave.components();
+    let omega_e = wave.characteristic_encounter_frequency();
+    let (wave_amplitude, wavenumber) = match wave {
+        Wave::Regular(w) => (w.amplitude(), w.wavenumber()),
+        Wave::Irregular(w) => (
+            0.5 * w.spectrum.significant_height(),
+            w.spectrum.peak_frequency().powi(2) / w.g,
+        ),
+    };
+    // The discretised model's own periodic solution for the regular wave.
+    let realised = if comps.len() == 1 && model.excitation.len() == 1 {
+        Some(model.harmonic_response(model.excitation[0].omega_e, model.excitation[0].force)?)
+    } else {
+        None
+    };
+    let initial = match options.initial {
+        InitialCondition::FrequencyDomain => match realised {
+            Some(xi) => InitialCondition::Harmonic {
+                omega: model.excitation[0].omega_e,
+                xi,
+            },
+            None => {
+                return Err(SimError::InvalidOption {
+                    field: "initial",
+                    value: comps.len() as f64,
+                    reason: "a frequency-domain start needs a single-component (regular) wave",
+                })
+            }
+        },
+        other => other,
+    };
+    let mut integ = Integrator::new(model, wave, dt, initial, options.ramp_time)?;
+    let info = RunInfo {
+        dt,
+        steps: options.steps,
+        duration: dt * options.steps as f64,
+        speed: match wave {
+            Wave::Regular(w) => w.speed,
+            Wave::Irregular(w) => w.speed,
+        },
+        omega_e,
+        encounter_period: 2.0 * PI / omega_e,
+        wave_amplitude,
+        wavenumber,
+        hydrostatics: model.restoring.mode_name().to_string(),
+        initial_heave: integ.displacement()[0],
+        initial_pitch: integ.displacement()[1],
+    };
+    let mut peaks = PeakStatistics::new(options.discard_periods, options.min_analysed_periods);
+    if options.statistics {
+        peaks.begin(&info)?;
+    }
+    for o in observers.iter_mut() {
+        o.begin(&info)?;
+    }
+    let (mut em_steps, mut em_events, mut dk_steps, mut dk_events) = (0, 0, 0, 0);
+    let (mut em_prev, mut dk_prev) = (false, false);
+    for _ in 0..options.steps {
+        let s = integ.step()?;
+        let (em, dk) = (s.emerged_sections > 0, s.deck_immersed_sections > 0);
+        em_steps += em as usize;
+        dk_steps += dk as usize;
+        em_events += (em && !em_prev) as usize;
+        dk_events += (dk && !dk_prev) as usize;
+        (em_prev, dk_prev) = (em, dk);
+        if options.statistics {
+            peaks.observe(&s)?;
+        }
+        for o in observers.iter_mut() {
+            o.observe(&s)?;
+        }
+    }
+    let (heave, pitch, analysed, discarded) = if options.statistics {
+        peaks.result()?
+    } else {
+        (
+            MotionStatistics::default(),
+            MotionStatistics::default(),
+            0,
+            0,
+        )
+    };
+    let reference = options.reference.or(realised).unwrap_or_default();
+    let realised = realised.unwrap_or_default();
+    let summary = Summary {
+        heave,
+        pitch,
+        periods_analysed: analysed,
+        periods_discarded: discarded,
+        heave_fd: reference[0].norm(),
+        pitch_fd: reference[1].norm(),
+        heave_fd_phase: reference[0].arg(),
+        pitch_fd_phase: reference[1].arg(),
+        heave_fd_realised: realised[0].norm(),
+        pitch_fd_realised: realised[1].norm(),
+        wave_amplitude,
+        wavenumber,
+        omega_e,
+        dt,
+        steps: options.steps,
+        duration: info.duration,
+        hydrostatics: info.hydrostatics.clone(),
+        emergence_steps: em_steps,
+        emergence_events: em_events,
+        deck_immersion_steps: dk_steps,
+        deck_immersion_events: dk_events,
+    };
+    for o in observers.iter_mut() {
+        o.end(&summary)?;
+    }
+    Ok(summary)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ring_buffer_window() {
+        let mut h = History::new(3);
+        for i in 1..=5 {
+            h.push([i as f64, 0.0, 0.0, 0.0]);
+        }
+        assert_eq!(h.window(0), &[3.0, 4.0, 5.0]);
+    }
+
+    #[test]
+    fn default_dt() {
+        // Full scale: T_e = 12 s → 120 steps of 0.1 s; short period 3 s → 60 steps per period.
+        assert!((default_time_step(12.0, 170.0) - 0.1).abs() < 1e-12);
+        assert!((default_time_step(3.0, 170.0) - 0.05).abs() < 1e-12);
+        // 3 m model, T_e = 1.2 s: Δt_max = 0.0173 s → 70 steps.
+        let dt = default_time_step(1.2, 3.0);
+        assert!(dt <= 0.1 * (0.03f64).sqrt() && dt <= 1.2 / 60.0);
+    }
+}

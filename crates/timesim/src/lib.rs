@@ -18,3 +18,17 @@ pub mod model;
 pub mod observe;
 pub mod sweep;
 pub mod wave;
+
+pub use integrate::{default_time_step, simulate, InitialCondition, RunOptions, SimError};
+pub use model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring};
+pub use observe::{
+    MemoryRecorder, MotionStatistics, Observer, ObserverError, PeakStatistics, RunInfo, StepSample,
+    Summary,
+};
+pub use sweep::{Shard, SweepError, SweepPoint};
+pub use wave::{
+    IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveField,
+};
+
+/// Re-export of the linear-algebra crate used in the public API (`Matrix2`, `Vector2`).
+pub use nalgebra;
