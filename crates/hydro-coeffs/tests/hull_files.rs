@@ -34,6 +34,13 @@ fn generated() -> Vec<(&'static str, Hull)> {
         )
         .unwrap(),
     ));
+    for (file, params) in [
+        ("tanker.toml", "hulls/design/tanker-form.toml"),
+        ("containership.toml", "hulls/design/containership-form.toml"),
+    ] {
+        let fp = design::FormParameters::from_toml_file(&repo().join(params)).unwrap();
+        out.push((file, design::design(&fp).unwrap()));
+    }
     out
 }
 

@@ -296,3 +296,433 @@ pub fn hull_from_section_table(
         stations,
     )
 }
+
+// ---------------------------------------------------------------------------------------------
+// Form generator for the paper's ships
+// ---------------------------------------------------------------------------------------------
+
+fn default_rho() -> f64 {
+    super::DEFAULT_RHO
+}
+fn default_g() -> f64 {
+    super::DEFAULT_G
+}
+fn default_end_sigma() -> f64 {
+    0.6
+}
+fn default_flare_extent() -> f64 {
+    0.3
+}
+fn default_stations() -> usize {
+    41
+}
+fn default_points_below() -> usize {
+    32
+}
+fn default_points_above() -> usize {
+    8
+}
+
+/// Form parameters of a generated hull (the `--params` file of `shipsim hull design`, TOML with
+/// these field names; unknown fields are rejected).
+///
+/// The generator ([`design`]) builds, for ξ = 2x/Lpp ∈ [−1, 1]:
+/// * a **sectional-area curve** s(ξ) = a(x)/A_M: 1 over the parallel middle body |ξ| ≤ p_m, and
+///   `1 − t^{p}` beyond it, t = (|ξ| − p_m)/(1 − p_m), with separate exponents p_f (fore body) and
+///   p_a (aft body). p_f and p_a are **solved** (2-D Newton on the discretised hull's own
+///   hydrostatics) so that ∇ and LCB hit `volume` and `lcb`;
+/// * a **section area coefficient** σ(s) = σ_e + (C_M − σ_e)·s (σ_e = `end_section_coefficient`),
+///   which fixes the waterline half-breadth y_w = (B/2)·s·C_M/σ(s) ≤ B/2 (so the waterplane is
+///   fuller than the area curve, and the beam is B wherever s = 1);
+/// * **sections** below the waterline as quarter superellipses `((T − z)/T)^n + (y/y_w)^n = 1`
+///   (flat bottom at the keel, vertical side at the waterline), n solved per station so that the
+///   polygon of the offsets has exactly the area s·C_M·B·T (n = 2: semicircle-like; n → ∞: box;
+///   n = 1: V section);
+/// * **sides above the waterline** flared outward by φ(x) from the vertical up to the deck
+///   (`depth`): φ = φ_end·√(1 − d/(extent·Lpp)) within `extent·Lpp` of each end (d the distance
+///   from the end perpendicular), vertical elsewhere; the half-breadth is capped at B/2.
+///
+/// Lengths in metres, x from midship positive forward, angles in degrees.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FormParameters {
+    /// Ship name.
+    pub name: String,
+    /// Length between perpendiculars [m]; stations run from −Lpp/2 (AP) to +Lpp/2 (FP).
+    pub lpp: f64,
+    /// Moulded beam B [m].
+    pub beam: f64,
+    /// Design draft T [m] (even keel, flat keel at z = 0).
+    pub draft: f64,
+    /// Deck height above the baseline [m] (> T).
+    pub depth: f64,
+    /// Water density [kg/m³] (default 1025).
+    #[serde(default = "default_rho")]
+    pub rho: f64,
+    /// Gravitational acceleration [m/s²] (default 9.81).
+    #[serde(default = "default_g")]
+    pub g: f64,
+    /// Target displaced volume ∇ at the design draft [m³].
+    pub volume: f64,
+    /// Target LCB [m from midship, + forward].
+    pub lcb: f64,
+    /// Midship section coefficient C_M (0.5 < C_M < 1).
+    pub midship_coefficient: f64,
+    /// Length of the parallel middle body as a fraction of Lpp (centred on midship; default 0).
+    #[serde(default)]
+    pub parallel_midbody: f64,
+    /// Section area coefficient σ_e at the ends (0.5 < σ_e ≤ C_M; default 0.6).
+    #[serde(default = "default_end_sigma")]
+    pub end_section_coefficient: f64,
+    /// Flare angle from the vertical at the forward perpendicular [deg] (default 0).
+    #[serde(default)]
+    pub bow_flare_deg: f64,
+    /// Flare angle from the vertical at the aft perpendicular [deg] (default 0).
+    #[serde(default)]
+    pub stern_flare_deg: f64,
+    /// Length over which the flare acts at each end, fraction of Lpp (default 0.3).
+    #[serde(default = "default_flare_extent")]
+    pub flare_extent: f64,
+    /// Number of stations, uniform from AP to FP (default 41; odd for Simpson's rule).
+    #[serde(default = "default_stations")]
+    pub stations: usize,
+    /// Offset points per station below the waterline (default 32).
+    #[serde(default = "default_points_below")]
+    pub points_below: usize,
+    /// Offset points per station above the waterline (default 8).
+    #[serde(default = "default_points_above")]
+    pub points_above: usize,
+    /// KG [m above baseline].
+    pub vcg: f64,
+    /// Pitch radius of gyration about G [m].
+    pub kyy: f64,
+    /// LCG [m from midship]; absent: the LCB of the generated hull.
+    #[serde(default)]
+    pub lcg: Option<f64>,
+    /// Default speed [kn].
+    #[serde(default)]
+    pub speed_knots: f64,
+}
+
+impl FormParameters {
+    /// Parse form parameters from TOML text; `file` names the source in errors.
+    pub fn from_toml_str(text: &str, file: &str) -> Result<Self, HullError> {
+        toml::from_str(text).map_err(|e| {
+            let (line, column) = e.span().map_or((0, 0), |s| super::line_col(text, s.start));
+            HullError::Toml {
+                file: file.to_string(),
+                line,
+                column,
+                message: e.message().trim().to_string(),
+            }
+        })
+    }
+
+    /// Read form parameters from a TOML file.
+    pub fn from_toml_file(path: &std::path::Path) -> Result<Self, HullError> {
+        let file = path.display().to_string();
+        let text = std::fs::read_to_string(path).map_err(|source| HullError::Io {
+            file: file.clone(),
+            source,
+        })?;
+        Self::from_toml_str(&text, &file)
+    }
+
+    /// Serialise to TOML (the parameter-file format).
+    pub fn to_toml_string(&self) -> String {
+        toml::to_string(self).unwrap_or_default()
+    }
+
+    fn check(&self) -> Result<(), HullError> {
+        let pos = |field: &str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(design_err(field, v, "must be a finite number > 0"))
+            }
+        };
+        pos("lpp", self.lpp)?;
+        pos("beam", self.beam)?;
+        pos("draft", self.draft)?;
+        pos("rho", self.rho)?;
+        pos("g", self.g)?;
+        pos("volume", self.volume)?;
+        pos("kyy", self.kyy)?;
+        if !(self.depth.is_finite() && self.depth > self.draft) {
+            return Err(design_err("depth", self.depth, "must exceed the draft"));
+        }
+        let cm = self.midship_coefficient;
+        if !(cm > 0.5 && cm < 1.0) {
+            return Err(design_err(
+                "midship_coefficient",
+                cm,
+                "must lie in (0.5, 1)",
+            ));
+        }
+        let se = self.end_section_coefficient;
+        if !(se > 0.5 && se <= cm) {
+            return Err(design_err(
+                "end_section_coefficient",
+                se,
+                "must lie in (0.5, midship_coefficient]",
+            ));
+        }
+        if !(self.parallel_midbody >= 0.0 && self.parallel_midbody < 0.9) {
+            return Err(design_err(
+                "parallel_midbody",
+                self.parallel_midbody,
+                "must lie in [0, 0.9)",
+            ));
+        }
+        for (f, v) in [
+            ("bow_flare_deg", self.bow_flare_deg),
+            ("stern_flare_deg", self.stern_flare_deg),
+        ] {
+            if !(0.0..60.0).contains(&v) {
+                return Err(design_err(f, v, "must lie in [0, 60) degrees"));
+            }
+        }
+        if !(self.flare_extent > 0.0 && self.flare_extent <= 0.5) {
+            return Err(design_err(
+                "flare_extent",
+                self.flare_extent,
+                "must lie in (0, 0.5]",
+            ));
+        }
+        if self.stations < 5 {
+            return Err(design_err("stations", self.stations as f64, "at least 5"));
+        }
+        if self.points_below < 4 {
+            return Err(design_err(
+                "points_below",
+                self.points_below as f64,
+                "at least 4",
+            ));
+        }
+        if self.points_above < 1 {
+            return Err(design_err(
+                "points_above",
+                self.points_above as f64,
+                "at least 1",
+            ));
+        }
+        for (f, v) in [
+            ("lcb", self.lcb),
+            ("vcg", self.vcg),
+            ("speed_knots", self.speed_knots),
+        ] {
+            if !v.is_finite() {
+                return Err(design_err(f, v, "must be a finite number"));
+            }
+        }
+        if let Some(l) = self.lcg {
+            if !l.is_finite() {
+                return Err(design_err("lcg", l, "must be a finite number"));
+            }
+        }
+        let cb = self.volume / (self.lpp * self.beam * self.draft);
+        let cp = cb / cm;
+        if !(cp > self.parallel_midbody + 0.3 * (1.0 - self.parallel_midbody) && cp < 0.99) {
+            return Err(design_err(
+                "volume",
+                self.volume,
+                &format!("prismatic coefficient {cp:.4} = volume/(C_M·Lpp·B·T) not reachable with this parallel_midbody"),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Quarter-superellipse section points (keel → waterline, `count` points) for half-breadth `yw`,
+/// draft `t`, exponent `n`.
+fn superellipse_points(yw: f64, t: f64, n: f64, count: usize, out: &mut Vec<[f64; 2]>) {
+    out.clear();
+    for k in 0..count {
+        // θ from 0 (keel) to π/2 (waterline), clustered at both ends where the shape turns.
+        let u = k as f64 / (count - 1) as f64;
+        let theta = std::f64::consts::FRAC_PI_2 * (0.5 - 0.5 * (std::f64::consts::PI * u).cos());
+        let (s, c) = theta.sin_cos();
+        let y = if k == 0 {
+            0.0
+        } else {
+            yw * s.max(0.0).powf(2.0 / n)
+        };
+        let z = if k == count - 1 {
+            t
+        } else {
+            t * (1.0 - c.max(0.0).powf(2.0 / n))
+        };
+        out.push([y, z]);
+    }
+}
+
+/// Polygon area of a half section closed along the waterline and the centreline (×2 for both sides).
+fn section_area(points: &[[f64; 2]]) -> f64 {
+    let top = points[points.len() - 1][1];
+    let mut a2 = 0.0;
+    for w in points.windows(2) {
+        a2 += w[0][0] * w[1][1] - w[1][0] * w[0][1];
+    }
+    let last = points[points.len() - 1];
+    a2 += last[0] * top; // to (0, top)
+    a2 // full section area (2 × half = 2 × a2/2)
+}
+
+/// Sectional-area ratio s(ξ) of the form generator.
+fn area_ratio(xi: f64, pm: f64, pf: f64, pa: f64) -> f64 {
+    let a = xi.abs();
+    if a <= pm {
+        return 1.0;
+    }
+    let t = ((a - pm) / (1.0 - pm)).min(1.0);
+    let p = if xi > 0.0 { pf } else { pa };
+    (1.0 - t.powf(p)).max(0.0)
+}
+
+/// Build the stations for given area-curve exponents.
+fn build_stations(fp: &FormParameters, pf: f64, pa: f64) -> Vec<Station> {
+    let (l, b, t, d) = (fp.lpp, fp.beam, fp.draft, fp.depth);
+    let cm = fp.midship_coefficient;
+    let se = fp.end_section_coefficient;
+    let mut stations = Vec::with_capacity(fp.stations);
+    let mut buf = Vec::new();
+    for i in 0..fp.stations {
+        let xi = -1.0 + 2.0 * i as f64 / (fp.stations - 1) as f64;
+        let x = 0.5 * l * xi;
+        let s = area_ratio(xi, fp.parallel_midbody, pf, pa);
+        let sigma = se + (cm - se) * s;
+        let yw = (0.5 * b * s * cm / sigma).min(0.5 * b);
+        let target = s * cm * b * t;
+        let mut points = if yw <= 0.0 || target <= 0.0 {
+            (0..fp.points_below)
+                .map(|k| [0.0, t * k as f64 / (fp.points_below - 1) as f64])
+                .collect()
+        } else {
+            // Bisection on ln n: the polygon area grows monotonically with n.
+            let (mut lo, mut hi) = (0.0f64, 8.0f64); // n from 1 to e^8
+            superellipse_points(yw, t, hi.exp(), fp.points_below, &mut buf);
+            if section_area(&buf) < target {
+                lo = hi; // fullest shape available
+            }
+            for _ in 0..80 {
+                if hi - lo < 1e-13 {
+                    break;
+                }
+                let mid = 0.5 * (lo + hi);
+                superellipse_points(yw, t, mid.exp(), fp.points_below, &mut buf);
+                if section_area(&buf) < target {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            superellipse_points(yw, t, (0.5 * (lo + hi)).exp(), fp.points_below, &mut buf);
+            buf.clone()
+        };
+        // Flare above the waterline.
+        let dist_fp = 0.5 * l - x;
+        let dist_ap = x + 0.5 * l;
+        let zone = fp.flare_extent * l;
+        let phi_deg = if dist_fp < zone && x > 0.0 {
+            fp.bow_flare_deg * (1.0 - dist_fp / zone).max(0.0).sqrt()
+        } else if dist_ap < zone && x < 0.0 {
+            fp.stern_flare_deg * (1.0 - dist_ap / zone).max(0.0).sqrt()
+        } else {
+            0.0
+        };
+        let tan_phi = phi_deg.to_radians().tan();
+        let y_wl = points[points.len() - 1][0];
+        for k in 1..=fp.points_above {
+            let z = t + (d - t) * k as f64 / fp.points_above as f64;
+            let y = (y_wl + (z - t) * tan_phi).min(0.5 * b).max(y_wl);
+            points.push([y, z]);
+        }
+        // Remove accidental duplicates (e.g. a zero-width station's coincident points).
+        points.dedup();
+        stations.push(Station { x, points });
+    }
+    stations
+}
+
+/// Generate a hull from form parameters (see [`FormParameters`] for the construction): Lpp, B, T
+/// exact by construction; ∇ and LCB matched to 1e-9 relative by a damped 2-D Newton iteration
+/// on the area-curve exponents; mass = ρ∇ of the result, LCG = `lcg` or the LCB.
+pub fn design(fp: &FormParameters) -> Result<Hull, HullError> {
+    fp.check()?;
+    let hydro = |pf: f64, pa: f64| -> Result<(f64, f64), HullError> {
+        let hull = finish_hull(
+            &fp.name,
+            fp.lpp,
+            fp.draft,
+            fp.rho,
+            fp.g,
+            fp.vcg,
+            fp.kyy,
+            Some(0.0),
+            fp.speed_knots,
+            build_stations(fp, pf, pa),
+        )?;
+        let h = hull.hydrostatics();
+        Ok((h.volume, h.lcb))
+    };
+    let cp = fp.volume / (fp.midship_coefficient * fp.lpp * fp.beam * fp.draft);
+    let q = ((cp - fp.parallel_midbody) / (1.0 - fp.parallel_midbody)).clamp(0.3, 0.98);
+    // Continuous estimate p/(p+1) = q for both ends; iterate in u = ln p.
+    let mut u = [(q / (1.0 - q)).ln(); 2];
+    let scale_l = fp.lpp;
+    for _ in 0..60 {
+        let (v, x) = hydro(u[0].exp(), u[1].exp())?;
+        let r = [(v - fp.volume) / fp.volume, (x - fp.lcb) / scale_l];
+        if r[0].abs() < 1e-10 && r[1].abs() < 1e-10 {
+            let hull = finish_hull(
+                &fp.name,
+                fp.lpp,
+                fp.draft,
+                fp.rho,
+                fp.g,
+                fp.vcg,
+                fp.kyy,
+                fp.lcg,
+                fp.speed_knots,
+                build_stations(fp, u[0].exp(), u[1].exp()),
+            )?;
+            return Ok(hull);
+        }
+        let h = 1e-6;
+        let mut jac = [[0.0; 2]; 2];
+        for k in 0..2 {
+            let mut up = u;
+            up[k] += h;
+            let (vp, xp) = hydro(up[0].exp(), up[1].exp())?;
+            jac[0][k] = ((vp - fp.volume) / fp.volume - r[0]) / h;
+            jac[1][k] = ((xp - fp.lcb) / scale_l - r[1]) / h;
+        }
+        let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+        if !det.is_finite() || det.abs() < 1e-300 {
+            break;
+        }
+        let mut du = [
+            -(jac[1][1] * r[0] - jac[0][1] * r[1]) / det,
+            -(-jac[1][0] * r[0] + jac[0][0] * r[1]) / det,
+        ];
+        let m = du[0].abs().max(du[1].abs());
+        if m > 0.5 {
+            du = [du[0] * 0.5 / m, du[1] * 0.5 / m];
+        }
+        u = [
+            (u[0] + du[0]).clamp(-3.0, 4.0),
+            (u[1] + du[1]).clamp(-3.0, 4.0),
+        ];
+    }
+    Err(design_err(
+        "volume",
+        fp.volume,
+        &format!(
+            "area-curve exponents did not converge to volume {} m3 and lcb {} m (last p_f = {:.4}, p_a = {:.4})",
+            fp.volume,
+            fp.lcb,
+            u[0].exp(),
+            u[1].exp()
+        ),
+    ))
+}
