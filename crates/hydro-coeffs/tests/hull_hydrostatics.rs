@@ -220,3 +220,49 @@ fn restoring_coefficients_equal_finite_differences_of_the_hydrostatic_force() {
     assert!((c35 - h.c35).abs() < 1e-3 * (h.c33 * h.c55).sqrt());
     assert!((c53 - h.c35).abs() < 1e-3 * (h.c33 * h.c55).sqrt());
 }
+
+#[test]
+fn hydrostatics_stay_finite_from_dry_to_submerged_and_equilibrium_fails_cleanly() {
+    for f in [
+        "s175.toml",
+        "containership.toml",
+        "tanker.toml",
+        "wigley1.toml",
+    ] {
+        let hull = Hull::from_toml_file(&repo().join("hulls").join(f)).unwrap();
+        let deck = hull.stations.iter().map(|s| s.deck_z()).fold(0.0, f64::max);
+        let mut v_prev = -1.0;
+        for k in 0..=60 {
+            // From 10 % of the deck height below the keel to 20 % above the deck.
+            let d = -0.1 * deck + 1.3 * deck * k as f64 / 60.0;
+            for trim in [-0.02, 0.0, 0.02] {
+                let h = hull.hydrostatics_at(d, trim);
+                let v = serde_json::to_value(&h).unwrap();
+                for (key, val) in v.as_object().unwrap() {
+                    assert!(
+                        val.as_f64().is_some_and(f64::is_finite),
+                        "{f}: d={d} trim={trim}: {key} = {val}"
+                    );
+                }
+                assert!(h.volume >= 0.0);
+            }
+            let v = hull.hydrostatics_at(d, 0.0).volume;
+            // Volume is non-decreasing with draft (the sections never shrink with immersion).
+            assert!(
+                v >= v_prev - 1e-12 * v.max(1.0),
+                "{f}: volume decreased at d = {d}"
+            );
+            v_prev = v;
+        }
+        // Heavier than the hull can carry: a typed error, no NaN.
+        let mut heavy = hull.clone();
+        heavy.mass.mass *= 10.0;
+        let e = heavy.equilibrium().unwrap_err();
+        println!("{f}: {e}");
+        assert!(matches!(
+            e,
+            hydro_coeffs::hull::HullError::NoEquilibrium { .. }
+        ));
+        assert!(hull.checked_hydrostatics_at(f64::NAN, 0.0).is_err());
+    }
+}

@@ -88,7 +88,8 @@ pub struct Equilibrium {
 ///
 /// Pairs of intervals use the exact integral of the interpolating parabola; with an odd number of
 /// intervals the last one is integrated with the parabola through the last three points. Exact for
-/// cubics on pairs and quadratics on the last interval. Two points: trapezoid. Fewer: 0.
+/// quadratics (for cubics too where a pair has equal intervals). Two points: trapezoid. Fewer: 0.
+/// Equal to `Σ simpson_weights(x)[i]·f[i]` up to round-off.
 pub fn simpson_uneven(x: &[f64], f: &[f64]) -> f64 {
     let n = x.len().min(f.len());
     if n < 2 {
@@ -118,6 +119,23 @@ pub fn simpson_uneven(x: &[f64], f: &[f64]) -> f64 {
             - f[n - 3] * h1 * h1 * h1 / (6.0 * h0 * (h0 + h1));
     }
     sum
+}
+
+/// Weights `w_i` of [`simpson_uneven`] for the grid `x`, so that `∫ f dx ≈ Σ w_i f(x_i)` [m].
+/// Empty for fewer than two nodes. Useful to integrate many quantities on the same stations.
+pub fn simpson_weights(x: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    if n < 2 {
+        return Vec::new();
+    }
+    let mut e = vec![0.0; n];
+    let mut w = vec![0.0; n];
+    for i in 0..n {
+        e[i] = 1.0;
+        w[i] = simpson_uneven(x, &e);
+        e[i] = 0.0;
+    }
+    w
 }
 
 /// Linear interpolation of station values `f` at position `x0` (clamped to the span).
@@ -256,6 +274,22 @@ impl Hull {
                 h.volume * (h.lcb - lcg + (h.kb - kg) * h.trim),
             )
         };
+        let deck = self
+            .stations
+            .iter()
+            .map(|s| s.deck_z())
+            .fold(f64::NEG_INFINITY, f64::max);
+        let v_max = self.hydrostatics_at(deck, 0.0).volume;
+        if target_v > v_max {
+            return Err(HullError::NoEquilibrium {
+                name: self.name.clone(),
+                reason: format!(
+                    "mass {} kg exceeds the displacement {} kg with the whole hull immersed",
+                    self.mass.mass,
+                    self.rho * v_max
+                ),
+            });
+        }
         let (mut d, mut t) = (draft_mid, trim);
         let scale_v = target_v.max(f64::MIN_POSITIVE);
         for it in 0..50 {
@@ -301,5 +335,36 @@ impl Hull {
             name: self.name.clone(),
             reason: format!("last draft {d} m, trim {t} rad"),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn simpson_uneven_is_exact_for_quadratics_on_uneven_grids() {
+        // ∫_{-1}^{2} (3x² − 2x + 1) dx = [x³ − x² + x] = (8 − 4 + 2) − (−1 − 1 − 1) = 9.
+        let f = |x: f64| 3.0 * x * x - 2.0 * x + 1.0;
+        for xs in [
+            vec![-1.0, -0.3, 0.1, 0.9, 2.0],      // even number of intervals
+            vec![-1.0, -0.7, 0.2, 0.5, 1.1, 2.0], // odd: last-interval correction
+            vec![-1.0, 0.5, 2.0],
+        ] {
+            let fs: Vec<f64> = xs.iter().map(|&x| f(x)).collect();
+            let v = simpson_uneven(&xs, &fs);
+            let w: f64 = simpson_weights(&xs)
+                .iter()
+                .zip(&fs)
+                .map(|(a, b)| a * b)
+                .sum();
+            // Exact rule: only round-off (1e-13).
+            assert!((v - 9.0).abs() < 1e-13, "{xs:?}: {v}");
+            assert!((w - 9.0).abs() < 1e-13, "{xs:?}: {w}");
+        }
+        // Cubic on equal pairs: ∫_0^2 x³ dx = 4.
+        let xs = [0.0, 0.5, 1.0, 1.5, 2.0];
+        let fs: Vec<f64> = xs.iter().map(|x| x * x * x).collect();
+        assert!((simpson_uneven(&xs, &fs) - 4.0).abs() < 1e-14);
     }
 }

@@ -23,7 +23,9 @@ use std::path::Path;
 use serde::Deserialize;
 use thiserror::Error;
 
-pub use hydrostatics::{simpson_uneven, Equilibrium, Hydrostatics, SectionProperties};
+pub use hydrostatics::{
+    simpson_uneven, simpson_weights, Equilibrium, Hydrostatics, SectionProperties,
+};
 
 /// Metres per second in one knot (exact, 1852 m / 3600 s).
 pub const KNOT: f64 = 1852.0 / 3600.0;
