@@ -1,0 +1,161 @@
+//! The wetted-surface hydrostatics on the project's hull files against the hull module's own
+//! hydrostatics (an independent implementation: clipped contours per draft and trim) and the strip
+//! model's restoring matrix (THEORY §3, §7.2, V15).
+
+#[path = "hydrostatics_support/mod.rs"]
+mod support;
+
+use std::path::PathBuf;
+
+use hydro_coeffs::hull::Hull;
+use nalgebra::Matrix2;
+use support::*;
+use timesim::hydrostatics::{PressureVariant, WettedSurface};
+
+fn hull_files() -> Vec<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../hulls");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .expect("hulls/ directory")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "toml"))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty(), "no hull files in {}", dir.display());
+    files
+}
+
+fn load(path: &PathBuf) -> Hull {
+    Hull::from_toml_file(path).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn fd_stiffness(ws: &WettedSurface, d3: f64, d5: f64) -> Matrix2<f64> {
+    let f = |x3: f64, x5: f64| {
+        let r = ws.restoring_force(x3, x5, &StillWater, 0.0, PressureVariant::Paper);
+        [r.heave, r.pitch]
+    };
+    let (p3, m3, p5, m5) = (f(d3, 0.0), f(-d3, 0.0), f(0.0, d5), f(0.0, -d5));
+    Matrix2::new(
+        -(p3[0] - m3[0]) / (2.0 * d3),
+        -(p5[0] - m5[0]) / (2.0 * d5),
+        -(p3[1] - m3[1]) / (2.0 * d3),
+        -(p5[1] - m5[1]) / (2.0 * d5),
+    )
+}
+
+#[test]
+fn linear_restoring_equals_hull_and_strip_hydrostatics() {
+    for path in hull_files() {
+        let hull = load(&path);
+        let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
+        let hs = hull.hydrostatics();
+        let c = ws.linear_restoring();
+        let scale_off = (hs.c33 * hs.c55).sqrt();
+        let e33 = (c[(0, 0)] - hs.c33).abs() / hs.c33;
+        let e35 = (c[(0, 1)] - hs.c35).abs() / scale_off;
+        // The hull writes C55's volume term as ρg∇(z_B − z_G); the nonlinear force's Jacobian has
+        // ρg∇z_B − m g z_G. They differ by (ρ∇ − m) g z_G when the file's mass is not exactly ρ∇.
+        let z_g = hull.mass.vcg - hull.draft;
+        let mass_term = (hull.rho * hs.volume - hull.mass.mass) * hull.g * z_g;
+        let e55_raw = (c[(1, 1)] - hs.c55).abs() / hs.c55;
+        let e55 = (c[(1, 1)] - hs.c55 - mass_term).abs() / hs.c55;
+        let ev = (ws.displaced_volume() - hs.volume).abs() / hs.volume;
+        println!(
+            "{}: C33 {:.6e} (hull {:.6e}, rel {e33:.1e}); C35 {:.6e} (hull {:.6e}, rel {e35:.1e}); C55 {:.6e} (hull {:.6e}, raw rel {e55_raw:.1e}, after the (ρ∇−m)g z_G term {e55:.1e}); ∇ {:.4} vs {:.4} (rel {ev:.1e})",
+            hull.name, c[(0, 0)], hs.c33, c[(0, 1)], hs.c35, c[(1, 1)], hs.c55, ws.displaced_volume(), hs.volume
+        );
+        // Same Simpson weights and exact polygon clipping in both codes: round-off only (1e-9 leaves
+        // room for the different summation order of the parallel-axis shift in the hull code).
+        assert!(e33 < 1e-9 && e35 < 1e-9 && e55 < 1e-9 && ev < 1e-9);
+        // ρ∇ = m is imposed (or nearly) by every hull file: the raw difference stays tiny.
+        assert!(e55_raw < 1e-3);
+        // FD Jacobian of the nonlinear force at rest (steps 1 mm, 1e-5 rad; offset vertices at the
+        // waterline make db_w/dz jump, an O(δ) error ≈ 1e-4 at most).
+        let k = fd_stiffness(&ws, 1e-3, 1e-5);
+        let ek = [
+            (k[(0, 0)] - c[(0, 0)]).abs() / c[(0, 0)],
+            (k[(0, 1)] - c[(0, 1)]).abs() / scale_off,
+            (k[(1, 0)] - c[(1, 0)]).abs() / scale_off,
+            (k[(1, 1)] - c[(1, 1)]).abs() / c[(1, 1)],
+        ];
+        println!("  FD Jacobian rel err {ek:?}");
+        assert!(ek.iter().all(|&v| v < 3e-4));
+    }
+}
+
+#[test]
+fn static_equilibrium_matches_the_hull_module() {
+    for path in hull_files() {
+        let hull = load(&path);
+        let hs = hull.hydrostatics();
+        let mg = hull.mass.mass * hull.g;
+        // V15 on the file as it is: the residual force is what the hull's own ∇ and LCB predict.
+        let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
+        let f = ws.restoring_force(0.0, 0.0, &StillWater, 0.0, PressureVariant::Paper);
+        let f3_hull = hull.rho * hull.g * hs.volume - mg;
+        let f5_hull = -hull.rho * hull.g * hs.volume * (hs.lcb - hull.mass.lcg);
+        println!(
+            "{}: at rest F3 = {:.4e} N ({:.2e} mg; hull: {:.4e}), F5 = {:.4e} N·m ({:.2e} mg·L; hull: {:.4e}), wetted volume {:.4} m³",
+            hull.name, f.heave, f.heave / mg, f3_hull, f.pitch, f.pitch / (mg * hull.lpp), f5_hull, f.wetted_volume
+        );
+        assert!((f.heave - f3_hull).abs() < 1e-9 * mg);
+        assert!((f.pitch - f5_hull).abs() < 1e-9 * mg * hull.lpp);
+        // With m = ρ∇ and LCG = LCB from the hull module, the ship floats at rest: F = 0 to round-off.
+        let mut balanced = hull.clone();
+        balanced.mass.mass = hull.rho * hs.volume;
+        balanced.mass.lcg = hs.lcb;
+        let ws = WettedSurface::new(&balanced, balanced.mass.lcg).unwrap();
+        let f = ws.restoring_force(0.0, 0.0, &StillWater, 0.0, PressureVariant::Paper);
+        let mg = balanced.mass.mass * hull.g;
+        println!(
+            "  balanced (m = ρ∇, LCG = LCB): F3 = {:.2e} mg, F5 = {:.2e} mg·L",
+            f.heave / mg,
+            f.pitch / (mg * hull.lpp)
+        );
+        assert!(f.heave.abs() < 1e-9 * mg && f.pitch.abs() < 1e-9 * mg * hull.lpp);
+        // And at the hull module's free-floating equilibrium (draft, trim by its Newton iteration),
+        // expressed as heave/pitch about O, the wetted-surface force vanishes too.
+        let eq = hull.equilibrium().unwrap();
+        let x5 = eq.trim;
+        let x3 = hull.draft - eq.draft - hull.mass.lcg * eq.trim;
+        let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
+        let f = ws.restoring_force(x3, x5, &StillWater, 0.0, PressureVariant::Paper);
+        let mg = hull.mass.mass * hull.g;
+        println!("  at the hull's equilibrium (draft {:.5} m, trim {:.3e} rad → x3 {:.3e} m, x5 {:.3e}): F3 = {:.2e} mg, F5 = {:.2e} mg·L", eq.draft, eq.trim, x3, x5, f.heave / mg, f.pitch / (mg * hull.lpp));
+        // The Newton iteration's own tolerance bounds this (1e-6 of mg is a 0.1 mm draft error on these hulls).
+        assert!(f.heave.abs() < 1e-6 * mg && f.pitch.abs() < 1e-6 * mg * hull.lpp);
+    }
+}
+
+#[test]
+fn restrained_hulls_in_a_long_wave_second_order_force() {
+    // Uniform elevation ±ζ (k → 0), ship held at x = 0: the second-order heave force per variant
+    // (THEORY §7.3). Where the waterline breadth grows with z (flare) B's is positive and P's negative.
+    for path in hull_files() {
+        let hull = load(&path);
+        let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
+        let c33 = ws.linear_restoring()[(0, 0)];
+        let s0 = ws.static_force();
+        let zeta = hull.lpp / 80.0 * 0.5; // half the paper's 1/40-steepness amplitude at λ = L
+        let mut line = format!("{}: ζ = ±{zeta:.3} m:", hull.name);
+        for z in [zeta, -zeta] {
+            let p = ws.restoring_force(0.0, 0.0, &UniformElevation(z), 0.0, PressureVariant::Paper);
+            let b = ws.restoring_force(
+                0.0,
+                0.0,
+                &UniformElevation(z),
+                0.0,
+                PressureVariant::Buoyancy,
+            );
+            let nl_p = p.heave - s0[0];
+            let nl_b = b.heave - s0[0] - c33 * z;
+            line += &format!(
+                " [{z:+.3}: P {:+.3e} N, B {:+.3e} N = {:+.2}% of ρgA_wp ζ]",
+                nl_p,
+                nl_b,
+                100.0 * nl_b / (c33 * z.abs())
+            );
+            assert!(nl_p.is_finite() && nl_b.is_finite());
+        }
+        println!("{line}");
+    }
+}
