@@ -5,7 +5,7 @@
 #[path = "hydrostatics_support/mod.rs"]
 mod support;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use hydro_coeffs::hull::Hull;
 use nalgebra::Matrix2;
@@ -24,7 +24,7 @@ fn hull_files() -> Vec<PathBuf> {
     files
 }
 
-fn load(path: &PathBuf) -> Hull {
+fn load(path: &Path) -> Hull {
     Hull::from_toml_file(path).unwrap_or_else(|e| panic!("{e}"))
 }
 
