@@ -266,3 +266,60 @@ fn hydrostatics_stay_finite_from_dry_to_submerged_and_equilibrium_fails_cleanly(
         assert!(hull.checked_hydrostatics_at(f64::NAN, 0.0).is_err());
     }
 }
+
+#[test]
+fn trimmed_box_barge_matches_closed_form_hydrostatics() {
+    // Box L × B, deck D, 5 uneven stations; at midship draft T and trim θ (bow down) the local
+    // draft is T + xθ: V = BLT, LCB = θL²/(12T), KB = T/2 + θ²L²/(24T), Awp = BL, LCF = 0,
+    // I_L = BL³/12 (all exact while the waterline stays between keel and deck).
+    let (l, b, d) = (20.0, 4.0, 6.0);
+    let xs = [-10.0, -6.0, 1.0, 3.0, 10.0];
+    let mut text =
+        format!("name = \"box\"\nlpp = {l:?}\ndraft = 2.0\n[mass]\nvcg = 2.0\nkyy = 5.0\n");
+    for x in xs {
+        text += &format!(
+            "[[station]]\nx = {x:?}\noffsets = [[0.0, 0.0], [{:?}, 0.0], [{:?}, {d:?}]]\n",
+            b / 2.0,
+            b / 2.0
+        );
+    }
+    let hull = Hull::from_toml_str(&text, "box.toml").unwrap();
+    let mut worst: f64 = 0.0;
+    for (t, theta) in [(2.0, 0.0), (2.0, 0.05), (3.0, -0.08), (1.5, 0.02)] {
+        let h = hull.hydrostatics_at(t, theta);
+        let refs = [
+            ("volume", h.volume, b * l * t),
+            ("lcb", h.lcb, theta * l * l / (12.0 * t)),
+            ("kb", h.kb, t / 2.0 + theta * theta * l * l / (24.0 * t)),
+            ("awp", h.awp, b * l),
+            ("lcf", h.lcf, 0.0),
+            ("i_long", h.i_long, b * l.powi(3) / 12.0),
+        ];
+        for (what, got, want) in refs {
+            let e = (got - want).abs() / want.abs().max(1.0);
+            worst = worst.max(e);
+            // Polygon sections are exact and Simpson is exact for the quadratic-in-x integrands:
+            // only round-off (1e-12) remains.
+            assert!(e < 1e-12, "T={t} θ={theta}: {what} = {got}, exact {want}");
+        }
+    }
+    println!("trimmed box: worst relative error {worst:.2e} over 4 draft/trim cases");
+}
+
+#[test]
+fn wigley_volume_error_converges_with_resolution() {
+    let mut prev = f64::INFINITY;
+    for (stations, below) in [(11, 12), (21, 24), (31, 48), (61, 96)] {
+        let mut p = WigleyParameters::journee("Wigley I", 1.0);
+        p.stations = stations;
+        p.intervals_below = below;
+        let h = design::wigley(&p).unwrap().hydrostatics();
+        let (v, awp, _, _) = wigley_exact(1.0, p.lpp, p.beam, p.draft);
+        let ev = ((h.volume - v) / v).abs();
+        let ea = ((h.awp - awp) / awp).abs();
+        println!("Wigley I, {stations} stations x {below} intervals: |volume error| {:.4}%, |Awp error| {:.5}%", 100.0 * ev, 100.0 * ea);
+        // Second-order (trapezoid in z) convergence: each refinement must reduce the error.
+        assert!(ev < prev);
+        prev = ev;
+    }
+}
