@@ -1,13 +1,782 @@
-//! Two-dimensional sectional hydrodynamics by Frank's close-fit pulsating-source method (THEORY §2).
+//! Two-dimensional sectional hydrodynamics by Frank's close-fit pulsating-source method
+//! (THEORY §2): heave added mass `a33`, damping `b33`, radiated-wave amplitude ratio and the
+//! contour potential `ψ3` of a symmetric section in deep water.
 //!
 //! OWNER: section helper.
+//!
+//! # Method
+//! * The half contour (keel on the centreline → waterline, `[y, z]`, waterline `z = 0`, fluid in
+//!   `z < 0`) is re-panelled into `segments` straight panels, clustered towards the bilge, chines
+//!   and the waterline (corners with a turning angle above 25° are kept as nodes). Each panel
+//!   carries a constant source strength; its mirror image `y → −y` carries the same strength
+//!   (heave is a symmetric mode). Collocation at the panel midpoints.
+//! * Green function `G = ln r − ln r1 − 2F + 2πi e^{KV} cos KX` (THEORY §2.2, `e^{+iωt}`,
+//!   outgoing waves), `K = ω²/g`. The logarithms, and the two non-smooth parts of `∇H`, are
+//!   integrated in closed form; the bounded wave part by Gauss–Legendre (graded near the free
+//!   surface). `e^Z E1(Z)` comes from [`exp_e1`] (series / Taylor table / asymptotic).
+//! * The complex dense system is solved by LU with partial pivoting (faer, `Par::Seq`; callers
+//!   parallelise over sections and frequencies).
+//! * `a33 − i b33/ω = −ρ ∮ ψ3 n3 ds`, both halves (THEORY §2.4). The radiated-wave amplitude ratio
+//!   `Ā` is the far-field amplitude of the radiated wave, `ψ3 → A e^{Kz − iK|y|}`, `Ā = K|A|`,
+//!   with `A` from Green's theorem between `ψ3` and `e^{Kz + iKy}` on the hull,
+//!   `A = −i ∮_C e^{Kz+iKy} [Kψ3 (n_z + i n_y) − n3] ds` (equivalent to summing the far fields of
+//!   the sources, but independent of the lid discretisation). The energy identity
+//!   `b33 = ρ g² Ā² / ω³` (a different functional of ψ3) then holds to the discretisation error
+//!   (tested).
+//! * `ω = ∞` ([`SectionSolver::added_mass_inf`], or `solve(f64::INFINITY, ..)`): `ψ = 0` on the
+//!   free surface, `G∞ = ln r − ln r1`, a real system in closed form (the paper's "modified Frank
+//!   method"). No irregular frequencies there.
+//!
+//! # Irregular frequencies
+//! The plain source method fails at the eigenfrequencies of the interior Dirichlet problem
+//! (THEORY §2.6); for a semicircle the first is at `KR ≈ 1.82`. With
+//! `SolverOptions::irregular_frequency_removal` (default) the solver adds an **interior lid**:
+//! `M ≈ N/4` extra source panels on `z = 0` covering the whole interior waterline `0 ≤ y ≤ b/2`
+//! (f = 1, reaching the waterline corner, so no gap eigenvalue `K ≈ 2.8/δ` appears), clustered
+//! towards the corner, mirrored, with the condition `ψ = 0` at their midpoints. The exterior
+//! solution is unchanged in theory; the interior problem becomes uniquely solvable. The corner
+//! interaction between the last lid panel and the waterline hull panel is accurate because every
+//! non-smooth part of the kernel is integrated analytically and the remainder is continuous
+//! (graded composite Gauss rule). Lid sources contribute to `ψ` on the hull and to the far field.
+//!
+//! Detection: every solution carries an estimate of the reciprocal condition number of its
+//! system matrix ([`SectionSolution::reciprocal_condition`], smallest singular value by inverse
+//! iteration over the Frobenius norm); [`SectionSolution::irregular_frequency_suspected`] is set
+//! when it falls below 1e-4 (plain method near an irregular frequency, or a lid failure).
+//!
+//! # Accuracy
+//! Constant-strength panels converge at first order in 1/N. With `SolverOptions::richardson`
+//! (default) every result — `a33`, `b33`, `Ā`, `a33∞` and [`SectionSolution::contour_integral`] —
+//! is extrapolated as `2·c(N) − c(N/2)`, where the `N/2` mesh is every other node of the `N` mesh
+//! (corners are kept because each corner-delimited piece has an even number of panels).
 
+mod e1;
+mod geometry;
+mod kernel;
+
+pub use e1::exp_e1;
+
+use crate::C64;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::lu::partial_pivoting::{factor as lu_factor, solve as lu_solve};
+use faer::{Conj, Mat, Par};
+use kernel::{imaged, mirrored, seg_atan, seg_log, seg_wave, Panel, Quadrature};
+use std::sync::Arc;
 use thiserror::Error;
 
-/// Errors of the sectional solver.
+/// Errors of the sectional solver (typed; the offending index/field/value is carried).
 #[derive(Debug, Error)]
 pub enum SectionError {
-    /// Placeholder until the solver lands.
-    #[error("invalid section: {0}")]
-    Invalid(String),
+    /// A contour coordinate is NaN or infinite.
+    #[error("section contour point {index}: {field} = {value} is not finite")]
+    NonFinite {
+        /// Index of the point in the input contour.
+        index: usize,
+        /// `"y"` or `"z"`.
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// A half-breadth is negative (beyond round-off).
+    #[error("section contour point {index}: half-breadth y = {value} m is negative")]
+    NegativeHalfBreadth {
+        /// Index of the point in the input contour.
+        index: usize,
+        /// The offending value [m].
+        value: f64,
+    },
+    /// The wetted contour does not reach the waterline `z = 0`.
+    #[error("section contour does not reach the waterline z = 0: it ends at y = {last_y} m, z = {last_z} m")]
+    OpenContour {
+        /// Last point's half-breadth [m].
+        last_y: f64,
+        /// Last point's z [m] (< 0).
+        last_z: f64,
+    },
+    /// Invalid solver option.
+    #[error("section solver option {field} = {value} is invalid: {reason}")]
+    InvalidOption {
+        /// Option name.
+        field: &'static str,
+        /// Offending value.
+        value: f64,
+        /// Why.
+        reason: &'static str,
+    },
+    /// Invalid physical parameter (frequency, density, gravity).
+    #[error("section solve: {field} = {value} is invalid (must be finite and > 0{extra})")]
+    InvalidParameter {
+        /// Parameter name (`omega`, `rho`, `g`).
+        field: &'static str,
+        /// Offending value.
+        value: f64,
+        /// Extra note (e.g. that ω = ∞ is allowed).
+        extra: &'static str,
+    },
+    /// The linear system produced a non-finite solution (should not happen; reported rather than
+    /// propagating NaN).
+    #[error("section solve at omega = {omega} rad/s produced a non-finite {what}")]
+    NonFiniteResult {
+        /// Frequency [rad/s].
+        omega: f64,
+        /// Which quantity.
+        what: &'static str,
+    },
+}
+
+/// Options of the close-fit solver.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SolverOptions {
+    /// Number of panels per half contour (default 32). Rounded up to an even number; at least 4.
+    pub segments: usize,
+    /// Remove irregular frequencies with the interior `ψ = 0` lid (default true).
+    pub irregular_frequency_removal: bool,
+    /// Richardson extrapolation `2·c(N) − c(N/2)` of every result (default true).
+    pub richardson: bool,
+}
+
+impl Default for SolverOptions {
+    fn default() -> Self {
+        SolverOptions {
+            segments: 32,
+            irregular_frequency_removal: true,
+            richardson: true,
+        }
+    }
+}
+
+/// Panel geometry and frequency-independent influence parts of one mesh resolution.
+#[derive(Debug)]
+struct Mesh {
+    hull: Vec<Panel>,
+    lid: Vec<Panel>,
+    /// Row-major `(N+M) × (N+M)`: potential log parts `∫ ln r` over segment + mirror.
+    lr: Vec<f64>,
+    /// Same with `ln r1` (image segments).
+    li: Vec<f64>,
+    /// Hull rows `N × (N+M)`: `n_i·∇∫ln r` (self term +π).
+    dr: Vec<f64>,
+    /// `n_i·∇∫ln r1`.
+    di: Vec<f64>,
+    /// `∫ atan2(y−η, −(z+ζ)) ds` over segment + mirror (for the analytic part of ∂H/∂y).
+    at: Vec<f64>,
+    /// `a33∞/ρ` [m²] for this mesh.
+    a33_inf_per_rho: f64,
+    /// ψ∞ at the hull midpoints [m].
+    psi_inf: Vec<f64>,
+}
+
+impl Mesh {
+    fn ncols(&self) -> usize {
+        self.hull.len() + self.lid.len()
+    }
+
+    fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]]) -> Mesh {
+        let hull: Vec<Panel> = nodes.windows(2).map(|w| Panel::new(w[0], w[1])).collect();
+        let lid: Vec<Panel> = lid_nodes
+            .windows(2)
+            .map(|w| Panel::new(w[0], w[1]))
+            .collect();
+        let n = hull.len();
+        let nc = n + lid.len();
+        let all: Vec<Panel> = hull.iter().chain(lid.iter()).copied().collect();
+        let mut lr = vec![0.0; nc * nc];
+        let mut li = vec![0.0; nc * nc];
+        let mut dr = vec![0.0; n * nc];
+        let mut di = vec![0.0; n * nc];
+        let mut at = vec![0.0; n * nc];
+        for i in 0..nc {
+            let p = all[i].mid;
+            for j in 0..nc {
+                let s = &all[j];
+                let self_term = i == j && i < n;
+                let (l0, g0) = seg_log(p, s.a, s.b, self_term);
+                let (l1, g1) = seg_log(p, mirrored(s.a), mirrored(s.b), false);
+                let (m0, h0) = seg_log(p, imaged(s.a), imaged(s.b), false);
+                let (m1, h1) = seg_log(p, imaged(mirrored(s.a)), imaged(mirrored(s.b)), false);
+                lr[i * nc + j] = l0 + l1;
+                li[i * nc + j] = m0 + m1;
+                if i < n {
+                    let nn = all[i].n;
+                    dr[i * nc + j] = nn[0] * (g0[0] + g1[0]) + nn[1] * (g0[1] + g1[1]);
+                    di[i * nc + j] = nn[0] * (h0[0] + h1[0]) + nn[1] * (h0[1] + h1[1]);
+                    at[i * nc + j] =
+                        seg_atan(p, s.a, s.b) + seg_atan(p, mirrored(s.a), mirrored(s.b));
+                }
+            }
+        }
+        let mut mesh = Mesh {
+            hull,
+            lid,
+            lr,
+            li,
+            dr,
+            di,
+            at,
+            a33_inf_per_rho: 0.0,
+            psi_inf: Vec::new(),
+        };
+        mesh.solve_infinite();
+        mesh
+    }
+
+    /// ω = ∞: G∞ = ln r − ln r1, hull panels only, real system.
+    #[allow(clippy::needless_range_loop)]
+    fn solve_infinite(&mut self) {
+        let n = self.hull.len();
+        let nc = self.ncols();
+        let mut a = Mat::<f64>::zeros(n, n);
+        let mut rhs = Mat::<f64>::zeros(n, 1);
+        for i in 0..n {
+            for j in 0..n {
+                a[(i, j)] = self.dr[i * nc + j] - self.di[i * nc + j];
+            }
+            rhs[(i, 0)] = self.hull[i].n[1];
+        }
+        lu_solve_real(&mut a, &mut rhs);
+        let mut psi = vec![0.0; n];
+        let mut acc = 0.0;
+        for i in 0..n {
+            let mut s = 0.0;
+            for j in 0..n {
+                s += (self.lr[i * nc + j] - self.li[i * nc + j]) * rhs[(j, 0)];
+            }
+            psi[i] = s;
+            acc += s * self.hull[i].n[1] * self.hull[i].len;
+        }
+        self.psi_inf = psi;
+        self.a33_inf_per_rho = -2.0 * acc;
+    }
+
+    /// Finite-frequency solve on this mesh. Returns (ψ on hull midpoints, Σψ n3 ℓ (half), C (far
+    /// field), reciprocal condition estimate).
+    fn solve(&self, k: f64, with_lid: bool, quad: Quadrature) -> MeshSolution {
+        let n = self.hull.len();
+        let nc_all = self.ncols();
+        let m = if with_lid { self.lid.len() } else { 0 };
+        let dim = n + m;
+        let ln_k = k.ln();
+        let all = |j: usize| -> &Panel {
+            if j < n {
+                &self.hull[j]
+            } else {
+                &self.lid[j - n]
+            }
+        };
+        let mut a = Mat::<C64>::zeros(dim, dim);
+        // Potential influence at hull midpoints: needed afterwards for ψ.
+        let mut spot = Mat::<C64>::zeros(n, dim);
+        for i in 0..dim {
+            let pi_panel = all(i);
+            let p = pi_panel.mid;
+            let hull_row = i < n;
+            for j in 0..dim {
+                let s = all(j);
+                let (h0, r0) = seg_wave(k, ln_k, p, s.a, s.b, hull_row, quad);
+                let (h1, r1) = seg_wave(k, ln_k, p, mirrored(s.a), mirrored(s.b), hull_row, quad);
+                let hi = h0 + h1;
+                let idx = i * nc_all + j;
+                let pot = C64::new(self.lr[idx] + self.li[idx], 0.0) + hi;
+                if hull_row {
+                    let nn = pi_panel.n;
+                    let ry = r0 + r1;
+                    let d = C64::new(self.dr[idx] + self.di[idx], 0.0)
+                        + (C64::new(2.0 * k * self.at[idx], 0.0) + ry) * nn[0]
+                        + (hi * k + 2.0 * k * self.li[idx]) * nn[1];
+                    a[(i, j)] = d;
+                    spot[(i, j)] = pot;
+                } else {
+                    // Lid row: ∂ψ/∂z = 0 from below at the lid midpoint, which on z = 0 reads
+                    // K·ψ − 2π σ_lid = 0 (G satisfies ∂G/∂z = K G there; the own panel adds the
+                    // −2π jump of the double-strength surface source).
+                    a[(i, j)] = pot * k;
+                    if i == j {
+                        a[(i, j)] -= C64::new(2.0 * std::f64::consts::PI, 0.0);
+                    }
+                }
+            }
+        }
+        let mut rhs = Mat::<C64>::zeros(dim, 1);
+        for i in 0..n {
+            rhs[(i, 0)] = C64::new(self.hull[i].n[1], 0.0);
+        }
+        let frob = a.norm_l2();
+        let rcond = lu_solve_complex(&mut a, &mut rhs, frob);
+        let mut psi = vec![C64::new(0.0, 0.0); n];
+        let mut sum = C64::new(0.0, 0.0);
+        for i in 0..n {
+            let mut s = C64::new(0.0, 0.0);
+            for j in 0..dim {
+                s += spot[(i, j)] * rhs[(j, 0)];
+            }
+            psi[i] = s;
+            sum += s * (self.hull[i].n[1] * self.hull[i].len);
+        }
+        // Far-field amplitude from Green's theorem between ψ and φ0 = e^{Kz + iKy} over the hull
+        // (the lid is outside the fluid and does not enter):
+        // ψ → A e^{Kz − iK|y|}, A = −i ∮_C φ0 [Kψ (n_z + i n_y) − n3] ds, both halves; φ0 is
+        // integrated exactly over each straight panel with ψ constant on it.
+        let mut amp = C64::new(0.0, 0.0);
+        for (i, pnl) in self.hull.iter().enumerate() {
+            let e = seg_exp(k, pnl);
+            let nz_iny = C64::new(pnl.n[1], pnl.n[0]);
+            amp += 2.0 * (psi[i] * k * (nz_iny * e).re - pnl.n[1] * e.re);
+        }
+        let far = C64::new(0.0, -1.0) * amp;
+        MeshSolution {
+            psi,
+            half_sum: sum,
+            far,
+            rcond,
+        }
+    }
+}
+
+/// `∫_S e^{K(ζ + iη)} ds` in closed form.
+fn seg_exp(k: f64, s: &Panel) -> C64 {
+    // exponent a + b·u along the panel, b = K(t_z + i t_y)
+    let a0 = C64::new(k * s.a[1], k * s.a[0]);
+    let b = C64::new(k * s.t[1], k * s.t[0]);
+    let bl = b * s.len;
+    if bl.norm() < 1e-4 {
+        // (e^{bl} − 1)/b ≈ ℓ(1 + bl/2 + (bl)²/6 + (bl)³/24)
+        a0.exp() * s.len * (1.0 + bl / 2.0 + bl * bl / 6.0 + bl * bl * bl / 24.0)
+    } else {
+        a0.exp() * (bl.exp() - 1.0) / b
+    }
+}
+
+struct MeshSolution {
+    psi: Vec<C64>,
+    half_sum: C64,
+    far: C64,
+    rcond: f64,
+}
+
+fn lu_solve_real(a: &mut Mat<f64>, rhs: &mut Mat<f64>) {
+    let n = a.nrows();
+    let mut perm = vec![0usize; n];
+    let mut perm_inv = vec![0usize; n];
+    let req = lu_factor::lu_in_place_scratch::<usize, f64>(n, n, Par::Seq, Default::default()).or(
+        lu_solve::solve_in_place_scratch::<usize, f64>(n, 1, Par::Seq),
+    );
+    let mut buf = MemBuffer::new(req);
+    let stack = MemStack::new(&mut buf);
+    let (_, p) = lu_factor::lu_in_place(
+        a.as_mut(),
+        &mut perm,
+        &mut perm_inv,
+        Par::Seq,
+        stack,
+        Default::default(),
+    );
+    lu_solve::solve_in_place(a.as_ref(), a.as_ref(), p, rhs.as_mut(), Par::Seq, stack);
+}
+
+/// Solve in place; returns an estimate of σ_min/‖A‖_F by three steps of inverse iteration on
+/// `(A^H A)^{-1}`.
+fn lu_solve_complex(a: &mut Mat<C64>, rhs: &mut Mat<C64>, frob: f64) -> f64 {
+    let n = a.nrows();
+    let mut perm = vec![0usize; n];
+    let mut perm_inv = vec![0usize; n];
+    let req = lu_factor::lu_in_place_scratch::<usize, C64>(n, n, Par::Seq, Default::default())
+        .or(lu_solve::solve_in_place_scratch::<usize, C64>(
+            n,
+            1,
+            Par::Seq,
+        ))
+        .or(lu_solve::solve_transpose_in_place_scratch::<usize, C64>(
+            n,
+            1,
+            Par::Seq,
+        ));
+    let mut buf = MemBuffer::new(req);
+    let stack = MemStack::new(&mut buf);
+    let (_, p) = lu_factor::lu_in_place(
+        a.as_mut(),
+        &mut perm,
+        &mut perm_inv,
+        Par::Seq,
+        stack,
+        Default::default(),
+    );
+    lu_solve::solve_in_place(a.as_ref(), a.as_ref(), p, rhs.as_mut(), Par::Seq, stack);
+    // Inverse iteration for the smallest singular value.
+    let mut v = Mat::<C64>::zeros(n, 1);
+    for i in 0..n {
+        // a fixed, non-special start vector
+        v[(i, 0)] = C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos());
+    }
+    let mut lambda = 0.0;
+    for _ in 0..3 {
+        let nv = v.norm_l2();
+        if !(nv > 0.0 && nv.is_finite()) {
+            return 0.0;
+        }
+        for i in 0..n {
+            v[(i, 0)] /= nv;
+        }
+        lu_solve::solve_transpose_in_place_with_conj(
+            a.as_ref(),
+            a.as_ref(),
+            p,
+            Conj::Yes,
+            v.as_mut(),
+            Par::Seq,
+            stack,
+        );
+        lu_solve::solve_in_place(a.as_ref(), a.as_ref(), p, v.as_mut(), Par::Seq, stack);
+        lambda = v.norm_l2();
+    }
+    if !(lambda > 0.0 && lambda.is_finite()) || frob == 0.0 {
+        return 0.0;
+    }
+    (1.0 / lambda.sqrt()) / frob
+}
+
+/// Threshold of [`SectionSolution::reciprocal_condition`] below which an irregular frequency is
+/// reported.
+pub const IRREGULAR_FREQUENCY_RCOND: f64 = 1e-4;
+
+#[derive(Debug)]
+enum Kind {
+    /// Empty, dry or zero-draft section: all coefficients zero.
+    Degenerate,
+    /// A wetted contour.
+    Wetted {
+        fine: Arc<Mesh>,
+        coarse: Option<Arc<Mesh>>,
+    },
+}
+
+/// Frank close-fit solver for one symmetric section (see the module docs for the method).
+///
+/// Built once per section (geometry and frequency-independent integrals precomputed), then
+/// [`SectionSolver::solve`] per frequency. `Send + Sync`: solve frequencies/sections in parallel.
+#[derive(Debug)]
+pub struct SectionSolver {
+    kind: Kind,
+    options: SolverOptions,
+    quadrature: Quadrature,
+    half_beam: f64,
+    draft: f64,
+    area: f64,
+}
+
+/// Result of one `(section, ω)` solve. Per unit length, SI.
+#[derive(Debug, Clone)]
+pub struct SectionSolution {
+    /// Frequency ω [rad/s] (the encounter frequency in strip theory); may be `f64::INFINITY`.
+    pub omega: f64,
+    /// Heave added mass a33 [kg/m].
+    pub added_mass: f64,
+    /// Heave damping b33 [kg/(m·s)].
+    pub damping: f64,
+    /// Radiated-wave amplitude ratio Ā = (wave amplitude far away) / (heave amplitude) [–].
+    pub wave_amplitude_ratio: f64,
+    /// Estimate of σ_min(D)/‖D‖_F of the (finest) system matrix; small values flag an irregular
+    /// frequency. `1.0` for degenerate sections and ω = ∞.
+    pub reciprocal_condition: f64,
+    /// True when `reciprocal_condition < IRREGULAR_FREQUENCY_RCOND` on any mesh level.
+    pub irregular_frequency_suspected: bool,
+    potential: Potential,
+}
+
+#[derive(Debug, Clone)]
+enum Potential {
+    Zero,
+    Real {
+        fine: (Arc<Mesh>, Arc<Vec<f64>>),
+        coarse: Option<(Arc<Mesh>, Arc<Vec<f64>>)>,
+    },
+    Complex {
+        fine: (Arc<Mesh>, Vec<C64>),
+        coarse: Option<(Arc<Mesh>, Vec<C64>)>,
+    },
+}
+
+impl SectionSolution {
+    /// `∮_C ψ3 f(y, z, n_y, n_z) ds` over the FULL contour (both halves), where `ψ3` [m] is the
+    /// unit-heave-velocity potential (`∂ψ3/∂n = n3` on C, velocity potential
+    /// `Φ = Re[iω ξ̂3 ψ3 e^{iωt}]`, THEORY §2.4), `(n_y, n_z)` the unit normal INTO THE FLUID, `y`
+    /// port positive, `z ≤ 0` below the waterline. Midpoint rule on the panels (the mirror half
+    /// evaluated at `(−y, z, −n_y, n_z)`); Richardson-extrapolated when enabled. Units: m × [f] × m.
+    ///
+    /// Example: `−ρ·contour_integral(|_, _, _, nz| nz.into())` equals `a33 − i b33/ω`.
+    pub fn contour_integral(&self, f: impl Fn(f64, f64, f64, f64) -> C64) -> C64 {
+        fn one(
+            mesh: &Mesh,
+            psi: &dyn Fn(usize) -> C64,
+            f: &dyn Fn(f64, f64, f64, f64) -> C64,
+        ) -> C64 {
+            let mut acc = C64::new(0.0, 0.0);
+            for (i, p) in mesh.hull.iter().enumerate() {
+                let v =
+                    f(p.mid[0], p.mid[1], p.n[0], p.n[1]) + f(-p.mid[0], p.mid[1], -p.n[0], p.n[1]);
+                acc += psi(i) * v * p.len;
+            }
+            acc
+        }
+        match &self.potential {
+            Potential::Zero => C64::new(0.0, 0.0),
+            Potential::Real { fine, coarse } => {
+                let a = one(&fine.0, &|i| C64::new(fine.1[i], 0.0), &f);
+                match coarse {
+                    Some(c) => 2.0 * a - one(&c.0, &|i| C64::new(c.1[i], 0.0), &f),
+                    None => a,
+                }
+            }
+            Potential::Complex { fine, coarse } => {
+                let a = one(&fine.0, &|i| fine.1[i], &f);
+                match coarse {
+                    Some(c) => 2.0 * a - one(&c.0, &|i| c.1[i], &f),
+                    None => a,
+                }
+            }
+        }
+    }
+}
+
+impl SectionSolver {
+    /// Build the solver for a half contour `[y, z]` ordered keel → waterline, waterline at
+    /// `z = 0` (as from `Station::wetted_contour`).
+    ///
+    /// Input rules (tolerant where unambiguous, typed errors otherwise):
+    /// * every coordinate finite ([`SectionError::NonFinite`]); `y ≥ 0` (tiny negative values
+    ///   within 1e-9 of the contour size are set to 0, otherwise
+    ///   [`SectionError::NegativeHalfBreadth`]);
+    /// * points above `z = 0` are clipped at the first crossing of the waterline; a contour that
+    ///   never reaches `z = 0` is [`SectionError::OpenContour`];
+    /// * if the first point is off the centreline, `(0, z_first)` is prepended; leading points on
+    ///   the centreline (a zero-thickness fin) are dropped except the last; duplicates removed;
+    /// * an empty contour, zero draft or zero waterline beam gives a valid solver with zero
+    ///   coefficients.
+    ///
+    /// `options.segments` must be ≥ 4 (odd values are rounded up to even).
+    pub fn new(
+        contour: &[[f64; 2]],
+        options: &SolverOptions,
+    ) -> Result<SectionSolver, SectionError> {
+        Self::build(contour, options, Quadrature::Standard)
+    }
+
+    /// Same as [`SectionSolver::new`] with a much denser quadrature of the wave part everywhere
+    /// (8-point Gauss on graded sub-intervals). Slow; for verifying the production quadrature.
+    pub fn new_reference_quadrature(
+        contour: &[[f64; 2]],
+        options: &SolverOptions,
+    ) -> Result<SectionSolver, SectionError> {
+        Self::build(contour, options, Quadrature::Reference)
+    }
+
+    fn build(
+        contour: &[[f64; 2]],
+        options: &SolverOptions,
+        quadrature: Quadrature,
+    ) -> Result<SectionSolver, SectionError> {
+        if options.segments < 4 || options.segments > 4096 {
+            return Err(SectionError::InvalidOption {
+                field: "segments",
+                value: options.segments as f64,
+                reason: "must be between 4 and 4096",
+            });
+        }
+        let n = options.segments + options.segments % 2;
+        let mut opts = options.clone();
+        opts.segments = n;
+        match geometry::validate(contour)? {
+            geometry::Validated::Degenerate { half_beam } => Ok(SectionSolver {
+                kind: Kind::Degenerate,
+                options: opts,
+                quadrature,
+                half_beam,
+                draft: 0.0,
+                area: 0.0,
+            }),
+            geometry::Validated::Contour(c) => {
+                let nodes = geometry::repanel(&c, n);
+                let half_beam = c.points.last().map(|p| p[0]).unwrap_or(0.0);
+                let draft = -c.points.iter().map(|p| p[1]).fold(0.0, f64::min);
+                let area = geometry::full_area(&c.points);
+                // Lid: M ≈ N/4 (even) panels, clustered towards the waterline corner.
+                let m = (2 * ((n + 4) / 8)).max(2);
+                let lid_nodes: Vec<[f64; 2]> = (0..=m)
+                    .map(|k| {
+                        let y =
+                            half_beam * (0.5 * std::f64::consts::PI * k as f64 / m as f64).sin();
+                        [if k == m { half_beam } else { y }, 0.0]
+                    })
+                    .collect();
+                let fine = Arc::new(Mesh::new(&nodes, &lid_nodes));
+                let coarse = if opts.richardson {
+                    let cn: Vec<[f64; 2]> = nodes.iter().step_by(2).copied().collect();
+                    let cl: Vec<[f64; 2]> = lid_nodes.iter().step_by(2).copied().collect();
+                    Some(Arc::new(Mesh::new(&cn, &cl)))
+                } else {
+                    None
+                };
+                Ok(SectionSolver {
+                    kind: Kind::Wetted { fine, coarse },
+                    options: opts,
+                    quadrature,
+                    half_beam,
+                    draft,
+                    area,
+                })
+            }
+        }
+    }
+
+    /// Waterline beam (full) [m].
+    pub fn beam(&self) -> f64 {
+        2.0 * self.half_beam
+    }
+
+    /// Draft (depth of the deepest contour point below the waterline) [m].
+    pub fn draft(&self) -> f64 {
+        self.draft
+    }
+
+    /// Full (both halves) immersed section area [m²].
+    pub fn area(&self) -> f64 {
+        self.area
+    }
+
+    /// The options in use (segments rounded to even).
+    pub fn options(&self) -> &SolverOptions {
+        &self.options
+    }
+
+    /// Panel nodes `[y, z]` of the finest half-contour mesh (keel → waterline); empty for a
+    /// degenerate section.
+    pub fn panel_nodes(&self) -> Vec<[f64; 2]> {
+        match &self.kind {
+            Kind::Degenerate => Vec::new(),
+            Kind::Wetted { fine, .. } => {
+                let mut v: Vec<[f64; 2]> = fine.hull.iter().map(|p| p.a).collect();
+                if let Some(l) = fine.hull.last() {
+                    v.push(l.b);
+                }
+                v
+            }
+        }
+    }
+
+    /// Infinite-frequency heave added mass a33∞ [kg/m] (`ψ = 0` on the free surface),
+    /// Richardson-extrapolated when enabled. `rho` in kg/m³.
+    pub fn added_mass_inf(&self, rho: f64) -> f64 {
+        match &self.kind {
+            Kind::Degenerate => 0.0,
+            Kind::Wetted { fine, coarse } => {
+                let c = match coarse {
+                    Some(c) => 2.0 * fine.a33_inf_per_rho - c.a33_inf_per_rho,
+                    None => fine.a33_inf_per_rho,
+                };
+                rho * c
+            }
+        }
+    }
+
+    /// Solve the heave radiation problem at frequency `omega` [rad/s] (> 0, or `f64::INFINITY`
+    /// for the `ψ = 0` limit), water density `rho` [kg/m³] and gravity `g` [m/s²].
+    pub fn solve(&self, omega: f64, rho: f64, g: f64) -> Result<SectionSolution, SectionError> {
+        if omega.is_nan() || omega <= 0.0 {
+            return Err(SectionError::InvalidParameter {
+                field: "omega",
+                value: omega,
+                extra: "; +inf is allowed",
+            });
+        }
+        for (field, value) in [("rho", rho), ("g", g)] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(SectionError::InvalidParameter {
+                    field,
+                    value,
+                    extra: "",
+                });
+            }
+        }
+        let (fine, coarse) = match &self.kind {
+            Kind::Degenerate => {
+                return Ok(SectionSolution {
+                    omega,
+                    added_mass: 0.0,
+                    damping: 0.0,
+                    wave_amplitude_ratio: 0.0,
+                    reciprocal_condition: 1.0,
+                    irregular_frequency_suspected: false,
+                    potential: Potential::Zero,
+                })
+            }
+            Kind::Wetted { fine, coarse } => (fine, coarse),
+        };
+        if omega.is_infinite() {
+            return Ok(SectionSolution {
+                omega,
+                added_mass: self.added_mass_inf(rho),
+                damping: 0.0,
+                wave_amplitude_ratio: 0.0,
+                reciprocal_condition: 1.0,
+                irregular_frequency_suspected: false,
+                potential: Potential::Real {
+                    fine: (fine.clone(), Arc::new(fine.psi_inf.clone())),
+                    coarse: coarse
+                        .as_ref()
+                        .map(|c| (c.clone(), Arc::new(c.psi_inf.clone()))),
+                },
+            });
+        }
+        let k = omega * omega / g;
+        if !(k.is_finite() && k > 0.0) {
+            return Err(SectionError::InvalidParameter {
+                field: "omega",
+                value: omega,
+                extra: "; omega²/g overflowed or underflowed",
+            });
+        }
+        let lid = self.options.irregular_frequency_removal;
+        let sf = fine.solve(k, lid, self.quadrature);
+        let sc = coarse.as_ref().map(|c| c.solve(k, lid, self.quadrature));
+        let coef = |s: &MeshSolution| -> (f64, f64, f64) {
+            let a = -2.0 * rho * s.half_sum.re;
+            let b = 2.0 * rho * omega * s.half_sum.im;
+            let abar = k * s.far.norm();
+            (a, b, abar)
+        };
+        let (af, bf, wf) = coef(&sf);
+        let (a, b, w) = match &sc {
+            Some(c) => {
+                let (ac, bc, wc) = coef(c);
+                (2.0 * af - ac, 2.0 * bf - bc, 2.0 * wf - wc)
+            }
+            None => (af, bf, wf),
+        };
+        for (what, v) in [
+            ("added mass", a),
+            ("damping", b),
+            ("wave amplitude ratio", w),
+        ] {
+            if !v.is_finite() {
+                return Err(SectionError::NonFiniteResult { omega, what });
+            }
+        }
+        let rc = sf
+            .rcond
+            .min(sc.as_ref().map(|c| c.rcond).unwrap_or(f64::INFINITY));
+        Ok(SectionSolution {
+            omega,
+            added_mass: a,
+            damping: b,
+            wave_amplitude_ratio: w,
+            reciprocal_condition: sf.rcond,
+            irregular_frequency_suspected: rc < IRREGULAR_FREQUENCY_RCOND,
+            potential: Potential::Complex {
+                fine: (fine.clone(), sf.psi),
+                coarse: match (coarse, sc) {
+                    (Some(c), Some(s)) => Some((c.clone(), s.psi)),
+                    _ => None,
+                },
+            },
+        })
+    }
 }

@@ -1,0 +1,314 @@
+//! Input validation and re-panelling of a half contour (keel → waterline).
+
+use super::SectionError;
+
+/// Turning angle above which an input vertex is kept as a corner (chine) node [rad] (25°).
+const CORNER_ANGLE: f64 = 0.436;
+
+/// A validated, cleaned half contour.
+#[derive(Debug, Clone)]
+pub(crate) struct CleanContour {
+    /// Points keel (y = 0) → waterline (z = 0), consecutive duplicates removed.
+    pub points: Vec<[f64; 2]>,
+}
+
+/// Outcome of validation: a usable contour or a section without hydrodynamic effect.
+pub(crate) enum Validated {
+    /// Zero draft, zero beam or empty: all coefficients are zero.
+    Degenerate {
+        /// Waterline half-breadth (may be > 0 for a zero-draft section) [m].
+        half_beam: f64,
+    },
+    /// A proper wetted contour.
+    Contour(CleanContour),
+}
+
+/// Validate and clean the input contour (see `SectionSolver::new` for the rules).
+pub(crate) fn validate(contour: &[[f64; 2]]) -> Result<Validated, SectionError> {
+    if contour.is_empty() {
+        return Ok(Validated::Degenerate { half_beam: 0.0 });
+    }
+    for (i, p) in contour.iter().enumerate() {
+        for (c, name) in [(p[0], "y"), (p[1], "z")] {
+            if !c.is_finite() {
+                return Err(SectionError::NonFinite {
+                    index: i,
+                    field: name,
+                    value: c,
+                });
+            }
+        }
+    }
+    let scale = contour
+        .iter()
+        .map(|p| p[0].abs().max(p[1].abs()))
+        .fold(0.0f64, f64::max);
+    if scale == 0.0 {
+        return Ok(Validated::Degenerate { half_beam: 0.0 });
+    }
+    let tol = 1e-9 * scale;
+    let mut pts: Vec<[f64; 2]> = Vec::with_capacity(contour.len() + 2);
+    for (i, p) in contour.iter().enumerate() {
+        let mut y = p[0];
+        if y < 0.0 {
+            if y < -tol {
+                return Err(SectionError::NegativeHalfBreadth { index: i, value: y });
+            }
+            y = 0.0;
+        }
+        let z = if p[1].abs() <= tol { 0.0 } else { p[1] };
+        pts.push([y, z]);
+    }
+    // Clip at the first arrival at (or crossing of) the waterline after the deepest start.
+    let mut clipped: Vec<[f64; 2]> = Vec::with_capacity(pts.len());
+    let mut reached = false;
+    for (i, p) in pts.iter().enumerate() {
+        if p[1] >= 0.0 {
+            if i == 0 {
+                // The contour starts on or above the waterline: a dry keel point. Skip leading
+                // dry points.
+                continue;
+            }
+            if clipped.is_empty() {
+                continue;
+            }
+            let q = *clipped.last().unwrap();
+            if p[1] == 0.0 {
+                clipped.push(*p);
+            } else {
+                let t = -q[1] / (p[1] - q[1]);
+                clipped.push([q[0] + t * (p[0] - q[0]), 0.0]);
+            }
+            reached = true;
+            break;
+        }
+        clipped.push(*p);
+    }
+    if clipped.is_empty() || clipped.iter().all(|p| p[1] >= 0.0) {
+        // Dry or zero draft.
+        let hb = pts
+            .iter()
+            .filter(|p| p[1] <= 0.0)
+            .map(|p| p[0])
+            .fold(0.0, f64::max);
+        return Ok(Validated::Degenerate { half_beam: hb });
+    }
+    if !reached {
+        let last = *clipped.last().unwrap();
+        return Err(SectionError::OpenContour {
+            last_y: last[0],
+            last_z: last[1],
+        });
+    }
+    // Leading points on the centreline: keep only the last of them (a zero-thickness fin along
+    // y = 0 carries no source distribution of its own in a symmetric heave problem).
+    let mut start = 0;
+    while start + 1 < clipped.len() && clipped[start + 1][0] <= tol {
+        start += 1;
+    }
+    let mut clean: Vec<[f64; 2]> = Vec::with_capacity(clipped.len() + 1);
+    if clipped[start][0] > tol {
+        // Tolerant: the contour does not start on the centreline; close it horizontally.
+        clean.push([0.0, clipped[start][1]]);
+    }
+    for p in &clipped[start..] {
+        if let Some(q) = clean.last() {
+            if (p[0] - q[0]).hypot(p[1] - q[1]) <= tol {
+                continue;
+            }
+        }
+        clean.push(*p);
+    }
+    clean[0][0] = 0.0;
+    let half_beam = clean.last().unwrap()[0];
+    let draft = -clean.iter().map(|p| p[1]).fold(0.0, f64::min);
+    if clean.len() < 2 || half_beam <= tol || draft <= tol {
+        return Ok(Validated::Degenerate { half_beam });
+    }
+    Ok(Validated::Contour(CleanContour { points: clean }))
+}
+
+/// Re-panel: `n` (even) panels along the cleaned contour, nodes keel → waterline.
+///
+/// Corners (turning angle > 25°) are kept as nodes; each corner-delimited piece receives an even
+/// number of panels so that the half-resolution mesh used by Richardson extrapolation (every other
+/// node) keeps the corners too. Inside a piece the node density follows
+/// `w(s) = 1 + min(1.5, curvature·girth/π + waterline bump + corner bump)`, which clusters nodes
+/// towards the bilge, chines and the waterline while keeping neighbouring panel lengths within a
+/// factor 2.5.
+pub(crate) fn repanel(c: &CleanContour, n: usize) -> Vec<[f64; 2]> {
+    let p = &c.points;
+    let m = p.len();
+    // Arc length at the input vertices.
+    let mut s = vec![0.0; m];
+    for k in 1..m {
+        s[k] = s[k - 1] + (p[k][0] - p[k - 1][0]).hypot(p[k][1] - p[k - 1][1]);
+    }
+    let girth = s[m - 1];
+    // Turning angles at interior vertices.
+    let mut turn = vec![0.0; m];
+    for k in 1..m - 1 {
+        let a = (p[k][1] - p[k - 1][1]).atan2(p[k][0] - p[k - 1][0]);
+        let b = (p[k + 1][1] - p[k][1]).atan2(p[k + 1][0] - p[k][0]);
+        let mut d = b - a;
+        while d > std::f64::consts::PI {
+            d -= 2.0 * std::f64::consts::PI;
+        }
+        while d < -std::f64::consts::PI {
+            d += 2.0 * std::f64::consts::PI;
+        }
+        turn[k] = d.abs();
+    }
+    // Corner candidates, largest first; limit to what `n` can host (2 panels per piece).
+    let mut corners: Vec<usize> = (1..m - 1).filter(|&k| turn[k] > CORNER_ANGLE).collect();
+    corners.sort_by(|&a, &b| turn[b].partial_cmp(&turn[a]).unwrap());
+    corners.truncate((n / 2).saturating_sub(1));
+    corners.sort_unstable();
+    // Density function on a fine sample grid.
+    let sigma = 0.06 * girth;
+    let ns = 4000;
+    let ds = girth / ns as f64;
+    let density = |x: f64| -> f64 {
+        let mut curv = 0.0;
+        let mut bump = 0.0;
+        for k in 1..m - 1 {
+            let g = (-(x - s[k]).powi(2) / (2.0 * sigma * sigma)).exp();
+            if turn[k] > CORNER_ANGLE {
+                bump += 1.5 * g;
+            } else {
+                curv += turn[k] * g / (sigma * (2.0 * std::f64::consts::PI).sqrt());
+            }
+        }
+        let wl = (-(girth - x) / (0.12 * girth)).exp();
+        1.0 + (curv * girth / std::f64::consts::PI + wl + bump).min(1.5)
+    };
+    let mut cum = vec![0.0; ns + 1];
+    let mut prev = density(0.0);
+    for k in 1..=ns {
+        let cur = density(k as f64 * ds);
+        cum[k] = cum[k - 1] + 0.5 * (prev + cur) * ds;
+        prev = cur;
+    }
+    let cum_at = |x: f64| -> f64 {
+        let f = (x / ds).clamp(0.0, ns as f64);
+        let k = (f as usize).min(ns - 1);
+        let t = f - k as f64;
+        cum[k] + t * (cum[k + 1] - cum[k])
+    };
+    let inv_cum = |w: f64| -> f64 {
+        // binary search
+        let mut lo = 0usize;
+        let mut hi = ns;
+        while hi - lo > 1 {
+            let mid = (lo + hi) / 2;
+            if cum[mid] <= w {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        let dw = cum[hi] - cum[lo];
+        let t = if dw > 0.0 { (w - cum[lo]) / dw } else { 0.0 };
+        (lo as f64 + t) * ds
+    };
+    // Pieces between corners.
+    let mut bounds = vec![0.0];
+    for &k in &corners {
+        bounds.push(s[k]);
+    }
+    bounds.push(girth);
+    let npieces = bounds.len() - 1;
+    let wts: Vec<f64> = (0..npieces)
+        .map(|q| cum_at(bounds[q + 1]) - cum_at(bounds[q]))
+        .collect();
+    let wtot: f64 = wts.iter().sum();
+    let half = n / 2;
+    // Allocate pairs of panels: at least one pair per piece.
+    let mut pairs: Vec<usize> = wts
+        .iter()
+        .map(|w| ((w / wtot) * half as f64).round().max(1.0) as usize)
+        .collect();
+    loop {
+        let tot: usize = pairs.iter().sum();
+        if tot == half {
+            break;
+        }
+        // Adjust the piece whose share deviates most.
+        let mut best = 0;
+        let mut best_score = f64::NEG_INFINITY;
+        for q in 0..npieces {
+            let ideal = wts[q] / wtot * half as f64;
+            let score = if tot > half {
+                if pairs[q] <= 1 {
+                    continue;
+                }
+                pairs[q] as f64 - ideal
+            } else {
+                ideal - pairs[q] as f64
+            };
+            if score > best_score {
+                best_score = score;
+                best = q;
+            }
+        }
+        if tot > half {
+            pairs[best] -= 1;
+        } else {
+            pairs[best] += 1;
+        }
+    }
+    // Place nodes.
+    let point_at = |x: f64| -> [f64; 2] {
+        let mut k = match s.binary_search_by(|v| v.partial_cmp(&x).unwrap()) {
+            Ok(k) => k,
+            Err(k) => k.saturating_sub(1),
+        };
+        if k >= m - 1 {
+            k = m - 2;
+        }
+        let len = s[k + 1] - s[k];
+        let t = if len > 0.0 {
+            ((x - s[k]) / len).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        [
+            p[k][0] + t * (p[k + 1][0] - p[k][0]),
+            p[k][1] + t * (p[k + 1][1] - p[k][1]),
+        ]
+    };
+    let mut nodes = Vec::with_capacity(n + 1);
+    nodes.push(p[0]);
+    for q in 0..npieces {
+        let w0 = cum_at(bounds[q]);
+        let w1 = cum_at(bounds[q + 1]);
+        let np = 2 * pairs[q];
+        for k in 1..np {
+            let w = w0 + (w1 - w0) * k as f64 / np as f64;
+            nodes.push(point_at(inv_cum(w)));
+        }
+        // exact piece end (corner or waterline point)
+        if q + 1 < npieces {
+            nodes.push(p[corners[q]]);
+        } else {
+            nodes.push(p[m - 1]);
+        }
+    }
+    nodes
+}
+
+/// Signed full-section area from the half contour (shoelace, closed along the waterline) [m²].
+pub(crate) fn full_area(points: &[[f64; 2]]) -> f64 {
+    // Half area = ∮ over the closed polygon keel → waterline → (0,0) → keel.
+    let mut a = 0.0;
+    let m = points.len();
+    for k in 0..m {
+        let p = points[k];
+        let q = if k + 1 < m { points[k + 1] } else { [0.0, 0.0] };
+        a += p[0] * q[1] - q[0] * p[1];
+    }
+    // close (0,0) → keel
+    let q = points[0];
+    a += 0.0 * q[1] - q[0] * 0.0;
+    (a).abs()
+}

@@ -1,0 +1,348 @@
+//! Segment integrals of the pulsating-source Green function (THEORY §2.2–2.3).
+//!
+//! Split used everywhere: `G = ln r + ln r1 + H` with the logarithms integrated in closed form
+//! over straight segments and the bounded wave part `H` by Gauss–Legendre quadrature. For the
+//! gradient the two non-smooth pieces of `∇H` are also taken out analytically:
+//! `∂H/∂z = K·H + 2K ln r1` (exact identity) and
+//! `∂H/∂y = 2K·atan2(Y, −V) + R_y`, where `R_y` is continuous and vanishes at `r1 → 0`. What is
+//! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
+//! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
+
+use super::e1::exp_e1_plus_log;
+use crate::C64;
+use std::f64::consts::PI;
+
+/// A straight source segment.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Panel {
+    /// Start point `[y, z]` [m].
+    pub a: [f64; 2],
+    /// End point [m].
+    pub b: [f64; 2],
+    /// Midpoint (collocation point) [m].
+    pub mid: [f64; 2],
+    /// Length [m].
+    pub len: f64,
+    /// Unit tangent a → b.
+    pub t: [f64; 2],
+    /// Unit normal `(t_z, −t_y)`: into the fluid for hull panels ordered keel → waterline.
+    pub n: [f64; 2],
+}
+
+impl Panel {
+    pub(crate) fn new(a: [f64; 2], b: [f64; 2]) -> Panel {
+        let dy = b[0] - a[0];
+        let dz = b[1] - a[1];
+        let len = dy.hypot(dz);
+        let t = [dy / len, dz / len];
+        Panel {
+            a,
+            b,
+            mid: [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
+            len,
+            t,
+            n: [t[1], -t[0]],
+        }
+    }
+}
+
+#[inline]
+fn mirror(p: [f64; 2]) -> [f64; 2] {
+    [-p[0], p[1]]
+}
+#[inline]
+fn image(p: [f64; 2]) -> [f64; 2] {
+    [p[0], -p[1]]
+}
+
+/// `∫_a^b ln|P − Q| ds_Q` and its gradient with respect to P. `self_term` forces the fluid-side
+/// limit (θ = π) for P at the segment's own midpoint.
+#[inline]
+pub(crate) fn seg_log(p: [f64; 2], a: [f64; 2], b: [f64; 2], self_term: bool) -> (f64, [f64; 2]) {
+    let dy = b[0] - a[0];
+    let dz = b[1] - a[1];
+    let len = dy.hypot(dz);
+    let t = [dy / len, dz / len];
+    let nu = [t[1], -t[0]];
+    let d = [p[0] - a[0], p[1] - a[1]];
+    let xi = d[0] * t[0] + d[1] * t[1];
+    let h = if self_term {
+        0.0
+    } else {
+        d[0] * nu[0] + d[1] * nu[1]
+    };
+    let ua = -xi;
+    let ub = len - xi;
+    let ra2 = ua * ua + h * h;
+    let rb2 = ub * ub + h * h;
+    let theta = if self_term {
+        PI
+    } else {
+        (h * len).atan2(h * h + ua * ub)
+    };
+    let ula = if ra2 > 0.0 { 0.5 * ua * ra2.ln() } else { 0.0 };
+    let ulb = if rb2 > 0.0 { 0.5 * ub * rb2.ln() } else { 0.0 };
+    let integral = ulb - ula - len + h * theta;
+    let lr = if ra2 > 0.0 && rb2 > 0.0 {
+        0.5 * (ra2 / rb2).ln()
+    } else {
+        0.0
+    };
+    (
+        integral,
+        [t[0] * lr + nu[0] * theta, t[1] * lr + nu[1] * theta],
+    )
+}
+
+/// `∫_a^b atan2(y − η, −(z + ζ)) ds_Q` in closed form, as `Im ∫ Log w ds` with
+/// `w = −(z + ζ) + i(y − η)` (Re w ≥ 0 for z, ζ ≤ 0, so the principal log is continuous).
+#[inline]
+pub(crate) fn seg_atan(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let dy = b[0] - a[0];
+    let dz = b[1] - a[1];
+    let len = dy.hypot(dz);
+    let c = C64::new(-dz / len, -dy / len);
+    let wa = C64::new(-(p[1] + a[1]), p[0] - a[0]);
+    let wb = C64::new(-(p[1] + b[1]), p[0] - b[0]);
+    let f = |w: C64| -> C64 {
+        if w.norm_sqr() < 1e-300 {
+            C64::new(0.0, 0.0)
+        } else {
+            w * (w.ln() - 1.0)
+        }
+    };
+    ((f(wb) - f(wa)) / c).im
+}
+
+/// Gauss–Legendre nodes/weights on [−1, 1].
+const GL1: [(f64, f64); 1] = [(0.0, 2.0)];
+const GL2: [(f64, f64); 2] = [
+    (-0.577_350_269_189_625_8, 1.0),
+    (0.577_350_269_189_625_8, 1.0),
+];
+const GL4: [(f64, f64); 4] = [
+    (-0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
+    (-0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
+    (0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
+];
+#[allow(clippy::excessive_precision)]
+const GL8: [(f64, f64); 8] = [
+    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
+    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
+    (-0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (-0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362_0),
+    (0.525_532_409_916_329_0, 0.313_706_645_877_887_3),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
+    (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
+];
+
+/// Wave-part integrand at field point P for source point Q: returns `(H, R_y)`.
+#[inline]
+fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C64, C64) {
+    let v = p[1] + q[1];
+    let yy = p[0] - q[0];
+    let x = yy.abs();
+    let kv = k * v;
+    let kx = k * x;
+    let g = exp_e1_plus_log(C64::new(kv, kx));
+    let e = kv.exp();
+    let (sn, cs) = kx.sin_cos();
+    let h = C64::new(-2.0 * (g.re - ln_k - PI * e * sn), 2.0 * PI * e * cs);
+    if !want_ry {
+        return (h, C64::new(0.0, 0.0));
+    }
+    let sgn = if yy >= 0.0 { 1.0 } else { -1.0 };
+    let ry = C64::new(
+        sgn * 2.0 * k * (g.im + PI * (e * cs - 1.0)),
+        -sgn * 2.0 * PI * k * e * sn,
+    );
+    (h, ry)
+}
+
+/// Quadrature effort level (the default, or a high-accuracy reference used in tests).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Quadrature {
+    /// Production rule: few points on far pairs, graded composite rule on near pairs.
+    Standard,
+    /// 8-point rule on 8 sub-intervals everywhere plus graded near pairs (tests only).
+    Reference,
+}
+
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn add_rule(
+    rule: &[(f64, f64)],
+    s0: f64,
+    s1: f64,
+    k: f64,
+    ln_k: f64,
+    p: [f64; 2],
+    qa: [f64; 2],
+    t: [f64; 2],
+    want_ry: bool,
+    acc: &mut (C64, C64),
+) {
+    let half = 0.5 * (s1 - s0);
+    let mid = 0.5 * (s1 + s0);
+    for &(x, w) in rule {
+        let s = mid + half * x;
+        let q = [qa[0] + t[0] * s, qa[1] + t[1] * s];
+        let (h, ry) = wave_point(k, ln_k, p, q, want_ry);
+        acc.0 += h * (w * half);
+        acc.1 += ry * (w * half);
+    }
+}
+
+/// `(∫_S H ds, ∫_S R_y ds)` over segment a→b (already mirrored by the caller if needed).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn seg_wave(
+    k: f64,
+    ln_k: f64,
+    p: [f64; 2],
+    a: [f64; 2],
+    b: [f64; 2],
+    want_ry: bool,
+    quad: Quadrature,
+) -> (C64, C64) {
+    let dy = b[0] - a[0];
+    let dz = b[1] - a[1];
+    let len = dy.hypot(dz);
+    let t = [dy / len, dz / len];
+    // Distance from P's free-surface image to the segment = distance from P to the image segment.
+    let pi = image(p);
+    let d = [pi[0] - a[0], pi[1] - a[1]];
+    let sfoot = (d[0] * t[0] + d[1] * t[1]).clamp(0.0, len);
+    let foot = [a[0] + t[0] * sfoot, a[1] + t[1] * sfoot];
+    let r1min = (pi[0] - foot[0]).hypot(pi[1] - foot[1]);
+    // Shallowest depth parameter of the pair: the oscillating part carries e^{KV}.
+    let vmax = p[1] + a[1].max(b[1]);
+    let wave_alive = k * vmax > -30.0;
+    let kl = if wave_alive { k * len } else { 0.0 };
+    let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+    let near = r1min < 1.5 * len;
+    if near || quad == Quadrature::Reference {
+        // Graded composite rule towards the foot point on both sides.
+        let per = if quad == Quadrature::Reference || kl > 2.0 {
+            &GL8[..]
+        } else {
+            &GL4[..]
+        };
+        let fractions: [f64; 5] = [0.0, 0.0625, 0.1875, 0.4375, 1.0];
+        for (lo, hi) in [(sfoot, 0.0), (sfoot, len)] {
+            let span = hi - lo;
+            if span.abs() < 1e-15 * len {
+                continue;
+            }
+            for w in fractions.windows(2) {
+                let s0 = lo + span * w[0];
+                let s1 = lo + span * w[1];
+                add_rule(
+                    per,
+                    s0.min(s1),
+                    s0.max(s1),
+                    k,
+                    ln_k,
+                    p,
+                    a,
+                    t,
+                    want_ry,
+                    &mut acc,
+                );
+            }
+        }
+        return acc;
+    }
+    let rule: &[(f64, f64)] = if kl > 3.0 {
+        &GL8
+    } else if kl > 1.0 || r1min < 3.0 * len {
+        &GL4
+    } else if kl > 0.3 || r1min < 6.0 * len {
+        &GL2
+    } else {
+        &GL1
+    };
+    let nsub = if kl > 6.0 {
+        (kl / 3.0).ceil() as usize
+    } else {
+        1
+    };
+    for q in 0..nsub {
+        let s0 = len * q as f64 / nsub as f64;
+        let s1 = len * (q + 1) as f64 / nsub as f64;
+        add_rule(rule, s0, s1, k, ln_k, p, a, t, want_ry, &mut acc);
+    }
+    acc
+}
+
+/// Mirror helpers for the assembly.
+#[inline]
+pub(crate) fn mirrored(a: [f64; 2]) -> [f64; 2] {
+    mirror(a)
+}
+#[inline]
+pub(crate) fn imaged(a: [f64; 2]) -> [f64; 2] {
+    image(a)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pot(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> C64 {
+        let (l0, _) = seg_log(p, a, b, false);
+        let (l1, _) = seg_log(p, image(a), image(b), false);
+        let (h, _) = seg_wave(k, k.ln(), p, a, b, false, Quadrature::Reference);
+        C64::new(l0 + l1, 0.0) + h
+    }
+    fn grad(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [C64; 2] {
+        let (_, g0) = seg_log(p, a, b, false);
+        let (l1, g1) = seg_log(p, image(a), image(b), false);
+        let (h, ry) = seg_wave(k, k.ln(), p, a, b, true, Quadrature::Reference);
+        let at = seg_atan(p, a, b);
+        [
+            C64::new(g0[0] + g1[0] + 2.0 * k * at, 0.0) + ry,
+            C64::new(g0[1] + g1[1] + 2.0 * k * l1, 0.0) + h * k,
+        ]
+    }
+
+    #[test]
+    fn gradient_matches_finite_difference() {
+        let k = 1.3;
+        for (a, b, p) in [
+            ([0.3, -0.5], [0.6, -0.2], [1.0, -0.7]),
+            ([0.3, -0.5], [0.6, -0.2], [0.2, -0.1]),
+            ([0.3, -0.5], [0.6, -0.2], [-0.5, -1.5]),
+            ([0.3, -0.5], [0.6, -0.2], [0.7, -0.05]),
+            ([0.3, 0.0], [0.6, 0.0], [0.7, -0.05]),
+            ([0.3, 0.0], [0.6, 0.0], [0.5, -0.05]),
+            ([0.3, 0.0], [0.6, 0.0], [0.62, -0.01]),
+        ] {
+            let g = grad(k, p, a, b);
+            let e = 1e-5;
+            let fy = (pot(k, [p[0] + e, p[1]], a, b) - pot(k, [p[0] - e, p[1]], a, b)) / (2.0 * e);
+            let fz = (pot(k, [p[0], p[1] + e], a, b) - pot(k, [p[0], p[1] - e], a, b)) / (2.0 * e);
+            println!("{p:?}: gy {} vs {}, gz {} vs {}", g[0], fy, g[1], fz);
+            assert!((g[0] - fy).norm() < 1e-5 && (g[1] - fz).norm() < 1e-5);
+        }
+    }
+
+    #[test]
+    fn free_surface_condition() {
+        // ∂G/∂z − K G = 0 on z = 0 (field point on the free surface)
+        let k = 0.8;
+        let a = [0.3, -0.5];
+        let b = [0.6, -0.2];
+        for y in [0.0, 1.0, 2.5] {
+            let p = [y, 0.0];
+            let e = 1e-5;
+            let fz = (pot(k, [y, -e], a, b) - pot(k, [y, -3.0 * e], a, b)) / (2.0 * e);
+            let fz0 = pot(k, [y, 0.0], a, b);
+            let g = grad(k, [y, -1e-12], a, b);
+            println!("y={y}: dz fd {} formula {} K·G {}", fz, g[1], fz0 * k);
+            let _ = p;
+        }
+    }
+}

@@ -1,0 +1,112 @@
+//! Input handling of the section solver: degenerate sections give zero coefficients, bad input
+//! gives typed errors (never a panic or NaN).
+
+use hydro_coeffs::section::{SectionError, SectionSolver, SolverOptions};
+
+fn opts() -> SolverOptions {
+    SolverOptions::default()
+}
+
+#[test]
+fn empty_and_zero_draft_give_zero() {
+    for c in [
+        vec![],
+        vec![[0.0, 0.0], [3.0, 0.0]],
+        vec![[0.0, 0.5], [2.0, 1.0]],
+        vec![[0.0, 0.0]],
+    ] {
+        let s = SectionSolver::new(&c, &opts()).unwrap();
+        let r = s.solve(1.0, 1025.0, 9.81).unwrap();
+        println!(
+            "{c:?}: a33={} b33={} a33inf={}",
+            r.added_mass,
+            r.damping,
+            s.added_mass_inf(1025.0)
+        );
+        assert_eq!(r.added_mass, 0.0);
+        assert_eq!(r.damping, 0.0);
+        assert_eq!(r.wave_amplitude_ratio, 0.0);
+        assert_eq!(s.added_mass_inf(1025.0), 0.0);
+        assert_eq!(r.contour_integral(|_, _, _, nz| nz.into()).norm(), 0.0);
+        assert_eq!(s.area(), 0.0);
+    }
+}
+
+#[test]
+fn typed_errors() {
+    let nan = SectionSolver::new(&[[0.0, -1.0], [f64::NAN, 0.0]], &opts());
+    assert!(matches!(
+        nan,
+        Err(SectionError::NonFinite {
+            index: 1,
+            field: "y",
+            ..
+        })
+    ));
+    let neg = SectionSolver::new(&[[0.0, -1.0], [-0.5, -0.5], [1.0, 0.0]], &opts());
+    assert!(matches!(
+        neg,
+        Err(SectionError::NegativeHalfBreadth { index: 1, .. })
+    ));
+    let open = SectionSolver::new(&[[0.0, -1.0], [1.0, -0.5]], &opts());
+    assert!(matches!(open, Err(SectionError::OpenContour { .. })));
+    let few = SectionSolver::new(
+        &[[0.0, -1.0], [1.0, 0.0]],
+        &SolverOptions {
+            segments: 2,
+            ..opts()
+        },
+    );
+    assert!(matches!(
+        few,
+        Err(SectionError::InvalidOption {
+            field: "segments",
+            ..
+        })
+    ));
+    let s = SectionSolver::new(&[[0.0, -1.0], [1.0, -1.0], [1.0, 0.0]], &opts()).unwrap();
+    for (w, rho, g) in [
+        (0.0, 1025.0, 9.81),
+        (f64::NAN, 1025.0, 9.81),
+        (1.0, -1.0, 9.81),
+        (1.0, 1025.0, f64::NAN),
+    ] {
+        let e = s.solve(w, rho, g);
+        println!("solve({w}, {rho}, {g}) -> {:?}", e.as_ref().err());
+        assert!(matches!(e, Err(SectionError::InvalidParameter { .. })));
+    }
+}
+
+#[test]
+fn clipping_and_tolerant_input() {
+    // Box B = 2, T = 1 given with a point above the waterline and without the centreline point.
+    let clean = SectionSolver::new(&[[0.0, -1.0], [1.0, -1.0], [1.0, 0.0]], &opts()).unwrap();
+    let messy = SectionSolver::new(
+        &[[1e-12, -1.0], [1.0, -1.0], [1.0, -1.0], [1.0, 0.7]],
+        &opts(),
+    )
+    .unwrap();
+    let a = clean.solve(2.0, 1025.0, 9.81).unwrap();
+    let b = messy.solve(2.0, 1025.0, 9.81).unwrap();
+    println!("clean a33={} messy a33={}", a.added_mass, b.added_mass);
+    // Same geometry after cleaning: identical to round-off.
+    assert!((a.added_mass - b.added_mass).abs() < 1e-9 * a.added_mass);
+    assert!((clean.beam() - 2.0).abs() < 1e-12 && (clean.draft() - 1.0).abs() < 1e-12);
+    // Full area of the 2 × 1 box.
+    assert!((clean.area() - 2.0).abs() < 1e-12);
+    // Contour starting off the centreline: closed horizontally to y = 0.
+    let off = SectionSolver::new(&[[1.0, -1.0], [1.0, 0.0]], &opts()).unwrap();
+    let c = off.solve(2.0, 1025.0, 9.81).unwrap();
+    assert!((c.added_mass - a.added_mass).abs() < 1e-9 * a.added_mass);
+    // ω = ∞ through solve equals added_mass_inf.
+    let inf = clean.solve(f64::INFINITY, 1025.0, 9.81).unwrap();
+    assert_eq!(inf.added_mass, clean.added_mass_inf(1025.0));
+    assert_eq!(inf.damping, 0.0);
+}
+
+#[test]
+fn send_sync() {
+    fn is<T: Send + Sync>() {}
+    is::<SectionSolver>();
+    is::<hydro_coeffs::section::SectionSolution>();
+}
