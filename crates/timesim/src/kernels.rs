@@ -352,7 +352,7 @@ struct Segment {
 fn sinc(x: f64) -> f64 {
     if x.abs() < 0.1 {
         let x2 = x * x;
-        1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0))
+        1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0)))
     } else {
         x.sin() / x
     }
@@ -872,4 +872,57 @@ fn transforms(segments: &[Segment], dt: f64, samples: usize) -> Vec<[f64; 4]> {
         *a = a.map(|v| v * (2.0 / PI));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn series_and_closed_forms_agree_at_the_switch() {
+        // Both branches at x = 0.1 ± ε must agree to round-off of the closed form (~1e-15/x²).
+        for x in [0.0999999, 0.1, 0.1000001] {
+            let (s, c) = f64::sin_cos(x);
+            let sc = s / x;
+            let j1 = (s / x - c) / x;
+            assert!((sinc(x) - sc).abs() < 1e-14, "sinc {x}");
+            assert!((bessel_j1(x) - j1).abs() < 1e-13, "j1 {x}");
+        }
+    }
+
+    #[test]
+    fn segment_transform_matches_fine_quadrature() {
+        // One linear segment f = 2 + 3(ω − 1) on [0.5, 1.5]: exact Filon formula against composite
+        // Simpson with 20,000 panels (error ~1e-13 for these t) — an independent check.
+        let seg = Segment {
+            mid: 1.0,
+            half: 0.5,
+            mean: [2.0, 0.0, 0.0, 2.0],
+            slope_half: [1.5, 0.0, 0.0, 1.5],
+        };
+        let dt = 0.37;
+        let out = transforms(&[seg], dt, 200);
+        for (j, o) in out.iter().enumerate() {
+            let t = j as f64 * dt;
+            let n = 20_000;
+            let h = 1.0 / n as f64;
+            let (mut c, mut s) = (0.0, 0.0);
+            for i in 0..=n {
+                let w = 0.5 + i as f64 * h;
+                let f = 2.0 + 3.0 * (w - 1.0);
+                let wt = if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                };
+                c += wt * f * (w * t).cos();
+                s += wt * f * (w * t).sin();
+            }
+            let (c, s) = (c * h / 3.0 * 2.0 / PI, s * h / 3.0 * 2.0 / PI);
+            assert!((o[0] - c).abs() < 1e-10, "cos t = {t}: {} vs {c}", o[0]);
+            assert!((o[3] - s).abs() < 1e-10, "sin t = {t}: {} vs {s}", o[3]);
+        }
+    }
 }
