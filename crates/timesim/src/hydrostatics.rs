@@ -240,6 +240,8 @@ pub enum LongitudinalRule {
     Trapezoid,
     /// Composite Simpson rule on uneven spacing (exact for quadratics); with an odd number of
     /// intervals the last interval gets the three-point correction (exact for quadratics too).
+    /// These are the weights of `hydro_coeffs::hull::simpson_uneven`, the rule of
+    /// `Hull::hydrostatics` and hence of `StripModel::restoring`.
     #[default]
     Simpson,
 }
@@ -249,45 +251,22 @@ pub enum LongitudinalRule {
 /// Returns an empty vector for fewer than two nodes. With two nodes both rules reduce to the trapezoid.
 pub fn quadrature_weights(xs: &[f64], rule: LongitudinalRule) -> Vec<f64> {
     let n = xs.len();
-    let mut w = vec![0.0; n];
     if n < 2 {
         return Vec::new();
     }
-    let h = |i: usize| xs[i + 1] - xs[i];
     match rule {
         LongitudinalRule::Trapezoid => {
+            let mut w = vec![0.0; n];
             for i in 0..n - 1 {
-                w[i] += 0.5 * h(i);
-                w[i + 1] += 0.5 * h(i);
+                let h = xs[i + 1] - xs[i];
+                w[i] += 0.5 * h;
+                w[i + 1] += 0.5 * h;
             }
+            w
         }
-        LongitudinalRule::Simpson => {
-            if n == 2 {
-                w[0] = 0.5 * h(0);
-                w[1] = 0.5 * h(0);
-                return w;
-            }
-            let intervals = n - 1;
-            let pairs = intervals / 2;
-            for p in 0..pairs {
-                let i = 2 * p;
-                let (h0, h1) = (h(i), h(i + 1));
-                let s = h0 + h1;
-                w[i] += s / 6.0 * (2.0 - h1 / h0);
-                w[i + 1] += s * s * s / (6.0 * h0 * h1);
-                w[i + 2] += s / 6.0 * (2.0 - h0 / h1);
-            }
-            if intervals % 2 == 1 {
-                // Last interval [x_{n-2}, x_{n-1}] integrated with the quadratic through the last three nodes.
-                let h1 = h(n - 2);
-                let h0 = h(n - 3);
-                w[n - 1] += (2.0 * h1 * h1 + 3.0 * h0 * h1) / (6.0 * (h0 + h1));
-                w[n - 2] += (h1 * h1 + 3.0 * h0 * h1) / (6.0 * h0);
-                w[n - 3] -= h1 * h1 * h1 / (6.0 * h0 * (h0 + h1));
-            }
-        }
+        // The hull module's rule, so that C equals `Hull::hydrostatics` to round-off.
+        LongitudinalRule::Simpson => hydro_coeffs::hull::simpson_weights(xs),
     }
-    w
 }
 
 /// Options of [`WettedSurface::with_options`].
