@@ -258,3 +258,40 @@ fn restrained_flared_hull_in_a_long_wave_shows_the_second_order_signs() {
         assert!(nl_b > 0.0 && nl_p < 0.0);
     }
 }
+
+#[test]
+fn moving_flared_hull_nonlinear_parts_match_theory_formulas() {
+    // THEORY §7.3: with a_s = a0 + b z* + ½ b' z*² (straight flare), P's nonlinear part is
+    // ρg b'(z*²/2 − ζ z*) and B's ρg b' z*²/2, z* = ζ − w. Heaving hull in a uniform elevation.
+    let (_hull, ws) = flared();
+    let c33 = ws.linear_restoring()[(0, 0)];
+    let s0 = ws.static_force();
+    let bp = 4.0 / 3.0 * S * L; // ∫ b' dx, closed form
+    let mut worst: f64 = 0.0;
+    for &zeta in &[-1.5, -0.4, 0.0, 0.7, 2.0] {
+        for &x3 in &[-1.0, -0.3, 0.5, 1.2] {
+            let zs = zeta - x3;
+            let p = ws.restoring_force(
+                x3,
+                0.0,
+                &UniformElevation(zeta),
+                0.0,
+                PressureVariant::Paper,
+            );
+            let b = ws.restoring_force(
+                x3,
+                0.0,
+                &UniformElevation(zeta),
+                0.0,
+                PressureVariant::Buoyancy,
+            );
+            let p_theory = -c33 * x3 + RHO * G * bp * (zs * zs / 2.0 - zeta * zs);
+            let b_theory = c33 * zs + RHO * G * bp * zs * zs / 2.0;
+            worst = worst.max(((p.heave - s0[0]) - p_theory).abs() / c33);
+            worst = worst.max(((b.heave - s0[0]) - b_theory).abs() / c33);
+        }
+    }
+    println!("moving flared hull: max |F − theory| / C33·1m over ζ ∈ [−1.5, 2], x3 ∈ [−1, 1.2] = {worst:.1e}");
+    // Exact polynomial identities; Simpson exact for the quadratic b(x), b'(x): round-off.
+    assert!(worst < 1e-9);
+}
