@@ -1,15 +1,103 @@
 //! Salvesen–Tuck–Faltinsen strip theory with forward speed: heave/pitch coefficients (THEORY §3).
 //!
-//! OWNER: strip helper.
+//! The hull is cut into its stations. Every station with an immersed part at the design draft gets
+//! one 2-D Frank close-fit solver ([`SectionSolver`]) built once, in [`StripModel::new`]. At each
+//! encounter frequency every section is solved exactly once and the sectional added mass `a33` and
+//! damping `b33` are integrated over the length (composite Simpson rule on the, possibly uneven,
+//! station spacing, the same rule as the hull's hydrostatics) into the zero-speed moments
+//! `A^(m) = ∫ x^m a33 dx`, `B^(m) = ∫ x^m b33 dx` (m = 0, 1, 2), with `x` measured from the
+//! reference origin O on the still waterline above the LCG (`x = x_station − LCG`).
+//!
+//! The speed-dependent ship coefficients follow the STF table (THEORY §3), `ω` = encounter
+//! frequency ω_e, `U` = forward speed:
+//!
+//! | | added mass | damping |
+//! |---|---|---|
+//! | 33 | `A^(0)` | `B^(0)` |
+//! | 35 | `−A^(1) − U/ω²·B^(0)` | `−B^(1) + U·A^(0)` |
+//! | 53 | `−A^(1) + U/ω²·B^(0)` | `−B^(1) − U·A^(0)` |
+//! | 55 | `A^(2) + U²/ω²·A^(0)` | `B^(2) + U²/ω²·B^(0)` |
+//!
+//! The transom (end) terms of the aftmost station `x_A` are added when
+//! [`StripOptions::end_terms`] is set (off by default; THEORY §3 second table).
+//!
+//! Matrix index order everywhere: 0 = heave (mode 3, m, positive up), 1 = pitch (mode 5, rad,
+//! positive **bow down**). `A[(0, 1)]` is `A35` (heave force per pitch acceleration).
 
+use crate::hull::{simpson_uneven, Hull};
+use crate::section::{SectionError, SectionSolution, SectionSolver, SolverOptions};
+use nalgebra::Matrix2;
+use rayon::prelude::*;
 use thiserror::Error;
 
-/// Errors of the strip-theory stage.
+/// Errors of the strip-theory stage. Every variant names the offending quantity and value.
 #[derive(Debug, Error)]
 pub enum StripError {
-    /// Placeholder until strip theory lands.
-    #[error("strip theory: {0}")]
-    Invalid(String),
+    /// A hull property needed by strip theory is missing, non-finite or out of range.
+    #[error("hull `{hull}`: invalid {field} = {value}")]
+    InvalidHull {
+        /// Hull name.
+        hull: String,
+        /// Field name (e.g. `mass.kyy`).
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+    },
+    /// The hull has fewer than two stations or no station is immersed at the design draft.
+    #[error("hull `{hull}`: {message}")]
+    NoWettedHull {
+        /// Hull name.
+        hull: String,
+        /// What is missing.
+        message: String,
+    },
+    /// The 2-D section solver failed on one station.
+    #[error("station {station} (x = {x} m from midship): {source}")]
+    Section {
+        /// Station index in the hull file (0 = aftmost).
+        station: usize,
+        /// Station x [m from midship].
+        x: f64,
+        /// The solver's error.
+        #[source]
+        source: SectionError,
+    },
+    /// A frequency argument is not finite and positive, or a list is not strictly ascending.
+    #[error("{name}[{index}] = {value} rad/s: {reason}")]
+    InvalidFrequency {
+        /// Argument name (`omega`, `omega0`, `omega_e`).
+        name: &'static str,
+        /// Index in the argument list.
+        index: usize,
+        /// The offending value [rad/s].
+        value: f64,
+        /// Why it is rejected.
+        reason: &'static str,
+    },
+    /// The forward speed is not finite or negative (head waves need U ≥ 0).
+    #[error("speed = {value} m/s: must be finite and >= 0")]
+    InvalidSpeed {
+        /// The offending value [m/s].
+        value: f64,
+    },
+    /// A computed quantity came out non-finite (never propagated silently).
+    #[error("non-finite {quantity} at omega = {omega} rad/s: {value}")]
+    NonFinite {
+        /// What was computed.
+        quantity: &'static str,
+        /// Frequency at which it happened [rad/s].
+        omega: f64,
+        /// The value (NaN or ±inf).
+        value: f64,
+    },
+    /// The 2×2 equations of motion are singular at this frequency.
+    #[error("singular equations of motion at omega0 = {omega0} rad/s (|det| = {determinant})")]
+    SingularEquations {
+        /// Wave frequency [rad/s].
+        omega0: f64,
+        /// Modulus of the determinant of the complex 2×2 system.
+        determinant: f64,
+    },
 }
 
 /// Zero-speed sectional-coefficient moments over the hull, the plain data type that crosses into
@@ -27,4 +115,565 @@ pub struct RadiationMoments {
     pub damping: Vec<[f64; 3]>,
     /// `[A^(0)_∞, A^(1)_∞, A^(2)_∞]`, from a33∞ (φ = 0 on the free surface).
     pub added_mass_inf: [f64; 3],
+}
+
+/// Options of the strip-theory model.
+#[derive(Debug, Clone, Default)]
+pub struct StripOptions {
+    /// Add the STF transom (end) terms of the aftmost station to the coefficients and to the
+    /// diffraction excitation (THEORY §3, §4.2). Default `false`.
+    pub end_terms: bool,
+    /// Options of the 2-D close-fit solver used for every section.
+    pub solver: SolverOptions,
+}
+
+/// One strip: a station of the hull at the design draft.
+#[derive(Debug)]
+pub(crate) struct Strip {
+    /// Index of the station in the hull file.
+    pub(crate) index: usize,
+    /// Station x relative to O [m] (positive forward).
+    pub(crate) x: f64,
+    /// Integration weight of this station over x [m] (Simpson on uneven spacing).
+    pub(crate) weight: f64,
+    /// Wetted half contour `[y, z]`, z ≤ 0 from the waterline, keel → waterline.
+    pub(crate) contour: Vec<[f64; 2]>,
+    /// Waterline beam (full) [m]; 0 for a dry station.
+    pub(crate) beam: f64,
+    /// Immersed area (full section) [m²].
+    pub(crate) area: f64,
+    /// First moment of the immersed area about the waterline, ∫ z dA [m³] (negative).
+    pub(crate) area_moment_z: f64,
+    /// The 2-D solver; `None` for a dry station (zero coefficients).
+    pub(crate) solver: Option<SectionSolver>,
+}
+
+/// Sectional solutions of all strips at one encounter frequency (one solve per section).
+pub(crate) struct SectionSweep {
+    /// Encounter frequency [rad/s].
+    pub(crate) omega_e: f64,
+    /// `a33` per strip [kg/m] (0 for dry strips).
+    pub(crate) a33: Vec<f64>,
+    /// `b33` per strip [kg/(m·s)].
+    pub(crate) b33: Vec<f64>,
+    /// The solution per strip (for the diffraction integral); `None` for dry strips.
+    pub(crate) solutions: Vec<Option<SectionSolution>>,
+}
+
+/// Salvesen–Tuck–Faltinsen strip-theory model of one hull at its design draft (even keel).
+///
+/// Reference origin O: on the still waterline, directly above the LCG; `origin_x()` is its x from
+/// midship. Pitch is positive bow down; a hull point at `x` (from O) moves vertically by
+/// `x3 − x·x5`.
+#[derive(Debug)]
+pub struct StripModel {
+    hull: Hull,
+    end_terms: bool,
+    origin_x: f64,
+    strips: Vec<Strip>,
+    mass: Matrix2<f64>,
+    restoring: Matrix2<f64>,
+    volume: f64,
+    added_mass_inf: [f64; 3],
+}
+
+/// Integration weights over the (possibly uneven, ascending) station abscissae `x` that reproduce
+/// exactly the hull module's composite Simpson rule [`simpson_uneven`] (a linear functional:
+/// `w_i = simpson_uneven(x, e_i)`), so that the strip integrals and [`Hull::hydrostatics`] agree
+/// to round-off. Fewer than three stations: trapezoidal rule.
+pub(crate) fn integration_weights(x: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let mut unit = vec![0.0; n];
+    (0..n)
+        .map(|i| {
+            unit[i] = 1.0;
+            let w = simpson_uneven(x, &unit);
+            unit[i] = 0.0;
+            w
+        })
+        .collect()
+}
+
+/// Trapezoidal integration weights over (possibly uneven) abscissae `x` (ascending).
+#[cfg(test)]
+pub(crate) fn trapezoid_weights(x: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let mut w = vec![0.0; n];
+    for i in 1..n {
+        let h = x[i] - x[i - 1];
+        w[i - 1] += 0.5 * h;
+        w[i] += 0.5 * h;
+    }
+    w
+}
+
+fn contour_properties(contour: &[[f64; 2]]) -> (f64, f64, f64) {
+    // Full-section beam, area and ∫ z dA from the half contour (keel → waterline), closed by the
+    // centreline and the waterline: area = 2 ∫ y dz along the contour (z rising), moment likewise.
+    let mut area = 0.0;
+    let mut moment = 0.0;
+    for s in contour.windows(2) {
+        let ([y0, z0], [y1, z1]) = (s[0], s[1]);
+        let dz = z1 - z0;
+        // ∫ y dz and ∫ y z dz over the straight segment (y, z linear in the parameter).
+        area += 0.5 * (y0 + y1) * dz;
+        moment += dz * (y0 * (2.0 * z0 + z1) + y1 * (z0 + 2.0 * z1)) / 6.0;
+    }
+    let beam = contour.last().map_or(0.0, |p| 2.0 * p[0]);
+    (beam, 2.0 * area, 2.0 * moment)
+}
+
+impl StripModel {
+    /// Build the strip model: one [`SectionSolver`] per immersed station at the design draft
+    /// (`Station::wetted_contour(hull.draft)`), station x taken relative to O (`x − mass.lcg`);
+    /// dry stations contribute zero. The mass matrix is about O with `x_G = 0`; the restoring
+    /// matrix is that of [`Hull::hydrostatics`] (THEORY §3).
+    ///
+    /// # Errors
+    /// [`StripError::InvalidHull`] for non-positive or non-finite mass, radius of gyration, draft,
+    /// density or g; [`StripError::NoWettedHull`] for fewer than two stations or no immersed
+    /// station; [`StripError::Section`] when a section solver cannot be built.
+    pub fn new(hull: &Hull, options: &StripOptions) -> Result<StripModel, StripError> {
+        let bad = |field: &'static str, value: f64| StripError::InvalidHull {
+            hull: hull.name.clone(),
+            field,
+            value,
+        };
+        for (field, value) in [
+            ("mass.mass", hull.mass.mass),
+            ("mass.kyy", hull.mass.kyy),
+            ("draft", hull.draft),
+            ("rho", hull.rho),
+            ("g", hull.g),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(bad(field, value));
+            }
+        }
+        for (field, value) in [("mass.lcg", hull.mass.lcg), ("mass.vcg", hull.mass.vcg)] {
+            if !value.is_finite() {
+                return Err(bad(field, value));
+            }
+        }
+        if hull.stations.len() < 2 {
+            return Err(StripError::NoWettedHull {
+                hull: hull.name.clone(),
+                message: format!(
+                    "{} station(s); strip theory needs at least 2",
+                    hull.stations.len()
+                ),
+            });
+        }
+        let origin_x = hull.mass.lcg;
+        let xs: Vec<f64> = hull.stations.iter().map(|s| s.x - origin_x).collect();
+        let weights = integration_weights(&xs);
+        let strips: Vec<Strip> =
+            hull.stations
+                .par_iter()
+                .enumerate()
+                .map(|(index, station)| {
+                    let contour = station.wetted_contour(hull.draft);
+                    let (beam, area, area_moment_z) = contour_properties(&contour);
+                    let solver =
+                        if contour.len() >= 2 && area > 0.0 {
+                            Some(SectionSolver::new(&contour, &options.solver).map_err(
+                                |source| StripError::Section {
+                                    station: index,
+                                    x: station.x,
+                                    source,
+                                },
+                            )?)
+                        } else {
+                            None
+                        };
+                    Ok(Strip {
+                        index,
+                        x: xs[index],
+                        weight: weights[index],
+                        contour,
+                        beam,
+                        area,
+                        area_moment_z,
+                        solver,
+                    })
+                })
+                .collect::<Result<_, StripError>>()?;
+        if strips.iter().all(|s| s.solver.is_none()) {
+            return Err(StripError::NoWettedHull {
+                hull: hull.name.clone(),
+                message: format!(
+                    "no station is immersed at the design draft {} m",
+                    hull.draft
+                ),
+            });
+        }
+        let rho = hull.rho;
+        let mut added_mass_inf = [0.0; 3];
+        for s in &strips {
+            if let Some(solver) = &s.solver {
+                let a = solver.added_mass_inf(rho);
+                if !a.is_finite() {
+                    return Err(StripError::NonFinite {
+                        quantity: "a33_inf",
+                        omega: f64::INFINITY,
+                        value: a,
+                    });
+                }
+                added_mass_inf[0] += s.weight * a;
+                added_mass_inf[1] += s.weight * s.x * a;
+                added_mass_inf[2] += s.weight * s.x * s.x * a;
+            }
+        }
+        let m = hull.mass.mass;
+        let kyy = hull.mass.kyy;
+        let mass = Matrix2::new(m, 0.0, 0.0, m * kyy * kyy);
+        let hs = hull.hydrostatics();
+        let restoring = Matrix2::new(hs.c33, hs.c35, hs.c35, hs.c55);
+        for (field, value) in [
+            ("hydrostatics.c33", hs.c33),
+            ("hydrostatics.c35", hs.c35),
+            ("hydrostatics.c55", hs.c55),
+        ] {
+            if !value.is_finite() {
+                return Err(bad(field, value));
+            }
+        }
+        Ok(StripModel {
+            hull: hull.clone(),
+            end_terms: options.end_terms,
+            origin_x,
+            strips,
+            mass,
+            restoring,
+            volume: hs.volume,
+            added_mass_inf,
+        })
+    }
+
+    /// The hull this model was built from.
+    pub fn hull(&self) -> &Hull {
+        &self.hull
+    }
+
+    /// x of the reference origin O from midship [m, positive forward] (= LCG).
+    pub fn origin_x(&self) -> f64 {
+        self.origin_x
+    }
+
+    /// Whether the transom (end) terms are included.
+    pub fn end_terms(&self) -> bool {
+        self.end_terms
+    }
+
+    /// Number of strips (stations, dry ones included).
+    pub fn station_count(&self) -> usize {
+        self.strips.len()
+    }
+
+    /// Station positions relative to O [m] and their integration weights [m].
+    pub fn station_positions(&self) -> Vec<(f64, f64)> {
+        self.strips.iter().map(|s| (s.x, s.weight)).collect()
+    }
+
+    /// Mass matrix about O [kg, kg·m²]: `diag(m, m·kyy²)` since `x_G = 0` with O above the LCG
+    /// (THEORY §5).
+    pub fn mass_matrix(&self) -> Matrix2<f64> {
+        self.mass
+    }
+
+    /// Linear restoring matrix about O, `[[C33, C35], [C53, C55]]` [N/m, N, N, N·m/rad], taken from
+    /// [`Hull::hydrostatics`]: `C33 = ρgA_wp`, `C35 = C53 = −ρgM_wp`,
+    /// `C55 = ρgI_wp + ρg∇(z_B − z_G)` (THEORY §3).
+    pub fn restoring(&self) -> Matrix2<f64> {
+        self.restoring
+    }
+
+    /// The same restoring matrix integrated from this model's own strips (waterline beams and
+    /// immersed-area moments of the wetted contours, same Simpson weights): a consistency check of
+    /// [`StripModel::restoring`]. `z_B` is from the strip areas, `z_G = KG − T`.
+    pub fn restoring_from_strips(&self) -> Matrix2<f64> {
+        let rho_g = self.hull.rho * self.hull.g;
+        let (mut awp, mut mwp, mut iwp, mut vol, mut vz) = (0.0, 0.0, 0.0, 0.0, 0.0);
+        for s in &self.strips {
+            awp += s.weight * s.beam;
+            mwp += s.weight * s.x * s.beam;
+            iwp += s.weight * s.x * s.x * s.beam;
+            vol += s.weight * s.area;
+            vz += s.weight * s.area_moment_z;
+        }
+        let z_b = if vol > 0.0 { vz / vol } else { 0.0 };
+        let z_g = self.hull.mass.vcg - self.hull.draft;
+        Matrix2::new(
+            rho_g * awp,
+            -rho_g * mwp,
+            -rho_g * mwp,
+            rho_g * iwp + rho_g * vol * (z_b - z_g),
+        )
+    }
+
+    /// Displaced volume ∇ at the design draft from [`Hull::hydrostatics`] [m³].
+    pub fn volume(&self) -> f64 {
+        self.volume
+    }
+
+    /// Infinite-frequency moments `[A^(0)_∞, A^(1)_∞, A^(2)_∞]` about O [kg·m^m].
+    pub fn added_mass_inf_moments(&self) -> [f64; 3] {
+        self.added_mass_inf
+    }
+
+    pub(crate) fn strips(&self) -> &[Strip] {
+        &self.strips
+    }
+
+    /// Solve every immersed section once at `omega_e`; `parallel` spreads the sections over the
+    /// rayon pool (used when a single frequency is asked for).
+    pub(crate) fn solve_sections(
+        &self,
+        omega_e: f64,
+        parallel: bool,
+    ) -> Result<SectionSweep, StripError> {
+        let rho = self.hull.rho;
+        let g = self.hull.g;
+        let solve_one = |s: &Strip| -> Result<Option<SectionSolution>, StripError> {
+            match &s.solver {
+                None => Ok(None),
+                Some(solver) => {
+                    let sol =
+                        solver
+                            .solve(omega_e, rho, g)
+                            .map_err(|source| StripError::Section {
+                                station: s.index,
+                                x: s.x + self.origin_x,
+                                source,
+                            })?;
+                    for (quantity, value) in [("a33", sol.added_mass), ("b33", sol.damping)] {
+                        if !value.is_finite() {
+                            return Err(StripError::NonFinite {
+                                quantity,
+                                omega: omega_e,
+                                value,
+                            });
+                        }
+                    }
+                    Ok(Some(sol))
+                }
+            }
+        };
+        let solutions: Vec<Option<SectionSolution>> = if parallel {
+            self.strips
+                .par_iter()
+                .map(solve_one)
+                .collect::<Result<_, _>>()?
+        } else {
+            self.strips
+                .iter()
+                .map(solve_one)
+                .collect::<Result<_, _>>()?
+        };
+        let a33 = solutions
+            .iter()
+            .map(|s| s.as_ref().map_or(0.0, |s| s.added_mass))
+            .collect();
+        let b33 = solutions
+            .iter()
+            .map(|s| s.as_ref().map_or(0.0, |s| s.damping))
+            .collect();
+        Ok(SectionSweep {
+            omega_e,
+            a33,
+            b33,
+            solutions,
+        })
+    }
+
+    /// Zero-speed moments `[A^(0), A^(1), A^(2)]`, `[B^(0), B^(1), B^(2)]` of a sweep about O.
+    pub(crate) fn moments(&self, sweep: &SectionSweep) -> ([f64; 3], [f64; 3]) {
+        let mut a = [0.0; 3];
+        let mut b = [0.0; 3];
+        for (i, s) in self.strips.iter().enumerate() {
+            let (wa, wb) = (s.weight * sweep.a33[i], s.weight * sweep.b33[i]);
+            a[0] += wa;
+            a[1] += wa * s.x;
+            a[2] += wa * s.x * s.x;
+            b[0] += wb;
+            b[1] += wb * s.x;
+            b[2] += wb * s.x * s.x;
+        }
+        (a, b)
+    }
+
+    /// STF added-mass and damping matrices from the moments of a sweep (THEORY §3), with the end
+    /// terms of the aftmost strip when enabled.
+    pub(crate) fn stf_matrices(
+        &self,
+        sweep: &SectionSweep,
+        speed: f64,
+    ) -> (Matrix2<f64>, Matrix2<f64>) {
+        let (a, b) = self.moments(sweep);
+        let w = sweep.omega_e;
+        let u = speed;
+        let uw2 = u / (w * w);
+        let mut am = Matrix2::new(
+            a[0],
+            -a[1] - uw2 * b[0],
+            -a[1] + uw2 * b[0],
+            a[2] + u * uw2 * a[0],
+        );
+        let mut bm = Matrix2::new(
+            b[0],
+            -b[1] + u * a[0],
+            -b[1] - u * a[0],
+            b[2] + u * uw2 * b[0],
+        );
+        if self.end_terms {
+            let xa = self.strips[0].x;
+            let (aa, ba) = (sweep.a33[0], sweep.b33[0]);
+            am[(0, 0)] += -uw2 * ba;
+            am[(0, 1)] += uw2 * xa * ba - u * uw2 * aa;
+            am[(1, 0)] += uw2 * xa * ba;
+            am[(1, 1)] += -uw2 * xa * xa * ba + u * uw2 * xa * aa;
+            bm[(0, 0)] += u * aa;
+            bm[(0, 1)] += -u * xa * aa - u * uw2 * ba;
+            bm[(1, 0)] += -u * xa * aa;
+            bm[(1, 1)] += u * xa * xa * aa + u * uw2 * xa * ba;
+        }
+        (am, bm)
+    }
+
+    /// STF added mass `A` [kg, kg·m, kg·m²] and damping `B` [kg/s, kg·m/s, kg·m²/s] at encounter
+    /// frequency `omega_e` [rad/s] and forward speed `speed` [m/s] (THEORY §3); sections solved in
+    /// parallel. Index 0 = heave, 1 = pitch (bow down).
+    ///
+    /// # Errors
+    /// [`StripError::InvalidFrequency`], [`StripError::InvalidSpeed`], or a section failure.
+    pub fn coefficients(
+        &self,
+        omega_e: f64,
+        speed: f64,
+    ) -> Result<(Matrix2<f64>, Matrix2<f64>), StripError> {
+        check_frequency("omega_e", 0, omega_e)?;
+        check_speed(speed)?;
+        let sweep = self.solve_sections(omega_e, true)?;
+        Ok(self.stf_matrices(&sweep, speed))
+    }
+
+    /// Zero-speed moments about O at the (encounter) frequencies `omegas` [rad/s, strictly
+    /// ascending, finite, > 0], plus the infinite-frequency moments. Frequencies are spread over
+    /// the rayon pool; each section is solved once per frequency.
+    ///
+    /// # Errors
+    /// [`StripError::InvalidFrequency`] for an empty, unordered or non-positive list, or a
+    /// section failure.
+    pub fn radiation_moments(&self, omegas: &[f64]) -> Result<RadiationMoments, StripError> {
+        if omegas.is_empty() {
+            return Err(StripError::InvalidFrequency {
+                name: "omega",
+                index: 0,
+                value: f64::NAN,
+                reason: "empty frequency list",
+            });
+        }
+        for (i, &w) in omegas.iter().enumerate() {
+            check_frequency("omega", i, w)?;
+            if i > 0 && w <= omegas[i - 1] {
+                return Err(StripError::InvalidFrequency {
+                    name: "omega",
+                    index: i,
+                    value: w,
+                    reason: "frequencies must be strictly ascending",
+                });
+            }
+        }
+        let per_frequency: Vec<([f64; 3], [f64; 3])> = omegas
+            .par_iter()
+            .map(|&w| {
+                let sweep = self.solve_sections(w, false)?;
+                Ok(self.moments(&sweep))
+            })
+            .collect::<Result<_, StripError>>()?;
+        let (added_mass, damping) = per_frequency.into_iter().unzip();
+        Ok(RadiationMoments {
+            omega: omegas.to_vec(),
+            added_mass,
+            damping,
+            added_mass_inf: self.added_mass_inf,
+        })
+    }
+}
+
+pub(crate) fn check_frequency(
+    name: &'static str,
+    index: usize,
+    value: f64,
+) -> Result<(), StripError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(StripError::InvalidFrequency {
+            name,
+            index,
+            value,
+            reason: "must be finite and > 0",
+        })
+    }
+}
+
+pub(crate) fn check_speed(value: f64) -> Result<(), StripError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(())
+    } else {
+        Err(StripError::InvalidSpeed { value })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trapezoid_weights_integrate_linear_exactly_on_uneven_grid() {
+        // The trapezoidal rule is exact for linear integrands on any grid.
+        let x = [-3.0, -2.5, -1.0, 0.2, 2.0, 4.0];
+        let w = trapezoid_weights(&x);
+        let int: f64 = x.iter().zip(&w).map(|(x, w)| w * (2.0 * x + 1.0)).sum();
+        let exact = (16.0 + 4.0) - (9.0 - 3.0);
+        assert!((int - exact).abs() < 1e-12, "{int} vs {exact}");
+    }
+
+    #[test]
+    fn integration_weights_integrate_quadratics_on_uneven_pairs() {
+        // Composite Simpson on pairs of uneven intervals integrates the interpolating parabola,
+        // exact for quadratics, and the weights reproduce the hull module's rule.
+        let x = [-4.0, -3.5, -2.0, -0.5, 1.0, 1.5, 4.0];
+        let w = integration_weights(&x);
+        let f = |x: f64| -2.0 * x * x + 0.3 * x + 0.5;
+        let int: f64 = x.iter().zip(&w).map(|(x, w)| w * f(*x)).sum();
+        let anti = |x: f64| -2.0 * x.powi(3) / 3.0 + 0.15 * x * x + 0.5 * x;
+        let exact = anti(4.0) - anti(-4.0);
+        assert!(
+            (int - exact).abs() < 1e-11 * exact.abs(),
+            "{int} vs {exact}"
+        );
+        let direct = simpson_uneven(&x, &x.map(f));
+        assert!((int - direct).abs() < 1e-11 * exact.abs());
+    }
+
+    #[test]
+    fn contour_properties_of_a_rectangle() {
+        // Half rectangle b/2 = 2, T = 1: area 4, ∫ z dA = −b T²/2 = −2, beam 4.
+        let c = [[0.0, -1.0], [2.0, -1.0], [2.0, 0.0]];
+        let (beam, area, mz) = contour_properties(&c);
+        assert!((beam - 4.0).abs() < 1e-14);
+        assert!((area - 4.0).abs() < 1e-14);
+        assert!((mz + 2.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn contour_properties_of_a_triangle() {
+        // V section, half breadth 1 at the waterline, draft 1: area 1, ∫ z dA = −1/3.
+        let c = [[0.0, -1.0], [1.0, 0.0]];
+        let (_, area, mz) = contour_properties(&c);
+        assert!((area - 1.0).abs() < 1e-14);
+        assert!((mz + 1.0 / 3.0).abs() < 1e-14);
+    }
 }

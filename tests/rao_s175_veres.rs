@@ -1,0 +1,121 @@
+//! S-175 heave and pitch RAOs in head seas against VERES (STF strip theory, computed, confidence A
+//! as a copy of the program output; ../shared/validation/README.md §2c).
+//!
+//! Acceptance (issue 3): at 0, 10 and 20 knots, for 0.5 ≤ λ/L ≤ 2.5, the heave and pitch amplitude
+//! within 5 % of VERES's peak value at every λ/L; the max and mean errors are printed.
+//!
+//! What is compared: VERES reports motions at G (2.547 m aft of Lpp/2, 9.55 m above BL); shipsim
+//! at O on the waterline above the LCG, i.e. on the same vertical. Heave and pitch amplitudes do
+//! not depend on the height of the reference point in a heave–pitch model, so amplitudes compare
+//! directly. Phases are not compared: VERES's phase origin (Lpp/2 or G) is not established and its
+//! pitch is bow-up positive (README).
+
+mod strip_common;
+
+use hydro_coeffs::strip::{StripModel, StripOptions};
+use strip_common::*;
+
+struct Row {
+    knots: f64,
+    lambda_over_l: f64,
+    omega0: f64,
+    speed: f64,
+    heave: f64,
+    pitch: f64,
+}
+
+fn veres_rows(knots: f64) -> Vec<Row> {
+    let path = validation_dir().join("s175_veres_computed_heave_pitch_head_seas.csv");
+    let (h, rows) = read_csv(&path);
+    let (ck, cu, cw, cl, c3, c5) = (
+        column(&h, "speed_knots"),
+        column(&h, "speed_m_s"),
+        column(&h, "omega0_rad_s"),
+        column(&h, "lambda_over_L"),
+        column(&h, "heave_amp_over_zeta_a"),
+        column(&h, "pitch_amp_over_k_zeta_a"),
+    );
+    rows.iter()
+        .map(|r| Row {
+            knots: num(&r[ck]),
+            lambda_over_l: num(&r[cl]),
+            omega0: num(&r[cw]),
+            speed: num(&r[cu]),
+            heave: num(&r[c3]),
+            pitch: num(&r[c5]),
+        })
+        .filter(|r| (r.knots - knots).abs() < 1e-9)
+        .collect()
+}
+
+#[test]
+fn s175_heave_and_pitch_within_5_percent_of_veres_peak() {
+    let hull = load_hull("s175");
+    let model = StripModel::new(&hull, &StripOptions::default()).expect("S-175 strip model");
+    let hs = hull.hydrostatics();
+    println!(
+        "S-175: volume {:.1} m3, mass {:.1} t, LCG {:.3} m, KG {:.3} m, kyy {:.2} m, C33 {:.4e}, C55 {:.4e}",
+        hs.volume,
+        hull.mass.mass / 1e3,
+        hull.mass.lcg,
+        hull.mass.vcg,
+        hull.mass.kyy,
+        hs.c33,
+        hs.c55
+    );
+    let mut worst: f64 = 0.0;
+    for knots in [0.0, 10.0, 20.0] {
+        let all = veres_rows(knots);
+        assert!(all.len() >= 30, "VERES rows for {knots} kn: {}", all.len());
+        let rows: Vec<&Row> = all
+            .iter()
+            .filter(|r| (0.5..=2.5).contains(&r.lambda_over_l))
+            .collect();
+        let speed = rows[0].speed;
+        let omegas: Vec<f64> = rows.iter().map(|r| r.omega0).collect();
+        let res = model
+            .frequency_response(&omegas, speed)
+            .expect("frequency response");
+        let heave_peak = rows.iter().map(|r| r.heave).fold(0.0, f64::max);
+        let pitch_peak = rows.iter().map(|r| r.pitch).fold(0.0, f64::max);
+        println!(
+            "--- {knots} kn (U = {speed:.4} m/s): VERES peaks heave {heave_peak:.4}, pitch {pitch_peak:.4}"
+        );
+        println!("  λ/L    ω_e    heave  VERES  err%pk | pitch  VERES  err%pk");
+        let (mut max3, mut max5, mut sum3, mut sum5): (f64, f64, f64, f64) = (0.0, 0.0, 0.0, 0.0);
+        for (r, fr) in rows.iter().zip(&res) {
+            let e3 = 100.0 * (fr.heave_rao() - r.heave) / heave_peak;
+            let e5 = 100.0 * (fr.pitch_rao() - r.pitch) / pitch_peak;
+            println!(
+                "  {:5.3}  {:5.3}  {:5.3}  {:5.3}  {:6.2} | {:5.3}  {:5.3}  {:6.2}",
+                r.lambda_over_l,
+                fr.omega_e,
+                fr.heave_rao(),
+                r.heave,
+                e3,
+                fr.pitch_rao(),
+                r.pitch,
+                e5
+            );
+            max3 = max3.max(e3.abs());
+            max5 = max5.max(e5.abs());
+            sum3 += e3.abs();
+            sum5 += e5.abs();
+        }
+        let n = rows.len() as f64;
+        println!(
+            "  {knots} kn: heave error max {max3:.2}% mean {:.2}% of peak; pitch error max {max5:.2}% mean {:.2}% of peak ({} points)",
+            sum3 / n,
+            sum5 / n,
+            rows.len()
+        );
+        worst = worst.max(max3).max(max5);
+    }
+    // Acceptance tolerance of issue 3: 5 % of VERES's peak. Both codes are STF strip theory with
+    // close-fit sections, so the remaining differences come from the section method (panel count,
+    // irregular-frequency treatment), station integration and mass data; see the closing note.
+    assert!(
+        worst <= 5.0,
+        "worst error {worst:.2}% of the VERES peak exceeds 5%"
+    );
+}

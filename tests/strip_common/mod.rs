@@ -1,0 +1,71 @@
+//! Shared helpers of the strip-theory / RAO validation tests (tests/strip_*.rs, tests/rao_*.rs).
+#![allow(dead_code)]
+
+use hydro_coeffs::hull::Hull;
+use std::path::{Path, PathBuf};
+
+/// Repository root (the root package's manifest directory).
+pub fn repo_root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// Load `hulls/<name>.toml`.
+pub fn load_hull(name: &str) -> Hull {
+    let path = repo_root().join("hulls").join(format!("{name}.toml"));
+    Hull::from_toml_file(&path).unwrap_or_else(|e| panic!("loading {}: {e}", path.display()))
+}
+
+/// Validation data directory (`../shared/validation` from the repository, or
+/// `SHIPSIM_VALIDATION_DIR`).
+pub fn validation_dir() -> PathBuf {
+    if let Ok(dir) = std::env::var("SHIPSIM_VALIDATION_DIR") {
+        return PathBuf::from(dir);
+    }
+    for candidate in [
+        repo_root().join("../shared/validation"),
+        PathBuf::from("/work/shared/validation"),
+    ] {
+        if candidate.is_dir() {
+            return candidate;
+        }
+    }
+    panic!("validation data not found: set SHIPSIM_VALIDATION_DIR");
+}
+
+/// Read a CSV file as (header, rows of string fields).
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text =
+        std::fs::read_to_string(path).unwrap_or_else(|e| panic!("reading {}: {e}", path.display()));
+    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
+    let header = lines
+        .next()
+        .unwrap_or_else(|| panic!("{}: empty file", path.display()))
+        .split(',')
+        .map(|s| s.trim().to_string())
+        .collect();
+    // Fields never contain commas inside quotes in the numeric columns used here; a quoted
+    // note column may, so only the leading columns are relied upon.
+    let rows = lines
+        .map(|l| l.split(',').map(|s| s.trim().to_string()).collect())
+        .collect();
+    (header, rows)
+}
+
+/// Column index by name.
+pub fn column(header: &[String], name: &str) -> usize {
+    header
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("column `{name}` missing in {header:?}"))
+}
+
+/// Parse a numeric field.
+pub fn num(s: &str) -> f64 {
+    s.parse()
+        .unwrap_or_else(|e| panic!("not a number `{s}`: {e}"))
+}
+
+/// Wave frequency [rad/s] of deep-water waves of length `lambda_over_l · L`.
+pub fn omega0_for(lambda_over_l: f64, lpp: f64, g: f64) -> f64 {
+    (2.0 * std::f64::consts::PI * g / (lambda_over_l * lpp)).sqrt()
+}
