@@ -179,3 +179,31 @@ fn end_terms_change_only_speed_dependent_coefficients() {
         assert!(v.is_finite());
     }
 }
+
+#[test]
+fn diffraction_tends_to_the_relative_motion_force_in_long_waves() {
+    // THEORY §4.2 sanity check: replacing e^{kz} by 1 in the Haskind integral gives the classical
+    // relative-motion force h3 = (−ω_e ω0 a33 + i ω0 b33) e^{ikx}. In long waves (kT ≪ 1) the
+    // two must agree to O(kT); this guards the sign and normalisation of ψ3 in the excitation.
+    // Zero speed (ω_e = ω0); e^{ikx} expanded to second order from the moments A^(m), B^(m)
+    // (truncation (kL/2)³/6 < 1e-3 at λ/L = 20).
+    let hull = load_hull("s175");
+    let model = StripModel::new(&hull, &StripOptions::default()).expect("model");
+    for lambda_over_l in [20.0, 40.0] {
+        let w = omega0_for(lambda_over_l, hull.lpp, hull.g);
+        let k = w * w / hull.g;
+        let m = model.radiation_moments(&[w]).expect("moments");
+        let (a, b) = (m.added_mass[0], m.damping[0]);
+        let z = |j: usize| hydro_coeffs::C64::new(-w * w * a[j], w * b[j]);
+        let ik = hydro_coeffs::C64::new(0.0, k);
+        let relative_motion = z(0) + ik * z(1) + ik * ik * z(2) * 0.5;
+        let d = model.excitation(w, 0.0).expect("excitation").diffraction[0];
+        let err = (d - relative_motion).norm() / relative_motion.norm();
+        println!(
+            "λ/L {lambda_over_l}: X3^D = {d:.4e}, relative-motion estimate {relative_motion:.4e}, rel. diff {err:.2e}, kT = {:.2e}",
+            k * hull.draft
+        );
+        // The e^{kz} weighting lowers the force by about k·(mean depth of ψ3 n3) ≤ kT.
+        assert!(err < 2.0 * k * hull.draft + 1e-3, "diff {err}");
+    }
+}

@@ -24,7 +24,7 @@
 //! Matrix index order everywhere: 0 = heave (mode 3, m, positive up), 1 = pitch (mode 5, rad,
 //! positive **bow down**). `A[(0, 1)]` is `A35` (heave force per pitch acceleration).
 
-use crate::hull::{simpson_uneven, Hull};
+use crate::hull::{simpson_weights, Hull};
 use crate::section::{SectionError, SectionSolution, SectionSolver, SolverOptions};
 use nalgebra::Matrix2;
 use rayon::prelude::*;
@@ -177,21 +177,11 @@ pub struct StripModel {
     added_mass_inf: [f64; 3],
 }
 
-/// Integration weights over the (possibly uneven, ascending) station abscissae `x` that reproduce
-/// exactly the hull module's composite Simpson rule [`simpson_uneven`] (a linear functional:
-/// `w_i = simpson_uneven(x, e_i)`), so that the strip integrals and [`Hull::hydrostatics`] agree
-/// to round-off. Fewer than three stations: trapezoidal rule.
+/// Integration weights over the (possibly uneven, ascending) station abscissae `x`: those of the
+/// hull module's composite Simpson rule ([`simpson_weights`], the rule of [`Hull::hydrostatics`]),
+/// so that the strip integrals and the hydrostatics agree to round-off.
 pub(crate) fn integration_weights(x: &[f64]) -> Vec<f64> {
-    let n = x.len();
-    let mut unit = vec![0.0; n];
-    (0..n)
-        .map(|i| {
-            unit[i] = 1.0;
-            let w = simpson_uneven(x, &unit);
-            unit[i] = 0.0;
-            w
-        })
-        .collect()
+    simpson_weights(x)
 }
 
 /// Trapezoidal integration weights over (possibly uneven) abscissae `x` (ascending).
@@ -654,7 +644,7 @@ mod tests {
             (int - exact).abs() < 1e-11 * exact.abs(),
             "{int} vs {exact}"
         );
-        let direct = simpson_uneven(&x, &x.map(f));
+        let direct = crate::hull::simpson_uneven(&x, &x.map(f));
         assert!((int - direct).abs() < 1e-11 * exact.abs());
     }
 
