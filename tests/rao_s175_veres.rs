@@ -7,12 +7,14 @@
 //! What is compared: VERES reports motions at G (2.547 m aft of Lpp/2, 9.55 m above BL); shipsim
 //! at O on the waterline above the LCG, i.e. on the same vertical. Heave and pitch amplitudes do
 //! not depend on the height of the reference point in a heave–pitch model, so amplitudes compare
-//! directly. Phases are not compared: VERES's phase origin (Lpp/2 or G) is not established and its
-//! pitch is bow-up positive (README).
+//! directly. Phases: the README leaves VERES's phase origin (Lpp/2 or G) open and notes its pitch is
+//! bow-up positive; the second test below compares the complex values with the crest at G (= O
+//! here, same x) and pitch negated, and reports the phase differences.
 
 mod strip_common;
 
 use hydro_coeffs::strip::{StripModel, StripOptions};
+use hydro_coeffs::C64;
 use strip_common::*;
 
 struct Row {
@@ -22,6 +24,10 @@ struct Row {
     speed: f64,
     heave: f64,
     pitch: f64,
+    /// VERES complex heave per unit ζa (as in the file).
+    heave_c: C64,
+    /// VERES complex pitch [rad/m], bow-up positive.
+    pitch_c: C64,
 }
 
 fn veres_rows(knots: f64) -> Vec<Row> {
@@ -43,6 +49,14 @@ fn veres_rows(knots: f64) -> Vec<Row> {
             speed: num(&r[cu]),
             heave: num(&r[c3]),
             pitch: num(&r[c5]),
+            heave_c: C64::new(
+                num(&r[column(&h, "heave_re")]),
+                num(&r[column(&h, "heave_im")]),
+            ),
+            pitch_c: C64::new(
+                num(&r[column(&h, "pitch_re_rad_per_m")]),
+                num(&r[column(&h, "pitch_im_rad_per_m")]),
+            ),
         })
         .filter(|r| (r.knots - knots).abs() < 1e-9)
         .collect()
@@ -118,4 +132,63 @@ fn s175_heave_and_pitch_within_5_percent_of_veres_peak() {
         worst <= 5.0,
         "worst error {worst:.2}% of the VERES peak exceeds 5%"
     );
+}
+
+fn wrap_deg(d: f64) -> f64 {
+    let mut d = d % 360.0;
+    if d > 180.0 {
+        d -= 360.0;
+    }
+    if d < -180.0 {
+        d += 360.0;
+    }
+    d
+}
+
+#[test]
+fn s175_phases_agree_with_veres_with_the_crest_at_g() {
+    // VERES: motion = Re{(Re + i Im) ζa e^{iω_e t}} (README, inferred), pitch bow-up positive.
+    // shipsim: crest at O (above the LCG = G's x), pitch bow-down positive. If VERES's phase
+    // origin is G the phases agree directly after negating pitch; were it Lpp/2 they would differ
+    // by k·2.55 m (up to 10° at λ/L = 0.5).
+    let hull = load_hull("s175");
+    let model = StripModel::new(&hull, &StripOptions::default()).expect("model");
+    let mut worst: f64 = 0.0;
+    for knots in [0.0, 10.0, 20.0] {
+        let all = veres_rows(knots);
+        let rows: Vec<&Row> = all
+            .iter()
+            .filter(|r| (0.5..=2.5).contains(&r.lambda_over_l))
+            .collect();
+        let omegas: Vec<f64> = rows.iter().map(|r| r.omega0).collect();
+        let res = model
+            .frequency_response(&omegas, rows[0].speed)
+            .expect("frequency response");
+        let heave_peak = rows.iter().map(|r| r.heave).fold(0.0, f64::max);
+        let pitch_peak = rows.iter().map(|r| r.pitch).fold(0.0, f64::max);
+        println!("--- {knots} kn: phase [deg] shipsim / VERES (pitch negated), difference");
+        for (r, fr) in rows.iter().zip(&res) {
+            let p3 = fr.heave_phase().to_degrees();
+            let v3 = r.heave_c.arg().to_degrees();
+            let p5 = fr.pitch_phase().to_degrees();
+            let v5 = (-r.pitch_c).arg().to_degrees();
+            let (d3, d5) = (wrap_deg(p3 - v3), wrap_deg(p5 - v5));
+            println!(
+                "  λ/L {:5.3}: heave {p3:7.1} / {v3:7.1} ({d3:+6.1}) | pitch {p5:7.1} / {v5:7.1} ({d5:+6.1})",
+                r.lambda_over_l
+            );
+            // Phases are only meaningful where the amplitude is not near a zero: compare where
+            // the VERES amplitude is at least 20 % of its peak.
+            if r.heave >= 0.2 * heave_peak {
+                worst = worst.max(d3.abs());
+            }
+            if r.pitch >= 0.2 * pitch_peak {
+                worst = worst.max(d5.abs());
+            }
+        }
+    }
+    println!("worst phase difference where amplitude >= 20% of peak: {worst:.1} deg");
+    // 6°: the amplitudes agree within 5 % of the peak; on the flank of the 20 kn heave resonance
+    // (relative width ~20 %) a 1–2 % shift of the natural frequency is a few degrees of phase.
+    assert!(worst < 6.0, "worst phase difference {worst:.1} deg");
 }
