@@ -165,6 +165,9 @@ pub struct KernelsArgs {
     /// Hull and speed.
     #[command(flatten)]
     pub ship: ShipArgs,
+    /// Kernel sampling step [s]; default 0.1 s · min(1, √(Lpp/100 m)).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
     /// Output format (JSON also carries A∞, B∞ and C^R).
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,

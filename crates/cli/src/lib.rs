@@ -26,7 +26,7 @@ pub fn run(cli: Cli) -> CliResult<String> {
     match cli.command {
         Command::Merge(args) => commands::merge::run(&args.files),
         Command::Section(_) => Err(not_landed("section", "section solver")),
-        Command::Hull(_) => Err(not_landed("hull", "hull library")),
+        Command::Hull(c) => commands::hull::run(&c),
         Command::Coeffs(_) => Err(not_landed("coeffs", "strip-theory library")),
         Command::Rao(_) => Err(not_landed("rao", "strip-theory library")),
         Command::Kernels(_) => Err(not_landed("kernels", "kernel library")),

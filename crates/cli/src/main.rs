@@ -11,7 +11,7 @@ fn main() -> ExitCode {
     match shipsim_cli::run(cli) {
         Ok(text) => write_stdout(&text),
         Err(e) => {
-            eprintln!("error: {:#}", e.error);
+            eprintln!("error: {}", message_chain(&e.error));
             ExitCode::from(e.kind.exit_code())
         }
     }
@@ -28,4 +28,21 @@ fn write_stdout(text: &str) -> ExitCode {
             ExitCode::from(1)
         }
     }
+}
+
+/// The error and its causes joined by `: `, skipping causes whose text an outer message already
+/// contains (many library errors quote their source in their own message).
+fn message_chain(error: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in error.chain() {
+        let part = cause.to_string();
+        if text.contains(&part) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&part);
+    }
+    text
 }
