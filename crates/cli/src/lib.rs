@@ -25,7 +25,7 @@ fn not_landed(command: &str, library: &str) -> CliError {
 pub fn run(cli: Cli) -> CliResult<String> {
     match cli.command {
         Command::Merge(args) => commands::merge::run(&args.files),
-        Command::Section(_) => Err(not_landed("section", "section solver")),
+        Command::Section(a) => commands::section::run(&a),
         Command::Hull(c) => commands::hull::run(&c),
         Command::Coeffs(_) => Err(not_landed("coeffs", "strip-theory library")),
         Command::Rao(_) => Err(not_landed("rao", "strip-theory library")),

@@ -5,7 +5,8 @@
 //!   requires `A = B`);
 //! * a comma-separated list `v1,v2,…` of numbers, in the order given;
 //! * `inf` (also accepted as a list entry) → [`f64::INFINITY`], used for the infinite-frequency
-//!   added mass of a section.
+//!   added mass of a section;
+//! * lists may mix the forms: `inf,0.5:3:6` is ∞ followed by six values.
 //!
 //! Values carry no unit here; the caller decides (rad/s for frequencies, – for λ/L). Only finite
 //! numbers and `inf` are accepted: `nan`, `-inf` and empty entries are errors, so no NaN can enter
@@ -81,23 +82,28 @@ pub fn parse_values(s: &str) -> Result<Vec<f64>, SpecError> {
     if spec.is_empty() {
         return Err(SpecError::Empty);
     }
-    if spec.contains(':') {
-        return parse_range(spec);
+    let mut values = Vec::new();
+    for (i, token) in spec.split(',').enumerate() {
+        let token = token.trim();
+        if token.is_empty() {
+            return Err(SpecError::EmptyEntry {
+                spec: spec.to_string(),
+                position: i + 1,
+            });
+        }
+        if token.contains(':') {
+            values.extend(parse_range(spec, token)?);
+        } else {
+            values.push(parse_entry(spec, token, true)?);
+        }
+        if values.len() as u64 > MAX_VALUES {
+            return Err(SpecError::TooMany {
+                spec: spec.to_string(),
+                count: values.len() as u64,
+            });
+        }
     }
-    spec.split(',')
-        .enumerate()
-        .map(|(i, token)| {
-            let token = token.trim();
-            if token.is_empty() {
-                Err(SpecError::EmptyEntry {
-                    spec: spec.to_string(),
-                    position: i + 1,
-                })
-            } else {
-                parse_entry(spec, token, true)
-            }
-        })
-        .collect()
+    Ok(values)
 }
 
 /// Parses one number; `inf`/`infinity` allowed only when `allow_inf`.
@@ -119,8 +125,9 @@ fn parse_entry(spec: &str, token: &str, allow_inf: bool) -> Result<f64, SpecErro
     Ok(value)
 }
 
-fn parse_range(spec: &str) -> Result<Vec<f64>, SpecError> {
-    let parts: Vec<&str> = spec.split(':').map(str::trim).collect();
+/// Expands one `A:B:N` entry `range` of `spec`.
+fn parse_range(spec: &str, range: &str) -> Result<Vec<f64>, SpecError> {
+    let parts: Vec<&str> = range.split(':').map(str::trim).collect();
     if parts.len() != 3 {
         return Err(SpecError::BadRange {
             spec: spec.to_string(),
@@ -186,6 +193,10 @@ mod tests {
         assert_eq!(parse_values("inf").unwrap(), vec![f64::INFINITY]);
         assert_eq!(parse_values("0.5,inf").unwrap(), vec![0.5, f64::INFINITY]);
         assert_eq!(parse_values("2.4").unwrap(), vec![2.4]);
+        assert_eq!(
+            parse_values("inf,1:2:3,5").unwrap(),
+            vec![f64::INFINITY, 1.0, 1.5, 2.0, 5.0]
+        );
     }
 
     #[test]

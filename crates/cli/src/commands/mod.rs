@@ -2,4 +2,5 @@
 
 pub mod hull;
 pub mod merge;
+pub mod section;
 pub mod sweep;

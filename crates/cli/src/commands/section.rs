@@ -1,0 +1,115 @@
+//! `shipsim section`: 2-D heave coefficients of one section by Frank's close-fit method.
+
+use std::path::Path;
+
+use hydro_coeffs::hull::read_offsets_csv;
+use hydro_coeffs::section::{SectionSolver, SolverOptions};
+
+use crate::cli::SectionArgs;
+use crate::config;
+use crate::error::{Classify, CliError, CliResult};
+use crate::output::Table;
+
+/// CSV columns of `shipsim section`, exactly.
+pub const SECTION_COLUMNS: [&str; 4] = ["omega", "a33", "b33", "wave_amplitude_ratio"];
+
+/// The half contour below the waterline: points keel → waterline, cut at the first upward crossing
+/// of z = 0 (interpolated there); points above z = 0 are dropped. The contour must reach z = 0.
+pub fn clip_at_waterline(file: &Path, points: &[[f64; 2]]) -> CliResult<Vec<[f64; 2]>> {
+    let mut out: Vec<[f64; 2]> = Vec::with_capacity(points.len());
+    for (i, p) in points.iter().enumerate() {
+        if p[1] <= 0.0 {
+            out.push(*p);
+            if p[1] == 0.0 && i > 0 {
+                return Ok(out);
+            }
+            continue;
+        }
+        // p is above the waterline: interpolate on the segment from the previous point.
+        match out.last() {
+            Some(q) => {
+                let s = (0.0 - q[1]) / (p[1] - q[1]);
+                out.push([q[0] + s * (p[0] - q[0]), 0.0]);
+                return Ok(out);
+            }
+            None => {
+                return Err(CliError::input(format!(
+                    "{}: the first offset point (y = {}, z = {}) is above the waterline z = 0; \
+                     the contour must start at the keel, below the waterline",
+                    file.display(),
+                    p[0],
+                    p[1]
+                )))
+            }
+        }
+    }
+    match out.last() {
+        Some(last) if out.len() == 1 => Err(CliError::input(format!(
+            "{}: a single point (y = {}, z = {}) is not a section contour",
+            file.display(),
+            last[0],
+            last[1]
+        ))),
+        Some(last) => Err(CliError::input(format!(
+            "{}: the contour ends at z = {} below the waterline; the last point must reach z = 0 \
+             (points above it are clipped)",
+            file.display(),
+            last[1]
+        ))),
+        None => Err(CliError::input(format!(
+            "{}: no offset points",
+            file.display()
+        ))),
+    }
+}
+
+/// Runs `shipsim section`; returns the table text.
+pub fn run(args: &SectionArgs) -> CliResult<String> {
+    let omegas = config::positive_values("omega", &args.omega, true)?;
+    let rho = config::positive("rho", args.rho)?;
+    let g = config::positive("g", args.g)?;
+    if args.segments < 2 {
+        return Err(CliError::input(format!(
+            "--segments: {} must be at least 2",
+            args.segments
+        )));
+    }
+    let points = read_offsets_csv(&args.offsets).input_err(|| "offsets CSV".to_string())?;
+    let contour = clip_at_waterline(&args.offsets, &points)?;
+    let options = SolverOptions {
+        segments: args.segments,
+        ..SolverOptions::default()
+    };
+    let solver = SectionSolver::new(&contour, &options)
+        .input_err(|| format!("{}: section contour", args.offsets.display()))?;
+    let mut table = Table::new(&SECTION_COLUMNS);
+    for &omega in &omegas {
+        if omega == f64::INFINITY {
+            table.push(vec![omega, solver.added_mass_inf(rho), 0.0, 0.0])?;
+        } else {
+            let s = solver
+                .solve(omega, rho, g)
+                .runtime_err(|| format!("section solve at ω = {omega} rad/s"))?;
+            table.push(vec![omega, s.added_mass, s.damping, s.wave_amplitude_ratio])?;
+        }
+    }
+    Ok(table.render(args.format))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn clipping_interpolates_the_waterline_point() {
+        let f = Path::new("f.csv");
+        let c = clip_at_waterline(f, &[[0.0, -2.0], [1.0, -2.0], [1.0, 0.5]]).unwrap();
+        assert_eq!(c, vec![[0.0, -2.0], [1.0, -2.0], [1.0, 0.0]]);
+        let c = clip_at_waterline(f, &[[0.0, -1.0], [1.0, -1.0], [2.0, 1.0], [3.0, 2.0]]).unwrap();
+        assert_eq!(c, vec![[0.0, -1.0], [1.0, -1.0], [1.5, 0.0]]);
+        let c = clip_at_waterline(f, &[[0.0, -1.0], [1.0, 0.0], [1.2, 1.0]]).unwrap();
+        assert_eq!(c, vec![[0.0, -1.0], [1.0, 0.0]]);
+        assert!(clip_at_waterline(f, &[[0.0, -1.0], [1.0, -0.5]]).is_err());
+        assert!(clip_at_waterline(f, &[[0.0, 1.0], [1.0, 2.0]]).is_err());
+    }
+}
