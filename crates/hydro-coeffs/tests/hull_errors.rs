@@ -333,3 +333,19 @@ fn wetted_contour_and_half_breadth_clip_exactly() {
     let p = v.immersed(10.0);
     assert!((p.area - 2.0 * (2.0 + 1.5)).abs() < 1e-12 && p.half_breadth == 0.0);
 }
+
+#[test]
+fn the_documented_example_loads() {
+    let doc = std::fs::read_to_string(
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/hull-format.md"),
+    )
+    .unwrap();
+    let start = doc.find("```toml\n").expect("toml example in docs/hull-format.md") + 8;
+    let end = start + doc[start..].find("```").unwrap();
+    let hull = Hull::from_toml_str(&doc[start..end], "docs/hull-format.md").unwrap();
+    let h = hull.hydrostatics();
+    println!("docs example: {} V = {} m3, mass = {} kg", hull.name, h.volume, hull.mass.mass);
+    // The example's box: 10 × 2 × 1 m → ∇ = 20 m³ (exact for polygon sections and Simpson).
+    assert!((h.volume - 20.0).abs() < 1e-12);
+    assert_eq!(hull.mass.mass, 20_500.0);
+}
