@@ -340,12 +340,34 @@ fn the_documented_example_loads() {
         std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/hull-format.md"),
     )
     .unwrap();
-    let start = doc.find("```toml\n").expect("toml example in docs/hull-format.md") + 8;
+    let start = doc
+        .find("```toml\n")
+        .expect("toml example in docs/hull-format.md")
+        + 8;
     let end = start + doc[start..].find("```").unwrap();
     let hull = Hull::from_toml_str(&doc[start..end], "docs/hull-format.md").unwrap();
     let h = hull.hydrostatics();
-    println!("docs example: {} V = {} m3, mass = {} kg", hull.name, h.volume, hull.mass.mass);
+    println!(
+        "docs example: {} V = {} m3, mass = {} kg",
+        hull.name, h.volume, hull.mass.mass
+    );
     // The example's box: 10 × 2 × 1 m → ∇ = 20 m³ (exact for polygon sections and Simpson).
     assert!((h.volume - 20.0).abs() < 1e-12);
     assert_eq!(hull.mass.mass, 20_500.0);
+}
+
+#[test]
+fn wetted_contour_with_the_deck_immersed_is_extended_wall_sided() {
+    let v = hydro_coeffs::hull::Station {
+        x: 0.0,
+        points: vec![[0.0, 0.0], [2.0, 2.0], [1.0, 3.0]],
+    };
+    assert_eq!(
+        v.wetted_contour(4.0),
+        vec![[0.0, -4.0], [2.0, -2.0], [1.0, -1.0], [1.0, 0.0]]
+    );
+    assert_eq!(
+        v.wetted_contour(3.0),
+        vec![[0.0, -3.0], [2.0, -1.0], [1.0, 0.0]]
+    );
 }

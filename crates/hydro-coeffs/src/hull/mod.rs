@@ -305,11 +305,17 @@ impl Station {
     /// exactly at the waterline) or has no width below the
     /// waterline (all immersed half-breadths zero, e.g. the ends of a Wigley hull): such a section
     /// has no area, no beam and no hydrodynamic coefficients. If the waterline is above the highest
-    /// point (deck immersed) the contour ends at that point, below z = 0.
+    /// point (deck immersed), the contour is continued vertically from the deck edge up to the
+    /// waterline (a wall-sided extension, so that the section still pierces the free surface as a
+    /// section solver requires); [`Station::immersed`] instead clamps the area at the deck.
     pub fn wetted_contour(&self, waterline_z: f64) -> Vec<[f64; 2]> {
-        let pts = self.clipped(waterline_z);
+        let mut pts = self.clipped(waterline_z);
         if pts.len() < 2 || pts.iter().all(|p| p[0] == 0.0) || pts[0][1] >= waterline_z {
             return Vec::new();
+        }
+        let last = pts[pts.len() - 1];
+        if last[1] < waterline_z {
+            pts.push([last[0], waterline_z]);
         }
         pts.into_iter()
             .map(|p| [p[0], p[1] - waterline_z])
