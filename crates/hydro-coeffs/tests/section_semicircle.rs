@@ -150,7 +150,11 @@ fn semicircle_against_ursell_and_energy() {
         let r = s.solve(w, RHO, G).unwrap();
         let a = r.added_mass / m;
         let b = r.damping / m / G.sqrt();
-        let energy = RHO * G * G * r.wave_amplitude_ratio.powi(2) / w.powi(3) / r.damping - 1.0;
+        let bp = r.damping_pressure / m / G.sqrt();
+        // Energy identity: `damping` is ρg²Ā²/ω³ (far field); `damping_pressure` the
+        // independent pressure integral 2ρω Im Σψ n3 ℓ.
+        let energy =
+            RHO * G * G * r.wave_amplitude_ratio.powi(2) / w.powi(3) / r.damping_pressure - 1.0;
         let ea = a / interp(&tab, x, 1) - 1.0;
         let eb = b / interp(&tab, x, 2) - 1.0;
         println!(
@@ -182,7 +186,10 @@ fn semicircle_against_ursell_and_energy() {
     let r = s.solve(w, RHO, G).unwrap();
     let a = r.added_mass / m;
     let b = r.damping / m / G.sqrt();
-    let energy = RHO * G * G * r.wave_amplitude_ratio.powi(2) / w.powi(3) / r.damping - 1.0;
+    // Energy identity: `damping` is ρg²Ā²/ω³ (far field); `damping_pressure` the
+    // independent pressure integral 2ρω Im Σψ n3 ℓ.
+    let energy =
+        RHO * G * G * r.wave_amplitude_ratio.powi(2) / w.powi(3) / r.damping_pressure - 1.0;
     println!(
         "ξ=3: a*={a:.4} ({:+.2}% vs 0.818) b*={b:.4} ({:+.2}% vs 0.080) energy {:+.3}%",
         100.0 * (a / 0.818 - 1.0),

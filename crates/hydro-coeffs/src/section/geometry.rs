@@ -136,7 +136,7 @@ pub(crate) fn validate(contour: &[[f64; 2]]) -> Result<Validated, SectionError> 
 /// `w(s) = 1 + min(1.5, curvature·girth/π + waterline bump + corner bump)`, which clusters nodes
 /// towards the bilge, chines and the waterline while keeping neighbouring panel lengths within a
 /// factor 2.5.
-pub(crate) fn repanel(c: &CleanContour, n: usize) -> Vec<[f64; 2]> {
+pub(crate) fn repanel(c: &CleanContour, n: usize) -> Vec<f64> {
     let p = &c.points;
     let m = p.len();
     // Arc length at the input vertices.
@@ -257,18 +257,48 @@ pub(crate) fn repanel(c: &CleanContour, n: usize) -> Vec<[f64; 2]> {
             pairs[best] += 1;
         }
     }
-    // Place nodes.
-    let point_at = |x: f64| -> [f64; 2] {
-        let mut k = match s.binary_search_by(|v| v.partial_cmp(&x).unwrap()) {
-            Ok(k) => k,
+    // Place nodes (as arc-length parameters; exact corner/end parameters).
+    let mut nodes = Vec::with_capacity(n + 1);
+    nodes.push(0.0);
+    for q in 0..npieces {
+        let w0 = cum_at(bounds[q]);
+        let w1 = cum_at(bounds[q + 1]);
+        let np = 2 * pairs[q];
+        for k in 1..np {
+            let w = w0 + (w1 - w0) * k as f64 / np as f64;
+            nodes.push(inv_cum(w).clamp(bounds[q], bounds[q + 1]));
+        }
+        nodes.push(bounds[q + 1]);
+    }
+    nodes
+}
+
+impl CleanContour {
+    /// Arc length at each input vertex.
+    pub(crate) fn arc(&self) -> Vec<f64> {
+        let p = &self.points;
+        let mut s = vec![0.0; p.len()];
+        for k in 1..p.len() {
+            s[k] = s[k - 1] + (p[k][0] - p[k - 1][0]).hypot(p[k][1] - p[k - 1][1]);
+        }
+        s
+    }
+
+    /// The point at arc length `x` along the polyline (`arc` from [`CleanContour::arc`]); vertices
+    /// are returned exactly.
+    pub(crate) fn point_at(&self, arc: &[f64], x: f64) -> [f64; 2] {
+        let p = &self.points;
+        let m = p.len();
+        let mut k = match arc.binary_search_by(|v| v.partial_cmp(&x).unwrap()) {
+            Ok(k) => return p[k],
             Err(k) => k.saturating_sub(1),
         };
         if k >= m - 1 {
             k = m - 2;
         }
-        let len = s[k + 1] - s[k];
+        let len = arc[k + 1] - arc[k];
         let t = if len > 0.0 {
-            ((x - s[k]) / len).clamp(0.0, 1.0)
+            ((x - arc[k]) / len).clamp(0.0, 1.0)
         } else {
             0.0
         };
@@ -276,25 +306,61 @@ pub(crate) fn repanel(c: &CleanContour, n: usize) -> Vec<[f64; 2]> {
             p[k][0] + t * (p[k + 1][0] - p[k][0]),
             p[k][1] + t * (p[k + 1][1] - p[k][1]),
         ]
-    };
-    let mut nodes = Vec::with_capacity(n + 1);
-    nodes.push(p[0]);
-    for q in 0..npieces {
-        let w0 = cum_at(bounds[q]);
-        let w1 = cum_at(bounds[q + 1]);
-        let np = 2 * pairs[q];
-        for k in 1..np {
-            let w = w0 + (w1 - w0) * k as f64 / np as f64;
-            nodes.push(point_at(inv_cum(w)));
-        }
-        // exact piece end (corner or waterline point)
-        if q + 1 < npieces {
-            nodes.push(p[corners[q]]);
-        } else {
-            nodes.push(p[m - 1]);
-        }
     }
-    nodes
+}
+
+/// Refine a node parameter list towards its END (`params.last()`): every panel is bisected
+/// until its length is at most `min(hmax, max(h, beta·d))`, d = distance of the panel's far end from the
+/// end point. Nested: the result contains every input node.
+pub(crate) fn refine_towards_end(params: &[f64], h: f64, beta: f64, hmax: f64) -> Vec<f64> {
+    let end = *params.last().unwrap();
+    let mut out = Vec::with_capacity(params.len() * 2);
+    out.push(params[0]);
+    for w in params.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let d = (end - b).max(0.0);
+        let target = h.max(beta * d).min(hmax);
+        let mut parts = 1usize;
+        while (b - a) / parts as f64 > target && parts < 1 << 12 {
+            parts *= 2;
+        }
+        // Grade inside the split panel too: recursive halving towards b.
+        if parts == 1 {
+            out.push(b);
+            continue;
+        }
+        let mut sub = vec![a, b];
+        loop {
+            let mut next = vec![sub[0]];
+            let mut changed = false;
+            for v in sub.windows(2) {
+                let (x, y) = (v[0], v[1]);
+                let t = h.max(beta * (end - y).max(0.0)).min(hmax);
+                if y - x > t * (1.0 + 1e-12) {
+                    next.push(0.5 * (x + y));
+                    changed = true;
+                }
+                next.push(y);
+            }
+            sub = next;
+            if !changed || sub.len() > 1 << 12 {
+                break;
+            }
+        }
+        out.extend_from_slice(&sub[1..]);
+    }
+    out
+}
+
+/// Bisect every panel (the fine mesh of a Richardson pair).
+pub(crate) fn bisect(params: &[f64]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(2 * params.len());
+    out.push(params[0]);
+    for w in params.windows(2) {
+        out.push(0.5 * (w[0] + w[1]));
+        out.push(w[1]);
+    }
+    out
 }
 
 /// Signed full-section area from the half contour (shoelace, closed along the waterline) [m²].

@@ -42,7 +42,7 @@
 //! Detection: every solution carries an estimate of the reciprocal condition number of its
 //! system matrix ([`SectionSolution::reciprocal_condition`], smallest singular value by inverse
 //! iteration over the Frobenius norm); [`SectionSolution::irregular_frequency_suspected`] is set
-//! when it falls below 1e-4 (plain method near an irregular frequency, or a lid failure).
+//! when it falls below a threshold (plain method near an irregular frequency, or a lid failure).
 //!
 //! # Accuracy
 //! Constant-strength panels converge at first order in 1/N. With `SolverOptions::richardson`
@@ -61,7 +61,7 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::lu::partial_pivoting::{factor as lu_factor, solve as lu_solve};
 use faer::{Conj, Mat, Par};
 use kernel::{imaged, mirrored, seg_atan, seg_log, seg_wave, Panel, Quadrature};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 use thiserror::Error;
 
 /// Errors of the sectional solver (typed; the offending index/field/value is carried).
@@ -171,7 +171,7 @@ impl Mesh {
         self.hull.len() + self.lid.len()
     }
 
-    fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]]) -> Mesh {
+    fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]], infinite: bool) -> Mesh {
         let hull: Vec<Panel> = nodes.windows(2).map(|w| Panel::new(w[0], w[1])).collect();
         let lid: Vec<Panel> = lid_nodes
             .windows(2)
@@ -216,7 +216,9 @@ impl Mesh {
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
         };
-        mesh.solve_infinite();
+        if infinite {
+            mesh.solve_infinite();
+        }
         mesh
     }
 
@@ -435,18 +437,97 @@ fn lu_solve_complex(a: &mut Mat<C64>, rhs: &mut Mat<C64>, frob: f64) -> f64 {
 }
 
 /// Threshold of [`SectionSolution::reciprocal_condition`] below which an irregular frequency is
-/// reported.
-pub const IRREGULAR_FREQUENCY_RCOND: f64 = 1e-4;
+/// reported when the lid is off (a regular plain system has ~0.05–0.2; at the semicircle's first
+/// irregular frequency it drops to ~1e-3).
+pub const IRREGULAR_FREQUENCY_RCOND: f64 = 5e-3;
+/// Same threshold with the interior lid on: the lid system's estimate falls smoothly with
+/// frequency (≈2e-4 at K·b/2 = 40), so only a much smaller value indicates trouble.
+pub const IRREGULAR_FREQUENCY_RCOND_LID: f64 = 1e-5;
+
+/// A Richardson pair of meshes (`coarse` = every other node of `fine`), or `fine` alone.
+#[derive(Debug)]
+struct Level {
+    fine: Arc<Mesh>,
+    coarse: Option<Arc<Mesh>>,
+}
+
+/// Maximum number of high-frequency refinement levels.
+const MAX_LEVEL: usize = 7;
+/// Required `K·ℓ` of the coarse panels at the waterline corner (hull and lid).
+const KL_CORNER: f64 = 0.25;
+/// Growth rate of the waterline grading: panel length ≤ max(h, β·distance from the corner).
+const GRADING_BETA: f64 = 0.5;
+
+#[derive(Debug)]
+struct Wetted {
+    contour: geometry::CleanContour,
+    arc: Vec<f64>,
+    /// Coarse-mesh node parameters: hull arc lengths and lid y values.
+    hull_params: Vec<f64>,
+    lid_params: Vec<f64>,
+    /// Reference corner panel length of the base coarse mesh [m].
+    corner_len: f64,
+    /// Level 0 (no high-frequency refinement), built eagerly.
+    base: Level,
+    /// Levels 1..=MAX_LEVEL, built on first use.
+    refined: Vec<OnceLock<Level>>,
+}
+
+impl Wetted {
+    fn build_level(&self, level: usize, richardson: bool, infinite: bool) -> Level {
+        let (hp, lp) = if level == 0 {
+            (self.hull_params.clone(), self.lid_params.clone())
+        } else {
+            let h = self.corner_len / (1u64 << level) as f64;
+            // Highest wavenumber this level serves; the lid (where the lid sources radiate with
+            // full amplitude e^{KV} = 1) is resolved everywhere at K·ℓ ≤ 1.
+            let k_max = KL_CORNER / h;
+            (
+                geometry::refine_towards_end(&self.hull_params, h, GRADING_BETA, f64::INFINITY),
+                geometry::refine_towards_end(&self.lid_params, h, GRADING_BETA, 1.0 / k_max),
+            )
+        };
+        let to_hull = |v: &[f64]| -> Vec<[f64; 2]> {
+            v.iter()
+                .map(|&x| self.contour.point_at(&self.arc, x))
+                .collect()
+        };
+        let to_lid = |v: &[f64]| -> Vec<[f64; 2]> { v.iter().map(|&y| [y, 0.0]).collect() };
+        let fh = geometry::bisect(&hp);
+        let fl = geometry::bisect(&lp);
+        let fine = Arc::new(Mesh::new(&to_hull(&fh), &to_lid(&fl), infinite));
+        let coarse = if richardson {
+            Some(Arc::new(Mesh::new(&to_hull(&hp), &to_lid(&lp), infinite)))
+        } else {
+            None
+        };
+        Level { fine, coarse }
+    }
+
+    /// Refinement level for wavenumber k.
+    fn level_for(&self, k: f64) -> usize {
+        let mut j = 0;
+        while j < MAX_LEVEL && k * self.corner_len / (1u64 << j) as f64 > KL_CORNER {
+            j += 1;
+        }
+        j
+    }
+
+    fn level(&self, j: usize, richardson: bool) -> &Level {
+        if j == 0 {
+            &self.base
+        } else {
+            self.refined[j - 1].get_or_init(|| self.build_level(j, richardson, false))
+        }
+    }
+}
 
 #[derive(Debug)]
 enum Kind {
     /// Empty, dry or zero-draft section: all coefficients zero.
     Degenerate,
     /// A wetted contour.
-    Wetted {
-        fine: Arc<Mesh>,
-        coarse: Option<Arc<Mesh>>,
-    },
+    Wetted(Box<Wetted>),
 }
 
 /// Frank close-fit solver for one symmetric section (see the module docs for the method).
@@ -470,14 +551,21 @@ pub struct SectionSolution {
     pub omega: f64,
     /// Heave added mass a33 [kg/m].
     pub added_mass: f64,
-    /// Heave damping b33 [kg/(m·s)].
+    /// Heave damping b33 [kg/(m·s)], from the radiated energy flux `ρ g² Ā² / ω³` (≥ 0 by
+    /// construction, and robust at high frequency where the pressure integral is the small
+    /// imaginary part of a nearly real quantity).
     pub damping: f64,
+    /// Heave damping from the pressure integral, `2ρω Im Σ ψ_i n3_i ℓ_i` [kg/(m·s)]: an
+    /// independent estimate of `damping` (they agree to the discretisation error; tested to
+    /// 0.5 % for the semicircle, 0.1 ≤ ω²R/g ≤ 3).
+    pub damping_pressure: f64,
     /// Radiated-wave amplitude ratio Ā = (wave amplitude far away) / (heave amplitude) [–].
     pub wave_amplitude_ratio: f64,
     /// Estimate of σ_min(D)/‖D‖_F of the (finest) system matrix; small values flag an irregular
     /// frequency. `1.0` for degenerate sections and ω = ∞.
     pub reciprocal_condition: f64,
-    /// True when `reciprocal_condition < IRREGULAR_FREQUENCY_RCOND` on any mesh level.
+    /// True when the reciprocal condition estimate of any mesh of the solve falls below
+    /// [`IRREGULAR_FREQUENCY_RCOND`] (lid off) or [`IRREGULAR_FREQUENCY_RCOND_LID`] (lid on).
     pub irregular_frequency_suspected: bool,
     potential: Potential,
 }
@@ -594,29 +682,41 @@ impl SectionSolver {
                 area: 0.0,
             }),
             geometry::Validated::Contour(c) => {
-                let nodes = geometry::repanel(&c, n);
+                let params = geometry::repanel(&c, n);
+                let hull_params: Vec<f64> = params.iter().step_by(2).copied().collect();
                 let half_beam = c.points.last().map(|p| p[0]).unwrap_or(0.0);
                 let draft = -c.points.iter().map(|p| p[1]).fold(0.0, f64::min);
                 let area = geometry::full_area(&c.points);
-                // Lid: M ≈ N/4 (even) panels, clustered towards the waterline corner.
-                let m = (2 * ((n + 4) / 8)).max(2);
-                let lid_nodes: Vec<[f64; 2]> = (0..=m)
+                // Lid: M ≈ N/4 panels (fine mesh), clustered towards the waterline corner.
+                let mc = n.div_ceil(8).max(1);
+                let lid_params: Vec<f64> = (0..=mc)
                     .map(|k| {
-                        let y =
-                            half_beam * (0.5 * std::f64::consts::PI * k as f64 / m as f64).sin();
-                        [if k == m { half_beam } else { y }, 0.0]
+                        if k == mc {
+                            half_beam
+                        } else {
+                            half_beam * (0.5 * std::f64::consts::PI * k as f64 / mc as f64).sin()
+                        }
                     })
                     .collect();
-                let fine = Arc::new(Mesh::new(&nodes, &lid_nodes));
-                let coarse = if opts.richardson {
-                    let cn: Vec<[f64; 2]> = nodes.iter().step_by(2).copied().collect();
-                    let cl: Vec<[f64; 2]> = lid_nodes.iter().step_by(2).copied().collect();
-                    Some(Arc::new(Mesh::new(&cn, &cl)))
-                } else {
-                    None
+                let hl = hull_params.len();
+                let corner_len = (hull_params[hl - 1] - hull_params[hl - 2])
+                    .min(lid_params[mc] - lid_params[mc - 1]);
+                let arc = c.arc();
+                let mut w = Wetted {
+                    contour: c,
+                    arc,
+                    hull_params,
+                    lid_params,
+                    corner_len,
+                    base: Level {
+                        fine: Arc::new(Mesh::new(&[], &[], false)),
+                        coarse: None,
+                    },
+                    refined: (0..MAX_LEVEL).map(|_| OnceLock::new()).collect(),
                 };
+                w.base = w.build_level(0, opts.richardson, true);
                 Ok(SectionSolver {
-                    kind: Kind::Wetted { fine, coarse },
+                    kind: Kind::Wetted(Box::new(w)),
                     options: opts,
                     quadrature,
                     half_beam,
@@ -652,7 +752,8 @@ impl SectionSolver {
     pub fn panel_nodes(&self) -> Vec<[f64; 2]> {
         match &self.kind {
             Kind::Degenerate => Vec::new(),
-            Kind::Wetted { fine, .. } => {
+            Kind::Wetted(w) => {
+                let fine = &w.base.fine;
                 let mut v: Vec<[f64; 2]> = fine.hull.iter().map(|p| p.a).collect();
                 if let Some(l) = fine.hull.last() {
                     v.push(l.b);
@@ -667,7 +768,8 @@ impl SectionSolver {
     pub fn added_mass_inf(&self, rho: f64) -> f64 {
         match &self.kind {
             Kind::Degenerate => 0.0,
-            Kind::Wetted { fine, coarse } => {
+            Kind::Wetted(w) => {
+                let (fine, coarse) = (&w.base.fine, &w.base.coarse);
                 let c = match coarse {
                     Some(c) => 2.0 * fine.a33_inf_per_rho - c.a33_inf_per_rho,
                     None => fine.a33_inf_per_rho,
@@ -696,25 +798,28 @@ impl SectionSolver {
                 });
             }
         }
-        let (fine, coarse) = match &self.kind {
+        let wet = match &self.kind {
             Kind::Degenerate => {
                 return Ok(SectionSolution {
                     omega,
                     added_mass: 0.0,
                     damping: 0.0,
+                    damping_pressure: 0.0,
                     wave_amplitude_ratio: 0.0,
                     reciprocal_condition: 1.0,
                     irregular_frequency_suspected: false,
                     potential: Potential::Zero,
                 })
             }
-            Kind::Wetted { fine, coarse } => (fine, coarse),
+            Kind::Wetted(w) => w,
         };
         if omega.is_infinite() {
+            let (fine, coarse) = (&wet.base.fine, &wet.base.coarse);
             return Ok(SectionSolution {
                 omega,
                 added_mass: self.added_mass_inf(rho),
                 damping: 0.0,
+                damping_pressure: 0.0,
                 wave_amplitude_ratio: 0.0,
                 reciprocal_condition: 1.0,
                 irregular_frequency_suspected: false,
@@ -735,25 +840,33 @@ impl SectionSolver {
             });
         }
         let lid = self.options.irregular_frequency_removal;
+        let lvl = wet.level(wet.level_for(k), self.options.richardson);
+        let (fine, coarse) = (&lvl.fine, &lvl.coarse);
         let sf = fine.solve(k, lid, self.quadrature);
         let sc = coarse.as_ref().map(|c| c.solve(k, lid, self.quadrature));
-        let coef = |s: &MeshSolution| -> (f64, f64, f64) {
-            let a = -2.0 * rho * s.half_sum.re;
-            let b = 2.0 * rho * omega * s.half_sum.im;
-            let abar = k * s.far.norm();
-            (a, b, abar)
+        // a33 and the pressure-integral damping from ψ; the radiated-wave amplitude from the
+        // complex far-field amplitude (Richardson on the complex value, so Ā stays ≥ 0).
+        let coef = |s: &MeshSolution| -> (f64, f64) {
+            (
+                -2.0 * rho * s.half_sum.re,
+                2.0 * rho * omega * s.half_sum.im,
+            )
         };
-        let (af, bf, wf) = coef(&sf);
-        let (a, b, w) = match &sc {
+        let (af, bf) = coef(&sf);
+        let (a, bp, far) = match &sc {
             Some(c) => {
-                let (ac, bc, wc) = coef(c);
-                (2.0 * af - ac, 2.0 * bf - bc, 2.0 * wf - wc)
+                let (ac, bc) = coef(c);
+                (2.0 * af - ac, 2.0 * bf - bc, 2.0 * sf.far - c.far)
             }
-            None => (af, bf, wf),
+            None => (af, bf, sf.far),
         };
+        let w = k * far.norm();
+        // Damping from the radiated energy flux (THEORY §2.7): b33 = ρ g² Ā² / ω³.
+        let b = rho * g * g * w * w / (omega * omega * omega);
         for (what, v) in [
             ("added mass", a),
             ("damping", b),
+            ("pressure damping", bp),
             ("wave amplitude ratio", w),
         ] {
             if !v.is_finite() {
@@ -767,9 +880,15 @@ impl SectionSolver {
             omega,
             added_mass: a,
             damping: b,
+            damping_pressure: bp,
             wave_amplitude_ratio: w,
             reciprocal_condition: sf.rcond,
-            irregular_frequency_suspected: rc < IRREGULAR_FREQUENCY_RCOND,
+            irregular_frequency_suspected: rc
+                < if lid {
+                    IRREGULAR_FREQUENCY_RCOND_LID
+                } else {
+                    IRREGULAR_FREQUENCY_RCOND
+                },
             potential: Potential::Complex {
                 fine: (fine.clone(), sf.psi),
                 coarse: match (coarse, sc) {
