@@ -158,7 +158,7 @@ fn semicircle_against_ursell_and_energy() {
         let ea = a / interp(&tab, x, 1) - 1.0;
         let eb = b / interp(&tab, x, 2) - 1.0;
         println!(
-            "ξ={xi:.3} x={x:.3}: a*={a:.4} ({:+.3}%) b*={b:.4} ({:+.3}%) Ā={:.4} energy {:+.3}% rc={:.1e}",
+            "ξ={xi:.3} x={x:.3}: a*={a:.4} ({:+.3}%) b*={b:.4} ({:+.3}%) b*(pressure)={bp:.4} Ā={:.4} energy {:+.3}% rc={:.1e}",
             100.0 * ea,
             100.0 * eb,
             r.wave_amplitude_ratio,
