@@ -8,6 +8,7 @@ mod support;
 use std::path::{Path, PathBuf};
 
 use hydro_coeffs::hull::Hull;
+use hydro_coeffs::strip::{StripModel, StripOptions};
 use nalgebra::Matrix2;
 use support::*;
 use timesim::hydrostatics::{PressureVariant, WettedSurface};
@@ -49,6 +50,9 @@ fn linear_restoring_equals_hull_and_strip_hydrostatics() {
         let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
         let hs = hull.hydrostatics();
         let c = ws.linear_restoring();
+        let strip = StripModel::new(&hull, &StripOptions::default())
+            .unwrap()
+            .restoring();
         let scale_off = (hs.c33 * hs.c55).sqrt();
         let e33 = (c[(0, 0)] - hs.c33).abs() / hs.c33;
         let e35 = (c[(0, 1)] - hs.c35).abs() / scale_off;
@@ -59,13 +63,17 @@ fn linear_restoring_equals_hull_and_strip_hydrostatics() {
         let e55_raw = (c[(1, 1)] - hs.c55).abs() / hs.c55;
         let e55 = (c[(1, 1)] - hs.c55 - mass_term).abs() / hs.c55;
         let ev = (ws.displaced_volume() - hs.volume).abs() / hs.volume;
+        // StripModel::restoring is the hull's C (ρg∇(z_B − z_G) form): same comparison.
+        let mut cs = c;
+        cs[(1, 1)] -= mass_term;
+        let es = (cs - strip).abs().max() / hs.c33.max(hs.c55);
         println!(
-            "{}: C33 {:.6e} (hull {:.6e}, rel {e33:.1e}); C35 {:.6e} (hull {:.6e}, rel {e35:.1e}); C55 {:.6e} (hull {:.6e}, raw rel {e55_raw:.1e}, after the (ρ∇−m)g z_G term {e55:.1e}); ∇ {:.4} vs {:.4} (rel {ev:.1e})",
+            "{}: C33 {:.6e} (hull {:.6e}, rel {e33:.1e}); C35 {:.6e} (hull {:.6e}, rel {e35:.1e}); C55 {:.6e} (hull {:.6e}, raw rel {e55_raw:.1e}, after the (ρ∇−m)g z_G term {e55:.1e}); vs StripModel::restoring max rel {es:.1e}; ∇ {:.4} vs {:.4} (rel {ev:.1e})",
             hull.name, c[(0, 0)], hs.c33, c[(0, 1)], hs.c35, c[(1, 1)], hs.c55, ws.displaced_volume(), hs.volume
         );
         // Same Simpson weights and exact polygon clipping in both codes: round-off only (1e-9 leaves
         // room for the different summation order of the parallel-axis shift in the hull code).
-        assert!(e33 < 1e-9 && e35 < 1e-9 && e55 < 1e-9 && ev < 1e-9);
+        assert!(e33 < 1e-9 && e35 < 1e-9 && e55 < 1e-9 && ev < 1e-9 && es < 1e-9);
         // ρ∇ = m is imposed (or nearly) by every hull file: the raw difference stays tiny.
         assert!(e55_raw < 1e-3);
         // FD Jacobian of the nonlinear force at rest (steps 1 mm, 1e-5 rad; offset vertices at the
@@ -157,5 +165,35 @@ fn restrained_hulls_in_a_long_wave_second_order_force() {
             assert!(nl_p.is_finite() && nl_b.is_finite());
         }
         println!("{line}");
+    }
+}
+
+#[test]
+fn long_wave_froude_krylov_is_the_strip_froude_krylov_long_wave_limit() {
+    // The strip model's Froude–Krylov f3 = ρg e^{ikx} ∫ e^{kz} dy → ρg b e^{ikx} as kT → 0 (THEORY
+    // §4.1): X_FK − X_lw must vanish like O(kT) at fixed kL, and its phase convention (e^{+ikx}, x from
+    // O, pitch −∫x f3) must agree with long_wave_froude_krylov's.
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../hulls/s175.toml");
+    let hull = load(&path);
+    let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
+    let strip = StripModel::new(&hull, &StripOptions::default()).unwrap();
+    let mut previous: Option<f64> = None;
+    for lambda_over_l in [5.0, 10.0, 20.0, 40.0] {
+        let k = 2.0 * std::f64::consts::PI / (lambda_over_l * hull.lpp);
+        let omega0 = (k * hull.g).sqrt();
+        let fr = &strip.frequency_response(&[omega0], 0.0).unwrap()[0];
+        let lw = ws.long_wave_froude_krylov(fr.wavenumber);
+        let e3 = (fr.froude_krylov[0] - lw[0]).norm() / lw[0].norm();
+        let e5 = (fr.froude_krylov[1] - lw[1]).norm() / (lw[0].norm() * hull.lpp);
+        let kt = fr.wavenumber * hull.draft;
+        println!("S-175 λ/L = {lambda_over_l}: kT = {kt:.4}, |FK − X_lw| heave {e3:.3e} (/kT = {:.3}), pitch {e5:.3e} (/kT = {:.3})", e3 / kt, e5 / kt);
+        // First order in kT with an O(1) constant (the heave deficit is ≈ k·∇/A_wp, 0.8 kT for the S-175).
+        assert!(e3 < 1.5 * kt && e5 < 1.5 * kt);
+        if let Some(p) = previous {
+            // Halving k halves the difference (O(kT)): ratio between 1.6 and 2.4.
+            let r = p / e3;
+            assert!((1.6..2.4).contains(&r), "ratio {r}");
+        }
+        previous = Some(e3);
     }
 }
