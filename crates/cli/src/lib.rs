@@ -27,9 +27,9 @@ pub fn run(cli: Cli) -> CliResult<String> {
         Command::Merge(args) => commands::merge::run(&args.files),
         Command::Section(a) => commands::section::run(&a),
         Command::Hull(c) => commands::hull::run(&c),
-        Command::Coeffs(_) => Err(not_landed("coeffs", "strip-theory library")),
-        Command::Rao(_) => Err(not_landed("rao", "strip-theory library")),
-        Command::Kernels(_) => Err(not_landed("kernels", "kernel library")),
+        Command::Coeffs(a) => commands::coeffs::run(&a),
+        Command::Rao(a) => commands::rao::run(&a),
+        Command::Kernels(a) => commands::kernels::run(&a),
         Command::Simulate(_) => Err(not_landed("simulate", "simulation library")),
         Command::Sweep(_) => Err(not_landed("sweep", "simulation library")),
     }

@@ -1,6 +1,10 @@
 //! One module per command; each returns its standard-output text or a classified error.
 
+pub mod coeffs;
 pub mod hull;
+pub mod kernels;
 pub mod merge;
+pub mod rao;
 pub mod section;
+pub mod ship;
 pub mod sweep;

@@ -1,0 +1,37 @@
+//! `shipsim coeffs`: strip-theory heave/pitch added mass and damping at encounter frequencies.
+
+use crate::cli::CoeffsArgs;
+use crate::commands::ship::Ship;
+use crate::config;
+use crate::error::{Classify, CliResult};
+use crate::output::Table;
+
+/// CSV columns of `shipsim coeffs`, exactly.
+pub const COEFFS_COLUMNS: [&str; 9] = [
+    "omega_e", "A33", "A35", "A53", "A55", "B33", "B35", "B53", "B55",
+];
+
+/// Runs `shipsim coeffs`; returns the table text.
+pub fn run(args: &CoeffsArgs) -> CliResult<String> {
+    let omegas = config::positive_values("omega", &args.omega, false)?;
+    let ship = Ship::load(&args.ship)?;
+    let mut table = Table::new(&COEFFS_COLUMNS);
+    for &w in &omegas {
+        let (a, b) = ship
+            .strip
+            .coefficients(w, ship.speed)
+            .runtime_err(|| format!("strip-theory coefficients at ω_e = {w} rad/s"))?;
+        table.push(vec![
+            w,
+            a[(0, 0)],
+            a[(0, 1)],
+            a[(1, 0)],
+            a[(1, 1)],
+            b[(0, 0)],
+            b[(0, 1)],
+            b[(1, 0)],
+            b[(1, 1)],
+        ])?;
+    }
+    Ok(table.render(args.format))
+}

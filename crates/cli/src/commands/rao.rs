@@ -1,0 +1,69 @@
+//! `shipsim rao`: frequency-domain heave and pitch transfer functions in head waves.
+
+use crate::cli::RaoArgs;
+use crate::commands::ship::Ship;
+use crate::config;
+use crate::error::{Classify, CliResult};
+use crate::output::Table;
+use crate::plot::{self, colors, Curve, ImageFormat, Marker, Panel, Panels};
+
+/// CSV columns of `shipsim rao`, exactly.
+pub const RAO_COLUMNS: [&str; 7] = [
+    "lambda_over_l",
+    "omega",
+    "omega_e",
+    "heave_amp",
+    "heave_phase_deg",
+    "pitch_amp",
+    "pitch_phase_deg",
+];
+
+/// Runs `shipsim rao`; returns the table text (and writes the plot if asked).
+pub fn run(args: &RaoArgs) -> CliResult<String> {
+    let lambdas = config::positive_values("lambda", &args.lambda, false)?;
+    if let Some(p) = &args.plot {
+        ImageFormat::from_path("plot", p)?;
+    }
+    let ship = Ship::load(&args.ship)?;
+    let omega0: Vec<f64> = lambdas.iter().map(|&l| ship.omega0(l)).collect();
+    let responses = ship
+        .strip
+        .frequency_response(&omega0, ship.speed)
+        .runtime_err(|| "frequency response".to_string())?;
+    let mut table = Table::new(&RAO_COLUMNS);
+    for (l, r) in lambdas.iter().zip(&responses) {
+        table.push(vec![
+            *l,
+            r.omega0,
+            r.omega_e,
+            r.heave_rao(),
+            r.heave_phase().to_degrees(),
+            r.pitch_rao(),
+            r.pitch_phase().to_degrees(),
+        ])?;
+    }
+    if let Some(p) = &args.plot {
+        let pts =
+            |col: usize| -> Vec<(f64, f64)> { table.rows.iter().map(|r| (r[0], r[col])).collect() };
+        let panel = |title: &str, y: &str, col| Panel {
+            title: title.to_string(),
+            x_label: "λ/L".into(),
+            y_label: y.to_string(),
+            curves: vec![Curve {
+                label: format!("strip theory, U = {:.2} m/s", ship.speed),
+                points: pts(col),
+                color: colors::LINEAR,
+                marker: Marker::Circle,
+            }],
+        };
+        let fig = Panels {
+            caption: format!("{}: heave and pitch RAOs in head waves", ship.hull().name),
+            panels: vec![
+                panel("Heave", "|x3| / ζa", 3),
+                panel("Pitch", "|x5| / (k ζa)", 5),
+            ],
+        };
+        plot::save(&fig, "plot", p)?;
+    }
+    Ok(table.render(args.format))
+}

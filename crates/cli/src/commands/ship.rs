@@ -1,0 +1,48 @@
+//! Shared set-up of the hull-based commands: load the hull, resolve the speed, build the strip model.
+
+use std::path::PathBuf;
+
+use hydro_coeffs::hull::Hull;
+use hydro_coeffs::strip::{StripModel, StripOptions};
+
+use crate::cli::ShipArgs;
+use crate::commands::hull::load_hull;
+use crate::config;
+use crate::error::{Classify, CliResult};
+
+/// A loaded hull with its strip-theory model and the resolved forward speed.
+pub struct Ship {
+    /// Path of the hull file as given.
+    pub path: PathBuf,
+    /// Strip-theory model (owns the hull).
+    pub strip: StripModel,
+    /// Forward speed U [m/s] (from `--speed-knots` or the hull file).
+    pub speed: f64,
+}
+
+impl Ship {
+    /// Loads the hull (bad input on any file problem) and builds the strip model.
+    pub fn load(args: &ShipArgs) -> CliResult<Ship> {
+        let hull = load_hull(&args.hull)?;
+        let speed = config::speed(args.speed_knots, hull.speed)?;
+        let strip = StripModel::new(&hull, &StripOptions::default())
+            .input_err(|| format!("{}: strip-theory model of the hull", args.hull.display()))?;
+        Ok(Ship {
+            path: args.hull.clone(),
+            strip,
+            speed,
+        })
+    }
+
+    /// The hull.
+    pub fn hull(&self) -> &Hull {
+        self.strip.hull()
+    }
+
+    /// Wave frequency ω0 [rad/s] of a deep-water wave of length `lambda_over_l`·Lpp.
+    pub fn omega0(&self, lambda_over_l: f64) -> f64 {
+        let hull = self.hull();
+        let k = 2.0 * std::f64::consts::PI / (lambda_over_l * hull.lpp);
+        (hull.g * k).sqrt()
+    }
+}
