@@ -197,3 +197,77 @@ fn long_wave_froude_krylov_is_the_strip_froude_krylov_long_wave_limit() {
         previous = Some(e3);
     }
 }
+
+/// ζ = ζa cos(kx + ωt), for the restrained-ship asymmetry report.
+struct Head {
+    amplitude: f64,
+    k: f64,
+    omega: f64,
+}
+impl timesim::wave::WaveField for Head {
+    fn elevation(&self, x: f64, t: f64) -> f64 {
+        self.amplitude * (self.k * x + self.omega * t).cos()
+    }
+}
+
+#[test]
+fn restrained_paper_ships_force_asymmetry_at_steepness_1_40() {
+    // Restrained ship (x = 0) in a regular head wave of steepness H/λ = 1/40: total vertical force
+    // and pitch moment = linear Froude–Krylov (full for P, reduced for B) + the hydrostatic force
+    // over the wetted surface minus its static value. Report crest/trough peaks over the linear FK
+    // amplitude. Diffraction is linear in both variants and left out. The flared containership must
+    // be more asymmetric than the wall-sided tanker (issue 5's finding, here at force level).
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../hulls");
+    let mut asym = Vec::new();
+    for name in ["containership.toml", "tanker.toml"] {
+        let hull = load(&dir.join(name));
+        let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
+        let strip = StripModel::new(&hull, &StripOptions::default()).unwrap();
+        let s0 = ws.static_force();
+        let mut worst = 0.0f64;
+        for lambda_over_l in [1.0, 1.4, 2.0] {
+            let lambda = lambda_over_l * hull.lpp;
+            let k = 2.0 * std::f64::consts::PI / lambda;
+            let omega = (k * hull.g).sqrt();
+            let fr = &strip.frequency_response(&[omega], 0.0).unwrap()[0];
+            let za = lambda / 80.0;
+            let wave = Head {
+                amplitude: za,
+                k,
+                omega,
+            };
+            for variant in [PressureVariant::Paper, PressureVariant::Buoyancy] {
+                let fk = ws.excitation_for(variant, fr.froude_krylov, k);
+                let (mut max3, mut min3, mut max5, mut min5) =
+                    (f64::MIN, f64::MAX, f64::MIN, f64::MAX);
+                let n = 256;
+                for i in 0..n {
+                    let t = i as f64 / n as f64 * 2.0 * std::f64::consts::PI / omega;
+                    let e = hydro_coeffs::C64::from_polar(za, omega * t);
+                    let h = ws.restoring_force(0.0, 0.0, &wave, t, variant);
+                    let f3 = (fk[0] * e).re + h.heave - s0[0];
+                    let f5 = (fk[1] * e).re + h.pitch - s0[1];
+                    max3 = max3.max(f3);
+                    min3 = min3.min(f3);
+                    max5 = max5.max(f5);
+                    min5 = min5.min(f5);
+                }
+                let a3 = fr.froude_krylov[0].norm() * za;
+                let a5 = fr.froude_krylov[1].norm() * za;
+                println!(
+                    "{} λ/L {lambda_over_l} ζa {za:.2} m {variant}: heave +{:.3}/−{:.3}, pitch +{:.3}/−{:.3} of the linear FK amplitude",
+                    hull.name, max3 / a3, -min3 / a3, max5 / a5, -min5 / a5
+                );
+                assert!(max3.is_finite() && min5.is_finite());
+                worst = worst.max((max3 + min3).abs() / a3);
+            }
+        }
+        asym.push(worst);
+    }
+    println!(
+        "max |F3+ − F3−| / (2·|X_FK| ζa): containership {:.3}, tanker {:.3}",
+        asym[0] / 2.0,
+        asym[1] / 2.0
+    );
+    assert!(asym[0] > asym[1]);
+}
