@@ -177,3 +177,32 @@ fn form_parameters_round_trip_and_bad_parameters_are_typed_errors() {
     println!("{e}");
     assert!(matches!(e, HullError::Toml { line: 3, .. }));
 }
+
+#[test]
+fn design_hits_other_targets_too() {
+    // The Newton solve on the area-curve exponents is general, not tuned to Table 1: perturb the
+    // targets by a few percent of ∇ and of Lpp in LCB and require the same 1e-6 accuracy.
+    let base = FormParameters::from_toml_file(&repo().join("hulls/design/containership-form.toml"))
+        .unwrap();
+    for (dv, dlcb) in [(-0.03, 0.0), (0.03, 0.0), (0.0, 0.01), (0.02, -0.01)] {
+        let mut p = base.clone();
+        p.volume *= 1.0 + dv;
+        p.lcb += dlcb * p.lpp;
+        p.lcg = None;
+        let t0 = std::time::Instant::now();
+        let hull = design::design(&p).unwrap();
+        let h = hull.hydrostatics();
+        println!(
+            "target V {:.1}, LCB {:.3}: got V {:.3}, LCB {:.5} in {:.0} ms",
+            p.volume,
+            p.lcb,
+            h.volume,
+            h.lcb,
+            1e3 * t0.elapsed().as_secs_f64()
+        );
+        // Converged to 1e-10 relative; 1e-6 leaves room for round-off in the comparison.
+        assert!(((h.volume - p.volume) / p.volume).abs() < 1e-6);
+        assert!(((h.lcb - p.lcb) / p.lpp).abs() < 1e-6);
+        assert_eq!(hull.mass.lcg, h.lcb);
+    }
+}

@@ -323,3 +323,26 @@ fn wigley_volume_error_converges_with_resolution() {
         prev = ev;
     }
 }
+
+#[test]
+fn hydrostatics_timing_is_reported() {
+    let hull = Hull::from_toml_file(&repo().join("hulls/containership.toml")).unwrap();
+    let n = 2000;
+    let t0 = std::time::Instant::now();
+    let mut acc = 0.0;
+    for k in 0..n {
+        acc += hull
+            .hydrostatics_at(hull.draft * (0.9 + 0.2 * k as f64 / n as f64), 0.0)
+            .volume;
+    }
+    let per = t0.elapsed().as_secs_f64() / n as f64;
+    println!("containership (41 stations x 40 points): hydrostatics_at {:.1} us per call (checksum {acc:.3e})", 1e6 * per);
+    let t0 = std::time::Instant::now();
+    let eq = hull.equilibrium_from(1.05 * hull.draft, 0.002).unwrap();
+    println!(
+        "equilibrium from a disturbed start: {} Newton steps, {:.2} ms",
+        eq.iterations,
+        1e3 * t0.elapsed().as_secs_f64()
+    );
+    assert!(acc.is_finite());
+}
