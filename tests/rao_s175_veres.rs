@@ -192,3 +192,104 @@ fn s175_phases_agree_with_veres_with_the_crest_at_g() {
     // (relative width ~20 %) a 1–2 % shift of the natural frequency is a few degrees of phase.
     assert!(worst < 6.0, "worst phase difference {worst:.1} deg");
 }
+
+/// Max and mean |error| in % of VERES's peak for heave and pitch at one speed, 0.5 ≤ λ/L ≤ 2.5.
+fn errors_vs_veres(model: &StripModel, knots: f64) -> [f64; 4] {
+    let all = veres_rows(knots);
+    let rows: Vec<&Row> = all
+        .iter()
+        .filter(|r| (0.5..=2.5).contains(&r.lambda_over_l))
+        .collect();
+    let omegas: Vec<f64> = rows.iter().map(|r| r.omega0).collect();
+    let res = model
+        .frequency_response(&omegas, rows[0].speed)
+        .expect("frequency response");
+    let hp = rows.iter().map(|r| r.heave).fold(0.0, f64::max);
+    let pp = rows.iter().map(|r| r.pitch).fold(0.0, f64::max);
+    let mut e = [0.0f64; 4];
+    for (r, fr) in rows.iter().zip(&res) {
+        let e3 = (100.0 * (fr.heave_rao() - r.heave) / hp).abs();
+        let e5 = (100.0 * (fr.pitch_rao() - r.pitch) / pp).abs();
+        e[0] = e[0].max(e3);
+        e[1] += e3 / rows.len() as f64;
+        e[2] = e[2].max(e5);
+        e[3] += e5 / rows.len() as f64;
+    }
+    e
+}
+
+#[test]
+fn s175_remaining_difference_is_the_section_discretisation() {
+    // Diagnosis of the remaining difference (largest at the 20 kn heave resonance). Candidates:
+    // end terms, mass, panel count / extrapolation of the 2-D sections. VERES (ShipX) panels each
+    // section on its offset points as given: 9–15 points below the waterline here, i.e. 8–14
+    // constant-strength panels per half section without extrapolation, whose a33 carry the
+    // first-order panel error (≈ +1–3 %). shipsim's default re-panels to 32 and Richardson-
+    // extrapolates (N = 32 with 16). Emulating VERES's coarse, unextrapolated sections should
+    // bring the results closer to VERES; the other candidates should not.
+    use hydro_coeffs::section::SolverOptions;
+    let hull = load_hull("s175");
+    let coarse = |segments: usize| StripOptions {
+        end_terms: false,
+        solver: SolverOptions {
+            segments,
+            richardson: false,
+            ..SolverOptions::default()
+        },
+    };
+    let mut heavier = hull.clone();
+    heavier.mass.mass = 24_589.0e3; // VERES "specified" displacement [t → kg]
+    let variants: Vec<(&str, StripModel)> = vec![
+        (
+            "default (N=32, Richardson)",
+            StripModel::new(&hull, &StripOptions::default()).unwrap(),
+        ),
+        (
+            "end terms on",
+            StripModel::new(
+                &hull,
+                &StripOptions {
+                    end_terms: true,
+                    ..StripOptions::default()
+                },
+            )
+            .unwrap(),
+        ),
+        (
+            "mass 24 589 t",
+            StripModel::new(&heavier, &StripOptions::default()).unwrap(),
+        ),
+        (
+            "N=32, no Richardson",
+            StripModel::new(&hull, &coarse(32)).unwrap(),
+        ),
+        (
+            "N=12, no Richardson",
+            StripModel::new(&hull, &coarse(12)).unwrap(),
+        ),
+        (
+            "N=8, no Richardson",
+            StripModel::new(&hull, &coarse(8)).unwrap(),
+        ),
+    ];
+    println!("variant                      | speed | heave max / mean | pitch max / mean  (% of VERES peak)");
+    let mut worst = Vec::new();
+    for (name, model) in &variants {
+        let mut w: f64 = 0.0;
+        for knots in [0.0, 10.0, 20.0] {
+            let e = errors_vs_veres(model, knots);
+            println!(
+                "{name:<28} | {knots:4.0}  | {:5.2} / {:4.2}      | {:5.2} / {:4.2}",
+                e[0], e[1], e[2], e[3]
+            );
+            w = w.max(e[0]).max(e[2]);
+        }
+        worst.push(w);
+    }
+    // The VERES-like coarse sections (N = 8–12, no extrapolation) must agree better with VERES
+    // than the converged default; the mass and end-term variants are printed for the record.
+    assert!(
+        worst[4] < worst[0] && worst[5] < worst[0],
+        "worst errors {worst:?}"
+    );
+}
