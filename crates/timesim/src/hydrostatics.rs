@@ -89,9 +89,9 @@ pub enum HydrostaticsError {
         hull: String,
         /// Station index.
         station: usize,
-        /// Its x [m from midship].
+        /// Its x \[m from midship\].
         x: f64,
-        /// The previous station's x [m from midship].
+        /// The previous station's x \[m from midship\].
         previous_x: f64,
     },
     /// An offset point is not finite or has a negative half-breadth.
@@ -101,7 +101,7 @@ pub enum HydrostaticsError {
         hull: String,
         /// Station index.
         station: usize,
-        /// Station x [m from midship].
+        /// Station x \[m from midship\].
         x: f64,
         /// Point index within the station.
         point: usize,
@@ -119,13 +119,13 @@ pub enum HydrostaticsError {
         hull: String,
         /// Station index.
         station: usize,
-        /// Station x [m from midship].
+        /// Station x \[m from midship\].
         x: f64,
         /// Point index.
         point: usize,
-        /// Its z [m above baseline].
+        /// Its z \[m above baseline\].
         z: f64,
-        /// The previous point's z [m above baseline].
+        /// The previous point's z \[m above baseline\].
         previous_z: f64,
     },
     /// An option is out of range.
@@ -143,15 +143,15 @@ pub enum HydrostaticsError {
     NonFiniteInput {
         /// First offending station index.
         station: usize,
-        /// Its x [m from O].
+        /// Its x \[m from O\].
         x: f64,
-        /// Heave [m].
+        /// Heave \[m\].
         heave: f64,
-        /// Pitch [rad].
+        /// Pitch \[rad\].
         pitch: f64,
-        /// Wave elevation there [m].
+        /// Wave elevation there \[m\].
         elevation: f64,
-        /// Time [s].
+        /// Time \[s\].
         time: f64,
     },
 }
@@ -296,9 +296,9 @@ struct Segment {
     z1: f64,
     y0: f64,
     slope: f64,
-    /// Exact full-section area below z0 [m²].
+    /// Exact full-section area below z0 \[m²\].
     area_below: f64,
-    /// Exact first moment about the still waterline below z0 [m³].
+    /// Exact first moment about the still waterline below z0 \[m³\].
     moment_below: f64,
 }
 
@@ -325,11 +325,11 @@ impl Segment {
 /// Tables of one station.
 #[derive(Debug, Clone)]
 struct SectionTable {
-    /// x relative to O [m].
+    /// x relative to O \[m\].
     x: f64,
-    /// Longitudinal quadrature weight [m].
+    /// Longitudinal quadrature weight \[m\].
     weight: f64,
-    /// Keel and deck heights above the still waterline [m].
+    /// Keel and deck heights above the still waterline \[m\].
     z_keel: f64,
     z_deck: f64,
     /// Table cell height and its inverse.
@@ -379,11 +379,11 @@ impl SectionTable {
 /// moment positive bow down, about O; they include the weight.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct HydrostaticForce {
-    /// Heave force [N], including the weight `−m g`.
+    /// Heave force \[N\], including the weight `−m g`.
     pub heave: f64,
-    /// Pitch moment about O [N·m], positive bow down, including the weight moment `m g (x_G + z_G x5)`.
+    /// Pitch moment about O \[N·m\], positive bow down, including the weight moment `m g (x_G + z_G x5)`.
     pub pitch: f64,
-    /// Instantaneous immersed volume `∫ a_s dx` [m³] (up to the wave profile, clamped at the deck).
+    /// Instantaneous immersed volume `∫ a_s dx` \[m³\] (up to the wave profile, clamped at the deck).
     pub wetted_volume: f64,
     /// Stations wet at rest whose keel is out of the water in this evaluation.
     pub emerged_sections: u32,
@@ -401,9 +401,9 @@ pub struct WettedSurface {
     rho: f64,
     g: f64,
     mass: f64,
-    /// LCG relative to O [m].
+    /// LCG relative to O \[m\].
     x_g: f64,
-    /// VCG above the still waterline [m].
+    /// VCG above the still waterline \[m\].
     z_g: f64,
     origin_x: f64,
     rule: LongitudinalRule,
@@ -604,8 +604,8 @@ impl WettedSurface {
         })
     }
 
-    /// Hydrostatic force and moment on the hull, including the weight, for heave `heave` [m, up],
-    /// pitch `pitch` [rad, bow down] and the incident wave `wave` at time `t` [s] (THEORY §7.2–7.3).
+    /// Hydrostatic force and moment on the hull, including the weight, for heave `heave` \[m, up\],
+    /// pitch `pitch` \[rad, bow down\] and the incident wave `wave` at time `t` \[s\] (THEORY §7.2–7.3).
     ///
     /// Allocation-free. Never returns NaN: sections with a non-finite immersion contribute nothing and
     /// are counted in [`HydrostaticForce::non_finite_sections`].
@@ -703,7 +703,7 @@ impl WettedSurface {
     }
 
     /// Force and moment at rest in still water (`x = 0`, `ζ = 0`), weight included:
-    /// `[ρg∇ − m g, −ρg∫x a_s dx + m g x_G]` [N, N·m]. Zero when `ρ∇ = m` and LCB = LCG (THEORY V15).
+    /// `[ρg∇ − m g, −ρg∫x a_s dx + m g x_G]` \[N, N·m\]. Zero when `ρ∇ = m` and LCB = LCG (THEORY V15).
     pub fn static_force(&self) -> [f64; 2] {
         let rg = self.rho * self.g;
         let mg = self.mass * self.g;
@@ -736,7 +736,7 @@ impl WettedSurface {
         Matrix2::new(c33, c35, c35, c55)
     }
 
-    /// Linear restoring force `−C x` [N, N·m] for heave `heave` [m] and pitch `pitch` [rad]
+    /// Linear restoring force `−C x` \[N, N·m\] for heave `heave` \[m\] and pitch `pitch` \[rad\]
     /// (excluding the static imbalance [`WettedSurface::static_force`], zero for a balanced hull).
     pub fn linear_force(&self, heave: f64, pitch: f64) -> [f64; 2] {
         let c = self.linear_restoring();
@@ -746,7 +746,7 @@ impl WettedSurface {
         ]
     }
 
-    /// Linearised immersed volume in still water `∇ − A_wp x3 + M_wp x5` [m³] (for the linear mode's
+    /// Linearised immersed volume in still water `∇ − A_wp x3 + M_wp x5` \[m³\] (for the linear mode's
     /// wetted-volume output).
     pub fn linear_wetted_volume(&self, heave: f64, pitch: f64) -> f64 {
         let (mut v, mut awp, mut mwp) = (0.0, 0.0, 0.0);
@@ -759,8 +759,8 @@ impl WettedSurface {
     }
 
     /// The long-wave ("hydrostatic") part of the linear Froude–Krylov excitation per unit wave
-    /// amplitude, `[ρg ∫ b e^{ikx} dx, −ρg ∫ x b e^{ikx} dx]` [N/m, N·m/m], `b` the still-water
-    /// waterline breadth, `x` from O, `k` the wave number [rad/m] of `ζ = Re[ζa e^{i(kx + ω_e t)}]`.
+    /// amplitude, `[ρg ∫ b e^{ikx} dx, −ρg ∫ x b e^{ikx} dx]` \[N/m, N·m/m\], `b` the still-water
+    /// waterline breadth, `x` from O, `k` the wave number \[rad/m\] of `ζ = Re[ζa e^{i(kx + ω_e t)}]`.
     /// This is what Variant B's buoyancy contains at first order; subtract it from the linear
     /// Froude–Krylov excitation when running [`PressureVariant::Buoyancy`] (THEORY §7.3).
     pub fn long_wave_froude_krylov(&self, wavenumber: f64) -> [C64; 2] {
@@ -775,8 +775,8 @@ impl WettedSurface {
         [heave * rg, pitch * rg]
     }
 
-    /// The linear wave excitation [N, N·m per unit wave amplitude] to use with `variant` for a wave
-    /// component of wave number `wavenumber` [rad/m]: unchanged for [`PressureVariant::Paper`]; for
+    /// The linear wave excitation \[N, N·m per unit wave amplitude\] to use with `variant` for a wave
+    /// component of wave number `wavenumber` \[rad/m\]: unchanged for [`PressureVariant::Paper`]; for
     /// [`PressureVariant::Buoyancy`] reduced by [`WettedSurface::long_wave_froude_krylov`] (the
     /// dynamic, Smith-type remainder of Froude–Krylov plus the unchanged diffraction, THEORY §7.3).
     /// For an irregular sea apply it per component.
@@ -795,9 +795,9 @@ impl WettedSurface {
         }
     }
 
-    /// Immersed area `a_s` [m²], first moment about the still waterline `q_s` [m³] and waterline
-    /// breadth `b_w` [m] of station `station` (index into the hull's station list) at immersion `z`
-    /// [m above the still waterline], with the clipping rules of the module docs (below the keel all
+    /// Immersed area `a_s` \[m²\], first moment about the still waterline `q_s` \[m³\] and waterline
+    /// breadth `b_w` \[m\] of station `station` (index into the hull's station list) at immersion `z`
+    /// \[m above the still waterline\], with the clipping rules of the module docs (below the keel all
     /// zero, above the deck clamped). `None` for an unknown index or a station without vertical extent.
     pub fn section_properties(&self, station: usize, z: f64) -> Option<(f64, f64, f64)> {
         let s = self.sections.iter().find(|s| s.index == station)?;
@@ -807,12 +807,12 @@ impl WettedSurface {
         Some(s.evaluate(z.min(s.z_deck)))
     }
 
-    /// Still-water displaced volume `∫ a_s(0) dx` [m³].
+    /// Still-water displaced volume `∫ a_s(0) dx` \[m³\].
     pub fn displaced_volume(&self) -> f64 {
         self.sections.iter().map(|s| s.weight * s.area0).sum()
     }
 
-    /// Still-water waterplane area `∫ b dx` [m²].
+    /// Still-water waterplane area `∫ b dx` \[m²\].
     pub fn waterplane_area(&self) -> f64 {
         self.sections.iter().map(|s| s.weight * s.breadth0).sum()
     }
@@ -822,27 +822,27 @@ impl WettedSurface {
         self.sections.len()
     }
 
-    /// Station positions relative to O [m] and their quadrature weights [m].
+    /// Station positions relative to O \[m\] and their quadrature weights \[m\].
     pub fn stations(&self) -> impl Iterator<Item = (f64, f64)> + '_ {
         self.sections.iter().map(|s| (s.x, s.weight))
     }
 
-    /// x of O from midship [m].
+    /// x of O from midship \[m\].
     pub fn origin_x(&self) -> f64 {
         self.origin_x
     }
 
-    /// Ship mass [kg].
+    /// Ship mass \[kg\].
     pub fn mass(&self) -> f64 {
         self.mass
     }
 
-    /// LCG relative to O [m] and VCG above the still waterline [m].
+    /// LCG relative to O \[m\] and VCG above the still waterline \[m\].
     pub fn centre_of_gravity(&self) -> (f64, f64) {
         (self.x_g, self.z_g)
     }
 
-    /// Water density [kg/m³] and gravity [m/s²].
+    /// Water density \[kg/m³\] and gravity \[m/s²\].
     pub fn rho_g(&self) -> (f64, f64) {
         (self.rho, self.g)
     }
@@ -852,7 +852,7 @@ impl WettedSurface {
         self.rule
     }
 
-    /// Table cell height of each station [m] (diagnostics).
+    /// Table cell height of each station \[m\] (diagnostics).
     pub fn cell_heights(&self) -> impl Iterator<Item = f64> + '_ {
         self.sections.iter().map(|s| s.dz)
     }
