@@ -271,3 +271,44 @@ fn restrained_paper_ships_force_asymmetry_at_steepness_1_40() {
     );
     assert!(asym[0] > asym[1]);
 }
+
+#[test]
+fn section_tables_equal_the_hull_module_clipping_at_any_height() {
+    // The tables (uniform cells + exact in-cell integration) against the hull module's independent
+    // clipped-polygon shoelace (`Station::immersed`) at 397 heights per station from below the keel
+    // to above the deck, including cell boundaries, offset vertices and the still waterline.
+    let mut worst = [0.0f64; 3];
+    let mut evaluations = 0usize;
+    for path in hull_files() {
+        let hull = load(&path);
+        let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
+        for (i, st) in hull.stations.iter().enumerate() {
+            let (keel, deck) = (st.keel_z(), st.deck_z());
+            let span = (deck - keel).max(1e-9);
+            let mut heights: Vec<f64> = (0..=360)
+                .map(|j| keel - 0.05 * span + 1.1 * span * j as f64 / 360.0)
+                .collect();
+            heights.extend(st.points.iter().map(|p| p[1]));
+            heights.push(hull.draft);
+            let scale_a = (st.immersed(deck).area).max(1e-12);
+            let y_max = st.points.iter().fold(0.0f64, |m, p| m.max(p[0])).max(1e-12);
+            for z in heights {
+                let Some((a, q, b)) = ws.section_properties(i, z - hull.draft) else {
+                    continue; // station without vertical extent
+                };
+                let r = st.immersed(z);
+                // Moment about the still waterline from the hull's moment about the baseline.
+                let q_ref = r.moment_z - hull.draft * r.area;
+                worst[0] = worst[0].max((a - r.area).abs() / scale_a);
+                worst[1] = worst[1].max((q - q_ref).abs() / (scale_a * span.max(hull.draft)));
+                if z > keel && z <= deck {
+                    worst[2] = worst[2].max((b - 2.0 * r.half_breadth).abs() / (2.0 * y_max));
+                }
+                evaluations += 1;
+            }
+        }
+    }
+    println!("tables vs Station::immersed over {evaluations} (station, height) pairs on all hull files: max rel err area {:.1e}, moment {:.1e}, breadth {:.1e}", worst[0], worst[1], worst[2]);
+    // Both exact for the polygons: round-off (1e-12 relative to the section's full area).
+    assert!(worst.iter().all(|&w| w < 1e-10), "{worst:?}");
+}
