@@ -39,6 +39,12 @@ fn upper(z: C64) -> C64 {
 /// Power series for `g(Z) = e^Z E1(Z) + ln Z` (valid for any Z, used for |Z| ≤ ~10).
 #[inline]
 fn g_series(z: C64) -> C64 {
+    g_series_tol(z, 1e-34)
+}
+
+/// Same with a chosen squared relative truncation tolerance.
+#[inline]
+fn g_series_tol(z: C64, tol2: f64) -> C64 {
     // S = Σ_{n≥1} (−Z)^n / (n·n!)
     let mz = -z;
     let mut term = mz; // (−Z)^n / n!
@@ -49,7 +55,7 @@ fn g_series(z: C64) -> C64 {
         term = term * mz / n;
         let add = term / n;
         sum += add;
-        if add.norm_sqr() < 1e-34 * sum.norm_sqr().max(1e-300) || n > 80.0 {
+        if add.norm_sqr() < tol2 * sum.norm_sqr().max(1e-300) || n > 80.0 {
             break;
         }
     }
@@ -250,18 +256,27 @@ pub fn exp_e1(z: C64) -> C64 {
 }
 
 /// `g(Z) = e^Z E1(Z) + ln Z` (principal log, upper side of the cut), finite at 0 (`−γ`).
-/// Quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` only.
+/// Quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` only. Green-function accuracy (~1e-10 relative, far
+/// below the panel discretisation error), fewer terms than [`exp_e1`].
 #[inline]
 pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
     let z = upper(z);
     let r2 = z.norm_sqr();
     if r2 < SERIES_RADIUS * SERIES_RADIUS {
-        return g_series(z);
+        return g_series_tol(z, 1e-21);
     }
     match locate(z) {
         Some((k, d)) => {
             let t = table();
-            taylor_g(t.g[k], t.f[k], t.w[k], d, terms_for(r2.sqrt()))
+            let r = r2.sqrt();
+            let terms = if r < 3.0 {
+                9
+            } else if r < 6.0 {
+                7
+            } else {
+                5
+            };
+            taylor_g(t.g[k], t.f[k], t.w[k], d, terms)
         }
         None => f_asymptotic(z) + z.ln(),
     }
@@ -312,5 +327,26 @@ mod reftests {
                 (v - r).norm() / r.norm()
             );
         }
+    }
+}
+#[cfg(test)]
+mod fast_tests {
+    use super::*;
+    #[test]
+    fn kernel_variant_accuracy() {
+        let mut worst = 0.0f64;
+        for i in 0..120 {
+            for j in 0..120 {
+                let z = C64::new(-0.3 * i as f64, 0.3 * j as f64 + 1e-3);
+                if z.norm() < 1e-2 {
+                    continue;
+                }
+                let a = exp_e1_plus_log(z);
+                let b = exp_e1(z) + z.ln();
+                worst = worst.max((a - b).norm() / b.norm().max(1.0));
+            }
+        }
+        println!("kernel g vs exact: worst {worst:.1e}");
+        assert!(worst < 1e-9);
     }
 }

@@ -230,7 +230,12 @@ pub(crate) fn seg_wave(
         } else {
             &GL4[..]
         };
-        let fractions: [f64; 5] = [0.0, 0.0625, 0.1875, 0.4375, 1.0];
+        // Graded towards the foot; a finer grading only when P's image nearly touches S.
+        let fractions: &[f64] = if quad == Quadrature::Reference || r1min < 0.05 * len {
+            &[0.0, 0.0625, 0.1875, 0.4375, 1.0]
+        } else {
+            &[0.0, 0.25, 1.0]
+        };
         for (lo, hi) in [(sfoot, 0.0), (sfoot, len)] {
             let span = hi - lo;
             if span.abs() < 1e-15 * len {
@@ -255,11 +260,13 @@ pub(crate) fn seg_wave(
         }
         return acc;
     }
+    // Oscillation e^{−iKX} over the panel (phase K·ℓ) and proximity of P's image set the rule:
+    // GL1 errs by ~(Kℓ)²/24 and (ℓ/r1)²/24, GL2 by ~(Kℓ)⁴/4320.
     let rule: &[(f64, f64)] = if kl > 3.0 {
         &GL8
-    } else if kl > 1.0 || r1min < 3.0 * len {
+    } else if kl > 0.8 || r1min < 3.0 * len {
         &GL4
-    } else if kl > 0.3 || r1min < 6.0 * len {
+    } else if kl > 0.1 || r1min < 8.0 * len {
         &GL2
     } else {
         &GL1

@@ -16,28 +16,45 @@
 //!   surface). `e^Z E1(Z)` comes from [`exp_e1`] (series / Taylor table / asymptotic).
 //! * The complex dense system is solved by LU with partial pivoting (faer, `Par::Seq`; callers
 //!   parallelise over sections and frequencies).
-//! * `a33 − i b33/ω = −ρ ∮ ψ3 n3 ds`, both halves (THEORY §2.4). The radiated-wave amplitude ratio
+//! * `a33 = −ρ Re ∮ ψ3 n3 ds`, both halves (THEORY §2.4). The radiated-wave amplitude ratio
 //!   `Ā` is the far-field amplitude of the radiated wave, `ψ3 → A e^{Kz − iK|y|}`, `Ā = K|A|`,
 //!   with `A` from Green's theorem between `ψ3` and `e^{Kz + iKy}` on the hull,
 //!   `A = −i ∮_C e^{Kz+iKy} [Kψ3 (n_z + i n_y) − n3] ds` (equivalent to summing the far fields of
-//!   the sources, but independent of the lid discretisation). The energy identity
-//!   `b33 = ρ g² Ā² / ω³` (a different functional of ψ3) then holds to the discretisation error
-//!   (tested).
+//!   the sources, but independent of the lid discretisation). The damping is the radiated energy
+//!   flux `b33 = ρ g² Ā² / ω³`; the pressure integral `b33 = ρω Im ∮ψ3 n3 ds` is reported as
+//!   `damping_pressure`, and the two agree to the discretisation error (the energy identity,
+//!   tested). The energy-flux form is ≥ 0 by construction and stays accurate at high frequency,
+//!   where the pressure form is the small imaginary part of a nearly real number.
 //! * `ω = ∞` ([`SectionSolver::added_mass_inf`], or `solve(f64::INFINITY, ..)`): `ψ = 0` on the
 //!   free surface, `G∞ = ln r − ln r1`, a real system in closed form (the paper's "modified Frank
 //!   method"). No irregular frequencies there.
 //!
 //! # Irregular frequencies
-//! The plain source method fails at the eigenfrequencies of the interior Dirichlet problem
-//! (THEORY §2.6); for a semicircle the first is at `KR ≈ 1.82`. With
-//! `SolverOptions::irregular_frequency_removal` (default) the solver adds an **interior lid**:
-//! `M ≈ N/4` extra source panels on `z = 0` covering the whole interior waterline `0 ≤ y ≤ b/2`
-//! (f = 1, reaching the waterline corner, so no gap eigenvalue `K ≈ 2.8/δ` appears), clustered
-//! towards the corner, mirrored, with the condition `ψ = 0` at their midpoints. The exterior
-//! solution is unchanged in theory; the interior problem becomes uniquely solvable. The corner
-//! interaction between the last lid panel and the waterline hull panel is accurate because every
-//! non-smooth part of the kernel is integrated analytically and the remainder is continuous
-//! (graded composite Gauss rule). Lid sources contribute to `ψ` on the hull and to the far field.
+//! The plain source method fails at the eigenfrequencies of the interior problem (THEORY §2.6:
+//! `u = 0` on C, `u_z = K u` on the interior waterline); for a semicircle the first is at
+//! `KR ≈ 1.82`. With `SolverOptions::irregular_frequency_removal` (default) the solver adds an
+//! **interior rigid lid**: `M ≈ N/4` extra source panels on `z = 0` covering the whole interior
+//! waterline `0 ≤ y ≤ b/2` (reaching the waterline corner, so no gap eigenvalue `K ≈ 2.8/δ`),
+//! clustered towards the corner, mirrored, with the condition **`∂ψ/∂z = 0` (from below) at
+//! their midpoints**. On `z = 0` this row reads `K ψ_l − 2π σ_l = 0`, because G satisfies
+//! `∂G/∂z = K G` there and the own panel adds the jump of the double-strength surface source.
+//! The interior problem becomes Dirichlet on C / Neumann on the lid, uniquely solvable at every
+//! K (∫|∇u|² = 0 ⇒ u ≡ 0), so no irregular frequency remains; the exterior solution is unchanged.
+//!
+//! Deviation from THEORY §2.6, which recommends `ψ = 0` on the lid: with the lid reaching the
+//! corner, `ψ = 0` makes the interior Dirichlet data jump at the waterline corner (from `ψ_ext`
+//! to 0), which produces 1/r source densities there; we measured a33 +24 % and b33 −16 % at
+//! ξ = ω²R/g = 0.25 for the semicircle with it (N = 32, with or without Richardson), the kind of
+//! error THEORY reports ("about 10 % at all frequencies"). The Neumann lid keeps the interior
+//! data continuous and agrees with the plain method to ~0.1 % away from the irregular frequency.
+//!
+//! **High frequency.** The lid sources end abruptly at the corner and radiate with full
+//! strength; resolving them needs `K·ℓ ≲ 0.25` at the corner. For `K·ℓ_corner > 0.25` the solver
+//! therefore uses a refined mesh level (up to 7 levels, built once on first use and cached):
+//! hull and lid panels are bisected towards the waterline corner to `max(h, 0.5·distance)`,
+//! `h = ℓ_corner/2^level`, the lid additionally to `K·ℓ ≤ 1` everywhere. Refinements are nested
+//! (the fine mesh of a Richardson pair is the bisection of the coarse one). Panel counts then
+//! exceed `segments`.
 //!
 //! Detection: every solution carries an estimate of the reciprocal condition number of its
 //! system matrix ([`SectionSolution::reciprocal_condition`], smallest singular value by inverse
