@@ -316,3 +316,135 @@ fn lewis_against_digitised_curves() {
     );
     assert_eq!(best_abar.1, "2.0");
 }
+
+/// A bulbous, necked section with tumblehome above the neck and a flat keel (B_wl = 1.0,
+/// maximum breadth 1.3 at the bulb, T = 1).
+fn bulb_tumblehome() -> Vec<[f64; 2]> {
+    vec![
+        [0.0, -1.0],
+        [0.45, -1.0],
+        [0.62, -0.9],
+        [0.65, -0.75],
+        [0.55, -0.6],
+        [0.35, -0.5],
+        [0.45, -0.35],
+        [0.58, -0.2],
+        [0.5, 0.0],
+    ]
+}
+
+/// Very shallow end section: B = 2, T = 0.05 (B/T = 40).
+fn shallow() -> Vec<[f64; 2]> {
+    vec![[0.0, -0.05], [0.9, -0.05], [1.0, 0.0]]
+}
+
+/// Peak b33 over 0.05 ≤ ξ ≤ 3.
+fn peak_b33(s: &SectionSolver, hb: f64) -> f64 {
+    (0..60)
+        .map(|q| solve_xi(s, hb, 0.05 + 0.05 * q as f64).damping)
+        .fold(0.0, f64::max)
+}
+
+#[test]
+fn high_frequency_no_spikes_up_to_kb_40() {
+    // 2 ≤ K·B/2 ≤ 40 on a geometric grid (ratio 1.05). Above K·b/2 ≈ 5 the mesh is refined
+    // towards the waterline corner in discrete levels; a level change shifts a33 by the remaining
+    // discretisation error (≲ 0.1 %). b33 falls by orders of magnitude (like e^{−2KT} for deep
+    // sections), so its smoothness is measured on ln b33. Tolerances: |Δ²a33| < 5e-3·max a33;
+    // |Δ² ln b33| < 0.3 up to K·b/2 = 16 where b33 > 1e-4 of its peak (the natural curvature of e^{−2KT} on this grid is ≤ 0.2 at K·b/2 = 40,
+    // a factor-2 spike gives ≥ 0.7); b33 > 0; nothing flagged.
+    for (name, c) in [
+        ("semicircle", semicircle()),
+        ("rectangle", rectangle()),
+        ("lewis", lewis()),
+        ("bulb_tumblehome", bulb_tumblehome()),
+        ("shallow", shallow()),
+    ] {
+        let s = SectionSolver::new(&c, &SolverOptions::default()).unwrap();
+        let hb = s.beam() / 2.0;
+        let n = 62;
+        let (mut a, mut b) = (vec![], vec![]);
+        let t0 = std::time::Instant::now();
+        for q in 0..n {
+            let kb = 2.0 * 20f64.powf(q as f64 / (n - 1) as f64);
+            let r = solve_xi(&s, hb, kb);
+            assert!(
+                r.added_mass.is_finite() && r.added_mass > 0.0,
+                "{name}: a33 at K·b/2 = {kb}"
+            );
+            assert!(r.damping > 0.0);
+            assert!(
+                !r.irregular_frequency_suspected,
+                "{name}: flagged at K·b/2 = {kb}"
+            );
+            a.push(r.added_mass);
+            b.push(r.damping);
+        }
+        let ra = roughness(&a);
+        let lb: Vec<f64> = b.iter().map(|v| v.ln()).collect();
+        let bpk = peak_b33(&s, hb);
+        let mut rb = 0.0f64;
+        for (q, w) in lb.windows(3).enumerate() {
+            let d = (w[0] - 2.0 * w[1] + w[2]).abs();
+            let kb = 2.0 * 20f64.powf((q + 1) as f64 / (n - 1) as f64);
+            if d > 0.1 && b[q + 1] > 1e-4 * bpk {
+                println!(
+                    "  {name}: K·b/2 = {kb:.2}: Δ² ln b33 = {d:.2} (b33 = {:.3e})",
+                    b[q + 1]
+                );
+            }
+            if kb <= 16.0 && b[q..q + 3].iter().all(|v| *v > 1e-4 * bpk) {
+                rb = rb.max(d);
+            }
+        }
+        let rb_abs = roughness(&b) * b.iter().fold(0.0f64, |m, v| m.max(*v)) / bpk;
+        for (q, w) in b.windows(3).enumerate() {
+            let d = (w[0] - 2.0 * w[1] + w[2]).abs() / bpk;
+            if d > 2e-3 {
+                let kb = 2.0 * 20f64.powf((q + 1) as f64 / (n - 1) as f64);
+                println!(
+                    "  {name}: K·b/2 = {kb:.2}: |Δ² b33|/peak = {d:.1e} (b33 = {:.4e})",
+                    w[1]
+                );
+            }
+        }
+        println!(
+            "{name}: 2 ≤ K·b/2 ≤ 40: roughness a33 {ra:.1e}, max|Δ² ln b33| (K·b/2 ≤ 16, b33 > 1e-4 peak) {rb:.2}, max|Δ² b33|/peak b33 {rb_abs:.1e}; b33 {:.3e} → {:.3e}; a33 {:.4e} → {:.4e} (a33∞ {:.4e}); {n} solves in {:?}",
+            b[0],
+            b[n - 1],
+            a[0],
+            a[n - 1],
+            s.added_mass_inf(RHO),
+            t0.elapsed()
+        );
+        // Above K·b/2 ≈ 16 b33 is < 1e-3 of its peak and carries a residual discretisation
+        // wiggle of up to ~40 % of its own size; it is bounded in absolute terms instead.
+        // (max|Δ² b33|/peak ≈ 1e-3 is the natural curvature near K·b/2 = 2; tolerance 3e-3.)
+        // The very shallow section (B/T = 40) keeps a large b33 up to K·b/2 = 40 and shows a
+        // ripple of ≤ 1 % of peak b33 above K·b/2 ≈ 6 (mesh-level changes); 1.5e-2 for it.
+        let tol_abs = if name == "shallow" { 1.5e-2 } else { 3e-3 };
+        assert!(ra < 5e-3 && rb < 0.3 && rb_abs < tol_abs, "{name}");
+    }
+}
+
+#[test]
+fn bulb_tumblehome_and_shallow_low_range() {
+    // Robustness over the main range 0.1 ≤ ξ ≤ 4: finite, positive, smooth, nothing flagged,
+    // and the low-frequency limit b33/(ρωb²) → 1 (b the WATERLINE beam, also for the bulb).
+    for (name, c) in [
+        ("bulb_tumblehome", bulb_tumblehome()),
+        ("shallow", shallow()),
+    ] {
+        let (_, a, b, flagged) = scan(&c, &SolverOptions::default());
+        let (ra, rb) = (roughness(&a), roughness(&b));
+        println!("{name}: roughness a33 {ra:.1e} b33 {rb:.1e}, flagged {flagged}");
+        assert!(ra < 3e-3 && rb < 3e-3 && flagged == 0);
+        assert!(a.iter().chain(b.iter()).all(|v| v.is_finite() && *v > 0.0));
+        let s = SectionSolver::new(&c, &SolverOptions::default()).unwrap();
+        let w = (2e-4 * G / (s.beam() / 2.0)).sqrt();
+        let r = s.solve(w, RHO, G).unwrap();
+        let ratio = r.damping / (RHO * w * s.beam().powi(2));
+        println!("{name}: b33/(ρωb²) at ξ = 2e-4: {ratio:.4}");
+        assert!((ratio - 1.0).abs() < 0.03);
+    }
+}

@@ -52,7 +52,8 @@
 //! strength; resolving them needs `K·ℓ ≲ 0.25` at the corner. For `K·ℓ_corner > 0.25` the solver
 //! therefore uses a refined mesh level (up to 7 levels, built once on first use and cached):
 //! hull and lid panels are bisected towards the waterline corner to `max(h, 0.5·distance)`,
-//! `h = ℓ_corner/2^level`, the lid additionally to `K·ℓ ≤ 1` everywhere. Refinements are nested
+//! `h = ℓ_corner/2^level`, the lid additionally to `K·ℓ ≤ 1` everywhere, and so are hull panels
+//! reaching within `3/K` of the free surface (the bottom of very shallow sections). Refinements are nested
 //! (the fine mesh of a Richardson pair is the bisection of the coarse one). Panel counts then
 //! exceed `segments`.
 //!
@@ -499,8 +500,27 @@ impl Wetted {
             // Highest wavenumber this level serves; the lid (where the lid sources radiate with
             // full amplitude e^{KV} = 1) is resolved everywhere at K·ℓ ≤ 1.
             let k_max = KL_CORNER / h;
+            let graded =
+                geometry::refine_towards_end(&self.hull_params, h, GRADING_BETA, f64::INFINITY);
+            // Hull panels within 3/K of the free surface (where e^{2KV} > e^{−6}, e.g. the
+            // whole bottom of a very shallow section) are also resolved to K·ℓ ≤ 1.
+            let mut hull = vec![graded[0]];
+            for w in graded.windows(2) {
+                let (a, b) = (w[0], w[1]);
+                let za = self.contour.point_at(&self.arc, a)[1];
+                let zb = self.contour.point_at(&self.arc, b)[1];
+                let mut parts = 1usize;
+                if za.max(zb) > -3.0 / k_max {
+                    while (b - a) / parts as f64 > 1.0 / k_max && parts < 1 << 10 {
+                        parts *= 2;
+                    }
+                }
+                for q in 1..=parts {
+                    hull.push(a + (b - a) * q as f64 / parts as f64);
+                }
+            }
             (
-                geometry::refine_towards_end(&self.hull_params, h, GRADING_BETA, f64::INFINITY),
+                hull,
                 geometry::refine_towards_end(&self.lid_params, h, GRADING_BETA, 1.0 / k_max),
             )
         };
