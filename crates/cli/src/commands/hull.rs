@@ -1,5 +1,6 @@
 //! `shipsim hull info | plot | design`.
 
+use hydro_coeffs::hull::design::FormParameters;
 use hydro_coeffs::hull::{Hull, HullError};
 
 use crate::cli::{HullCommand, HullDesignArgs, HullInfoArgs, HullPlotArgs};
@@ -93,8 +94,24 @@ fn plot_body(args: &HullPlotArgs) -> CliResult<String> {
     Ok(String::new())
 }
 
-fn design(_args: &HullDesignArgs) -> CliResult<String> {
-    Err(CliError::runtime(
-        "`shipsim hull design` needs the form generator (hull::design), which is not in this build yet",
+fn design(args: &HullDesignArgs) -> CliResult<String> {
+    let params = FormParameters::from_toml_file(&args.params)
+        .input_err(|| "form parameters".to_string())?;
+    let hull = hydro_coeffs::hull::design::design(&params)
+        .input_err(|| format!("{}: hull design", args.params.display()))?;
+    std::fs::write(&args.out, hull.to_toml_string())
+        .runtime_err(|| format!("{}: cannot write hull file", args.out.display()))?;
+    let h = hull.hydrostatics();
+    Ok(format!(
+        "{}: wrote {} ({} stations): Lpp {} m, B {:.3} m, T {} m, volume {:.1} m³, Cb {:.4}, LCB {:.3} m\n",
+        args.params.display(),
+        args.out.display(),
+        hull.stations.len(),
+        h.lpp,
+        h.beam,
+        h.draft,
+        h.volume,
+        h.cb,
+        h.lcb
     ))
 }
