@@ -133,15 +133,31 @@ fn design_reproduces_table_1_of_the_tanker() {
     }
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("tanker.toml");
-    let run = shipsim(&["hull", "design", "--params", params.to_str().unwrap(), "--out", out.to_str().unwrap()]).ok();
+    let run = shipsim(&[
+        "hull",
+        "design",
+        "--params",
+        params.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .ok();
     println!("{}", run.stdout.trim());
     let info = shipsim(&["hull", "info", "--hull", out.to_str().unwrap(), "--json"]).ok();
     let v: serde_json::Value = serde_json::from_str(&info.stdout).unwrap();
     // Paper Table 1 (THEORY §11): Lpp 168.56 m, B 28.0 m, T 10.9 m, ∇ 42 596 m³, LCB 1.66 m fwd;
     // the bar is 0.5% (LCB: 0.5% of Lpp).
-    for (k, want) in [("lpp", 168.56), ("beam", 28.0), ("draft", 10.9), ("volume", 42596.0)] {
+    for (k, want) in [
+        ("lpp", 168.56),
+        ("beam", 28.0),
+        ("draft", 10.9),
+        ("volume", 42596.0),
+    ] {
         let got = v[k].as_f64().unwrap();
-        println!("designed tanker {k}: {got} vs Table 1 {want} ({:+.3}%)", 100.0 * (got / want - 1.0));
+        println!(
+            "designed tanker {k}: {got} vs Table 1 {want} ({:+.3}%)",
+            100.0 * (got / want - 1.0)
+        );
         assert!((got / want - 1.0).abs() < 0.005, "{k}");
     }
     let lcb = v["lcb"].as_f64().unwrap();
@@ -149,6 +165,13 @@ fn design_reproduces_table_1_of_the_tanker() {
     assert!((lcb - 1.66).abs() < 0.005 * 168.56);
     let bad = dir.path().join("bad-form.toml");
     std::fs::write(&bad, "name = \"x\"\nlpp = -3\n").unwrap();
-    shipsim(&["hull", "design", "--params", bad.to_str().unwrap(), "--out", out.to_str().unwrap()])
-        .fails_with(2, &["bad-form.toml"]);
+    shipsim(&[
+        "hull",
+        "design",
+        "--params",
+        bad.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .fails_with(2, &["bad-form.toml"]);
 }

@@ -95,8 +95,8 @@ fn plot_body(args: &HullPlotArgs) -> CliResult<String> {
 }
 
 fn design(args: &HullDesignArgs) -> CliResult<String> {
-    let params = FormParameters::from_toml_file(&args.params)
-        .input_err(|| "form parameters".to_string())?;
+    let params =
+        FormParameters::from_toml_file(&args.params).input_err(|| "form parameters".to_string())?;
     let hull = hydro_coeffs::hull::design::design(&params)
         .input_err(|| format!("{}: hull design", args.params.display()))?;
     std::fs::write(&args.out, hull.to_toml_string())
