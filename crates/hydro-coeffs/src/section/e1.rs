@@ -42,20 +42,37 @@ fn g_series(z: C64) -> C64 {
     g_series_tol(z, 1e-34)
 }
 
+/// Reciprocals 1/n, n = 0..=81 (index 0 unused).
+const INV: [f64; 82] = {
+    let mut t = [0.0; 82];
+    let mut n = 1;
+    while n < 82 {
+        t[n] = 1.0 / n as f64;
+        n += 1;
+    }
+    t
+};
+
 /// Same with a chosen squared relative truncation tolerance.
 #[inline]
 fn g_series_tol(z: C64, tol2: f64) -> C64 {
+    g_series_exp(z, tol2).0
+}
+
+/// `(g(Z), e^Z)` by the power series.
+#[inline]
+fn g_series_exp(z: C64, tol2: f64) -> (C64, C64) {
     // S = Σ_{n≥1} (−Z)^n / (n·n!)
     let mz = -z;
     let mut term = mz; // (−Z)^n / n!
     let mut sum = mz;
-    let mut n = 1.0f64;
+    let mut n = 1usize;
     loop {
-        n += 1.0;
-        term = term * mz / n;
-        let add = term / n;
+        n += 1;
+        term = term * mz * INV[n];
+        let add = term * INV[n];
         sum += add;
-        if add.norm_sqr() < tol2 * sum.norm_sqr().max(1e-300) || n > 80.0 {
+        if add.norm_sqr() < tol2 * sum.norm_sqr().max(1e-300) || n > 80 {
             break;
         }
     }
@@ -72,7 +89,7 @@ fn g_series_tol(z: C64, tol2: f64) -> C64 {
     } else {
         C64::new(1.0, 0.0) - ez
     };
-    -ez * (sum + EULER_GAMMA) + lnz * one_minus_ez
+    (-ez * (sum + EULER_GAMMA) + lnz * one_minus_ez, ez)
 }
 
 /// Asymptotic series for `f(Z) = e^Z E1(Z)`, |Z| ≥ ~30.
@@ -258,14 +275,21 @@ pub fn exp_e1(z: C64) -> C64 {
 /// `g(Z) = e^Z E1(Z) + ln Z` (principal log, upper side of the cut), finite at 0 (`−γ`).
 /// Quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` only. Green-function accuracy (~1e-10 relative, far
 /// below the panel discretisation error), fewer terms than [`exp_e1`].
+#[cfg(test)]
 #[inline]
 pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
+    g_and_exp(z).0
+}
+
+/// `(g(Z), e^Z)`: the kernel needs both, and the series computes `e^Z` anyway.
+#[inline]
+pub(crate) fn g_and_exp(z: C64) -> (C64, C64) {
     let z = upper(z);
     let r2 = z.norm_sqr();
     if r2 < SERIES_RADIUS * SERIES_RADIUS {
-        return g_series_tol(z, 1e-21);
+        return g_series_exp(z, 1e-21);
     }
-    match locate(z) {
+    let g = match locate(z) {
         Some((k, d)) => {
             let t = table();
             let r = r2.sqrt();
@@ -279,7 +303,8 @@ pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
             taylor_g(t.g[k], t.f[k], t.w[k], d, terms)
         }
         None => f_asymptotic(z) + z.ln(),
-    }
+    };
+    (g, z.exp())
 }
 
 #[cfg(test)]

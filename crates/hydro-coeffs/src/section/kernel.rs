@@ -8,7 +8,7 @@
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
 
-use super::e1::exp_e1_plus_log;
+use super::e1::g_and_exp;
 use crate::C64;
 use std::f64::consts::PI;
 
@@ -146,17 +146,17 @@ fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C6
     let x = yy.abs();
     let kv = k * v;
     let kx = k * x;
-    let g = exp_e1_plus_log(C64::new(kv, kx));
-    let e = kv.exp();
-    let (sn, cs) = kx.sin_cos();
-    let h = C64::new(-2.0 * (g.re - ln_k - PI * e * sn), 2.0 * PI * e * cs);
+    // e^Z = e^{KV}(cos KX + i sin KX)
+    let (g, ez) = g_and_exp(C64::new(kv, kx));
+    let (ecs, esn) = (ez.re, ez.im);
+    let h = C64::new(-2.0 * (g.re - ln_k - PI * esn), 2.0 * PI * ecs);
     if !want_ry {
         return (h, C64::new(0.0, 0.0));
     }
     let sgn = if yy >= 0.0 { 1.0 } else { -1.0 };
     let ry = C64::new(
-        sgn * 2.0 * k * (g.im + PI * (e * cs - 1.0)),
-        -sgn * 2.0 * PI * k * e * sn,
+        sgn * 2.0 * k * (g.im + PI * (ecs - 1.0)),
+        -sgn * 2.0 * PI * k * esn,
     );
     (h, ry)
 }
