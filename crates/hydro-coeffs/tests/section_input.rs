@@ -110,3 +110,81 @@ fn send_sync() {
     is::<SectionSolver>();
     is::<hydro_coeffs::section::SectionSolution>();
 }
+
+#[test]
+fn repanelling_keeps_corners_and_length_ratio() {
+    // THEORY §2.3: neighbouring panel lengths within a factor ~3; chine points kept as nodes.
+    let semi: Vec<[f64; 2]> = (0..=50)
+        .map(|k| {
+            let th = std::f64::consts::FRAC_PI_2 * k as f64 / 50.0;
+            [th.sin(), -th.cos()]
+        })
+        .collect();
+    let shapes: Vec<(&str, Vec<[f64; 2]>, Vec<[f64; 2]>)> = vec![
+        ("semicircle", semi, vec![]),
+        (
+            "box",
+            vec![[0.0, -1.0], [1.0, -1.0], [1.0, 0.0]],
+            vec![[1.0, -1.0]],
+        ),
+        (
+            "hard chine V",
+            vec![[0.0, -1.0], [0.8, -0.6], [1.0, 0.0]],
+            vec![[0.8, -0.6]],
+        ),
+        (
+            "bulb",
+            vec![
+                [0.0, -1.0],
+                [0.45, -1.0],
+                [0.62, -0.9],
+                [0.65, -0.75],
+                [0.55, -0.6],
+                [0.35, -0.5],
+                [0.45, -0.35],
+                [0.58, -0.2],
+                [0.5, 0.0],
+            ],
+            vec![],
+        ),
+        (
+            "shallow",
+            vec![[0.0, -0.05], [0.9, -0.05], [1.0, 0.0]],
+            vec![[0.9, -0.05]],
+        ),
+    ];
+    for (name, c, corners) in shapes {
+        for n in [16usize, 32, 64] {
+            let s = SectionSolver::new(
+                &c,
+                &SolverOptions {
+                    segments: n,
+                    ..SolverOptions::default()
+                },
+            )
+            .unwrap();
+            let nodes = s.panel_nodes();
+            assert_eq!(nodes.len(), n + 1, "{name}");
+            let len: Vec<f64> = nodes
+                .windows(2)
+                .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+                .collect();
+            let ratio = len
+                .windows(2)
+                .map(|w| (w[0] / w[1]).max(w[1] / w[0]))
+                .fold(0.0f64, f64::max);
+            println!("{name} N={n}: max neighbour length ratio {ratio:.2}");
+            assert!(ratio < 3.0, "{name}: ratio {ratio}");
+            for cp in &corners {
+                assert!(
+                    nodes
+                        .iter()
+                        .any(|p| (p[0] - cp[0]).hypot(p[1] - cp[1]) < 1e-12),
+                    "{name}: corner {cp:?} lost"
+                );
+            }
+            assert_eq!(nodes[0][0], 0.0);
+            assert_eq!(nodes[n][1], 0.0);
+        }
+    }
+}
