@@ -120,7 +120,8 @@ fn repanelling_keeps_corners_and_length_ratio() {
             [th.sin(), -th.cos()]
         })
         .collect();
-    let shapes: Vec<(&str, Vec<[f64; 2]>, Vec<[f64; 2]>)> = vec![
+    type Shape = (&'static str, Vec<[f64; 2]>, Vec<[f64; 2]>);
+    let shapes: Vec<Shape> = vec![
         ("semicircle", semi, vec![]),
         (
             "box",
