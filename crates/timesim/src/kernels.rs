@@ -27,15 +27,37 @@
 //! * **Frequency data.** `B^(m)(ω)` is given on any strictly ascending grid ω₁ < … < ω_N (the
 //!   recommended one is [`KernelOptions::frequency_grid`]). It is extended linearly to `B = 0` at
 //!   ω = 0 and interpolated linearly between the nodes.
+//! * **Irregular-frequency spikes.** Residual irregular frequencies of the sectional solver (e.g.
+//!   those a rigid interior lid reintroduces at high KT) show up as isolated spikes of a few grid
+//!   points, sometimes with negative damping. Unless [`KernelOptions::spike_threshold`] is `None`,
+//!   each point is compared with a Theil–Sen line (median of pairwise slopes; robust to ~29 %
+//!   outliers) through up to 12 unflagged neighbours (±6 points, the exact B(0) = 0 included);
+//!   the worst point whose deviation exceeds the threshold (default 15 %) of the local level
+//!   (max |B| over the neighbours) is
+//!   flagged, and the search repeats. The flagged points of all three moments are replaced by their
+//!   lines and listed in [`KernelReport::rejected_frequencies`]. Runs of more than 6 adjacent
+//!   flagged points are not spikes and are kept as they are (a wide band of negative damping is
+//!   then reported by the passivity check instead of being hidden). Smooth damping curves deviate
+//!   from such a line by about 2 % at most (curvature at the peak), so genuine data are kept.
+//!   Passivity is checked after this step.
 //! * **High-frequency tail.** Beyond ω_N, `B^(m)(ω) ≈ c ω^{-n}`. The exponent n is found by
 //!   least-squares regression of `ln|B|` on `ln ω` over the last [`KernelOptions::tail_fit_fraction`]
 //!   (default 20 %) of the frequency range; the factor c is then set so that the tail is continuous
 //!   with the last data point (a jump at ω_N would put a spurious `sin(ω_N t)/t` ripple into K).
 //!   If the moment changes sign inside the fit window (possible for the odd moment B^(1)) the
-//!   exponent of B^(0) is used. The exponent must exceed 1 (otherwise `K(0)` diverges): a
-//!   [`KernelError::TailFit`] is returned if it does not. The tail is integrated out to
-//!   `tail_extent·ω_N` (default 1000·ω_N) on a geometric grid of `tail_segments` (256) nodes, where the linear interpolant of `ω^{-n}` is within `n²·9e-5` of it; what lies
-//!   beyond is neglected and reported ([`KernelReport::neglected_tail`]).
+//!   exponent of B^(0) is used. The exponent must be positive (a decaying tail): a
+//!   [`KernelError::TailFit`] is returned if it is not. The tail is integrated out to
+//!   `ω_end = min(tail_extent·ω_N, π/dt)` (default `tail_extent` = 20, as THEORY §6.3 suggests) on
+//!   a geometric grid of `tail_segments` (256) nodes, where the linear interpolant of `ω^{-n}` is
+//!   within `n²·1.4e-5` of it; what lies beyond is neglected and reported
+//!   ([`KernelReport::neglected_tail`]). The cap at the Nyquist frequency π/dt is deliberate: the
+//!   kernels are sampled at dt, so damping above π/dt cannot be represented by the discrete
+//!   convolution and would only alias back onto low frequencies as a constant offset of B
+//!   (`Σ_k B(2πk/dt)`), which at speed is amplified by U/ω² in A35, A53. The sampled kernels are
+//!   therefore those of the damping band-limited to ω_end. Strip-theory moments decay slowly
+//!   (the shallow end sections keep radiating at high frequency; the S-175's fitted exponents are
+//!   about 1.4–2), so K near t = 0 depends on this tail while the rebuilt A, B at the frequencies
+//!   of the runs hardly do.
 //! * **Transform.** The integrals over ω are evaluated *exactly* for the piecewise-linear
 //!   interpolant (Filon-type quadrature: on a segment of centre ω̄ and half-width h,
 //!   `∫(f̄ + s(ω−ω̄)) cos ωt dω = 2h[f̄ cos ω̄t · sinc(ht) − s h sin ω̄t · j₁(ht)]`), so the integrand's
@@ -134,8 +156,8 @@ pub enum KernelError {
 
 /// Non-dimensional default memory length `t_m·√(g/L)`; 30 gives 127 s for the 175 m S-175.
 pub const MEMORY_LENGTH_NONDIM: f64 = 30.0;
-/// Non-dimensional default highest frequency `ω_max·√(L/g)`; 25 gives 5.9 rad/s for the S-175.
-pub const OMEGA_MAX_NONDIM: f64 = 25.0;
+/// Non-dimensional default highest frequency `ω_max·√(L/g)`; 15 gives 3.55 rad/s for the S-175.
+pub const OMEGA_MAX_NONDIM: f64 = 15.0;
 /// Non-dimensional default frequency step `Δω·√(L/g)`; 0.1 gives 0.024 rad/s for the S-175.
 pub const D_OMEGA_NONDIM: f64 = 0.1;
 
@@ -155,8 +177,12 @@ pub struct KernelOptions {
     pub d_omega: f64,
     /// Fraction of the data's frequency range (at its top) used for the tail regression (0.2).
     pub tail_fit_fraction: f64,
-    /// The fitted tail is integrated from ω_N to `tail_extent·ω_N` (1000).
+    /// The fitted tail is integrated from ω_N to `min(tail_extent·ω_N, π/dt)` (default 20).
     pub tail_extent: f64,
+    /// Irregular-frequency spike rejection threshold (default `Some(0.15)`, `None` disables); see
+    /// the module documentation. A data point whose damping moment deviates from a robust local
+    /// line through its neighbours by more than this fraction of the local level is replaced.
+    pub spike_threshold: Option<f64>,
     /// Number of geometric segments of the tail quadrature (256; ratio 1000^(1/256) = 1.027 per segment).
     pub tail_segments: usize,
 }
@@ -169,12 +195,16 @@ impl Default for KernelOptions {
 }
 
 impl KernelOptions {
-    /// Options scaled with the ship: `t_m = 30√(L/g)`, `ω_max = 25√(g/L)`, `Δω = 0.1√(g/L)`.
+    /// Options scaled with the ship: `t_m = 30√(L/g)`, `ω_max = 15√(g/L)`, `Δω = 0.1√(g/L)`.
     ///
     /// `lpp` [m], `g` [m/s²], `dt` the simulation time step [s]. For the S-175 (L = 175 m) this
-    /// gives t_m = 127 s, ω_max = 5.92 rad/s, Δω = 0.0237 rad/s (THEORY §6.3: t_m ≥ 100 s at full
-    /// scale, ω_max ≈ 6–8 rad/s, Δω ≤ 0.02–0.05 rad/s); for a 3 m model t_m = 16.6 s,
-    /// ω_max = 45 rad/s. Invalid arguments are reported by [`KernelOptions::validate`].
+    /// gives t_m = 127 s, ω_max = 3.55 rad/s (KT ≈ 12), Δω = 0.0237 rad/s (THEORY §6.3: t_m ≥
+    /// 100 s at full scale, Δω ≤ 0.02–0.05 rad/s); for a 3 m model t_m = 16.6 s, ω_max = 27 rad/s.
+    /// ω_max is below THEORY's 6–8 rad/s on purpose: with the default 32 segments per half
+    /// contour, the sectional solver resolves a wavelength 2π/K by fewer than 6 panels above
+    /// KT ≈ 15, and its S-175 damping above ~4 rad/s is dominated by lid resonances and negative
+    /// values; the fitted tail carries the rest. Invalid arguments are reported by
+    /// [`KernelOptions::validate`].
     pub fn for_ship(lpp: f64, g: f64, dt: f64) -> Self {
         let time_scale = (lpp / g).sqrt();
         Self {
@@ -183,7 +213,8 @@ impl KernelOptions {
             omega_max: OMEGA_MAX_NONDIM / time_scale,
             d_omega: D_OMEGA_NONDIM / time_scale,
             tail_fit_fraction: 0.2,
-            tail_extent: 1000.0,
+            tail_extent: 20.0,
+            spike_threshold: Some(0.15),
             tail_segments: 256,
         }
     }
@@ -232,6 +263,15 @@ impl KernelOptions {
                 value: self.tail_extent,
                 reason: "must be finite and greater than 1",
             });
+        }
+        if let Some(t) = self.spike_threshold {
+            if !(t.is_finite() && t > 0.0) {
+                return Err(KernelError::InvalidOption {
+                    field: "spike_threshold",
+                    value: t,
+                    reason: "must be positive and finite (or None to disable)",
+                });
+            }
         }
         if self.tail_segments < 8 {
             return Err(KernelError::InvalidOption {
@@ -282,12 +322,16 @@ pub struct KernelReport {
     pub tails: [TailFit; 3],
     /// Upper end of the tail quadrature [rad/s].
     pub omega_end: f64,
-    /// `∫_{ω_end}^∞ B^(m) dω / ∫_0^∞ |B^(m)| dω` for m = 0, 1, 2: the neglected relative part of K(0).
+    /// `∫_{ω_end}^∞ |tail| dω / ∫_0^{ω_end} |B^(m)| dω` for m = 0, 1, 2: the relative part of K(0)
+    /// left out by the band limit (infinite for a fitted exponent n ≤ 1).
     pub neglected_tail: [f64; 3],
-    /// Share of `∫_0^∞ |B^(m)| dω` carried by the fitted tail (beyond the data), m = 0, 1, 2.
+    /// Share of `∫_0^{ω_end} |B^(m)| dω` carried by the fitted tail (beyond the data), m = 0, 1, 2.
     pub tail_share: [f64; 3],
     /// Memory length actually used, `(samples − 1)·dt` [s].
     pub memory_length: f64,
+    /// Frequencies [rad/s] whose damping moments were rejected as irregular-frequency spikes and
+    /// replaced by the robust local line (empty when rejection is off or nothing was found).
+    pub rejected_frequencies: Vec<f64>,
 }
 
 /// Serialisable summary of the constant matrices (what `shipsim kernels --format json` prints).
@@ -448,20 +492,6 @@ fn checked_nodes(m: &RadiationMoments) -> Result<(Vec<f64>, [Vec<f64>; 3]), Kern
             });
         }
     }
-    // Passivity of the even moments. A relative tolerance of 1e-6 of the peak admits round-off of
-    // the sectional solver at high frequency, where B is many orders below its peak.
-    for k in [0usize, 2] {
-        let peak = m.damping.iter().map(|b| b[k].abs()).fold(0.0, f64::max);
-        for (i, b) in m.damping.iter().enumerate() {
-            if b[k] < -1e-6 * peak {
-                return Err(KernelError::NegativeDamping {
-                    moment: k,
-                    omega: m.omega[i],
-                    value: b[k],
-                });
-            }
-        }
-    }
     let mut nodes = Vec::with_capacity(n + 1);
     nodes.push(0.0);
     nodes.extend_from_slice(&m.omega);
@@ -472,6 +502,148 @@ fn checked_nodes(m: &RadiationMoments) -> Result<(Vec<f64>, [Vec<f64>; 3]), Kern
         v
     };
     Ok((nodes, [column(0), column(1), column(2)]))
+}
+
+/// Passivity of the even moments (nodes include ω = 0 at index 0). A relative tolerance of 1e-6
+/// of the peak admits round-off of the sectional solver at high frequency, where B is many orders
+/// below its peak.
+fn check_passivity(nodes: &[f64], values: &[Vec<f64>; 3]) -> Result<(), KernelError> {
+    for k in [0usize, 2] {
+        let peak = values[k].iter().map(|b| b.abs()).fold(0.0, f64::max);
+        for (i, &b) in values[k].iter().enumerate() {
+            if b < -1e-6 * peak {
+                return Err(KernelError::NegativeDamping {
+                    moment: k,
+                    omega: nodes[i],
+                    value: b,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Theil–Sen line through `(x, y)` evaluated at `x0`: median pairwise slope, median intercept.
+fn theil_sen_at(x: &[f64], y: &[f64], x0: f64, scratch: &mut Vec<f64>) -> f64 {
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(|a, b| a.total_cmp(b));
+        let n = v.len();
+        if n % 2 == 1 {
+            v[n / 2]
+        } else {
+            0.5 * (v[n / 2 - 1] + v[n / 2])
+        }
+    };
+    scratch.clear();
+    for a in 0..x.len() {
+        for b in a + 1..x.len() {
+            scratch.push((y[b] - y[a]) / (x[b] - x[a]));
+        }
+    }
+    let slope = median(scratch);
+    scratch.clear();
+    scratch.extend(x.iter().zip(y).map(|(xi, yi)| yi - slope * (xi - x0)));
+    median(scratch)
+}
+
+/// Irregular-frequency spike rejection (see the module documentation). `values[k][0]` is the
+/// ω = 0 node and is never flagged. Returns the flagged node indices (ascending); their values
+/// are replaced in place.
+fn reject_spikes(nodes: &[f64], values: &mut [Vec<f64>; 3], threshold: f64) -> Vec<usize> {
+    const HALF: usize = 6;
+    let n = nodes.len();
+    let mut flagged = vec![false; n];
+    let mut scratch = Vec::with_capacity(2 * HALF * HALF * 2);
+    let (mut wx, mut wy, mut wa) = (Vec::new(), Vec::new(), Vec::new());
+    // Prediction of node i of moment k from up to 2·HALF unflagged data neighbours.
+    let mut predict = |i: usize, k: usize, flagged: &[bool], values: &[Vec<f64>; 3]| {
+        wx.clear();
+        wy.clear();
+        wa.clear();
+        let (mut lo, mut hi) = (i, i);
+        while wx.len() < 2 * HALF && (lo > 0 || hi + 1 < n) {
+            // Alternate sides so the window stays centred where possible.
+            for side in [0, 1] {
+                let j = if side == 0 {
+                    if lo > 0 {
+                        lo -= 1;
+                        lo
+                    } else {
+                        continue;
+                    }
+                } else if hi + 1 < n {
+                    hi += 1;
+                    hi
+                } else {
+                    continue;
+                };
+                if !flagged[j] && wx.len() < 2 * HALF {
+                    wx.push(nodes[j]);
+                    wy.push(values[k][j]);
+                    wa.push(values[k][j].abs());
+                }
+            }
+            if hi - lo > 6 * HALF {
+                break;
+            }
+        }
+        if wx.len() < 4 {
+            return None;
+        }
+        let p = theil_sen_at(&wx, &wy, nodes[i], &mut scratch);
+        let level = wa.iter().fold(p.abs(), |m, &v| m.max(v));
+        Some((p, level))
+    };
+    let max_passes = n / 4;
+    for _ in 0..max_passes {
+        let mut worst: Option<(usize, f64)> = None;
+        for i in 1..n {
+            if flagged[i] {
+                continue;
+            }
+            for k in 0..3 {
+                if let Some((p, level)) = predict(i, k, &flagged, values) {
+                    if level <= 0.0 {
+                        continue;
+                    }
+                    let rel = (values[k][i] - p).abs() / level;
+                    if rel > threshold && worst.is_none_or(|(_, w)| rel > w) {
+                        worst = Some((i, rel));
+                    }
+                }
+            }
+        }
+        match worst {
+            Some((i, _)) => flagged[i] = true,
+            None => break,
+        }
+    }
+    // Irregular-frequency spikes are narrow: a run of more than MAX_RUN flagged neighbours is a
+    // feature of the data (or a wide defect that must be reported, not hidden), so unflag it.
+    const MAX_RUN: usize = 6;
+    let mut i = 1;
+    while i < n {
+        if flagged[i] {
+            let start = i;
+            while i < n && flagged[i] {
+                i += 1;
+            }
+            if i - start > MAX_RUN {
+                flagged[start..i].iter_mut().for_each(|f| *f = false);
+            }
+        } else {
+            i += 1;
+        }
+    }
+    let out: Vec<usize> = (1..n).filter(|&i| flagged[i]).collect();
+    for &i in &out {
+        for k in 0..3 {
+            if let Some((p, _)) = predict(i, k, &flagged, values) {
+                values[k][i] = p;
+            }
+        }
+    }
+    out
 }
 
 /// Log–log regression of |B| on ω over the fit window; `None` if the window changes sign or has zeros.
@@ -524,6 +696,12 @@ impl RadiationKernels {
         }
         let (mut nodes, mut values) = checked_nodes(m)?;
         let n_data = nodes.len() - 1; // index of ω_N
+        let rejected = match options.spike_threshold {
+            Some(threshold) => reject_spikes(&nodes, &mut values, threshold),
+            None => Vec::new(),
+        };
+        let rejected_frequencies: Vec<f64> = rejected.iter().map(|&i| nodes[i]).collect();
+        check_passivity(&nodes, &values)?;
         let samples = options.samples();
         let t_last = (samples - 1) as f64 * options.dt;
         let max_step = nodes.windows(2).map(|w| w[1] - w[0]).fold(0.0, f64::max);
@@ -576,11 +754,11 @@ impl RadiationKernels {
                 None => (n0, false),
             };
             let last = values[k][n_data];
-            if last != 0.0 && !(exponent.is_finite() && exponent > 1.0) {
+            if last != 0.0 && !(exponent.is_finite() && exponent > 0.0) {
                 return Err(KernelError::TailFit {
                     moment: k,
                     exponent,
-                    reason: "the exponent must be finite and exceed 1 for a finite K(0); extend omega_max",
+                    reason: "the tail must decay (finite exponent > 0); extend omega_max",
                 });
             }
             *tail = TailFit {
@@ -605,36 +783,49 @@ impl RadiationKernels {
                 .sum()
         });
 
-        // --- tail nodes (geometric) ---
-        let ratio = options.tail_extent.powf(1.0 / options.tail_segments as f64);
-        let mut w = omega_n;
-        for _ in 0..options.tail_segments {
-            w *= ratio;
-            nodes.push(w);
-            for (k, tail) in tails.iter().enumerate() {
-                let v = if tail.coefficient == 0.0 {
-                    0.0
+        // --- tail nodes (geometric), up to min(tail_extent·ω_N, π/dt) ---
+        let omega_end = (options.tail_extent * omega_n).min(PI / options.dt);
+        if omega_end > omega_n {
+            let ratio = (omega_end / omega_n).powf(1.0 / options.tail_segments as f64);
+            let mut w = omega_n;
+            for s in 0..options.tail_segments {
+                w = if s + 1 == options.tail_segments {
+                    omega_end
                 } else {
-                    tail.coefficient * w.powf(-tail.exponent)
+                    w * ratio
                 };
-                values[k].push(v);
+                nodes.push(w);
+                for (k, tail) in tails.iter().enumerate() {
+                    let v = if tail.coefficient == 0.0 {
+                        0.0
+                    } else {
+                        tail.coefficient * w.powf(-tail.exponent)
+                    };
+                    values[k].push(v);
+                }
             }
         }
-        let omega_end = *nodes.last().unwrap_or(&omega_n);
-        let integral_tail = |tail: &TailFit, from: f64| {
+        let omega_end = omega_end.max(omega_n);
+        // ∫_a^b c ω^{-n} dω (b may be ∞: infinite for n ≤ 1).
+        let integral_tail = |tail: &TailFit, a: f64, b: f64| {
             if tail.coefficient == 0.0 {
                 0.0
+            } else if (tail.exponent - 1.0).abs() < 1e-12 {
+                tail.coefficient * (b / a).ln()
             } else {
-                tail.coefficient * from.powf(1.0 - tail.exponent) / (tail.exponent - 1.0)
+                tail.coefficient * (a.powf(1.0 - tail.exponent) - b.powf(1.0 - tail.exponent))
+                    / (tail.exponent - 1.0)
             }
         };
         let mut neglected_tail = [0.0; 3];
         let mut tail_share = [0.0; 3];
         for k in 0..3 {
-            let total = data_abs[k] + integral_tail(&tails[k], omega_n).abs();
+            let kept = integral_tail(&tails[k], omega_n, omega_end).abs();
+            let total = data_abs[k] + kept;
             if total > 0.0 {
-                neglected_tail[k] = integral_tail(&tails[k], omega_end).abs() / total;
-                tail_share[k] = integral_tail(&tails[k], omega_n).abs() / total;
+                neglected_tail[k] =
+                    integral_tail(&tails[k], omega_end, f64::INFINITY).abs() / total;
+                tail_share[k] = kept / total;
             }
         }
 
@@ -702,6 +893,7 @@ impl RadiationKernels {
             neglected_tail,
             tail_share,
             memory_length: t_last,
+            rejected_frequencies,
         };
         Ok((kernels, report))
     }

@@ -127,13 +127,28 @@ fn rational_system_kernels_match_closed_form() {
     // fitted locally (slightly above the asymptotic 2); at ω_max = 8 that alone costs 2.3e-3 of
     // K(0), at 16 it costs 3e-4 (2e-3 for the partly cancelling B^(1)).
     let (m, combos, opts) = rational_case(32.0);
+    // The kernels are those of the damping band-limited to min(tail_extent·ω_N, π/dt); this
+    // system's 1/ω² tail beyond ω_end = 6283 rad/s still holds (2/π)(2α/ω_end) = 8e-5 of K(0).
+    // dt = 0.5 ms and tail_extent = 1000 push ω_end there; the comparison covers t ≤ 20 s.
+    let opts = KernelOptions {
+        dt: 0.0005,
+        memory_length: 20.0,
+        tail_extent: 1000.0,
+        ..opts
+    };
     let (kern, report) = RadiationKernels::from_moments_with_report(&m, 0.0, &opts).unwrap();
     println!("tail fits: {:?}", report.tails);
+    // Smooth data: the irregular-frequency spike rejection must leave every point alone.
+    assert!(
+        report.rejected_frequencies.is_empty(),
+        "{:?}",
+        report.rejected_frequencies
+    );
     println!(
-        "tail share of int|B|: {:?}, neglected beyond {:.0} rad/s: {:?}",
+        "tail share of int|B|: {:?}, left out beyond {:.0} rad/s: {:?}",
         report.tail_share, report.omega_end, report.neglected_tail
     );
-    assert_eq!(kern.len(), 4001);
+    assert_eq!(kern.len(), 40001);
     for (k, combo) in combos.iter().enumerate() {
         let mut max_err = 0.0f64;
         let mut max_k = 0.0f64;
@@ -294,6 +309,11 @@ fn linear_low_frequency_damping_gives_strip_theory_tails() {
     let u = 8.0;
     let (kern, report) = RadiationKernels::from_moments_with_report(&m, u, &opts).unwrap();
     println!("tail fits: {:?}", report.tails);
+    assert!(
+        report.rejected_frequencies.is_empty(),
+        "{:?}",
+        report.rejected_frequencies
+    );
     let k_exact = |t: f64| 2.0 / PI * b * (tau * tau - t * t) / (tau * tau + t * t).powi(2);
     let l_exact = |t: f64| 2.0 / PI * b * t / (tau * tau + t * t);
     let (mut ek, mut el, mut mk, mut ml) = (0.0f64, 0.0f64, 0.0f64, 0.0f64);
@@ -337,9 +357,10 @@ fn options_scale_with_ship() {
     let full = KernelOptions::for_ship(175.0, 9.81, 0.05);
     let model = KernelOptions::for_ship(3.0, 9.81, 0.005);
     println!("S-175: {full:?}\n3 m model: {model:?}");
-    // THEORY §6.2–6.3: t_m ≥ 100 s at full scale, ω_max ≈ 6 rad/s, Δω ≤ 0.05 rad/s.
+    // THEORY §6.2–6.3: t_m ≥ 100 s at full scale, Δω ≤ 0.05 rad/s; ω_max above the run
+    // frequencies (≤ 1.6 rad/s) with margin.
     assert!(full.memory_length >= 100.0);
-    assert!(full.omega_max > 5.5 && full.d_omega <= 0.05);
+    assert!(full.omega_max > 3.0 && full.d_omega <= 0.05);
     let s = (175.0f64 / 3.0).sqrt();
     assert!((full.memory_length / model.memory_length - s).abs() < 1e-12);
     assert!((model.omega_max / full.omega_max - s).abs() < 1e-12);
@@ -361,8 +382,11 @@ fn typed_errors_for_bad_input() {
         RadiationKernels::from_moments(&bad, 0.0, &opts),
         Err(KernelError::NonFinite { index: 10, .. })
     ));
+    // Negative B^(2) over a band too wide to be an irregular-frequency spike.
     let mut bad = m.clone();
-    bad.damping[20][2] = -1.0e6;
+    for row in &mut bad.damping[20..60] {
+        row[2] = -1.0e6;
+    }
     let e = RadiationKernels::from_moments(&bad, 0.0, &opts).unwrap_err();
     println!("{e}");
     assert!(matches!(e, KernelError::NegativeDamping { moment: 2, .. }));
@@ -387,6 +411,17 @@ fn typed_errors_for_bad_input() {
     assert!(matches!(
         RadiationKernels::from_moments(&m, f64::NAN, &opts),
         Err(KernelError::InvalidSpeed(_))
+    ));
+    let bad_opts = KernelOptions {
+        spike_threshold: Some(f64::NAN),
+        ..opts
+    };
+    assert!(matches!(
+        RadiationKernels::from_moments(&m, 0.0, &bad_opts),
+        Err(KernelError::InvalidOption {
+            field: "spike_threshold",
+            ..
+        })
     ));
     let bad_opts = KernelOptions { dt: -0.1, ..opts };
     assert!(matches!(
@@ -457,4 +492,59 @@ fn timing_full_scale_defaults() {
         rebuild * 1e6
     );
     assert!(acc.is_finite());
+}
+
+#[test]
+fn irregular_frequency_spikes_are_rejected() {
+    // The ω e^{−ω} case with spikes like those of a lid-induced irregular frequency: isolated
+    // points and a 4-point cluster, some with negative damping.
+    let (b, tau) = (1.0e6, 1.0);
+    let opts = options(8.0, 0.05);
+    let grid = opts.frequency_grid();
+    let bm = |w: f64| b * w * (-tau * w).exp();
+    let clean = moments_from(&grid, |_, w| bm(w), |k, _| A_INF[k]);
+    let mut spiky = clean.clone();
+    let spikes: [(usize, f64); 7] = [
+        (60, 0.5),
+        (150, -3.0),
+        (151, 1.8),
+        (250, -1.0),
+        (251, -1.2),
+        (252, -0.9),
+        (253, -1.1),
+    ];
+    for &(i, f) in &spikes {
+        for k in 0..3 {
+            spiky.damping[i][k] *= f;
+        }
+    }
+    // Without rejection the negative damping is refused (passivity).
+    let off = KernelOptions {
+        spike_threshold: None,
+        ..opts
+    };
+    assert!(matches!(
+        RadiationKernels::from_moments(&spiky, 0.0, &off),
+        Err(KernelError::NegativeDamping { .. })
+    ));
+    let (kern, report) = RadiationKernels::from_moments_with_report(&spiky, 0.0, &opts).unwrap();
+    println!("rejected: {:?}", report.rejected_frequencies);
+    let expected: Vec<f64> = spikes.iter().map(|&(i, _)| grid[i]).collect();
+    assert_eq!(report.rejected_frequencies, expected);
+    let reference = RadiationKernels::from_moments(&clean, 0.0, &opts).unwrap();
+    let mut d = 0.0f64;
+    let mut mx = 0.0f64;
+    for j in 0..kern.len() {
+        d = d.max(
+            (kern.moment_kernel(0, j).unwrap() - reference.moment_kernel(0, j).unwrap()).abs(),
+        );
+        mx = mx.max(reference.moment_kernel(0, j).unwrap().abs());
+    }
+    println!(
+        "K^(0) with rejected spikes vs clean data: {:.3e} of max|K|",
+        d / mx
+    );
+    // 1e-4: the replaced points lie on a local line; the deviation from the smooth curve there
+    // is ~h²B'' per point, times 7 points of width Δω in ∫B.
+    assert!(d / mx < 1e-4);
 }
