@@ -2,6 +2,7 @@
 //! gives typed errors (never a panic or NaN).
 
 use hydro_coeffs::section::{SectionError, SectionSolver, SolverOptions};
+use hydro_coeffs::C64;
 
 fn opts() -> SolverOptions {
     SolverOptions::default()
@@ -186,6 +187,61 @@ fn repanelling_keeps_corners_and_length_ratio() {
             }
             assert_eq!(nodes[0][0], 0.0);
             assert_eq!(nodes[n][1], 0.0);
+        }
+    }
+}
+
+#[test]
+fn odd_inputs_do_not_panic_or_nan() {
+    // Scale: tiny and huge sections give the scaled answer (a33 ∝ L², ω scaled with √(g/L)).
+    let unit = [[0.0, -1.0], [1.0, -1.0], [1.0, 0.0]];
+    let base = SectionSolver::new(&unit, &opts())
+        .unwrap()
+        .solve(2.0, 1025.0, 9.81)
+        .unwrap();
+    for l in [1e-4, 1e3] {
+        let c: Vec<[f64; 2]> = unit.iter().map(|p| [p[0] * l, p[1] * l]).collect();
+        let r = SectionSolver::new(&c, &opts())
+            .unwrap()
+            .solve(2.0 / l.sqrt(), 1025.0, 9.81)
+            .unwrap();
+        let e = r.added_mass / (base.added_mass * l * l) - 1.0;
+        println!("scale {l}: a33 scaled error {e:.1e}");
+        assert!(e.abs() < 1e-6);
+    }
+    let cases: Vec<Vec<[f64; 2]>> = vec![
+        // returns to the centreline half way (a waist touching y = 0)
+        vec![[0.0, -1.0], [1.0, -1.0], [0.0, -0.5], [1.0, 0.0]],
+        // fin along the centreline before the hull proper
+        vec![[0.0, -2.0], [0.0, -1.0], [1.0, -1.0], [1.0, 0.0]],
+        // many input points
+        (0..=20000)
+            .map(|k| {
+                let t = std::f64::consts::FRAC_PI_2 * k as f64 / 20000.0;
+                [t.sin(), -t.cos()]
+            })
+            .collect(),
+        // nearly flat, nearly vertical, zig-zag
+        vec![[0.0, -1e-6], [1.0, 0.0]],
+        vec![[0.0, -1.0], [1e-6, 0.0]],
+        vec![
+            [0.0, -1.0],
+            [0.5, -0.9],
+            [0.2, -0.8],
+            [0.6, -0.6],
+            [0.1, -0.4],
+            [0.7, 0.0],
+        ],
+    ];
+    for c in cases {
+        let s = SectionSolver::new(&c, &opts()).unwrap();
+        for w in [0.3, 1.0, 3.0, 10.0, f64::INFINITY] {
+            let r = s.solve(w, 1025.0, 9.81).unwrap();
+            assert!(r.added_mass.is_finite() && r.damping.is_finite() && r.damping >= 0.0);
+            assert!(r
+                .contour_integral(|_, z, _, nz| C64::new(nz * z, 0.0))
+                .norm()
+                .is_finite());
         }
     }
 }
