@@ -219,14 +219,15 @@ fn errors_vs_veres(model: &StripModel, knots: f64) -> [f64; 4] {
 }
 
 #[test]
-fn s175_remaining_difference_is_the_section_discretisation() {
-    // Diagnosis of the remaining difference (largest at the 20 kn heave resonance). Candidates:
-    // end terms, mass, panel count / extrapolation of the 2-D sections. VERES (ShipX) panels each
-    // section on its offset points as given: 9–15 points below the waterline here, i.e. 8–14
-    // constant-strength panels per half section without extrapolation, whose a33 carry the
-    // first-order panel error (≈ +1–3 %). shipsim's default re-panels to 32 and Richardson-
-    // extrapolates (N = 32 with 16). Emulating VERES's coarse, unextrapolated sections should
-    // bring the results closer to VERES; the other candidates should not.
+fn s175_sensitivity_of_the_remaining_difference() {
+    // Diagnosis of the remaining difference (largest at the 20 kn heave resonance, λ/L ≈ 1.08).
+    // VERES's own excitation forces (input.re8 of the same MSS folder, read by hand for this
+    // study: 20 kn, ω0 = 0.524–0.598 rad/s) agree with shipsim's FK + Haskind/STF excitation
+    // within 1 % in |X3| and 1.5 % in |X5|, so the difference sits in the radiation coefficients,
+    // amplified by the resonance. Candidates printed here: end terms, mass (VERES's specified
+    // 24 589 t), and the 2-D section discretisation (VERES panels each section on its offset points,
+    // 8–14 panels per half section here, without extrapolation; shipsim re-panels to N = 32 and
+    // Richardson-extrapolates).
     use hydro_coeffs::section::SolverOptions;
     let hull = load_hull("s175");
     let coarse = |segments: usize| StripOptions {
