@@ -34,7 +34,8 @@
 //!   outliers) through up to 12 unflagged neighbours (±6 points, the exact B(0) = 0 included);
 //!   the worst point whose deviation exceeds the threshold (default 15 %) of the local level
 //!   (max |B| over the neighbours) is
-//!   flagged, and the search repeats. The flagged points of all three moments are replaced by their
+//!   flagged, and the search repeats (detection on B^(0) and B^(2); the odd B^(1) may be near zero
+//!   and change sign). The flagged points of all three moments are replaced by their
 //!   lines and listed in [`KernelReport::rejected_frequencies`]. Runs of more than 6 adjacent
 //!   flagged points are not spikes and are kept as they are (a wide band of negative damping is
 //!   then reported by the passivity check instead of being hidden). Smooth damping curves deviate
@@ -602,7 +603,10 @@ fn reject_spikes(nodes: &[f64], values: &mut [Vec<f64>; 3], threshold: f64) -> V
             if flagged[i] {
                 continue;
             }
-            for k in 0..3 {
+            // Detection on the even (positive) moments only: the odd B^(1) can be near zero and
+            // change sign, which makes its relative deviation meaningless; an irregular frequency
+            // of any station spikes B^(0) and B^(2) alike.
+            for k in [0usize, 2] {
                 if let Some((p, level)) = predict(i, k, &flagged, values) {
                     if level <= 0.0 {
                         continue;
