@@ -873,15 +873,16 @@ impl RadiationKernels {
         let u = speed;
         let a_inf = m.added_mass_inf;
         let added_mass_inf = Matrix2::new(a_inf[0], -a_inf[1], -a_inf[1], a_inf[2]);
-        let damping_inf = Matrix2::new(0.0, u * a_inf[0], -u * a_inf[0], 0.0);
-        let restoring = Matrix2::new(0.0, 0.0, 0.0, -u * u * a_inf[0]);
+        // `0.0 - x` rather than `-x`: no negative zeros in the printed tables at U = 0.
+        let damping_inf = Matrix2::new(0.0, u * a_inf[0], 0.0 - u * a_inf[0], 0.0);
+        let restoring = Matrix2::new(0.0, 0.0, 0.0, 0.0 - u * u * a_inf[0]);
         let velocity = raw
             .iter()
             .map(|r| Matrix2::new(r[0], -r[1], -r[1], r[2]))
             .collect();
         let displacement = raw
             .iter()
-            .map(|r| Matrix2::new(0.0, u * r[0], -u * r[0], -u * u * r[3]))
+            .map(|r| Matrix2::new(0.0, u * r[0], 0.0 - u * r[0], 0.0 - u * u * r[3]))
             .collect();
         let kernels = RadiationKernels {
             dt,
