@@ -574,3 +574,432 @@ mod tests {
         assert!(dt <= 0.1 * (0.03f64).sqrt() && dt <= 1.2 / 60.0);
     }
 }
+
+// ---------------------------------------------------------------------------------------------
+// Ship-level simulation: strip theory + kernels + hydrostatics → model → run.
+// ---------------------------------------------------------------------------------------------
+
+use std::sync::Arc;
+
+use hydro_coeffs::hull::Hull;
+use hydro_coeffs::response::FrequencyResponse;
+use hydro_coeffs::strip::{RadiationMoments, StripModel, StripOptions};
+use nalgebra::Matrix2;
+
+use crate::hydrostatics::{HydrostaticsMode, PressureVariant, WettedSurface};
+use crate::kernels::{KernelOptions, RadiationKernels};
+use crate::model::{ExcitationComponent, LinearRestoring, MemoryKernels, Restoring};
+use crate::wave::{IrregularOptions, IrregularWave, RegularWave, Spectrum, WaveAmplitude};
+
+/// Restoring over the instantaneous wetted surface (THEORY §7), weight included, with the static
+/// imbalance at rest in still water (hull-table precision, THEORY V15) removed so that x = 0 is the
+/// equilibrium of both the linear and the nonlinear model.
+#[derive(Debug, Clone)]
+pub struct WettedRestoring {
+    /// The hull tables.
+    pub surface: Arc<WettedSurface>,
+    /// Pressure variant.
+    pub variant: PressureVariant,
+    /// `WettedSurface::static_force()` [N, N·m], subtracted from every evaluation.
+    pub static_imbalance: [f64; 2],
+    linear: Matrix2<f64>,
+}
+
+impl WettedRestoring {
+    /// Wrap `surface` with `variant`.
+    pub fn new(surface: Arc<WettedSurface>, variant: PressureVariant) -> Self {
+        let static_imbalance = surface.static_force();
+        let linear = surface.linear_restoring();
+        WettedRestoring {
+            surface,
+            variant,
+            static_imbalance,
+            linear,
+        }
+    }
+}
+
+impl Restoring for WettedRestoring {
+    #[inline]
+    fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample {
+        let f = self
+            .surface
+            .restoring_force(heave, pitch, wave, t, self.variant);
+        RestoringSample {
+            heave: if f.non_finite_sections > 0 {
+                f64::NAN
+            } else {
+                f.heave - self.static_imbalance[0]
+            },
+            pitch: f.pitch - self.static_imbalance[1],
+            wetted_volume: f.wetted_volume,
+            emerged_sections: f.emerged_sections,
+            deck_immersed_sections: f.deck_immersed_sections,
+        }
+    }
+    fn linear_restoring(&self) -> Matrix2<f64> {
+        self.linear
+    }
+    fn mode_name(&self) -> &'static str {
+        "nonlinear"
+    }
+}
+
+/// A hull prepared once for any number of runs: strip-theory model, zero-speed radiation moments
+/// on the kernel generator's recommended grid, and the wetted-surface tables.
+pub struct ShipModel {
+    /// The strip-theory model (its hull, mass and restoring matrices).
+    pub strip: StripModel,
+    /// Zero-speed radiation moments on [`KernelOptions::frequency_grid`].
+    pub moments: RadiationMoments,
+    /// Hydrostatic tables for the nonlinear mode.
+    pub surface: Arc<WettedSurface>,
+}
+
+impl std::fmt::Debug for ShipModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ShipModel")
+            .field("hull", &self.strip.hull().name)
+            .field("frequencies", &self.moments.omega.len())
+            .finish()
+    }
+}
+
+impl ShipModel {
+    /// Build the strip model, solve the radiation moments on the recommended grid (in parallel)
+    /// and tabulate the wetted surface.
+    pub fn new(hull: &Hull, options: &StripOptions) -> Result<Self, SimError> {
+        let strip = StripModel::new(hull, options)?;
+        let grid = KernelOptions::for_ship(hull.lpp, hull.g, 0.05).frequency_grid();
+        let moments = strip.radiation_moments(&grid)?;
+        let surface = WettedSurface::new(hull, strip.origin_x())
+            .map_err(|e| SimError::Hydrostatics(e.to_string()))?;
+        Ok(ShipModel {
+            strip,
+            moments,
+            surface: Arc::new(surface),
+        })
+    }
+
+    /// The hull.
+    pub fn hull(&self) -> &Hull {
+        self.strip.hull()
+    }
+
+    /// Kernel options for step `dt` (ship-scaled defaults, optional memory length override).
+    pub fn kernel_options(&self, dt: f64, memory_length: Option<f64>) -> KernelOptions {
+        let h = self.hull();
+        let mut o = KernelOptions::for_ship(h.lpp, h.g, dt);
+        if let Some(tm) = memory_length {
+            o.memory_length = tm;
+        }
+        o
+    }
+
+    /// Retardation kernels at speed `speed` [m/s] and step `dt` [s].
+    pub fn kernels(
+        &self,
+        speed: f64,
+        dt: f64,
+        memory_length: Option<f64>,
+    ) -> Result<RadiationKernels, SimError> {
+        let options = self.kernel_options(dt, memory_length);
+        // The kernel generator sums its parallel chunks with rayon's fold/reduce, whose grouping
+        // depends on work stealing; on one thread the order is fixed, so the kernels (and every
+        // result downstream) are bit-for-bit reproducible whatever the caller's thread count. The
+        // transforms take milliseconds, so nothing is lost.
+        let generate = || RadiationKernels::from_moments(&self.moments, speed, &options);
+        let result = match single_thread_pool() {
+            Some(pool) => pool.install(generate),
+            None => generate(),
+        };
+        result.map_err(|e| SimError::Kernels(e.to_string()))
+    }
+}
+
+/// A shared one-thread rayon pool for reproducible reductions (None if it cannot be built).
+fn single_thread_pool() -> Option<&'static rayon::ThreadPool> {
+    static POOL: std::sync::OnceLock<Option<rayon::ThreadPool>> = std::sync::OnceLock::new();
+    POOL.get_or_init(|| rayon::ThreadPoolBuilder::new().num_threads(1).build().ok())
+        .as_ref()
+}
+
+/// The incident wave of a simulation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum WaveSpec {
+    /// Regular head wave of length `lambda_over_l · Lpp`.
+    Regular {
+        /// λ/L [–].
+        lambda_over_l: f64,
+        /// Amplitude or steepness (default H/λ = 1/40).
+        amplitude: WaveAmplitude,
+    },
+    /// Regular head wave of earth-frame frequency `omega0` [rad/s].
+    RegularFrequency {
+        /// ω0 [rad/s].
+        omega0: f64,
+        /// Amplitude or steepness.
+        amplitude: WaveAmplitude,
+    },
+    /// Irregular long-crested head sea.
+    Irregular {
+        /// Spectrum.
+        spectrum: Spectrum,
+        /// Realisation options (components, seed, band).
+        options: IrregularOptions,
+    },
+}
+
+/// A simulation request: the builder/config a CLI fills in and runs on a [`ShipModel`].
+///
+/// Defaults: hull speed, H/λ = 1/40, nonlinear hydrostatics (the paper's model) with the paper's
+/// pressure variant, memory on, Δt from [`default_time_step`], duration 30 encounter periods for
+/// regular waves (the first `max(5, ⅓)` discarded, the rest analysed) and 3 h for irregular seas
+/// (tanh ramp over 3 peak encounter periods, no peak statistics).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Simulation {
+    /// Forward speed U [m/s].
+    pub speed: f64,
+    /// Incident wave.
+    pub wave: WaveSpec,
+    /// Linear or nonlinear hydrostatics.
+    pub hydrostatics: HydrostaticsMode,
+    /// Pressure split of the nonlinear mode.
+    pub variant: PressureVariant,
+    /// Time step [s]; `None` → [`default_time_step`].
+    pub dt: Option<f64>,
+    /// Duration [s]; `None` → 30 encounter periods (regular) or 3 h (irregular).
+    pub duration: Option<f64>,
+    /// Memory convolution on (default) or off (K ≡ 0, for the V10 energy check).
+    pub memory: bool,
+    /// Kernel memory length override [s].
+    pub memory_length: Option<f64>,
+    /// Initial condition; `None` → frequency-domain history (regular) or rest (irregular).
+    pub initial: Option<InitialCondition>,
+    /// Leading periods discarded by the statistics; `None` → max(5, periods/3).
+    pub discard_periods: Option<usize>,
+    /// Ramp time [s]; `None` → 0 (regular) or 3 peak encounter periods (irregular).
+    pub ramp_time: Option<f64>,
+}
+
+impl Simulation {
+    /// A regular-wave run at λ/L with defaults (module docs), at speed `speed` [m/s].
+    pub fn regular(speed: f64, lambda_over_l: f64) -> Self {
+        Simulation {
+            speed,
+            wave: WaveSpec::Regular {
+                lambda_over_l,
+                amplitude: WaveAmplitude::default(),
+            },
+            hydrostatics: HydrostaticsMode::default(),
+            variant: PressureVariant::default(),
+            dt: None,
+            duration: None,
+            memory: true,
+            memory_length: None,
+            initial: None,
+            discard_periods: None,
+            ramp_time: None,
+        }
+    }
+
+    /// Set the wave amplitude/steepness of a regular wave (no effect on irregular seas).
+    pub fn with_amplitude(mut self, a: WaveAmplitude) -> Self {
+        match &mut self.wave {
+            WaveSpec::Regular { amplitude, .. } | WaveSpec::RegularFrequency { amplitude, .. } => {
+                *amplitude = a
+            }
+            WaveSpec::Irregular { .. } => {}
+        }
+        self
+    }
+    /// Set the hydrostatics mode.
+    pub fn with_hydrostatics(mut self, mode: HydrostaticsMode) -> Self {
+        self.hydrostatics = mode;
+        self
+    }
+    /// Set the pressure variant.
+    pub fn with_variant(mut self, variant: PressureVariant) -> Self {
+        self.variant = variant;
+        self
+    }
+    /// Set the time step [s].
+    pub fn with_dt(mut self, dt: f64) -> Self {
+        self.dt = Some(dt);
+        self
+    }
+    /// Set the duration [s].
+    pub fn with_duration(mut self, duration: f64) -> Self {
+        self.duration = Some(duration);
+        self
+    }
+
+    /// Assemble the model and run options for `ship` without running.
+    pub fn prepare(&self, ship: &ShipModel) -> Result<PreparedRun, SimError> {
+        let hull = ship.hull();
+        let g = hull.g;
+        if !self.speed.is_finite() || self.speed < 0.0 {
+            return Err(SimError::InvalidOption {
+                field: "speed",
+                value: self.speed,
+                reason: "must be finite and ≥ 0 (head seas)",
+            });
+        }
+        let wave = match self.wave {
+            WaveSpec::Regular {
+                lambda_over_l,
+                amplitude,
+            } => Wave::Regular(RegularWave::from_length_ratio(
+                lambda_over_l,
+                hull.lpp,
+                self.speed,
+                g,
+                amplitude,
+            )?),
+            WaveSpec::RegularFrequency { omega0, amplitude } => Wave::Regular(
+                RegularWave::from_frequency(omega0, self.speed, g, amplitude)?,
+            ),
+            WaveSpec::Irregular { spectrum, options } => {
+                Wave::Irregular(IrregularWave::new(spectrum, self.speed, g, options)?)
+            }
+        };
+        let omega_e = wave.characteristic_encounter_frequency();
+        let period = 2.0 * PI / omega_e;
+        let irregular = matches!(wave, Wave::Irregular(_));
+        let dt = match self.dt {
+            Some(dt) if dt > 0.0 && dt.is_finite() => dt,
+            Some(dt) => {
+                return Err(SimError::InvalidOption {
+                    field: "dt",
+                    value: dt,
+                    reason: "must be finite and > 0",
+                })
+            }
+            None => {
+                let mut dt = default_time_step(period, hull.lpp);
+                if irregular {
+                    let we_max = wave
+                        .components()
+                        .iter()
+                        .map(|c| c.omega_e)
+                        .fold(0.0, f64::max);
+                    dt = dt.min(2.0 * PI / we_max / 20.0);
+                }
+                dt
+            }
+        };
+        let duration = match self.duration {
+            Some(d) if d > 0.0 && d.is_finite() => d,
+            Some(d) => {
+                return Err(SimError::InvalidOption {
+                    field: "duration",
+                    value: d,
+                    reason: "must be finite and > 0",
+                })
+            }
+            None if irregular => 3.0 * 3600.0,
+            None => 30.0 * period,
+        };
+        let steps = (duration / dt * (1.0 + 1e-12)).floor().max(1.0) as usize;
+        let kernels = ship.kernels(self.speed, dt, self.memory_length)?;
+        // Linear excitation per component from strip theory (FK + diffraction).
+        let omegas: Vec<f64> = wave.components().iter().map(|c| c.omega0).collect();
+        let responses = ship.strip.frequency_response(&omegas, self.speed)?;
+        let nonlinear = self.hydrostatics == HydrostaticsMode::Nonlinear;
+        let excitation: Vec<ExcitationComponent> = wave
+            .components()
+            .iter()
+            .zip(&responses)
+            .map(|(c, r)| {
+                let x = if nonlinear {
+                    ship.surface
+                        .excitation_for(self.variant, r.excitation, r.wavenumber)
+                } else {
+                    r.excitation
+                };
+                ExcitationComponent::from_wave(c, x)
+            })
+            .collect();
+        let restoring: Box<dyn Restoring> = if nonlinear {
+            Box::new(WettedRestoring::new(ship.surface.clone(), self.variant))
+        } else {
+            Box::new(LinearRestoring {
+                stiffness: ship.strip.restoring(),
+                displaced_volume: ship.surface.displaced_volume(),
+                rho_g: hull.rho * g,
+            })
+        };
+        let memory = if self.memory {
+            MemoryKernels::from_radiation_kernels(&kernels, dt)?
+        } else {
+            MemoryKernels::none(dt)
+        };
+        let model = CumminsModel::new(
+            ship.strip.mass_matrix(),
+            kernels.added_mass_inf,
+            kernels.damping_inf,
+            kernels.restoring,
+            memory,
+            restoring,
+            excitation,
+        )?;
+        let periods = PeakStatistics::whole_periods(steps as f64 * dt, period);
+        let discard = self.discard_periods.unwrap_or((periods / 3).max(5));
+        let mut options = RunOptions::new(dt, steps);
+        options.initial = self.initial.unwrap_or(if irregular {
+            InitialCondition::Rest
+        } else {
+            InitialCondition::FrequencyDomain
+        });
+        options.ramp_time = self
+            .ramp_time
+            .unwrap_or(if irregular { 3.0 * period } else { 0.0 });
+        options.statistics = !irregular;
+        options.discard_periods = discard.max(5);
+        let (reference, fd) = match (&wave, responses.first()) {
+            (Wave::Regular(w), Some(r)) => (
+                Some([r.motion[0] * w.amplitude(), r.motion[1] * w.amplitude()]),
+                Some(r.clone()),
+            ),
+            _ => (None, None),
+        };
+        options.reference = reference;
+        Ok(PreparedRun {
+            model,
+            wave,
+            options,
+            kernels,
+            frequency_response: fd,
+        })
+    }
+
+    /// Prepare and run on `ship`, streaming to `observers`.
+    pub fn run(
+        &self,
+        ship: &ShipModel,
+        observers: &mut [&mut dyn Observer],
+    ) -> Result<Summary, SimError> {
+        self.prepare(ship)?.run(observers)
+    }
+}
+
+/// An assembled run (model, wave, options), inspectable before it is run.
+pub struct PreparedRun {
+    /// The equations of motion.
+    pub model: CumminsModel,
+    /// The incident wave.
+    pub wave: Wave,
+    /// Step, duration, initial condition, statistics.
+    pub options: RunOptions,
+    /// The kernels used (also when memory is off, for reference).
+    pub kernels: RadiationKernels,
+    /// Strip-theory frequency response of a regular wave (per unit amplitude).
+    pub frequency_response: Option<FrequencyResponse>,
+}
+
+impl PreparedRun {
+    /// Run, streaming to `observers`.
+    pub fn run(&self, observers: &mut [&mut dyn Observer]) -> Result<Summary, SimError> {
+        simulate(&self.model, &self.wave, &self.options, observers)
+    }
+}

@@ -15,7 +15,8 @@ use std::str::FromStr;
 use rayon::prelude::*;
 use thiserror::Error;
 
-use crate::integrate::SimError;
+use crate::integrate::{ShipModel, SimError, Simulation, WaveSpec};
+use crate::wave::WaveAmplitude;
 
 /// CSV header of a sweep.
 pub const CSV_HEADER: &str =
@@ -198,6 +199,54 @@ where
         None => work(),
     };
     results.into_iter().collect()
+}
+
+/// Sweep `ship` over `lambdas` (λ/L) with the settings of `template` (speed, amplitude or
+/// steepness, hydrostatics, variant, dt, duration, memory), on `jobs` threads, optionally one
+/// shard. Each case replaces the template's wave by a regular wave at its λ/L (keeping the
+/// template's amplitude specification). Peaks are divided by ζa (heave) and kζa (pitch); the RAOs
+/// are the strip-theory ones.
+pub fn sweep_ship(
+    ship: &ShipModel,
+    template: &Simulation,
+    lambdas: &[f64],
+    shard: Option<Shard>,
+    jobs: Option<usize>,
+    progress: &(dyn Fn() + Sync),
+) -> Result<Vec<SweepPoint>, SweepError> {
+    let amplitude = match template.wave {
+        WaveSpec::Regular { amplitude, .. } | WaveSpec::RegularFrequency { amplitude, .. } => {
+            amplitude
+        }
+        WaveSpec::Irregular { .. } => WaveAmplitude::default(),
+    };
+    let case = |_i: usize, lambda_over_l: f64| -> Result<SweepPoint, SimError> {
+        let mut sim = template.clone();
+        sim.wave = WaveSpec::Regular {
+            lambda_over_l,
+            amplitude,
+        };
+        let s = sim.run(ship, &mut [])?;
+        let za = s.wave_amplitude;
+        if za <= 0.0 {
+            return Err(SimError::InvalidOption {
+                field: "amplitude",
+                value: za,
+                reason: "a sweep divides by the wave amplitude: it must be > 0",
+            });
+        }
+        let kza = za * s.wavenumber;
+        Ok(SweepPoint {
+            lambda_over_l,
+            heave_pos: s.heave.positive_peak / za,
+            heave_neg: s.heave.negative_peak / za,
+            pitch_pos: s.pitch.positive_peak / kza,
+            pitch_neg: s.pitch.negative_peak / kza,
+            heave_rao: s.heave_fd / za,
+            pitch_rao: s.pitch_fd / kza,
+        })
+    };
+    run_cases(lambdas, shard, jobs, case, progress)
 }
 
 /// CSV text of `points` (header + rows, newline-terminated).
