@@ -654,6 +654,8 @@ pub struct ShipModel {
     pub moments: RadiationMoments,
     /// Hydrostatic tables for the nonlinear mode.
     pub surface: Arc<WettedSurface>,
+    /// Number of round-off-level negative damping values zeroed ([`clean_damping_noise`]).
+    pub damping_noise_zeroed: usize,
 }
 
 impl std::fmt::Debug for ShipModel {
@@ -671,13 +673,34 @@ impl ShipModel {
     pub fn new(hull: &Hull, options: &StripOptions) -> Result<Self, SimError> {
         let strip = StripModel::new(hull, options)?;
         let grid = KernelOptions::for_ship(hull.lpp, hull.g, 0.05).frequency_grid();
-        let moments = strip.radiation_moments(&grid)?;
+        let mut moments = strip.radiation_moments(&grid)?;
+        let damping_noise_zeroed = clean_damping_noise(&mut moments);
         let surface = WettedSurface::new(hull, strip.origin_x())
             .map_err(|e| SimError::Hydrostatics(e.to_string()))?;
         Ok(ShipModel {
             strip,
             moments,
             surface: Arc::new(surface),
+            damping_noise_zeroed,
+        })
+    }
+
+    /// As [`ShipModel::new`] with precomputed radiation moments (for example read back from a
+    /// file), cleaned in the same way.
+    pub fn with_moments(
+        hull: &Hull,
+        options: &StripOptions,
+        mut moments: RadiationMoments,
+    ) -> Result<Self, SimError> {
+        let strip = StripModel::new(hull, options)?;
+        let damping_noise_zeroed = clean_damping_noise(&mut moments);
+        let surface = WettedSurface::new(hull, strip.origin_x())
+            .map_err(|e| SimError::Hydrostatics(e.to_string()))?;
+        Ok(ShipModel {
+            strip,
+            moments,
+            surface: Arc::new(surface),
+            damping_noise_zeroed,
         })
     }
 
@@ -715,6 +738,32 @@ impl ShipModel {
         };
         result.map_err(|e| SimError::Kernels(e.to_string()))
     }
+}
+
+/// Relative size below which a negative even damping moment is treated as round-off noise.
+pub const DAMPING_NOISE: f64 = 1e-6;
+
+/// Set to zero the negative values of the even damping moments `B^(0)`, `B^(2)` whose magnitude
+/// is below [`DAMPING_NOISE`] × max|B^(m)|: at high frequency deep sections radiate almost
+/// nothing (b33 ∝ e^{−2KT}) and the close-fit solution there is round-off around zero, which the
+/// kernel generator's passivity check (B^(0), B^(2) ≥ 0) would otherwise reject. Larger negative
+/// values are left alone (and rejected downstream). Returns how many values were zeroed.
+pub fn clean_damping_noise(moments: &mut RadiationMoments) -> usize {
+    let mut count = 0;
+    for m in [0usize, 2] {
+        let max = moments
+            .damping
+            .iter()
+            .map(|b| b[m].abs())
+            .fold(0.0, f64::max);
+        for b in moments.damping.iter_mut() {
+            if b[m] < 0.0 && -b[m] <= DAMPING_NOISE * max {
+                b[m] = 0.0;
+                count += 1;
+            }
+        }
+    }
+    count
 }
 
 /// A shared one-thread rayon pool for reproducible reductions (None if it cannot be built).
@@ -780,6 +829,8 @@ pub struct Simulation {
     pub discard_periods: Option<usize>,
     /// Ramp time [s]; `None` → 0 (regular) or 3 peak encounter periods (irregular).
     pub ramp_time: Option<f64>,
+    /// Steady-state peak statistics; `None` → on for regular waves, off for irregular seas.
+    pub statistics: Option<bool>,
 }
 
 impl Simulation {
@@ -800,6 +851,7 @@ impl Simulation {
             initial: None,
             discard_periods: None,
             ramp_time: None,
+            statistics: None,
         }
     }
 
@@ -954,7 +1006,7 @@ impl Simulation {
         options.ramp_time = self
             .ramp_time
             .unwrap_or(if irregular { 3.0 * period } else { 0.0 });
-        options.statistics = !irregular;
+        options.statistics = self.statistics.unwrap_or(!irregular);
         options.discard_periods = discard.max(5);
         let (reference, fd) = match (&wave, responses.first()) {
             (Wave::Regular(w), Some(r)) => (
