@@ -107,6 +107,14 @@ pub enum InitialCondition {
     },
     /// The frequency-domain solution of the discretised model for the (single-component) wave.
     FrequencyDomain,
+    /// `x(t) = Re[ξ e^{st}]` for t ≤ 0 at a complex frequency s (e.g. a free mode from
+    /// [`CumminsModel::free_mode`]: the run then continues that mode exactly).
+    Mode {
+        /// Laplace variable s = −σ + iω_d [1/s].
+        s: C64,
+        /// Complex amplitudes (heave m, pitch rad).
+        xi: [C64; 2],
+    },
 }
 
 /// Options of one run of an assembled model.
@@ -255,6 +263,15 @@ impl<'a> Integrator<'a> {
             match initial {
                 InitialCondition::Rest | InitialCondition::FrequencyDomain => [0.0; 4],
                 InitialCondition::Displaced { heave, pitch } => [heave, pitch, 0.0, 0.0],
+                InitialCondition::Mode { s, xi } => {
+                    let e = (s * t).exp();
+                    [
+                        (xi[0] * e).re,
+                        (xi[1] * e).re,
+                        (s * xi[0] * e).re,
+                        (s * xi[1] * e).re,
+                    ]
+                }
                 InitialCondition::Harmonic { omega, xi } => {
                     let e = C64::from_polar(1.0, omega * t);
                     let iw = C64::new(0.0, omega);
@@ -656,6 +673,8 @@ pub struct ShipModel {
     pub surface: Arc<WettedSurface>,
     /// Number of round-off-level negative damping values zeroed ([`clean_damping_noise`]).
     pub damping_noise_zeroed: usize,
+    /// Frequency [rad/s] above which the damping data were dropped ([`trim_unreliable_damping`]).
+    pub high_frequency_cut: Option<f64>,
 }
 
 impl std::fmt::Debug for ShipModel {
@@ -673,16 +692,8 @@ impl ShipModel {
     pub fn new(hull: &Hull, options: &StripOptions) -> Result<Self, SimError> {
         let strip = StripModel::new(hull, options)?;
         let grid = KernelOptions::for_ship(hull.lpp, hull.g, 0.05).frequency_grid();
-        let mut moments = strip.radiation_moments(&grid)?;
-        let damping_noise_zeroed = clean_damping_noise(&mut moments);
-        let surface = WettedSurface::new(hull, strip.origin_x())
-            .map_err(|e| SimError::Hydrostatics(e.to_string()))?;
-        Ok(ShipModel {
-            strip,
-            moments,
-            surface: Arc::new(surface),
-            damping_noise_zeroed,
-        })
+        let moments = strip.radiation_moments(&grid)?;
+        Self::assemble(hull, strip, moments)
     }
 
     /// As [`ShipModel::new`] with precomputed radiation moments (for example read back from a
@@ -690,10 +701,19 @@ impl ShipModel {
     pub fn with_moments(
         hull: &Hull,
         options: &StripOptions,
-        mut moments: RadiationMoments,
+        moments: RadiationMoments,
     ) -> Result<Self, SimError> {
         let strip = StripModel::new(hull, options)?;
+        Self::assemble(hull, strip, moments)
+    }
+
+    fn assemble(
+        hull: &Hull,
+        strip: StripModel,
+        mut moments: RadiationMoments,
+    ) -> Result<Self, SimError> {
         let damping_noise_zeroed = clean_damping_noise(&mut moments);
+        let high_frequency_cut = trim_unreliable_damping(&mut moments);
         let surface = WettedSurface::new(hull, strip.origin_x())
             .map_err(|e| SimError::Hydrostatics(e.to_string()))?;
         Ok(ShipModel {
@@ -701,6 +721,7 @@ impl ShipModel {
             moments,
             surface: Arc::new(surface),
             damping_noise_zeroed,
+            high_frequency_cut,
         })
     }
 
@@ -764,6 +785,32 @@ pub fn clean_damping_noise(moments: &mut RadiationMoments) -> usize {
         }
     }
     count
+}
+
+/// Drop the high-frequency end of the moments from the first frequency above the damping peak at
+/// which an even damping moment `B^(0)` or `B^(2)` is negative (impossible physically: a passive
+/// section radiates energy). Returns the last frequency kept [rad/s], or `None` if nothing was
+/// dropped.
+///
+/// Why: at high frequency (KT ≫ 1) the deep sections radiate almost nothing and the close-fit
+/// solutions there were seen to go wrong (tanker: B^(0) < 0 from 2.77 rad/s, values up to −40% of
+/// the peak further up; containership from 3.13 rad/s). Beyond the kept range the kernel generator
+/// extends B^(m) by its fitted power-law tail (kernels module), which is what THEORY §6.3 does
+/// above ω_max anyway. At least 16 frequencies are always kept.
+pub fn trim_unreliable_damping(moments: &mut RadiationMoments) -> Option<f64> {
+    let n = moments.omega.len();
+    let peak = (0..n)
+        .max_by(|&a, &b| moments.damping[a][0].total_cmp(&moments.damping[b][0]))
+        .unwrap_or(0);
+    let bad = (peak..n).find(|&i| moments.damping[i][0] < 0.0 || moments.damping[i][2] < 0.0)?;
+    let keep = bad.max(16).min(n);
+    if keep == n {
+        return None;
+    }
+    moments.omega.truncate(keep);
+    moments.added_mass.truncate(keep);
+    moments.damping.truncate(keep);
+    moments.omega.last().copied()
 }
 
 /// A shared one-thread rayon pool for reproducible reductions (None if it cannot be built).

@@ -413,6 +413,74 @@ impl CumminsModel {
         z
     }
 
+    /// The model's linear impedance at a complex frequency `s` (Laplace variable, `x ∝ e^{st}`):
+    /// `Z(s) = s²(M + A∞) + s B∞ + C + C^R + s Ẑ^v(s) + Ẑ^d(s)`,
+    /// `Ẑ(s) = Σ_j Δt w_j K(t_j) e^{−s t_j}`; `Z(iω)` equals [`CumminsModel::impedance`].
+    pub fn impedance_laplace(&self, s: C64) -> Matrix2<C64> {
+        let idx = [(0, 0), (0, 1), (1, 0), (1, 1)];
+        let mut zv = self.memory.velocity_end.map(|v| C64::new(v, 0.0));
+        let mut zd = self.memory.displacement_end.map(|v| C64::new(v, 0.0));
+        for i in 0..self.memory.len {
+            let j = (self.memory.len - i) as f64;
+            let e = (-s * (j * self.memory.dt)).exp();
+            for (n, &(r, c)) in idx.iter().enumerate() {
+                zv[(r, c)] += e * self.memory.past_velocity[n][i];
+                zd[(r, c)] += e * self.memory.past_displacement[n][i];
+            }
+        }
+        let c = self.restoring.linear_restoring() + self.radiation_restoring;
+        let mut z = Matrix2::<C64>::zeros();
+        for r in 0..2 {
+            for k in 0..2 {
+                z[(r, k)] = s * s * (self.mass[(r, k)] + self.added_mass_inf[(r, k)])
+                    + s * self.damping_inf[(r, k)]
+                    + c[(r, k)]
+                    + s * zv[(r, k)]
+                    + zd[(r, k)];
+            }
+        }
+        z
+    }
+
+    /// A free (unforced) mode of the linear model: the root `s` of `det Z(s) = 0` nearest to
+    /// `guess` by Newton's method, and its mode shape normalised to unit heave (or unit pitch if
+    /// the heave component vanishes). `x(t) = Re[ξ e^{st}]` solves the homogeneous equations.
+    pub fn free_mode(&self, guess: C64) -> Result<(C64, [C64; 2]), ModelError> {
+        let det = |s: C64| {
+            let z = self.impedance_laplace(s);
+            z[(0, 0)] * z[(1, 1)] - z[(0, 1)] * z[(1, 0)]
+        };
+        let mut s = guess;
+        for _ in 0..100 {
+            let h = 1e-7 * s.norm().max(1e-3);
+            let f = det(s);
+            let d = (det(s + h) - det(s - h)) / (2.0 * h);
+            if d.norm() == 0.0 || !d.norm().is_finite() {
+                return Err(ModelError::SingularImpedance { omega: s.im });
+            }
+            let step = f / d;
+            s -= step;
+            if step.norm() < 1e-13 * s.norm() {
+                break;
+            }
+        }
+        if !s.norm().is_finite() {
+            return Err(ModelError::SingularImpedance { omega: guess.im });
+        }
+        let z = self.impedance_laplace(s);
+        // Null vector from the second row (or the first if that row vanishes).
+        let mut xi = [z[(1, 1)], -z[(1, 0)]];
+        if xi[0].norm() + xi[1].norm() == 0.0 {
+            xi = [-z[(0, 1)], z[(0, 0)]];
+        }
+        let norm = if xi[0].norm() > 1e-12 * xi[1].norm() {
+            xi[0]
+        } else {
+            xi[1]
+        };
+        Ok((s, [xi[0] / norm, xi[1] / norm]))
+    }
+
     /// Frequency-domain response `ξ = Z(ω)⁻¹ F̂` of the discretised linear model.
     pub fn harmonic_response(&self, omega: f64, force: [C64; 2]) -> Result<[C64; 2], ModelError> {
         let z = self.impedance(omega);

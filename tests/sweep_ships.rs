@@ -1,0 +1,82 @@
+//! 30-point λ/L sweeps (0.5–3.0) of the paper's two ships with the default (nonlinear, paper
+//! variant, H/λ = 1/40) model: `--jobs 1` and `--jobs 2` must give identical CSV, and three shards
+//! merged must equal the unsharded run byte for byte. The pseudo-transfer functions are printed
+//! beside the linear RAO, with the ± asymmetry; wall times are reported.
+//! `cargo test --release --test sweep_ships -- --nocapture`.
+
+use std::path::Path;
+use std::time::Instant;
+
+use shipsim::hydro_coeffs::hull::Hull;
+use shipsim::hydro_coeffs::strip::StripOptions;
+use shipsim::timesim::integrate::{ShipModel, Simulation};
+use shipsim::timesim::sweep::{merge_csv, sweep_ship, to_csv, Shard};
+
+fn load(name: &str) -> ShipModel {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("hulls/{name}.toml"));
+    let hull = Hull::from_toml_file(&path).unwrap();
+    let cache = std::env::var("SHIPSIM_MOMENTS_CACHE")
+        .ok()
+        .map(|d| format!("{d}/{name}.json"));
+    match cache.as_ref().and_then(|c| std::fs::read_to_string(c).ok()) {
+        Some(text) => ShipModel::with_moments(
+            &hull,
+            &StripOptions::default(),
+            serde_json::from_str(&text).unwrap(),
+        )
+        .unwrap(),
+        None => ShipModel::new(&hull, &StripOptions::default()).unwrap(),
+    }
+}
+
+#[test]
+fn thirty_point_sweeps_deterministic_and_shardable() {
+    let lambdas: Vec<f64> = (0..30).map(|i| 0.5 + 2.5 * i as f64 / 29.0).collect();
+    for name in ["tanker", "containership"] {
+        let t = Instant::now();
+        let ship = load(name);
+        println!("{name}: ship model in {:.1?}", t.elapsed());
+        let template = Simulation::regular(ship.hull().speed, 1.0);
+        let t = Instant::now();
+        let one = sweep_ship(&ship, &template, &lambdas, None, Some(1), &|| {}).unwrap();
+        let t1 = t.elapsed();
+        let t = Instant::now();
+        let two = sweep_ship(&ship, &template, &lambdas, None, Some(2), &|| {}).unwrap();
+        let t2 = t.elapsed();
+        let csv = to_csv(&one);
+        assert_eq!(csv, to_csv(&two), "{name}: --jobs 1 and --jobs 2 differ");
+        let t = Instant::now();
+        let shards: Vec<(String, String)> = (0..3)
+            .map(|k| {
+                let s = Shard { index: k, count: 3 };
+                let pts = sweep_ship(&ship, &template, &lambdas, Some(s), Some(2), &|| {}).unwrap();
+                (format!("{name}-{k}of3.csv"), to_csv(&pts))
+            })
+            .collect();
+        let t3 = t.elapsed();
+        assert_eq!(
+            merge_csv(&shards).unwrap(),
+            csv,
+            "{name}: sharded + merged differs"
+        );
+        println!(
+            "{name}: 30-point sweep wall time: jobs 1 {t1:.1?}, jobs 2 {t2:.1?}, 3 shards (jobs 2) {t3:.1?}; jobs 1 = jobs 2 = merged shards (byte-identical CSV)"
+        );
+        println!("{name} (nonlinear, H/λ = 1/40):\n{csv}");
+        for p in &one {
+            for v in [
+                p.heave_pos,
+                p.heave_neg,
+                p.pitch_pos,
+                p.pitch_neg,
+                p.heave_rao,
+                p.pitch_rao,
+            ] {
+                assert!(v.is_finite() && v >= 0.0);
+            }
+        }
+        if let Ok(dir) = std::env::var("SHIPSIM_SWEEP_OUT") {
+            std::fs::write(format!("{dir}/sweep_{name}.csv"), &csv).unwrap();
+        }
+    }
+}
