@@ -307,3 +307,41 @@ fn nan_is_reported_not_propagated() {
         e => panic!("unexpected error {e}"),
     }
 }
+
+#[test]
+fn realised_coefficients_agree_with_kernel_rebuild() {
+    // Two independent codings of the same trapezoid sums: the kernel module's
+    // `RadiationKernels::rebuild` and the simulator's `CumminsModel::realised_coefficients`
+    // (which is what the FD-history initialisation solves). They must agree to round-off.
+    use shipsim::timesim::kernels::RadiationKernels;
+    let dt = 0.05;
+    let u = 1.0;
+    let n = 900;
+    let rk = RadiationKernels {
+        dt,
+        speed: u,
+        added_mass_inf: a_inf(),
+        damping_inf: b_inf(u),
+        restoring: c_rad(u),
+        velocity: (0..n)
+            .map(|j| {
+                let t = j as f64 * dt;
+                k0() * ((-ALPHA * t).exp() * (BETA * t).cos())
+            })
+            .collect(),
+        displacement: (0..n)
+            .map(|j| d0(u) * (-GAMMA * j as f64 * dt).exp())
+            .collect(),
+    };
+    let m = CumminsModel::from_kernels(mass(), &rk, dt, true, linear(), vec![]).unwrap();
+    let mut worst: f64 = 0.0;
+    for omega in [0.2, 0.7, 1.2, 3.0] {
+        let (a1, b1) = rk.rebuild(omega);
+        let (a2, b2) = m.realised_coefficients(omega);
+        let scale = a1.abs().max().max(b1.abs().max());
+        let d = (a1 - a2).abs().max().max((b1 - b2).abs().max()) / scale;
+        worst = worst.max(d);
+    }
+    println!("kernels::rebuild vs model::realised_coefficients: max rel. difference {worst:.1e}");
+    assert!(worst < 1e-10);
+}

@@ -18,17 +18,29 @@
 //! * Every step's state is checked; a non-finite value stops the run with [`SimError::NonFinite`].
 
 use std::f64::consts::PI;
+use std::sync::Arc;
 
-use nalgebra::Vector2;
+use hydro_coeffs::hull::Hull;
+use hydro_coeffs::response::FrequencyResponse;
+use hydro_coeffs::strip::{RadiationMoments, StripModel, StripOptions};
+use nalgebra::{Matrix2, Vector2};
 use num_complex::Complex64 as C64;
 use thiserror::Error;
 
-use crate::model::{CumminsModel, ModelError, RestoringSample};
+use crate::hydrostatics::{HydrostaticsMode, PressureVariant, WettedSurface};
+use crate::kernels::{KernelOptions, RadiationKernels};
+use crate::model::{
+    CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, ModelError, Restoring,
+    RestoringSample,
+};
 use crate::observe::{
     MotionStatistics, Observer, ObserverError, PeakStatistics, RunInfo, StatisticsError,
     StepSample, Summary,
 };
-use crate::wave::{ramp_factor, RampedWave, Wave, WaveError, WaveField};
+use crate::wave::{
+    ramp_factor, IrregularOptions, IrregularWave, RampedWave, RegularWave, Spectrum, Wave,
+    WaveAmplitude, WaveError, WaveField,
+};
 
 /// Errors of a time-domain run.
 #[derive(Debug, Error)]
@@ -595,18 +607,6 @@ mod tests {
 // ---------------------------------------------------------------------------------------------
 // Ship-level simulation: strip theory + kernels + hydrostatics → model → run.
 // ---------------------------------------------------------------------------------------------
-
-use std::sync::Arc;
-
-use hydro_coeffs::hull::Hull;
-use hydro_coeffs::response::FrequencyResponse;
-use hydro_coeffs::strip::{RadiationMoments, StripModel, StripOptions};
-use nalgebra::Matrix2;
-
-use crate::hydrostatics::{HydrostaticsMode, PressureVariant, WettedSurface};
-use crate::kernels::{KernelOptions, RadiationKernels};
-use crate::model::{ExcitationComponent, LinearRestoring, MemoryKernels, Restoring};
-use crate::wave::{IrregularOptions, IrregularWave, RegularWave, Spectrum, WaveAmplitude};
 
 /// Restoring over the instantaneous wetted surface (THEORY §7), weight included, with the static
 /// imbalance at rest in still water (hull-table precision, THEORY V15) removed so that x = 0 is the

@@ -19,13 +19,16 @@ pub mod observe;
 pub mod sweep;
 pub mod wave;
 
-pub use integrate::{default_time_step, simulate, InitialCondition, RunOptions, SimError};
+pub use integrate::{
+    default_time_step, simulate, InitialCondition, PreparedRun, RunOptions, ShipModel, SimError,
+    Simulation, WaveSpec, WettedRestoring,
+};
 pub use model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring};
 pub use observe::{
     MemoryRecorder, MotionStatistics, Observer, ObserverError, PeakStatistics, RunInfo, StepSample,
     Summary,
 };
-pub use sweep::{Shard, SweepError, SweepPoint};
+pub use sweep::{merge_csv, run_cases, sweep_ship, Shard, SweepError, SweepPoint};
 pub use wave::{
     IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveField,
 };
