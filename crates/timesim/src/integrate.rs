@@ -691,8 +691,7 @@ impl ShipModel {
     /// and tabulate the wetted surface.
     pub fn new(hull: &Hull, options: &StripOptions) -> Result<Self, SimError> {
         let strip = StripModel::new(hull, options)?;
-        let grid = KernelOptions::for_ship(hull.lpp, hull.g, 0.05).frequency_grid();
-        let moments = strip.radiation_moments(&grid)?;
+        let moments = strip.radiation_moments(&moment_frequency_grid(hull.lpp, hull.g))?;
         Self::assemble(hull, strip, moments)
     }
 
@@ -759,6 +758,18 @@ impl ShipModel {
         };
         result.map_err(|e| SimError::Kernels(e.to_string()))
     }
+}
+
+/// Frequencies [rad/s] at which [`ShipModel::new`] solves the radiation moments: uniform steps
+/// Δω = 0.2√(g/L) from Δω to ω_max = 25√(g/L) (125 frequencies), twice the kernel generator's
+/// recommended step ([`KernelOptions::frequency_grid`], 250 frequencies) and just inside its
+/// echo limit Δω < 2π/t_m = 0.209√(g/L). B^(m)(ω) is smooth (irregular frequencies removed), so
+/// the generator's piecewise-linear interpolant errs by about (Δω)²B''/8 ≈ 0.1% near the damping
+/// peak; the section solves, which dominate the set-up time, are halved. The TD-vs-RAO tests
+/// measure what this costs at the run frequencies.
+pub fn moment_frequency_grid(lpp: f64, g: f64) -> Vec<f64> {
+    let scale = (g / lpp).sqrt();
+    (1..=125).map(|i| 0.2 * i as f64 * scale).collect()
 }
 
 /// Relative size below which a negative even damping moment is treated as round-off noise.
