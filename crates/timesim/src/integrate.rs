@@ -733,6 +733,11 @@ impl ShipModel {
     pub fn kernel_options(&self, dt: f64, memory_length: Option<f64>) -> KernelOptions {
         let h = self.hull();
         let mut o = KernelOptions::for_ship(h.lpp, h.g, dt);
+        // The close-fit solver removes irregular frequencies itself (interior lid), and the
+        // generator's spike rejection was seen to flag the smooth low-frequency rise of the
+        // tanker's B^(0) (0.024–0.145 rad/s) and replace it, which moved the rebuilt A55 by 6% at
+        // 0.5 rad/s and broke TD = FD by 2.7%; so it is switched off here.
+        o.spike_threshold = None;
         if let Some(tm) = memory_length {
             o.memory_length = tm;
         }
@@ -761,15 +766,16 @@ impl ShipModel {
 }
 
 /// Frequencies [rad/s] at which [`ShipModel::new`] solves the radiation moments: uniform steps
-/// Δω = 0.2√(g/L) from Δω to ω_max = 25√(g/L) (125 frequencies), twice the kernel generator's
-/// recommended step ([`KernelOptions::frequency_grid`], 250 frequencies) and just inside its
+/// Δω = 0.2√(g/L) from Δω up to the kernel generator's ω_max (`OMEGA_MAX_NONDIM`·√(g/L)), i.e.
+/// twice the generator's recommended step ([`KernelOptions::frequency_grid`]) and just inside its
 /// echo limit Δω < 2π/t_m = 0.209√(g/L). B^(m)(ω) is smooth (irregular frequencies removed), so
 /// the generator's piecewise-linear interpolant errs by about (Δω)²B''/8 ≈ 0.1% near the damping
-/// peak; the section solves, which dominate the set-up time, are halved. The TD-vs-RAO tests
-/// measure what this costs at the run frequencies.
+/// peak, while the section solves, which dominate the set-up time, are halved. The TD-vs-RAO
+/// tests measure what this costs at the run frequencies.
 pub fn moment_frequency_grid(lpp: f64, g: f64) -> Vec<f64> {
     let scale = (g / lpp).sqrt();
-    (1..=125).map(|i| 0.2 * i as f64 * scale).collect()
+    let n = (crate::kernels::OMEGA_MAX_NONDIM / 0.2).round() as usize;
+    (1..=n).map(|i| 0.2 * i as f64 * scale).collect()
 }
 
 /// Relative size below which a negative even damping moment is treated as round-off noise.
