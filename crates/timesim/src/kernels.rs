@@ -100,7 +100,7 @@ pub enum KernelError {
     BadGrid {
         /// Index into `RadiationMoments::omega`.
         index: usize,
-        /// Offending frequency [rad/s].
+        /// Offending frequency \[rad/s\].
         value: f64,
         /// What is wrong.
         reason: &'static str,
@@ -132,7 +132,7 @@ pub enum KernelError {
     NegativeDamping {
         /// Moment index m (0 or 2).
         moment: usize,
-        /// Frequency [rad/s].
+        /// Frequency \[rad/s\].
         omega: f64,
         /// Offending value.
         value: f64,
@@ -168,13 +168,13 @@ pub const D_OMEGA_NONDIM: f64 = 0.1;
 /// frequency and time settings with `√(L/g)` so that a 3 m model and a 175 m ship are treated alike.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct KernelOptions {
-    /// Kernel sampling step [s]; must equal the simulation time step.
+    /// Kernel sampling step \[s\]; must equal the simulation time step.
     pub dt: f64,
-    /// Memory length t_m [s]: kernels are zero beyond the first sample at or after t_m.
+    /// Memory length t_m \[s\]: kernels are zero beyond the first sample at or after t_m.
     pub memory_length: f64,
-    /// Highest frequency of the recommended grid [rad/s].
+    /// Highest frequency of the recommended grid \[rad/s\].
     pub omega_max: f64,
-    /// Step of the recommended uniform grid [rad/s]; also its lowest frequency.
+    /// Step of the recommended uniform grid \[rad/s\]; also its lowest frequency.
     pub d_omega: f64,
     /// Fraction of the data's frequency range (at its top) used for the tail regression (0.2).
     pub tail_fit_fraction: f64,
@@ -198,7 +198,7 @@ impl Default for KernelOptions {
 impl KernelOptions {
     /// Options scaled with the ship: `t_m = 30√(L/g)`, `ω_max = 15√(g/L)`, `Δω = 0.1√(g/L)`.
     ///
-    /// `lpp` [m], `g` [m/s²], `dt` the simulation time step [s]. For the S-175 (L = 175 m) this
+    /// `lpp` \[m\], `g` \[m/s²\], `dt` the simulation time step \[s\]. For the S-175 (L = 175 m) this
     /// gives t_m = 127 s, ω_max = 3.55 rad/s (KT ≈ 12), Δω = 0.0237 rad/s (THEORY §6.3: t_m ≥
     /// 100 s at full scale, Δω ≤ 0.02–0.05 rad/s); for a 3 m model t_m = 16.6 s, ω_max = 27 rad/s.
     /// ω_max is below THEORY's 6–8 rad/s to keep the section solves cheap (their cost grows with
@@ -285,7 +285,7 @@ impl KernelOptions {
         Ok(())
     }
 
-    /// Recommended frequencies [rad/s] for `StripModel::radiation_moments`: the uniform grid
+    /// Recommended frequencies \[rad/s\] for `StripModel::radiation_moments`: the uniform grid
     /// `Δω, 2Δω, …, ω_max` (ω = 0 is added by the generator as B = 0). Empty if the options are
     /// invalid (see [`KernelOptions::validate`]).
     pub fn frequency_grid(&self) -> Vec<f64> {
@@ -309,9 +309,9 @@ pub struct TailFit {
     pub moment: usize,
     /// Decay exponent n (> 1).
     pub exponent: f64,
-    /// Factor c [kg·m^m/s · (rad/s)^n]; chosen for continuity at `omega_start`.
+    /// Factor c \[kg·m^m/s · (rad/s)^n\]; chosen for continuity at `omega_start`.
     pub coefficient: f64,
-    /// Last data frequency ω_N [rad/s], where the tail starts.
+    /// Last data frequency ω_N \[rad/s\], where the tail starts.
     pub omega_start: f64,
     /// `true` if the exponent was fitted to this moment, `false` if borrowed from B^(0).
     pub own_fit: bool,
@@ -322,16 +322,16 @@ pub struct TailFit {
 pub struct KernelReport {
     /// Tail fits for m = 0, 1, 2.
     pub tails: [TailFit; 3],
-    /// Upper end of the tail quadrature [rad/s].
+    /// Upper end of the tail quadrature \[rad/s\].
     pub omega_end: f64,
     /// `∫_{ω_end}^∞ |tail| dω / ∫_0^{ω_end} |B^(m)| dω` for m = 0, 1, 2: the relative part of K(0)
     /// left out by the band limit (infinite for a fitted exponent n ≤ 1).
     pub neglected_tail: [f64; 3],
     /// Share of `∫_0^{ω_end} |B^(m)| dω` carried by the fitted tail (beyond the data), m = 0, 1, 2.
     pub tail_share: [f64; 3],
-    /// Memory length actually used, `(samples − 1)·dt` [s].
+    /// Memory length actually used, `(samples − 1)·dt` \[s\].
     pub memory_length: f64,
-    /// Frequencies [rad/s] whose damping moments were rejected as irregular-frequency spikes and
+    /// Frequencies \[rad/s\] whose damping moments were rejected as irregular-frequency spikes and
     /// replaced by the robust local line (empty when rejection is off or nothing was found).
     pub rejected_frequencies: Vec<f64>,
 }
@@ -341,19 +341,19 @@ pub struct KernelReport {
 /// Matrices are nested arrays `[[m33, m35], [m53, m55]]` (row = force/moment, column = motion).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct KernelSummary {
-    /// Sampling step [s].
+    /// Sampling step \[s\].
     pub dt: f64,
-    /// Forward speed [m/s].
+    /// Forward speed \[m/s\].
     pub speed: f64,
-    /// Memory length `(samples − 1)·dt` [s].
+    /// Memory length `(samples − 1)·dt` \[s\].
     pub memory_length: f64,
     /// Number of kernel samples.
     pub samples: usize,
-    /// A∞ [kg, kg·m; kg·m, kg·m²].
+    /// A∞ \[kg, kg·m; kg·m, kg·m²\].
     pub added_mass_inf: [[f64; 2]; 2],
-    /// B∞ [kg/s …], antisymmetric.
+    /// B∞ \[kg/s …\], antisymmetric.
     pub damping_inf: [[f64; 2]; 2],
-    /// C^R [N/m …].
+    /// C^R \[N/m …\].
     pub restoring: [[f64; 2]; 2],
 }
 
@@ -362,15 +362,15 @@ pub const KERNEL_CSV_HEADER: &str = "t,K33,K35,K53,K55,Kd33,Kd35,Kd53,Kd55";
 
 /// The time-domain radiation model: `F^R(t) = −A∞ ẍ − B∞ ẋ − C^R x − ∫K^v(τ) ẋ(t−τ)dτ − ∫K^d(τ) x(t−τ)dτ`.
 ///
-/// Index order of every 2×2 matrix: (heave, pitch) = (3, 5). Units follow from x3 [m], x5 [rad].
+/// Index order of every 2×2 matrix: (heave, pitch) = (3, 5). Units follow from x3 \[m\], x5 \[rad\].
 /// Kernels are sampled at `t_j = j·dt`, j = 0..len, and are zero beyond the memory length.
 /// The memory integrals are meant to be evaluated with the trapezoidal rule (end weights ½); see
 /// the module documentation and [`RadiationKernels::rebuild`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct RadiationKernels {
-    /// Kernel sampling step [s]; equals the simulation time step.
+    /// Kernel sampling step \[s\]; equals the simulation time step.
     pub dt: f64,
-    /// Forward speed U [m/s] the speed-dependent parts were built for.
+    /// Forward speed U \[m/s\] the speed-dependent parts were built for.
     pub speed: f64,
     /// Infinite-frequency added mass matrix A∞ (speed-independent).
     pub added_mass_inf: Matrix2<f64>,
@@ -678,7 +678,7 @@ impl RadiationKernels {
     /// Build the kernels and constant matrices of THEORY §6.2 from zero-speed moments.
     ///
     /// `m`: moments on a strictly ascending positive grid (at least 4 points, spacing below
-    /// `2π/t_m` so that the interpolant's kinks put no echo inside the memory). `speed`: U [m/s].
+    /// `2π/t_m` so that the interpolant's kinks put no echo inside the memory). `speed`: U \[m/s\].
     /// `options`: see [`KernelOptions`]; `options.omega_max`/`d_omega` only define the recommended
     /// grid, the data's own range is used here.
     pub fn from_moments(
@@ -914,7 +914,7 @@ impl RadiationKernels {
         self.velocity.is_empty()
     }
 
-    /// Memory length `(len − 1)·dt` [s].
+    /// Memory length `(len − 1)·dt` \[s\].
     pub fn memory_length(&self) -> f64 {
         self.len().saturating_sub(1) as f64 * self.dt
     }
@@ -942,7 +942,7 @@ impl RadiationKernels {
 
     /// Complex impedance `Z(ω) = B(ω) + iω A(ω)` that the discretised model realises:
     /// `Z = iωA∞ + B∞ + C^R/(iω) + K̂^v + K̂^d/(iω)` with the trapezoid sums
-    /// `K̂ = dt Σ_j w_j K(t_j) e^{−iω t_j}`. ω [rad/s] must be positive and finite.
+    /// `K̂ = dt Σ_j w_j K(t_j) e^{−iω t_j}`. ω \[rad/s\] must be positive and finite.
     pub fn impedance(&self, omega: f64) -> Result<Matrix2<Complex64>, KernelError> {
         if !(omega.is_finite() && omega > 0.0) {
             return Err(KernelError::InvalidFrequency(omega));
@@ -965,7 +965,7 @@ impl RadiationKernels {
             + kd / iw)
     }
 
-    /// A(ω), B(ω) [2×2, (3,5) order] realised by the truncated, discretised kernels and the
+    /// A(ω), B(ω) \[2×2, (3,5) order\] realised by the truncated, discretised kernels and the
     /// constant matrices (THEORY §6.1–6.2 with the trapezoid sums of [`RadiationKernels::impedance`]):
     /// `B = Re Z`, `A = Im Z / ω`. Use it for the no-transient initialisation. For ω ≤ 0 or
     /// non-finite ω the result is undefined and both matrices are NaN; use
