@@ -267,7 +267,8 @@ pub struct SweepArgs {
     /// Worker threads (default: all cores). Output does not depend on it.
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
-    /// Run only cases i with i mod N = K − 1 (K in 1..=N); merge shards with `shipsim merge`.
+    /// Run only the cases i (0-based, in SPEC order) with i mod N = K, 0 ≤ K < N; join the shard
+    /// outputs with `shipsim merge`.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
 }

@@ -118,38 +118,6 @@ impl WaveHeight {
     }
 }
 
-/// A shard `K/N` of a sweep: this run takes the cases `i` (0-based) with `i mod N = K − 1`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Shard {
-    /// 1-based shard index K (1 ≤ K ≤ N).
-    pub index: usize,
-    /// Number of shards N (≥ 1).
-    pub count: usize,
-}
-
-impl Shard {
-    /// Parses `K/N` with 1 ≤ K ≤ N.
-    pub fn parse(text: &str) -> CliResult<Self> {
-        let bad = || {
-            CliError::input(format!(
-                "--shard: `{text}` must be K/N with integers 1 ≤ K ≤ N (e.g. 1/4)"
-            ))
-        };
-        let (k, n) = text.trim().split_once('/').ok_or_else(bad)?;
-        let index: usize = k.trim().parse().map_err(|_| bad())?;
-        let count: usize = n.trim().parse().map_err(|_| bad())?;
-        if count == 0 || index == 0 || index > count {
-            return Err(bad());
-        }
-        Ok(Shard { index, count })
-    }
-
-    /// Whether case `i` (0-based) belongs to this shard.
-    pub fn takes(&self, i: usize) -> bool {
-        i % self.count == self.index - 1
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -160,19 +128,6 @@ mod tests {
         assert_eq!(steepness("0.02").unwrap(), 0.02);
         for bad in ["1/0", "x", "0", "-1/40", "1/2", "nan", "1/x"] {
             assert!(steepness(bad).is_err(), "{bad}");
-        }
-    }
-
-    #[test]
-    fn shards_partition_cases() {
-        let shards: Vec<Shard> = (1..=3)
-            .map(|k| Shard::parse(&format!("{k}/3")).unwrap())
-            .collect();
-        for i in 0..10 {
-            assert_eq!(shards.iter().filter(|s| s.takes(i)).count(), 1);
-        }
-        for bad in ["0/3", "4/3", "1/0", "a/b", "2"] {
-            assert!(Shard::parse(bad).is_err(), "{bad}");
         }
     }
 

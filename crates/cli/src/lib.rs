@@ -13,13 +13,7 @@ pub mod output;
 pub mod plot;
 
 use crate::cli::{Cli, Command};
-use crate::error::{CliError, CliResult};
-
-fn not_landed(command: &str, library: &str) -> CliError {
-    CliError::runtime(format!(
-        "`shipsim {command}` needs the {library}, which is not in this build yet"
-    ))
-}
+use crate::error::CliResult;
 
 /// Runs one parsed command line; returns the text for standard output.
 pub fn run(cli: Cli) -> CliResult<String> {
@@ -30,7 +24,7 @@ pub fn run(cli: Cli) -> CliResult<String> {
         Command::Coeffs(a) => commands::coeffs::run(&a),
         Command::Rao(a) => commands::rao::run(&a),
         Command::Kernels(a) => commands::kernels::run(&a),
-        Command::Simulate(_) => Err(not_landed("simulate", "simulation library")),
-        Command::Sweep(_) => Err(not_landed("sweep", "simulation library")),
+        Command::Simulate(a) => commands::simulate::run(&a),
+        Command::Sweep(a) => commands::sweep::run(&a),
     }
 }

@@ -411,6 +411,111 @@ impl Drop for McapRecorder {
     }
 }
 
+/// The MCAP recorder as a simulation [`timesim::Observer`]: creates the file in `begin` (from the
+/// run description), records every step in `observe`; [`McapObserver::finish`] completes and
+/// renames the file after a successful run. Dropped unfinished (run failed), nothing is left.
+pub struct McapObserver {
+    path: PathBuf,
+    hull_name: String,
+    hull_file: String,
+    hull_bytes: Vec<u8>,
+    lambda_over_l: f64,
+    g: f64,
+    recorder: Option<McapRecorder>,
+}
+
+impl McapObserver {
+    /// An observer that will write `path`, describing the hull (`hull_name`, its file path and
+    /// bytes for the attachment), the wave's λ/L and gravity `g` [m/s²] (for ω0 from k).
+    pub fn new(
+        path: &Path,
+        hull_name: &str,
+        hull_file: &Path,
+        hull_bytes: Vec<u8>,
+        lambda_over_l: f64,
+        g: f64,
+    ) -> Self {
+        McapObserver {
+            path: path.to_path_buf(),
+            hull_name: hull_name.to_string(),
+            hull_file: hull_file.display().to_string(),
+            hull_bytes,
+            lambda_over_l,
+            g,
+            recorder: None,
+        }
+    }
+
+    /// Completes the file (summary section, sync, rename); returns its path.
+    pub fn finish(mut self) -> Result<PathBuf, McapOutError> {
+        match self.recorder.take() {
+            Some(r) => r.finish(),
+            None => Err(McapOutError::Io {
+                path: self.path.clone(),
+                source: std::io::Error::other("the run never started"),
+            }),
+        }
+    }
+
+    fn observer_error(&self, e: McapOutError) -> timesim::ObserverError {
+        timesim::ObserverError::Io {
+            resource: self.path.display().to_string(),
+            message: e.to_string(),
+        }
+    }
+}
+
+impl timesim::Observer for McapObserver {
+    fn begin(&mut self, info: &timesim::RunInfo) -> Result<(), timesim::ObserverError> {
+        let k = info.wavenumber;
+        let metadata = RunMetadata {
+            hull_name: self.hull_name.clone(),
+            hull_file: self.hull_file.clone(),
+            speed: info.speed,
+            lambda_over_l: self.lambda_over_l,
+            wavelength: if k > 0.0 {
+                2.0 * std::f64::consts::PI / k
+            } else {
+                0.0
+            },
+            wave_amplitude: info.wave_amplitude,
+            omega0: (self.g * k).sqrt(),
+            omega_e: info.omega_e,
+            hydrostatics: info.hydrostatics.clone(),
+            dt: info.dt,
+            duration: info.duration,
+        };
+        let name = Path::new(&self.hull_file)
+            .file_name()
+            .map(|n| n.to_string_lossy().into_owned())
+            .unwrap_or_else(|| "hull.toml".to_string());
+        let recorder = McapRecorder::create(&self.path, &metadata, &name, &self.hull_bytes)
+            .map_err(|e| self.observer_error(e))?;
+        self.recorder = Some(recorder);
+        Ok(())
+    }
+
+    fn observe(&mut self, s: &timesim::StepSample) -> Result<(), timesim::ObserverError> {
+        let sample = Sample {
+            time: s.time,
+            heave: s.heave,
+            pitch: s.pitch,
+            heave_velocity: s.heave_velocity,
+            pitch_velocity: s.pitch_velocity,
+            wetted_volume: s.wetted_volume,
+            wave_elevation: s.wave_elevation_at_origin,
+        };
+        let result = match self.recorder.as_mut() {
+            Some(r) => r.record(&sample),
+            None => Err(McapOutError::Io {
+                path: self.path.clone(),
+                source: std::io::Error::other("observe before begin"),
+            }),
+        };
+        result.map_err(|e| self.observer_error(e))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

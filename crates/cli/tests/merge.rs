@@ -24,17 +24,16 @@ fn merge_rejects_bad_header_and_rows() {
     let dir = tempfile::tempdir().unwrap();
     let bad_header = dir.path().join("h.csv");
     std::fs::write(&bad_header, "lambda,heave\n1,2\n").unwrap();
-    shipsim(&["merge", bad_header.to_str().unwrap()]).fails_with(2, &["h.csv", "line 1", "header"]);
+    shipsim(&["merge", bad_header.to_str().unwrap()]).fails_with(2, &["h.csv:1", "header"]);
     let bad_row = dir.path().join("r.csv");
     std::fs::write(
         &bad_row,
         format!("{HEADER}\n1,2,2,2,2,2,2\n1.2,2,x,2,2,2,2\n"),
     )
     .unwrap();
-    shipsim(&["merge", bad_row.to_str().unwrap()])
-        .fails_with(2, &["r.csv", "line 3", "heave_neg", "`x`"]);
+    shipsim(&["merge", bad_row.to_str().unwrap()]).fails_with(2, &["r.csv:3", "heave_neg", "`x`"]);
     let short = dir.path().join("s.csv");
     std::fs::write(&short, format!("{HEADER}\n1,2,2\n")).unwrap();
-    shipsim(&["merge", short.to_str().unwrap()]).fails_with(2, &["s.csv", "line 2", "3 fields"]);
+    shipsim(&["merge", short.to_str().unwrap()]).fails_with(2, &["s.csv:2", "3 fields"]);
     shipsim(&["merge", "/nonexistent/x.csv"]).fails_with(2, &["/nonexistent/x.csv"]);
 }

@@ -159,7 +159,8 @@ fn parse_range(spec: &str, range: &str) -> Result<Vec<f64>, SpecError> {
             if i == n - 1 {
                 b
             } else {
-                a + (b - a) * (i as f64) / last
+                // Weighted form: exact at both ends and for most decimal grids (0.6:2.4:7 → 0.9).
+                (a * (last - i as f64) + b * i as f64) / last
             }
         })
         .collect())
@@ -179,6 +180,7 @@ mod tests {
             assert!((got - want).abs() < 1e-15, "{got} vs {want}");
         }
         assert_eq!(*v.last().unwrap(), 3.0);
+        assert_eq!(parse_values("0.6:2.4:7").unwrap()[1], 0.9);
     }
 
     #[test]

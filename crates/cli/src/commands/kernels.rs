@@ -1,9 +1,7 @@
 //! `shipsim kernels`: retardation kernels and constant matrices of the time-domain radiation model.
 
-use timesim::kernels::{KernelOptions, RadiationKernels};
-
 use crate::cli::KernelsArgs;
-use crate::commands::ship::Ship;
+use crate::commands::simulate::TimeDomainShip;
 use crate::error::{Classify, CliError, CliResult};
 use crate::output::{json_text, Format, Table};
 
@@ -18,27 +16,19 @@ pub fn default_kernel_dt(lpp: f64) -> f64 {
     0.1 * (lpp / 100.0).sqrt().min(1.0)
 }
 
-/// Builds the kernels of `ship` at sampling step `dt` [s] on the kernel generator's recommended grid.
-pub fn build_kernels(ship: &Ship, dt: f64) -> CliResult<RadiationKernels> {
-    let hull = ship.hull();
-    let options = KernelOptions::for_ship(hull.lpp, hull.g, dt);
-    let grid = options.frequency_grid();
-    let moments = ship
-        .strip
-        .radiation_moments(&grid)
-        .runtime_err(|| "radiation moments for the kernels".to_string())?;
-    RadiationKernels::from_moments(&moments, ship.speed, &options)
-        .runtime_err(|| "retardation kernels".to_string())
-}
-
 /// Runs `shipsim kernels`; returns the table text (CSV) or the JSON object.
 pub fn run(args: &KernelsArgs) -> CliResult<String> {
-    let ship = Ship::load(&args.ship)?;
+    let ship = TimeDomainShip::load(&args.ship)?;
     let dt = match args.dt {
         Some(dt) => crate::config::positive("dt", dt)?,
-        None => default_kernel_dt(ship.hull().lpp),
+        None => default_kernel_dt(ship.model.hull().lpp),
     };
-    let kernels = build_kernels(&ship, dt)?;
+    // The prepared model's moments are cleaned of unphysical negative high-frequency damping
+    // (timesim::integrate::trim_unreliable_damping) before the transforms.
+    let kernels = ship
+        .model
+        .kernels(ship.speed, dt, None)
+        .runtime_err(|| "retardation kernels".to_string())?;
     let mut table = Table::new(&KERNEL_COLUMNS);
     for j in 0..kernels.velocity.len() {
         let row = kernels

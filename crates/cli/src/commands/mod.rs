@@ -7,4 +7,5 @@ pub mod merge;
 pub mod rao;
 pub mod section;
 pub mod ship;
+pub mod simulate;
 pub mod sweep;

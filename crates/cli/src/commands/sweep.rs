@@ -3,7 +3,12 @@
 //! Rows are written sorted by λ/L (ascending, stable), whatever the order of the SPEC, so that
 //! shards merged by `shipsim merge` reproduce the unsharded output byte for byte.
 
-use crate::plot::{colors, Curve, Marker, Panel, Panels};
+use crate::cli::SweepArgs;
+use crate::commands::simulate::{RunSettings, TimeDomainShip};
+use crate::config::{self, WaveHeight};
+use crate::error::{Classify, CliError, CliResult};
+use crate::output::{Format, Table};
+use crate::plot::{self, colors, Curve, ImageFormat, Marker, Panel, Panels};
 
 /// CSV columns of a sweep, exactly.
 pub const SWEEP_COLUMNS: [&str; 7] = [
@@ -15,6 +20,75 @@ pub const SWEEP_COLUMNS: [&str; 7] = [
     "heave_rao",
     "pitch_rao",
 ];
+
+/// Runs `shipsim sweep`; returns the CSV or JSON text (and writes the plot if asked).
+pub fn run(args: &SweepArgs) -> CliResult<String> {
+    let lambdas = config::positive_values("lambda", &args.lambda, false)?;
+    let settings = RunSettings::from_args(&args.wave, args.hydrostatics, args.duration, args.dt)?;
+    if settings.height == WaveHeight::Amplitude(0.0) {
+        return Err(CliError::input(
+            "--amplitude 0: a sweep divides the peaks by the wave amplitude, which must be > 0",
+        ));
+    }
+    let shard = args
+        .shard
+        .as_deref()
+        .map(|s| s.parse::<timesim::Shard>())
+        .transpose()
+        .input_err(|| "--shard".to_string())?;
+    if args.jobs == Some(0) {
+        return Err(CliError::input("--jobs: 0 must be at least 1"));
+    }
+    if let Some(p) = &args.plot {
+        ImageFormat::from_path("plot", p)?;
+    }
+    let ship = TimeDomainShip::load(&args.ship)?;
+    let template = settings.simulation(ship.speed, 1.0);
+    let selected = timesim::sweep::shard_indices(lambdas.len(), shard).len();
+    let bar = indicatif::ProgressBar::new(selected as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let progress = || bar.inc(1);
+    let result = timesim::sweep_ship(
+        &ship.model,
+        &template,
+        &lambdas,
+        shard,
+        args.jobs,
+        &progress,
+    );
+    bar.finish_and_clear();
+    let mut points = result.runtime_err(|| "sweep".to_string())?;
+    points.sort_by(|a, b| a.lambda_over_l.total_cmp(&b.lambda_over_l));
+    let rows: Vec<SweepRow> = points
+        .iter()
+        .map(|p| SweepRow {
+            lambda_over_l: p.lambda_over_l,
+            heave_pos: p.heave_pos,
+            heave_neg: p.heave_neg,
+            pitch_pos: p.pitch_pos,
+            pitch_neg: p.pitch_neg,
+            heave_rao: p.heave_rao,
+            pitch_rao: p.pitch_rao,
+        })
+        .collect();
+    let mut table = Table::new(&SWEEP_COLUMNS);
+    for r in &rows {
+        table.push(r.values())?;
+    }
+    if let Some(p) = &args.plot {
+        let fig = sweep_figure(&ship.model.hull().name, args.hydrostatics.name(), &rows);
+        plot::save(&fig, "plot", p)?;
+    }
+    Ok(match args.format {
+        Format::Csv => timesim::sweep::to_csv(&points),
+        Format::Json => table.render(Format::Json),
+    })
+}
 
 /// One sweep result row (all dimensionless; pitch over kζa).
 #[derive(Debug, Clone, Copy, PartialEq)]

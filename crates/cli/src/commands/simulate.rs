@@ -1,0 +1,268 @@
+//! `shipsim simulate`: one time-domain run in regular head waves, with a steady-state summary and
+//! optional streaming MCAP output.
+
+use std::path::Path;
+
+use timesim::hydrostatics::HydrostaticsMode;
+use timesim::{ShipModel, Simulation, Summary, WaveAmplitude};
+
+use crate::cli::{HydrostaticsArg, ShipArgs, SimulateArgs, WaveArgs};
+use crate::commands::hull::load_hull;
+use crate::config::{self, WaveHeight};
+use crate::error::{Classify, CliError, CliResult};
+use crate::mcap_out::McapObserver;
+use crate::output::json_text;
+
+/// A hull prepared for time-domain runs (strip model, radiation moments, wetted-surface tables).
+pub struct TimeDomainShip {
+    /// The prepared model.
+    pub model: ShipModel,
+    /// Forward speed U [m/s] (from `--speed-knots` or the hull file).
+    pub speed: f64,
+}
+
+impl TimeDomainShip {
+    /// Loads the hull (bad input on any file problem) and prepares it.
+    pub fn load(args: &ShipArgs) -> CliResult<Self> {
+        let hull = load_hull(&args.hull)?;
+        let speed = config::speed(args.speed_knots, hull.speed)?;
+        let model = ShipModel::new(&hull, &Default::default())
+            .runtime_err(|| format!("{}: preparing the time-domain model", args.hull.display()))?;
+        Ok(TimeDomainShip { model, speed })
+    }
+}
+
+/// Validated settings shared by `simulate` and `sweep`.
+pub struct RunSettings {
+    /// Wave height selection.
+    pub height: WaveHeight,
+    /// Hydrostatics model.
+    pub hydrostatics: HydrostaticsMode,
+    /// Duration override [s].
+    pub duration: Option<f64>,
+    /// Time step override [s].
+    pub dt: Option<f64>,
+}
+
+impl RunSettings {
+    /// Validates the raw arguments.
+    pub fn from_args(
+        wave: &WaveArgs,
+        hydrostatics: HydrostaticsArg,
+        duration: Option<f64>,
+        dt: Option<f64>,
+    ) -> CliResult<Self> {
+        Ok(RunSettings {
+            height: WaveHeight::from_args(wave.steepness.as_deref(), wave.amplitude)?,
+            hydrostatics: match hydrostatics {
+                HydrostaticsArg::Linear => HydrostaticsMode::Linear,
+                HydrostaticsArg::Nonlinear => HydrostaticsMode::Nonlinear,
+            },
+            duration: duration
+                .map(|d| config::positive("duration", d))
+                .transpose()?,
+            dt: dt.map(|d| config::positive("dt", d)).transpose()?,
+        })
+    }
+
+    /// The simulation request at speed `speed` [m/s] and λ/L.
+    pub fn simulation(&self, speed: f64, lambda_over_l: f64) -> Simulation {
+        let amplitude = match self.height {
+            WaveHeight::Steepness(s) => WaveAmplitude::Steepness(s),
+            WaveHeight::Amplitude(a) => WaveAmplitude::Amplitude(a),
+        };
+        let mut sim = Simulation::regular(speed, lambda_over_l)
+            .with_amplitude(amplitude)
+            .with_hydrostatics(self.hydrostatics);
+        if let Some(dt) = self.dt {
+            sim = sim.with_dt(dt);
+        }
+        if let Some(d) = self.duration {
+            sim = sim.with_duration(d);
+        }
+        sim
+    }
+}
+
+/// Runs `shipsim simulate`; returns the summary text or JSON.
+pub fn run(args: &SimulateArgs) -> CliResult<String> {
+    let lambda = config::positive("lambda", args.lambda)?;
+    let settings = RunSettings::from_args(&args.wave, args.hydrostatics, args.duration, args.dt)?;
+    if let Some(out) = &args.out {
+        check_output_dir(out)?;
+    }
+    let ship = TimeDomainShip::load(&args.ship)?;
+    let sim = settings.simulation(ship.speed, lambda);
+    let hull = ship.model.hull();
+    let summary = match &args.out {
+        None => sim
+            .run(&ship.model, &mut [])
+            .runtime_err(|| "simulation".to_string())?,
+        Some(out) => {
+            let bytes = std::fs::read(&args.ship.hull).runtime_err(|| {
+                format!("{}: re-reading the hull file", args.ship.hull.display())
+            })?;
+            let mut observer =
+                McapObserver::new(out, &hull.name, &args.ship.hull, bytes, lambda, hull.g);
+            let summary = sim
+                .run(&ship.model, &mut [&mut observer])
+                .runtime_err(|| "simulation".to_string())?;
+            observer
+                .finish()
+                .runtime_err(|| "completing the MCAP file".to_string())?;
+            summary
+        }
+    };
+    let value = summary_json(
+        &summary,
+        lambda,
+        ship.speed,
+        &hull.name,
+        args.out.as_deref(),
+    )?;
+    if args.json {
+        Ok(json_text(&value))
+    } else {
+        Ok(summary_text(
+            &summary,
+            lambda,
+            ship.speed,
+            &hull.name,
+            args.out.as_deref(),
+        ))
+    }
+}
+
+/// The output directory must exist (checked before the run, so a typo fails fast as bad input).
+fn check_output_dir(out: &Path) -> CliResult<()> {
+    let dir = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if dir.is_dir() {
+        Ok(())
+    } else {
+        Err(CliError::input(format!(
+            "--out: directory `{}` of `{}` does not exist",
+            dir.display(),
+            out.display()
+        )))
+    }
+}
+
+/// The JSON summary: the keys of the issue plus the full library summary.
+pub fn summary_json(
+    s: &Summary,
+    lambda_over_l: f64,
+    speed: f64,
+    hull_name: &str,
+    out: Option<&Path>,
+) -> CliResult<serde_json::Value> {
+    let mut v = serde_json::json!({
+        "hull": hull_name,
+        "lambda_over_l": lambda_over_l,
+        "speed": speed,
+        "speed_knots": speed / config::KNOT,
+        "heave_pos": s.heave.positive_peak,
+        "heave_neg": s.heave.negative_peak,
+        "pitch_pos": s.pitch.positive_peak,
+        "pitch_neg": s.pitch.negative_peak,
+        "heave_mean": s.heave.mean,
+        "pitch_mean": s.pitch.mean,
+        "heave_fd": s.heave_fd,
+        "pitch_fd": s.pitch_fd,
+        "wave_amplitude": s.wave_amplitude,
+        "wavenumber": s.wavenumber,
+        "omega_e": s.omega_e,
+        "dt": s.dt,
+        "steps": s.steps,
+        "duration": s.duration,
+        "hydrostatics": s.hydrostatics,
+        "periods_analysed": s.periods_analysed,
+        "periods_discarded": s.periods_discarded,
+        "emergence_events": s.emergence_events,
+        "deck_immersion_events": s.deck_immersion_events,
+    });
+    if let Some(p) = out {
+        v["mcap"] = serde_json::Value::String(p.display().to_string());
+    }
+    v["summary"] =
+        serde_json::to_value(s).map_err(|e| CliError::runtime(format!("summary to JSON: {e}")))?;
+    for key in [
+        "heave_pos",
+        "heave_neg",
+        "pitch_pos",
+        "pitch_neg",
+        "heave_fd",
+        "pitch_fd",
+    ] {
+        if !v[key].is_number() {
+            return Err(CliError::runtime(format!(
+                "the run produced a non-finite `{key}` (see --json summary)"
+            )));
+        }
+    }
+    Ok(v)
+}
+
+fn summary_text(
+    s: &Summary,
+    lambda_over_l: f64,
+    speed: f64,
+    hull_name: &str,
+    out: Option<&Path>,
+) -> String {
+    let k = s.wavenumber;
+    let mut t = String::new();
+    t.push_str(&format!(
+        "{hull_name}: regular head waves λ/L = {lambda_over_l} (λ = {:.2} m), ζa = {:.4} m, \
+         U = {:.3} m/s ({:.2} kn)\n",
+        2.0 * std::f64::consts::PI / k,
+        s.wave_amplitude,
+        speed,
+        speed / config::KNOT
+    ));
+    t.push_str(&format!(
+        "ω_e = {:.4} rad/s, dt = {:.5} s, {} steps ({:.1} s), hydrostatics {}, \
+         {} periods analysed after {} discarded\n\n",
+        s.omega_e,
+        s.dt,
+        s.steps,
+        s.duration,
+        s.hydrostatics,
+        s.periods_analysed,
+        s.periods_discarded
+    ));
+    t.push_str("steady state       + peak        − peak        mean          FD amplitude\n");
+    t.push_str(&format!(
+        "heave [m]     {:>12.5} {:>13.5} {:>13.5} {:>13.5}\n",
+        s.heave.positive_peak, s.heave.negative_peak, s.heave.mean, s.heave_fd
+    ));
+    t.push_str(&format!(
+        "pitch [deg]   {:>12.5} {:>13.5} {:>13.5} {:>13.5}\n",
+        s.pitch.positive_peak.to_degrees(),
+        s.pitch.negative_peak.to_degrees(),
+        s.pitch.mean.to_degrees(),
+        s.pitch_fd.to_degrees()
+    ));
+    if s.wave_amplitude > 0.0 {
+        let za = s.wave_amplitude;
+        t.push_str(&format!(
+            "\nover ζa / kζa:  heave +{:.4} −{:.4} (RAO {:.4}),  pitch +{:.4} −{:.4} (RAO {:.4})\n",
+            s.heave.positive_peak / za,
+            s.heave.negative_peak / za,
+            s.heave_fd / za,
+            s.pitch.positive_peak / (k * za),
+            s.pitch.negative_peak / (k * za),
+            s.pitch_fd / (k * za)
+        ));
+    }
+    t.push_str(&format!(
+        "keel emergence events: {}, deck immersion events: {}\n",
+        s.emergence_events, s.deck_immersion_events
+    ));
+    if let Some(p) = out {
+        t.push_str(&format!("time series written to {}\n", p.display()));
+    }
+    t
+}

@@ -1,0 +1,235 @@
+//! `shipsim simulate`: the JSON summary, linear time domain against the frequency domain, the
+//! MCAP file (official Python reader when importable, always the Rust reader), input errors.
+
+mod common;
+use common::*;
+
+const SUMMARY_KEYS: [&str; 11] = [
+    "heave_pos",
+    "heave_neg",
+    "pitch_pos",
+    "pitch_neg",
+    "heave_fd",
+    "pitch_fd",
+    "wave_amplitude",
+    "omega_e",
+    "dt",
+    "steps",
+    "hydrostatics",
+];
+
+fn summary(args: &[&str]) -> serde_json::Value {
+    let run = shipsim(args).ok();
+    serde_json::from_str(&run.stdout).unwrap_or_else(|e| panic!("{e}: {}", run.stdout))
+}
+
+#[test]
+fn linear_run_matches_the_frequency_domain() {
+    let v = summary(&[
+        "simulate",
+        "--hull",
+        &data("wigley5.toml"),
+        "--lambda",
+        "1.5",
+        "--hydrostatics",
+        "linear",
+        "--json",
+    ]);
+    for k in SUMMARY_KEYS {
+        assert!(!v[k].is_null(), "key {k} missing: {v}");
+    }
+    assert_eq!(v["hydrostatics"], "linear");
+    let f = |k: &str| v[k].as_f64().unwrap();
+    // Steepness 1/40 default: ζa = λ/80 (independent of the code).
+    assert!((f("wave_amplitude") - 1.5 * 100.0 / 80.0).abs() < 1e-9);
+    // Linear model started from its own periodic solution: ± peaks equal the FD amplitude. The
+    // time-domain model realises the strip-theory coefficients to ~1% (kernel truncation and
+    // discretisation, issue 4), so 2% is the honest band here.
+    for (pos, neg, fd) in [
+        ("heave_pos", "heave_neg", "heave_fd"),
+        ("pitch_pos", "pitch_neg", "pitch_fd"),
+    ] {
+        let (p, n, a) = (f(pos), f(neg), f(fd));
+        println!(
+            "{pos} {p}, {neg} {n}, {fd} {a}: errors {:.4} / {:.4}",
+            p / a - 1.0,
+            n / a - 1.0
+        );
+        assert!(p > 0.0 && n > 0.0, "peaks are positive magnitudes");
+        assert!((p / a - 1.0).abs() < 0.02 && (n / a - 1.0).abs() < 0.02);
+    }
+}
+
+#[test]
+fn text_summary_and_main_job_hull() {
+    let run = shipsim(&[
+        "simulate",
+        "--hull",
+        &data("wigley5.toml"),
+        "--lambda",
+        "1.2",
+    ])
+    .ok();
+    for needle in ["heave", "pitch", "nonlinear"] {
+        assert!(run.stdout.contains(needle), "{needle} in {}", run.stdout);
+    }
+}
+
+#[test]
+fn mcap_output_is_complete_and_readable() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run.mcap");
+    let v = summary(&[
+        "simulate",
+        "--hull",
+        &data("wigley5.toml"),
+        "--lambda",
+        "1.2",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let steps = v["steps"].as_u64().unwrap() as usize;
+    let names: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        vec!["run.mcap".to_string()],
+        "no temporary file left"
+    );
+    let bytes = std::fs::read(&out).unwrap();
+    // Rust reader: summary section, channels with JSON-Schema schemas, counts, monotonic log_time.
+    let summary = mcap::Summary::read(&bytes)
+        .unwrap()
+        .expect("summary section present");
+    let mut topics: Vec<String> = summary.channels.values().map(|c| c.topic.clone()).collect();
+    topics.sort();
+    println!("channels: {topics:?}, steps {steps}");
+    for t in ["/heave", "/pitch", "/wetted_volume"] {
+        assert!(topics.iter().any(|x| x == t), "channel {t}");
+    }
+    for c in summary.channels.values() {
+        let s = c.schema.as_ref().expect("schema");
+        assert_eq!(s.encoding, "jsonschema");
+        let _: serde_json::Value = serde_json::from_slice(&s.data).unwrap();
+        assert_eq!(c.message_encoding, "json");
+    }
+    assert_eq!(summary.stats.as_ref().unwrap().metadata_count, 1);
+    assert_eq!(summary.stats.as_ref().unwrap().attachment_count, 1);
+    let mut count = std::collections::BTreeMap::<String, usize>::new();
+    let mut last = std::collections::BTreeMap::<String, u64>::new();
+    for m in mcap::MessageStream::new(&bytes).unwrap() {
+        let m = m.unwrap();
+        let t = m.channel.topic.clone();
+        let prev = last.insert(t.clone(), m.log_time).unwrap_or(0);
+        assert!(m.log_time >= prev, "monotonic log_time on {t}");
+        *count.entry(t).or_default() += 1;
+    }
+    for t in ["/heave", "/pitch", "/wetted_volume"] {
+        assert_eq!(count[t], steps, "messages on {t} = steps");
+    }
+    // Last log_time = simulated duration steps·dt in ns (rounding to 1 ns).
+    let dt = v["dt"].as_f64().unwrap();
+    let expect = (steps as f64 * dt * 1e9).round() as i64;
+    assert!((last["/heave"] as i64 - expect).abs() <= 1);
+    // Official Python reader, when importable.
+    let have_python = std::process::Command::new("python3")
+        .args(["-c", "import mcap"])
+        .status()
+        .map(|s| s.success())
+        .unwrap_or(false);
+    if have_python {
+        let out = std::process::Command::new("python3")
+            .arg(data("check_mcap.py"))
+            .arg(&out)
+            .arg(steps.to_string())
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "python mcap: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        println!(
+            "python mcap reader: {}",
+            String::from_utf8_lossy(&out.stdout)
+        );
+    } else {
+        println!("python mcap not importable: Rust reader checks only");
+    }
+}
+
+#[test]
+fn failed_run_leaves_no_file_and_bad_inputs_exit_2() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("x.mcap");
+    let o = out.to_str().unwrap();
+    let b = data("wigley5.toml");
+    shipsim(&[
+        "simulate",
+        "--hull",
+        &b,
+        "--lambda",
+        "1",
+        "--steepness",
+        "1/0",
+        "--out",
+        o,
+    ])
+    .fails_with(2, &["--steepness", "1/0"]);
+    shipsim(&[
+        "simulate",
+        "--hull",
+        &b,
+        "--lambda",
+        "1",
+        "--steepness",
+        "1/40",
+        "--amplitude",
+        "1",
+    ])
+    .fails_with(2, &["--amplitude"]);
+    shipsim(&["simulate", "--hull", &b, "--lambda", "-1"]).fails_with(2, &["--lambda", "-1"]);
+    shipsim(&["simulate", "--hull", &b, "--lambda", "1", "--dt", "0"])
+        .fails_with(2, &["--dt", "0"]);
+    shipsim(&[
+        "simulate",
+        "--hull",
+        &b,
+        "--lambda",
+        "1",
+        "--duration",
+        "nan",
+    ])
+    .fails_with(2, &["--duration"]);
+    shipsim(&[
+        "simulate",
+        "--hull",
+        &data("bad_station.toml"),
+        "--lambda",
+        "1",
+        "--out",
+        o,
+    ])
+    .fails_with(2, &["bad_station.toml"]);
+    // Too short for the steady-state analysis (10 encounter periods needed): a runtime failure.
+    shipsim(&[
+        "simulate",
+        "--hull",
+        &b,
+        "--lambda",
+        "1",
+        "--duration",
+        "5",
+        "--out",
+        o,
+    ])
+    .fails_with(1, &[]);
+    assert_eq!(
+        std::fs::read_dir(dir.path()).unwrap().count(),
+        0,
+        "no file after failures"
+    );
+}
