@@ -10,7 +10,12 @@ use crate::output::Format;
 /// shipsim — time-domain seakeeping: heave and pitch of a ship in head waves
 /// (strip theory, Cummins equations, nonlinear hydrostatics over the wetted surface).
 #[derive(Debug, Parser)]
-#[command(name = "shipsim", version, about, long_about = None)]
+#[command(
+    name = "shipsim",
+    version,
+    about = "shipsim — time-domain seakeeping: heave and pitch of a ship in head waves",
+    long_about = None
+)]
 pub struct Cli {
     /// The command to run.
     #[command(subcommand)]

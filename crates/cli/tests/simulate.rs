@@ -61,7 +61,7 @@ fn linear_run_matches_the_frequency_domain() {
 }
 
 #[test]
-fn text_summary_and_main_job_hull() {
+fn text_summary() {
     let run = shipsim(&[
         "simulate",
         "--hull",
@@ -70,8 +70,46 @@ fn text_summary_and_main_job_hull() {
         "1.2",
     ])
     .ok();
-    for needle in ["heave", "pitch", "nonlinear"] {
+    for needle in ["heave", "pitch", "nonlinear", "FD amplitude"] {
         assert!(run.stdout.contains(needle), "{needle} in {}", run.stdout);
+    }
+}
+
+/// The README's main job, exactly as a fresh clone runs it (paths relative to the workspace root).
+#[test]
+fn readme_main_job_tanker() {
+    let text = shipsim(&["simulate", "--hull", "hulls/tanker.toml", "--lambda", "2.4"])
+        .ok()
+        .stdout;
+    assert!(
+        text.contains("Tanker") && text.contains("heave [m]"),
+        "{text}"
+    );
+    let v = summary(&[
+        "simulate",
+        "--hull",
+        "hulls/tanker.toml",
+        "--lambda",
+        "2.4",
+        "--json",
+    ]);
+    assert_eq!(v["hydrostatics"], "nonlinear");
+    let f = |k: &str| v[k].as_f64().unwrap();
+    // The tanker is nearly wall-sided: the paper finds its nonlinear peaks close to the linear
+    // ones (THEORY §10); 5% leaves room for the small asymmetry it does have at steepness 1/40.
+    for (p, n, fd) in [
+        ("heave_pos", "heave_neg", "heave_fd"),
+        ("pitch_pos", "pitch_neg", "pitch_fd"),
+    ] {
+        println!(
+            "tanker λ/L 2.4: {p} {:.5}, {n} {:.5}, {fd} {:.5} (ratios {:.4}, {:.4})",
+            f(p),
+            f(n),
+            f(fd),
+            f(p) / f(fd),
+            f(n) / f(fd)
+        );
+        assert!((f(p) / f(fd) - 1.0).abs() < 0.05 && (f(n) / f(fd) - 1.0).abs() < 0.05);
     }
 }
 
