@@ -1086,6 +1086,7 @@ impl Simulation {
             options,
             kernels,
             frequency_response: fd,
+            responses,
         })
     }
 
@@ -1111,6 +1112,9 @@ pub struct PreparedRun {
     pub kernels: RadiationKernels,
     /// Strip-theory frequency response of a regular wave (per unit amplitude).
     pub frequency_response: Option<FrequencyResponse>,
+    /// Strip-theory frequency responses (per unit amplitude) of every wave component, in the
+    /// order of `wave.components()`.
+    pub responses: Vec<FrequencyResponse>,
 }
 
 impl PreparedRun {
