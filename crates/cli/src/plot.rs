@@ -121,10 +121,7 @@ impl Figure for BodyPlan<'_> {
         root.fill(&WHITE).map_err(s)?;
         let (ymax, zmax) = self.limits();
         let mut chart = ChartBuilder::on(root)
-            .caption(
-                format!("Body plan — {} (aft body left, fore body right)", hull.name),
-                ("sans-serif", 22),
-            )
+            .caption(format!("Body plan — {}", hull.name), ("sans-serif", 20))
             .margin(15)
             .x_label_area_size(40)
             .y_label_area_size(55)
@@ -132,7 +129,7 @@ impl Figure for BodyPlan<'_> {
             .map_err(s)?;
         chart
             .configure_mesh()
-            .x_desc("y [m] (half-breadth)")
+            .x_desc("half-breadth y [m]    (aft body ←  |  → fore body)")
             .y_desc("z above baseline [m]")
             .light_line_style(WHITE.mix(0.0))
             .draw()
