@@ -3,7 +3,9 @@
 //! A full-scale-sized linear Cummins model (Δt = 0.05 s, 100 s memory = 2,000 kernel samples per
 //! entry, 2×2 velocity and displacement kernels, one regular-wave component). Criterion times a
 //! 30-minute simulated run (CI-sized); before that, one full 3 h run (216,000 steps) is timed
-//! once and its ratio printed, the figure quoted in the closing note.
+//! once and its ratio printed, the figure quoted in the closing note. A second group runs the
+//! tanker (hulls/tanker.toml, strip theory + kernels built once outside the timing) with the
+//! nonlinear wetted-surface hydrostatics (41 stations per RK4 stage) for 30 simulated minutes.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -72,6 +74,30 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("linear_1800s_dt0.05_mem100s", |b| {
         b.iter(|| black_box(run(&m, &w, 1800.0)))
+    });
+    g.finish();
+
+    // Nonlinear tanker run.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../hulls/tanker.toml");
+    let hull = hydro_coeffs::hull::Hull::from_toml_file(&path).unwrap();
+    let ship = timesim::ShipModel::new(&hull, &Default::default()).unwrap();
+    let prepared = timesim::Simulation::regular(hull.speed, 1.4)
+        .with_duration(1800.0)
+        .prepare(&ship)
+        .unwrap();
+    let t = Instant::now();
+    black_box(prepared.run(&mut []).unwrap());
+    let wall = t.elapsed().as_secs_f64();
+    eprintln!(
+        "tanker nonlinear λ/L 1.4, 1800 s at dt {:.4} s ({} steps): {wall:.3} s wall → {:.0} simulated s per wall s",
+        prepared.options.dt,
+        prepared.options.steps,
+        1800.0 / wall
+    );
+    let mut g = c.benchmark_group("time_loop_nonlinear");
+    g.sample_size(10);
+    g.bench_function("tanker_nonlinear_1800s", |b| {
+        b.iter(|| black_box(prepared.run(&mut []).unwrap().heave.positive_peak))
     });
     g.finish();
 }
