@@ -54,7 +54,7 @@ pub fn mean_exp_kz(k: f64, za: f64, zb: f64) -> f64 {
 
 /// Sectional Froude–Krylov integral without the `ρg e^{ikx}` factor:
 /// `−∮ e^{kz} n3 ds` over the full contour = `2 Σ (y_b − y_a) · mean(e^{kz})` over the half
-/// contour's segments [m]. Tends to the waterline beam as `k → 0`.
+/// contour's segments \[m\]. Tends to the waterline beam as `k → 0`.
 pub fn froude_krylov_section(contour: &[[f64; 2]], k: f64) -> f64 {
     // With the normal into the fluid n = (t_z, −t_y), n3 ds = −dy along the half contour.
     let mut sum = 0.0;

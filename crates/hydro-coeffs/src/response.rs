@@ -57,17 +57,17 @@ impl FrequencyResponse {
         self.motion[1].norm() / self.wavenumber
     }
 
-    /// Heave phase `arg ξ̂3` [rad] relative to the wave crest at O (positive = lead).
+    /// Heave phase `arg ξ̂3` \[rad\] relative to the wave crest at O (positive = lead).
     pub fn heave_phase(&self) -> f64 {
         self.motion[0].arg()
     }
 
-    /// Pitch (bow down) phase `arg ξ̂5` [rad] relative to the wave crest at O (positive = lead).
+    /// Pitch (bow down) phase `arg ξ̂5` \[rad\] relative to the wave crest at O (positive = lead).
     pub fn pitch_phase(&self) -> f64 {
         self.motion[1].arg()
     }
 
-    /// Wave length `λ = 2π/k` [m].
+    /// Wave length `λ = 2π/k` \[m\].
     pub fn wavelength(&self) -> f64 {
         2.0 * std::f64::consts::PI / self.wavenumber
     }

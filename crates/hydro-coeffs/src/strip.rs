@@ -132,13 +132,13 @@ pub struct StripOptions {
 pub(crate) struct Strip {
     /// Index of the station in the hull file.
     pub(crate) index: usize,
-    /// Station x relative to O [m] (positive forward).
+    /// Station x relative to O \[m\] (positive forward).
     pub(crate) x: f64,
-    /// Integration weight of this station over x [m] (Simpson on uneven spacing).
+    /// Integration weight of this station over x \[m\] (Simpson on uneven spacing).
     pub(crate) weight: f64,
     /// Wetted half contour `[y, z]`, z ≤ 0 from the waterline, keel → waterline.
     pub(crate) contour: Vec<[f64; 2]>,
-    /// Waterline beam (full) [m]; 0 for a dry station.
+    /// Waterline beam (full) \[m\]; 0 for a dry station.
     pub(crate) beam: f64,
     /// Immersed area (full section) [m²].
     pub(crate) area: f64,
@@ -360,7 +360,7 @@ impl StripModel {
         self.strips.len()
     }
 
-    /// Station positions relative to O [m] and their integration weights [m].
+    /// Station positions relative to O \[m\] and their integration weights \[m\].
     pub fn station_positions(&self) -> Vec<(f64, f64)> {
         self.strips.iter().map(|s| (s.x, s.weight)).collect()
     }
@@ -401,7 +401,7 @@ impl StripModel {
         )
     }
 
-    /// Displaced volume ∇ at the design draft from [`Hull::hydrostatics`] [m³].
+    /// Displaced volume ∇ at the design draft from [`Hull::hydrostatics`], in m³.
     pub fn volume(&self) -> f64 {
         self.volume
     }
