@@ -324,39 +324,45 @@ fn nonlinear_vs_linear(s: &ShipModel, l: f64, steepness: f64) -> (f64, String) {
 
 #[test]
 fn nonlinear_small_amplitude_limit() {
-    // Issue 5: nonlinear (paper variant) at H/λ = 1/1000 vs the linear model, both ships.
-    // Tanker: within the acceptance 0.5%. Containership: its generated hull flares out from a
-    // knuckle exactly at the design waterline (vertical sides below, flare above: hull::design),
-    // so b(z) has a slope discontinuity at z = 0 and the restoring force contains a z|z| term
-    // whose first harmonic is FIRST order in the amplitude. The deviation then scales like ζa
-    // instead of ζa² and is 0.4–1.5% at 1/1000 (acceptance NOT met, reported); checked here is
-    // that it is that effect: deviation ∝ ζa (ratio of deviations at 1/1000 and 1/10000 within
-    // 10 ± 3) and below 0.5% at 1/10000.
-    let mut worst_tanker: f64 = 0.0;
-    for l in [0.8, 1.4, 2.4] {
-        let (w, line) = nonlinear_vs_linear(ship("tanker"), l, 1e-3);
-        println!("tanker λ/L {l} H/λ 1/1000 nonlinear vs linear:{line}");
-        worst_tanker = worst_tanker.max(w);
+    // Issue 5: nonlinear (paper variant) at H/λ = 1/1000 vs the linear model, both ships, within
+    // the acceptance 0.5% (amplitudes and ± peaks). The wetted-surface force differs from the
+    // linear one only through the flare, i.e. at second order in the local immersion, so at
+    // 1/1000 the deviation should be ~1/40 of the 1/40-steepness asymmetry (≈10–20%) — well below
+    // 0.5%. (The containership's form starts its flare smoothly above the waterline,
+    // `flare_onset`; with a knuckle at the waterline the deviation was first order in ζa and
+    // reached 1.5% here.) At 1/10000 the deviation must shrink by at least 5×, showing it is a
+    // nonlinear effect and not a model mismatch (a mismatch would not scale with ζa).
+    for name in ["tanker", "containership"] {
+        let lambdas: [f64; 3] = if name == "tanker" {
+            [0.8, 1.4, 2.4]
+        } else {
+            [1.0, 1.4, 2.0]
+        };
+        let mut worst: f64 = 0.0;
+        for l in lambdas {
+            let (w3, line3) = nonlinear_vs_linear(ship(name), l, 1e-3);
+            let (w4, line4) = nonlinear_vs_linear(ship(name), l, 1e-4);
+            println!("{name} λ/L {l} H/λ 1/1000 nonlinear vs linear:{line3}");
+            println!(
+                "{name} λ/L {l} H/λ 1/10000 nonlinear vs linear:{line4}  (ratio of worst deviations {:.2})",
+                w3 / w4.max(1e-12)
+            );
+            worst = worst.max(w3);
+            assert!(
+                w4 < 0.2 * w3 || w4 < 1e-4,
+                "{name} λ/L {l}: deviation does not shrink with ζa"
+            );
+        }
+        println!(
+            "{name} worst at 1/1000: {:.3}% (acceptance 0.5%)",
+            100.0 * worst
+        );
+        assert!(
+            worst < 5e-3,
+            "{name}: nonlinear vs linear {:.3}% at 1/1000",
+            100.0 * worst
+        );
     }
-    println!(
-        "tanker worst {:.3}% (acceptance 0.5%)",
-        100.0 * worst_tanker
-    );
-    assert!(worst_tanker < 5e-3);
-    let mut worst_container: f64 = 0.0;
-    for l in [1.0, 1.4, 2.0] {
-        let (w3, line3) = nonlinear_vs_linear(ship("containership"), l, 1e-3);
-        let (w4, line4) = nonlinear_vs_linear(ship("containership"), l, 1e-4);
-        println!("containership λ/L {l} H/λ 1/1000 nonlinear vs linear:{line3}");
-        println!("containership λ/L {l} H/λ 1/10000 nonlinear vs linear:{line4}  (ratio of worst deviations {:.2})", w3 / w4);
-        worst_container = worst_container.max(w3);
-        assert!(w4 < 5e-3);
-        assert!((w3 / w4 - 10.0).abs() < 3.0);
-    }
-    println!(
-        "containership worst at 1/1000: {:.3}% (acceptance 0.5% not met: waterline knuckle)",
-        100.0 * worst_container
-    );
 }
 
 #[test]

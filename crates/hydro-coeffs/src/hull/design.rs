@@ -383,6 +383,13 @@ pub struct FormParameters {
     /// Length over which the flare acts at each end, fraction of Lpp (default 0.3).
     #[serde(default = "default_flare_extent")]
     pub flare_extent: f64,
+    /// Height above the design waterline over which the side turns smoothly (tangent-continuous,
+    /// quadratic) from vertical into the flare angle, as a fraction of the freeboard `depth − T`
+    /// (default 0: the flare starts with a knuckle at the waterline). A knuckle makes the
+    /// wetted-surface restoring force contain a `z|z|` term that is first order in the wave
+    /// amplitude; a smooth onset keeps the small-amplitude limit linear, as on a real flared bow.
+    #[serde(default)]
+    pub flare_onset: f64,
     /// Number of stations, uniform from AP to FP (default 41; odd for Simpson's rule).
     #[serde(default = "default_stations")]
     pub stations: usize,
@@ -481,6 +488,13 @@ impl FormParameters {
             if !(0.0..60.0).contains(&v) {
                 return Err(design_err(f, v, "must lie in [0, 60) degrees"));
             }
+        }
+        if !(0.0..=1.0).contains(&self.flare_onset) {
+            return Err(design_err(
+                "flare_onset",
+                self.flare_onset,
+                "must lie in [0, 1] (fraction of the freeboard)",
+            ));
         }
         if !(self.flare_extent > 0.0 && self.flare_extent <= 0.5) {
             return Err(design_err(
@@ -632,9 +646,25 @@ fn build_stations(fp: &FormParameters, pf: f64, pa: f64) -> Vec<Station> {
         };
         let tan_phi = phi_deg.to_radians().tan();
         let y_wl = points[points.len() - 1][0];
+        // Height above the waterline over which the side turns from vertical into the flare
+        // angle (tangent-continuous quadratic onset); 0 = a knuckle at the waterline.
+        let onset = fp.flare_onset * (d - t);
         for k in 1..=fp.points_above {
-            let z = t + (d - t) * k as f64 / fp.points_above as f64;
-            let y = (y_wl + (z - t) * tan_phi).min(0.5 * b).max(y_wl);
+            // With a smooth onset the points are graded quadratically towards the waterline so
+            // that the polygon follows the vertical tangent there (no slope jump at z = T).
+            let s = k as f64 / fp.points_above as f64;
+            let dz = if onset > 0.0 {
+                (d - t) * s * s
+            } else {
+                (d - t) * s
+            };
+            let z = t + dz;
+            let out = if dz < onset {
+                tan_phi * dz * dz / (2.0 * onset)
+            } else {
+                tan_phi * (dz - 0.5 * onset)
+            };
+            let y = (y_wl + out).min(0.5 * b).max(y_wl);
             points.push([y, z]);
         }
         // Remove accidental duplicates (e.g. a zero-width station's coincident points).
