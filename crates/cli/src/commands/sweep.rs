@@ -9,6 +9,7 @@ use crate::config::{self, WaveHeight};
 use crate::error::{Classify, CliError, CliResult};
 use crate::output::{Format, Table};
 use crate::plot::{self, colors, Curve, ImageFormat, Marker, Panel, Panels};
+use timesim::sweep::SweepPoint;
 
 /// CSV columns of a sweep, exactly.
 pub const SWEEP_COLUMNS: [&str; 7] = [
@@ -64,24 +65,12 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     bar.finish_and_clear();
     let mut points = result.runtime_err(|| "sweep".to_string())?;
     points.sort_by(|a, b| a.lambda_over_l.total_cmp(&b.lambda_over_l));
-    let rows: Vec<SweepRow> = points
-        .iter()
-        .map(|p| SweepRow {
-            lambda_over_l: p.lambda_over_l,
-            heave_pos: p.heave_pos,
-            heave_neg: p.heave_neg,
-            pitch_pos: p.pitch_pos,
-            pitch_neg: p.pitch_neg,
-            heave_rao: p.heave_rao,
-            pitch_rao: p.pitch_rao,
-        })
-        .collect();
     let mut table = Table::new(&SWEEP_COLUMNS);
-    for r in &rows {
-        table.push(r.values())?;
+    for p in &points {
+        table.push(row_values(p))?;
     }
     if let Some(p) = &args.plot {
-        let fig = sweep_figure(&ship.model.hull().name, args.hydrostatics.name(), &rows);
+        let fig = sweep_figure(&ship.model.hull().name, args.hydrostatics.name(), &points);
         plot::save(&fig, "plot", p)?;
     }
     Ok(match args.format {
@@ -90,44 +79,23 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     })
 }
 
-/// One sweep result row (all dimensionless; pitch over kζa).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SweepRow {
-    /// λ/Lpp.
-    pub lambda_over_l: f64,
-    /// Positive heave peak / ζa.
-    pub heave_pos: f64,
-    /// Negative heave peak magnitude / ζa.
-    pub heave_neg: f64,
-    /// Positive pitch peak / (kζa).
-    pub pitch_pos: f64,
-    /// Negative pitch peak magnitude / (kζa).
-    pub pitch_neg: f64,
-    /// Linear (frequency-domain) heave RAO.
-    pub heave_rao: f64,
-    /// Linear (frequency-domain) pitch RAO / k.
-    pub pitch_rao: f64,
-}
-
-impl SweepRow {
-    /// The row in [`SWEEP_COLUMNS`] order.
-    pub fn values(&self) -> Vec<f64> {
-        vec![
-            self.lambda_over_l,
-            self.heave_pos,
-            self.heave_neg,
-            self.pitch_pos,
-            self.pitch_neg,
-            self.heave_rao,
-            self.pitch_rao,
-        ]
-    }
+/// A sweep point's values in [`SWEEP_COLUMNS`] order (all dimensionless; pitch over kζa).
+fn row_values(p: &SweepPoint) -> Vec<f64> {
+    vec![
+        p.lambda_over_l,
+        p.heave_pos,
+        p.heave_neg,
+        p.pitch_pos,
+        p.pitch_neg,
+        p.heave_rao,
+        p.pitch_rao,
+    ]
 }
 
 /// The paper's Fig. 14–15 layout: heave (left) and pitch (right) against λ/L, linear RAO line,
 /// nonlinear positive peaks (▲) and negative peaks (▼).
-pub fn sweep_figure(hull_name: &str, hydrostatics: &str, rows: &[SweepRow]) -> Panels {
-    let pick = |f: fn(&SweepRow) -> f64| rows.iter().map(|r| (r.lambda_over_l, f(r))).collect();
+pub fn sweep_figure(hull_name: &str, hydrostatics: &str, rows: &[SweepPoint]) -> Panels {
+    let pick = |f: fn(&SweepPoint) -> f64| rows.iter().map(|r| (r.lambda_over_l, f(r))).collect();
     let panel = |title: &str, y: &str, lin: Vec<(f64, f64)>, pos, neg| Panel {
         title: title.to_string(),
         x_label: "λ/L".to_string(),
