@@ -197,6 +197,26 @@ impl HydrostaticsArg {
     }
 }
 
+/// Pressure split of the nonlinear hydrostatics (THEORY §7.3); ignored with `--hydrostatics linear`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum PressureArg {
+    /// Variant P (the paper's): hydrostatic pressure up to the wave profile with the lid term,
+    /// full linear Froude–Krylov + diffraction excitation.
+    Paper,
+    /// Variant B: buoyancy under the wave profile, Froude–Krylov reduced by its long-wave part.
+    Buoyancy,
+}
+
+impl PressureArg {
+    /// The lower-case name used in summaries.
+    pub fn name(self) -> &'static str {
+        match self {
+            PressureArg::Paper => "paper",
+            PressureArg::Buoyancy => "buoyancy",
+        }
+    }
+}
+
 /// Wave height selection shared by `simulate` and `sweep`.
 #[derive(Debug, Args)]
 pub struct WaveArgs {
@@ -240,6 +260,9 @@ pub struct SimulateArgs {
     /// Hydrostatics model.
     #[arg(long, value_enum, default_value_t = HydrostaticsArg::Nonlinear)]
     pub hydrostatics: HydrostaticsArg,
+    /// Pressure split of the nonlinear hydrostatics (paper = Variant P, buoyancy = Variant B).
+    #[arg(long, value_enum, default_value_t = PressureArg::Paper)]
+    pub pressure: PressureArg,
 }
 
 /// `shipsim sweep`.
@@ -257,6 +280,9 @@ pub struct SweepArgs {
     /// Hydrostatics model.
     #[arg(long, value_enum, default_value_t = HydrostaticsArg::Nonlinear)]
     pub hydrostatics: HydrostaticsArg,
+    /// Pressure split of the nonlinear hydrostatics (paper = Variant P, buoyancy = Variant B).
+    #[arg(long, value_enum, default_value_t = PressureArg::Paper)]
+    pub pressure: PressureArg,
     /// Simulated duration of each run [s]; default 30 encounter periods.
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,

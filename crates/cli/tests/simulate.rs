@@ -271,3 +271,53 @@ fn failed_run_leaves_no_file_and_bad_inputs_exit_2() {
         "no file after failures"
     );
 }
+
+#[test]
+fn pressure_variants_both_reduce_to_the_linear_model() {
+    // THEORY §7.3: Variant P (paper) and Variant B (buoyancy under the profile, Froude–Krylov
+    // reduced by its long-wave part) agree at first order. At H/λ = 1/1000 the nonlinear part is
+    // ~1/40 of the 1/40-steepness asymmetry, so both must match the frequency-domain amplitude
+    // within the 2% band of the linear test above. Were B's long-wave FK not removed, the
+    // hydrostatic wave force would be counted twice and heave would be off by tens of percent.
+    for pressure in ["paper", "buoyancy"] {
+        let v = summary(&[
+            "simulate",
+            "--hull",
+            &data("wigley5.toml"),
+            "--lambda",
+            "1.5",
+            "--steepness",
+            "1/1000",
+            "--pressure",
+            pressure,
+            "--json",
+        ]);
+        assert_eq!(v["hydrostatics"], "nonlinear");
+        assert_eq!(v["pressure"], pressure);
+        let f = |k: &str| v[k].as_f64().unwrap();
+        for (pos, neg, fd) in [
+            ("heave_pos", "heave_neg", "heave_fd"),
+            ("pitch_pos", "pitch_neg", "pitch_fd"),
+        ] {
+            let (p, n, a) = (f(pos), f(neg), f(fd));
+            println!(
+                "{pressure}: {pos}/{fd} − 1 = {:+.4}, {neg}/{fd} − 1 = {:+.4}",
+                p / a - 1.0,
+                n / a - 1.0
+            );
+            assert!((p / a - 1.0).abs() < 0.02 && (n / a - 1.0).abs() < 0.02);
+        }
+    }
+    // Linear mode reports no pressure variant (it does not apply).
+    let v = summary(&[
+        "simulate",
+        "--hull",
+        &data("wigley5.toml"),
+        "--lambda",
+        "1.5",
+        "--hydrostatics",
+        "linear",
+        "--json",
+    ]);
+    assert!(v["pressure"].is_null());
+}

@@ -3,10 +3,10 @@
 
 use std::path::Path;
 
-use timesim::hydrostatics::HydrostaticsMode;
+use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
 use timesim::{ShipModel, Simulation, Summary, WaveAmplitude};
 
-use crate::cli::{HydrostaticsArg, ShipArgs, SimulateArgs, WaveArgs};
+use crate::cli::{HydrostaticsArg, PressureArg, ShipArgs, SimulateArgs, WaveArgs};
 use crate::commands::hull::load_hull;
 use crate::config::{self, WaveHeight};
 use crate::error::{Classify, CliError, CliResult};
@@ -38,6 +38,8 @@ pub struct RunSettings {
     pub height: WaveHeight,
     /// Hydrostatics model.
     pub hydrostatics: HydrostaticsMode,
+    /// Pressure variant of the nonlinear hydrostatics.
+    pub variant: PressureVariant,
     /// Duration override [s].
     pub duration: Option<f64>,
     /// Time step override [s].
@@ -49,6 +51,7 @@ impl RunSettings {
     pub fn from_args(
         wave: &WaveArgs,
         hydrostatics: HydrostaticsArg,
+        pressure: PressureArg,
         duration: Option<f64>,
         dt: Option<f64>,
     ) -> CliResult<Self> {
@@ -57,6 +60,10 @@ impl RunSettings {
             hydrostatics: match hydrostatics {
                 HydrostaticsArg::Linear => HydrostaticsMode::Linear,
                 HydrostaticsArg::Nonlinear => HydrostaticsMode::Nonlinear,
+            },
+            variant: match pressure {
+                PressureArg::Paper => PressureVariant::Paper,
+                PressureArg::Buoyancy => PressureVariant::Buoyancy,
             },
             duration: duration
                 .map(|d| config::positive("duration", d))
@@ -73,7 +80,8 @@ impl RunSettings {
         };
         let mut sim = Simulation::regular(speed, lambda_over_l)
             .with_amplitude(amplitude)
-            .with_hydrostatics(self.hydrostatics);
+            .with_hydrostatics(self.hydrostatics)
+            .with_variant(self.variant);
         if let Some(dt) = self.dt {
             sim = sim.with_dt(dt);
         }
@@ -87,7 +95,13 @@ impl RunSettings {
 /// Runs `shipsim simulate`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
     let lambda = config::positive("lambda", args.lambda)?;
-    let settings = RunSettings::from_args(&args.wave, args.hydrostatics, args.duration, args.dt)?;
+    let settings = RunSettings::from_args(
+        &args.wave,
+        args.hydrostatics,
+        args.pressure,
+        args.duration,
+        args.dt,
+    )?;
     if let Some(out) = &args.out {
         check_output_dir(out)?;
     }
@@ -113,13 +127,18 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             summary
         }
     };
-    let value = summary_json(
+    let mut value = summary_json(
         &summary,
         lambda,
         ship.speed,
         &hull.name,
         args.out.as_deref(),
     )?;
+    // The pressure split only acts in nonlinear mode (THEORY §7.3).
+    value["pressure"] = match settings.hydrostatics {
+        HydrostaticsMode::Nonlinear => serde_json::Value::from(args.pressure.name()),
+        HydrostaticsMode::Linear => serde_json::Value::Null,
+    };
     if args.json {
         Ok(json_text(&value))
     } else {

@@ -25,7 +25,13 @@ pub const SWEEP_COLUMNS: [&str; 7] = [
 /// Runs `shipsim sweep`; returns the CSV or JSON text (and writes the plot if asked).
 pub fn run(args: &SweepArgs) -> CliResult<String> {
     let lambdas = config::positive_values("lambda", &args.lambda, false)?;
-    let settings = RunSettings::from_args(&args.wave, args.hydrostatics, args.duration, args.dt)?;
+    let settings = RunSettings::from_args(
+        &args.wave,
+        args.hydrostatics,
+        args.pressure,
+        args.duration,
+        args.dt,
+    )?;
     if settings.height == WaveHeight::Amplitude(0.0) {
         return Err(CliError::input(
             "--amplitude 0: a sweep divides the peaks by the wave amplitude, which must be > 0",
