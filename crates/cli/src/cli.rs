@@ -207,16 +207,6 @@ pub enum PressureArg {
     Buoyancy,
 }
 
-impl PressureArg {
-    /// The lower-case name used in summaries.
-    pub fn name(self) -> &'static str {
-        match self {
-            PressureArg::Paper => "paper",
-            PressureArg::Buoyancy => "buoyancy",
-        }
-    }
-}
-
 /// Wave height selection shared by `simulate` and `sweep`.
 #[derive(Debug, Args)]
 pub struct WaveArgs {

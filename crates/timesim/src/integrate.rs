@@ -385,21 +385,16 @@ impl<'a> Integrator<'a> {
         let vn = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0);
         self.step += 1;
         let time = self.time();
-        for (field, value) in [
-            ("heave", xn[0]),
-            ("pitch", xn[1]),
-            ("heave velocity", vn[0]),
-            ("pitch velocity", vn[1]),
-        ] {
-            if !value.is_finite() {
-                return Err(SimError::NonFinite {
-                    step: self.step,
-                    time,
-                    field,
-                    value,
-                });
-            }
-        }
+        check_finite(
+            self.step,
+            time,
+            &[
+                ("heave", xn[0]),
+                ("pitch", xn[1]),
+                ("heave velocity", vn[0]),
+                ("pitch velocity", vn[1]),
+            ],
+        )?;
         self.x = xn;
         self.v = vn;
         self.history.push([xn[0], xn[1], vn[0], vn[1]]);
@@ -407,22 +402,17 @@ impl<'a> Integrator<'a> {
         self.h_cur = self.h_next;
         self.h_next = convolve(self.model, &self.history);
         let (a, r) = self.derivative(time, &xn, &vn, &self.h_cur);
-        for (field, value) in [
-            ("heave acceleration", a[0]),
-            ("pitch acceleration", a[1]),
-            ("restoring heave force", r.heave),
-            ("restoring pitch moment", r.pitch),
-            ("wetted volume", r.wetted_volume),
-        ] {
-            if !value.is_finite() {
-                return Err(SimError::NonFinite {
-                    step: self.step,
-                    time,
-                    field,
-                    value,
-                });
-            }
-        }
+        check_finite(
+            self.step,
+            time,
+            &[
+                ("heave acceleration", a[0]),
+                ("pitch acceleration", a[1]),
+                ("restoring heave force", r.heave),
+                ("restoring pitch moment", r.pitch),
+                ("wetted volume", r.wetted_volume),
+            ],
+        )?;
         self.a_cur = a;
         self.rest_cur = r;
         Ok(StepSample {
@@ -578,6 +568,20 @@ pub fn simulate(
         o.end(&summary)?;
     }
     Ok(summary)
+}
+
+/// The first non-finite value among `values` (named fields at `step`, `time`) as a typed error,
+/// so NaN never propagates into the state (allocation-free: a slice of pairs on the stack).
+fn check_finite(step: usize, time: f64, values: &[(&'static str, f64)]) -> Result<(), SimError> {
+    match values.iter().find(|(_, v)| !v.is_finite()) {
+        Some(&(field, value)) => Err(SimError::NonFinite {
+            step,
+            time,
+            field,
+            value,
+        }),
+        None => Ok(()),
+    }
 }
 
 #[cfg(test)]

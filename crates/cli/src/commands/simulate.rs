@@ -136,7 +136,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     )?;
     // The pressure split only acts in nonlinear mode (THEORY §7.3).
     value["pressure"] = match settings.hydrostatics {
-        HydrostaticsMode::Nonlinear => serde_json::Value::from(args.pressure.name()),
+        HydrostaticsMode::Nonlinear => serde_json::Value::from(settings.variant.to_string()),
         HydrostaticsMode::Linear => serde_json::Value::Null,
     };
     if args.json {
