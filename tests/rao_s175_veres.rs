@@ -1,5 +1,5 @@
 //! S-175 heave and pitch RAOs in head seas against VERES (STF strip theory, computed, confidence A
-//! as a copy of the program output; ../shared/validation/README.md §2c).
+//! as a copy of the program output; validation/README.md, S-175 VERES RAOs).
 //!
 //! Acceptance (issue 3): at 0, 10 and 20 knots, for 0.5 ≤ λ/L ≤ 2.5, the heave and pitch amplitude
 //! within 5 % of VERES's peak value at every λ/L; the max and mean errors are printed.

@@ -1,5 +1,5 @@
 //! Wigley I and III (Journée 1992, Delft report 909) against the measured points copied second
-//! hand in ../shared/validation/wigley_journee1992_exp_points_secondhand.csv (confidence B).
+//! hand in validation/wigley_journee1992_exp_points_secondhand.csv (confidence B).
 //!
 //! Acceptance (issue 3): heave RAO within 15 % of every measured point at Fn 0.2 and 0.3. Pitch
 //! (only zero-speed points are available), the restrained-model wave loads and the forced-heave

@@ -15,21 +15,9 @@ pub fn load_hull(name: &str) -> Hull {
     Hull::from_toml_file(&path).unwrap_or_else(|e| panic!("loading {}: {e}", path.display()))
 }
 
-/// Validation data directory (`../shared/validation` from the repository, or
-/// `SHIPSIM_VALIDATION_DIR`).
+/// The repository's validation data directory (`validation/`, sources in its README.md).
 pub fn validation_dir() -> PathBuf {
-    if let Ok(dir) = std::env::var("SHIPSIM_VALIDATION_DIR") {
-        return PathBuf::from(dir);
-    }
-    for candidate in [
-        repo_root().join("../shared/validation"),
-        PathBuf::from("/work/shared/validation"),
-    ] {
-        if candidate.is_dir() {
-            return candidate;
-        }
-    }
-    panic!("validation data not found: set SHIPSIM_VALIDATION_DIR");
+    repo_root().join("validation")
 }
 
 /// Read a CSV file as (header, rows of string fields).

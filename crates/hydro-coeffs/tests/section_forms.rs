@@ -4,7 +4,7 @@
 
 use hydro_coeffs::section::{SectionSolution, SectionSolver, SolverOptions};
 use hydro_coeffs::C64;
-use std::path::PathBuf;
+mod support;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;
@@ -242,21 +242,6 @@ fn haskind_energy_semicircle() {
     assert!(worst < 0.005);
 }
 
-fn validation(name: &str) -> PathBuf {
-    let base = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    for up in [
-        "../../../shared/validation",
-        "../../../../shared/validation",
-        "../../shared/validation",
-    ] {
-        let p = base.join(up).join(name);
-        if p.exists() {
-            return p;
-        }
-    }
-    PathBuf::from("/work/shared/validation").join(name)
-}
-
 #[test]
 fn lewis_against_digitised_curves() {
     // `lewis_sigma0.7_heave_curves_digitised_unknown_source.csv` (confidence D: source figure
@@ -267,7 +252,7 @@ fn lewis_against_digitised_curves() {
     // RMS distance to every curve, and (ii) require that of the nine curves the one labelled
     // B/T = 2.0 is the closest to our B/T = 2 result in Ā. A weak, honest check for data of
     // this quality.
-    let text = std::fs::read_to_string(validation(
+    let text = std::fs::read_to_string(support::validation(
         "lewis_sigma0.7_heave_curves_digitised_unknown_source.csv",
     ))
     .unwrap();

@@ -10,25 +10,10 @@
 //!   low-frequency slope. Passing those, we trust it to ~0.1 %, well inside the 1 % tolerance.
 
 use hydro_coeffs::section::{SectionSolver, SolverOptions};
-use std::path::PathBuf;
+mod support;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;
-
-fn validation(name: &str) -> PathBuf {
-    let base = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    for up in [
-        "../../../shared/validation",
-        "../../../../shared/validation",
-        "../../shared/validation",
-    ] {
-        let p = base.join(up).join(name);
-        if p.exists() {
-            return p;
-        }
-    }
-    PathBuf::from("/work/shared/validation").join(name)
-}
 
 fn semicircle(r: f64, n: usize) -> Vec<[f64; 2]> {
     (0..=n)
@@ -41,7 +26,7 @@ fn semicircle(r: f64, n: usize) -> Vec<[f64; 2]> {
 
 /// (x = ω√(R/g), a*, b*, A/z_a)
 fn ursell() -> Vec<[f64; 4]> {
-    let text = std::fs::read_to_string(validation(
+    let text = std::fs::read_to_string(support::validation(
         "semicircle_heave_ursell_method_computed_thirdparty.csv",
     ))
     .expect("validation csv");
@@ -78,8 +63,10 @@ fn reference_table_is_self_consistent_and_matches_vugts() {
     // 4 printed digits: 1e-3 relative at the smallest values.
     assert!(worst < 2e-3);
     // (ii) Vugts' plotted Ursell–Tasai theory curve (digitised).
-    let text =
-        std::fs::read_to_string(validation("vugts1968_circle_experimental_digitised.csv")).unwrap();
+    let text = std::fs::read_to_string(support::validation(
+        "vugts1968_circle_experimental_digitised.csv",
+    ))
+    .unwrap();
     let mut worst_a = 0.0f64;
     let mut worst_b = 0.0f64;
     for l in text.lines().skip(1) {
