@@ -9,8 +9,8 @@ use std::time::Instant;
 
 use shipsim::hydro_coeffs::hull::Hull;
 use shipsim::hydro_coeffs::strip::StripOptions;
-use shipsim::timesim::integrate::{ShipModel, Simulation};
 use shipsim::timesim::sweep::{merge_csv, sweep_ship, to_csv, Shard};
+use shipsim::timesim::{ShipModel, Simulation};
 
 fn load(name: &str) -> ShipModel {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("hulls/{name}.toml"));

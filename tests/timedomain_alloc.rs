@@ -10,6 +10,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use num_complex::Complex64 as C64;
 use shipsim::timesim::model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels};
 use shipsim::timesim::nalgebra::Matrix2;
+use std::ops::ControlFlow;
+
 use shipsim::timesim::observe::{MemoryRecorder, Observer, ObserverError, StepSample};
 use shipsim::timesim::wave::{RegularWave, Wave, WaveAmplitude};
 use shipsim::timesim::{simulate, RunOptions};
@@ -42,14 +44,14 @@ struct AllocProbe {
 }
 
 impl Observer for AllocProbe {
-    fn observe(&mut self, _s: &StepSample) -> Result<(), ObserverError> {
+    fn observe(&mut self, _s: &StepSample) -> Result<ControlFlow<()>, ObserverError> {
         let n = ALLOCATIONS.load(Ordering::SeqCst);
         if self.first.is_none() {
             self.first = Some(n);
         }
         self.last = n;
         self.steps += 1;
-        Ok(())
+        Ok(ControlFlow::Continue(()))
     }
 }
 

@@ -10,9 +10,9 @@ use std::path::Path;
 use shipsim::hydro_coeffs::hull::Hull;
 use shipsim::hydro_coeffs::strip::StripOptions;
 use shipsim::timesim::hydrostatics::HydrostaticsMode;
-use shipsim::timesim::integrate::{ShipModel, Simulation, WaveSpec};
 use shipsim::timesim::observe::{MemoryRecorder, Observer};
 use shipsim::timesim::wave::{IrregularOptions, Spectrum, Wave};
+use shipsim::timesim::{ShipModel, Simulation, WaveSpec};
 
 #[test]
 fn irregular_sea_variance_matches_spectral_prediction() {

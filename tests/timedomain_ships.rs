@@ -13,10 +13,11 @@ use std::sync::OnceLock;
 use shipsim::hydro_coeffs::hull::Hull;
 use shipsim::hydro_coeffs::strip::StripOptions;
 use shipsim::timesim::hydrostatics::HydrostaticsMode;
-use shipsim::timesim::integrate::{ShipModel, Simulation};
-use shipsim::timesim::observe::{wrap_phase, MemoryRecorder, Observer};
+use shipsim::timesim::stats::wrap_phase;
 use shipsim::timesim::wave::WaveAmplitude;
 use shipsim::timesim::InitialCondition;
+use shipsim::timesim::{MemoryRecorder, Observer};
+use shipsim::timesim::{ShipModel, Simulation};
 
 fn ship(name: &str) -> &'static ShipModel {
     static TANKER: OnceLock<ShipModel> = OnceLock::new();

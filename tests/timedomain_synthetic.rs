@@ -12,9 +12,10 @@ use shipsim::timesim::model::{
     CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring, RestoringSample,
 };
 use shipsim::timesim::nalgebra::{Matrix2, Vector2};
-use shipsim::timesim::observe::{wrap_phase, MemoryRecorder, Observer};
+use shipsim::timesim::stats::wrap_phase;
 use shipsim::timesim::wave::{RegularWave, Wave, WaveAmplitude, WaveField};
 use shipsim::timesim::{simulate, InitialCondition, RunOptions, SimError};
+use shipsim::timesim::{MemoryRecorder, Observer};
 
 const ALPHA: f64 = 0.8;
 const BETA: f64 = 1.0;

@@ -495,7 +495,10 @@ impl timesim::Observer for McapObserver {
         Ok(())
     }
 
-    fn observe(&mut self, s: &timesim::StepSample) -> Result<(), timesim::ObserverError> {
+    fn observe(
+        &mut self,
+        s: &timesim::StepSample,
+    ) -> Result<std::ops::ControlFlow<()>, timesim::ObserverError> {
         let sample = Sample {
             time: s.time,
             heave: s.heave,
@@ -512,7 +515,8 @@ impl timesim::Observer for McapObserver {
                 source: std::io::Error::other("observe before begin"),
             }),
         };
-        result.map_err(|e| self.observer_error(e))
+        result.map_err(|e| self.observer_error(e))?;
+        Ok(std::ops::ControlFlow::Continue(()))
     }
 }
 

@@ -5,29 +5,33 @@
 //! a time simulation of heave and pitch in head waves:
 //! retardation kernels ([`kernels`]) → incident waves ([`wave`]) → hydrostatics, linear or over the
 //! instantaneous wetted surface ([`hydrostatics`]) → equations of motion ([`model`]) → RK4 with the
-//! memory convolution ([`integrate`]) → observers that stream each step ([`observe`]) → parallel
-//! sweeps and pseudo-transfer functions ([`sweep`]). It knows no file formats.
+//! memory convolution ([`integrate`]) → observers that stream each step ([`observe`]) and
+//! steady-state statistics ([`stats`]) → parallel sweeps and pseudo-transfer functions ([`sweep`]).
+//! The user-facing pieces: the ship model ([`ship::ShipModel`]: a hull prepared once), a run's
+//! configuration ([`simulation::Simulation`]) and its errors ([`error::SimError`]).
 //!
 //! Conventions are those of `hydro-coeffs`: SI units, `e^{+iωt}`, z up, x forward, pitch positive
 //! bow down, reference origin above the LCG, head waves `ζ = ζa cos(kx + ω_e t)`.
 
+pub mod error;
 pub mod hydrostatics;
 pub mod integrate;
 pub mod kernels;
 pub mod model;
 pub mod observe;
+pub mod ship;
+pub mod simulation;
+pub mod stats;
 pub mod sweep;
 pub mod wave;
 
-pub use integrate::{
-    default_time_step, simulate, InitialCondition, PreparedRun, RunOptions, ShipModel, SimError,
-    Simulation, WaveSpec, WettedRestoring,
-};
+pub use error::SimError;
+pub use integrate::{InitialCondition, Integrator};
 pub use model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring};
-pub use observe::{
-    MemoryRecorder, MotionStatistics, Observer, ObserverError, PeakStatistics, RunInfo, StepSample,
-    Summary,
-};
+pub use observe::{MemoryRecorder, Observer, ObserverError, RunInfo, StepSample, Summary};
+pub use ship::{ShipModel, WettedRestoring};
+pub use simulation::{default_time_step, simulate, PreparedRun, RunOptions, Simulation, WaveSpec};
+pub use stats::{MotionStatistics, PeakStatistics, StatisticsError};
 pub use sweep::{merge_csv, run_cases, sweep_ship, Shard, SweepError, SweepPoint};
 pub use wave::{
     IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveField,

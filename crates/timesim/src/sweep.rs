@@ -15,7 +15,9 @@ use std::str::FromStr;
 use rayon::prelude::*;
 use thiserror::Error;
 
-use crate::integrate::{ShipModel, SimError, Simulation, WaveSpec};
+use crate::error::SimError;
+use crate::ship::ShipModel;
+use crate::simulation::{Simulation, WaveSpec};
 use crate::wave::WaveAmplitude;
 
 /// CSV header of a sweep.

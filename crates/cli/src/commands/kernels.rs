@@ -24,7 +24,7 @@ pub fn run(args: &KernelsArgs) -> CliResult<String> {
         None => default_kernel_dt(ship.model.hull().lpp),
     };
     // The prepared model's moments are cleaned of unphysical negative high-frequency damping
-    // (timesim::integrate::trim_unreliable_damping) before the transforms.
+    // (timesim::ship::trim_unreliable_damping) before the transforms.
     let kernels = ship
         .model
         .kernels(ship.speed, dt, None)

@@ -1,0 +1,59 @@
+//! The error of a time-domain run: every lower-level error kept typed (`#[from]`).
+
+use thiserror::Error;
+
+use crate::hydrostatics::HydrostaticsError;
+use crate::kernels::KernelError;
+use crate::model::ModelError;
+use crate::observe::ObserverError;
+use crate::stats::StatisticsError;
+use crate::wave::WaveError;
+
+/// Errors of a time-domain run.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum SimError {
+    /// Wave construction.
+    #[error(transparent)]
+    Wave(#[from] WaveError),
+    /// Model assembly.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// An observer failed.
+    #[error(transparent)]
+    Observer(#[from] ObserverError),
+    /// Steady-state statistics could not be formed.
+    #[error(transparent)]
+    Statistics(#[from] StatisticsError),
+    /// The frequency-domain stage failed.
+    #[error(transparent)]
+    Strip(#[from] hydro_coeffs::strip::StripError),
+    /// The kernel generator failed.
+    #[error("kernels: {0}")]
+    Kernels(#[from] KernelError),
+    /// The hydrostatics tables could not be built.
+    #[error("hydrostatics: {0}")]
+    Hydrostatics(#[from] HydrostaticsError),
+    /// The state became non-finite (the run is stopped, nothing is propagated).
+    #[error("non-finite {field} = {value} at step {step} (t = {time} s)")]
+    NonFinite {
+        /// Step number (1-based).
+        step: usize,
+        /// Time [s].
+        time: f64,
+        /// Which quantity.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A run option is invalid.
+    #[error("option `{field}` = {value}: {reason}")]
+    InvalidOption {
+        /// Option name.
+        field: &'static str,
+        /// Value given.
+        value: f64,
+        /// Why.
+        reason: &'static str,
+    },
+}

@@ -1,0 +1,243 @@
+//! The ship model: a hull prepared once for any number of runs — strip-theory coefficients, the
+//! zero-speed radiation moments the kernels are built from, and the wetted-surface tables of the
+//! nonlinear restoring (docs/theory.md §3, §6, §7).
+
+use std::sync::Arc;
+
+use hydro_coeffs::hull::Hull;
+use hydro_coeffs::strip::{RadiationMoments, StripModel, StripOptions};
+use nalgebra::Matrix2;
+
+use crate::error::SimError;
+use crate::hydrostatics::{PressureVariant, WettedSurface};
+use crate::kernels::{KernelOptions, RadiationKernels};
+use crate::model::{Restoring, RestoringSample};
+use crate::wave::WaveField;
+
+/// Restoring over the instantaneous wetted surface (docs/theory.md §7), weight included, with the static
+/// imbalance at rest in still water (hull-table precision, THEORY V15) removed so that x = 0 is the
+/// equilibrium of both the linear and the nonlinear model.
+#[derive(Debug, Clone)]
+pub struct WettedRestoring {
+    /// The hull tables.
+    pub surface: Arc<WettedSurface>,
+    /// Pressure variant.
+    pub variant: PressureVariant,
+    /// `WettedSurface::static_force()` [N, N·m], subtracted from every evaluation.
+    pub static_imbalance: [f64; 2],
+    linear: Matrix2<f64>,
+}
+
+impl WettedRestoring {
+    /// Wrap `surface` with `variant`.
+    pub fn new(surface: Arc<WettedSurface>, variant: PressureVariant) -> Self {
+        let static_imbalance = surface.static_force();
+        let linear = surface.linear_restoring();
+        WettedRestoring {
+            surface,
+            variant,
+            static_imbalance,
+            linear,
+        }
+    }
+}
+
+impl Restoring for WettedRestoring {
+    #[inline]
+    fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample {
+        let f = self
+            .surface
+            .restoring_force(heave, pitch, wave, t, self.variant);
+        RestoringSample {
+            heave: if f.non_finite_sections > 0 {
+                f64::NAN
+            } else {
+                f.heave - self.static_imbalance[0]
+            },
+            pitch: f.pitch - self.static_imbalance[1],
+            wetted_volume: f.wetted_volume,
+            emerged_sections: f.emerged_sections,
+            deck_immersed_sections: f.deck_immersed_sections,
+        }
+    }
+    fn linear_restoring(&self) -> Matrix2<f64> {
+        self.linear
+    }
+    fn mode_name(&self) -> &'static str {
+        "nonlinear"
+    }
+}
+
+/// A hull prepared once for any number of runs: strip-theory model, zero-speed radiation moments
+/// on the kernel generator's recommended grid, and the wetted-surface tables.
+pub struct ShipModel {
+    /// The strip-theory model (its hull, mass and restoring matrices).
+    pub strip: StripModel,
+    /// Zero-speed radiation moments on [`KernelOptions::frequency_grid`].
+    pub moments: RadiationMoments,
+    /// Hydrostatic tables for the nonlinear mode.
+    pub surface: Arc<WettedSurface>,
+    /// Number of round-off-level negative damping values zeroed ([`clean_damping_noise`]).
+    pub damping_noise_zeroed: usize,
+    /// Frequency [rad/s] above which the damping data were dropped ([`trim_unreliable_damping`]).
+    pub high_frequency_cut: Option<f64>,
+}
+
+impl std::fmt::Debug for ShipModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("ShipModel")
+            .field("hull", &self.strip.hull().name)
+            .field("frequencies", &self.moments.omega.len())
+            .finish()
+    }
+}
+
+impl ShipModel {
+    /// Build the strip model, solve the radiation moments on the recommended grid (in parallel)
+    /// and tabulate the wetted surface.
+    pub fn new(hull: &Hull, options: &StripOptions) -> Result<Self, SimError> {
+        let strip = StripModel::new(hull, options)?;
+        let moments = strip.radiation_moments(&moment_frequency_grid(hull.lpp, hull.g))?;
+        Self::assemble(hull, strip, moments)
+    }
+
+    /// As [`ShipModel::new`] with precomputed radiation moments (for example read back from a
+    /// file), cleaned in the same way.
+    pub fn with_moments(
+        hull: &Hull,
+        options: &StripOptions,
+        moments: RadiationMoments,
+    ) -> Result<Self, SimError> {
+        let strip = StripModel::new(hull, options)?;
+        Self::assemble(hull, strip, moments)
+    }
+
+    fn assemble(
+        hull: &Hull,
+        strip: StripModel,
+        mut moments: RadiationMoments,
+    ) -> Result<Self, SimError> {
+        let damping_noise_zeroed = clean_damping_noise(&mut moments);
+        let high_frequency_cut = trim_unreliable_damping(&mut moments);
+        let surface = WettedSurface::new(hull, strip.origin_x())?;
+        Ok(ShipModel {
+            strip,
+            moments,
+            surface: Arc::new(surface),
+            damping_noise_zeroed,
+            high_frequency_cut,
+        })
+    }
+
+    /// The hull.
+    pub fn hull(&self) -> &Hull {
+        self.strip.hull()
+    }
+
+    /// Kernel options for step `dt` (ship-scaled defaults, optional memory length override).
+    pub fn kernel_options(&self, dt: f64, memory_length: Option<f64>) -> KernelOptions {
+        let h = self.hull();
+        let mut o = KernelOptions::for_ship(h.lpp, h.g, dt);
+        // The close-fit solver removes irregular frequencies itself (interior lid), and the
+        // generator's spike rejection was seen to flag the smooth low-frequency rise of the
+        // tanker's B^(0) (0.024–0.145 rad/s) and replace it, which moved the rebuilt A55 by 6% at
+        // 0.5 rad/s and broke TD = FD by 2.7%; so it is switched off here.
+        o.spike_threshold = None;
+        if let Some(tm) = memory_length {
+            o.memory_length = tm;
+        }
+        o
+    }
+
+    /// Retardation kernels at speed `speed` [m/s] and step `dt` [s].
+    pub fn kernels(
+        &self,
+        speed: f64,
+        dt: f64,
+        memory_length: Option<f64>,
+    ) -> Result<RadiationKernels, SimError> {
+        let options = self.kernel_options(dt, memory_length);
+        // The kernel generator sums its parallel chunks with rayon's fold/reduce, whose grouping
+        // depends on work stealing; on one thread the order is fixed, so the kernels (and every
+        // result downstream) are bit-for-bit reproducible whatever the caller's thread count. The
+        // transforms take milliseconds, so nothing is lost.
+        let generate = || RadiationKernels::from_moments(&self.moments, speed, &options);
+        let result = match single_thread_pool() {
+            Some(pool) => pool.install(generate),
+            None => generate(),
+        };
+        Ok(result?)
+    }
+}
+
+/// Frequencies [rad/s] at which [`ShipModel::new`] solves the radiation moments: uniform steps
+/// Δω = 0.2√(g/L) from Δω up to the kernel generator's ω_max (`OMEGA_MAX_NONDIM`·√(g/L)), i.e.
+/// twice the generator's recommended step ([`KernelOptions::frequency_grid`]) and just inside its
+/// echo limit Δω < 2π/t_m = 0.209√(g/L). B^(m)(ω) is smooth (irregular frequencies removed), so
+/// the generator's piecewise-linear interpolant errs by about (Δω)²B''/8 ≈ 0.1% near the damping
+/// peak, while the section solves, which dominate the set-up time, are halved. The TD-vs-RAO
+/// tests measure what this costs at the run frequencies.
+pub fn moment_frequency_grid(lpp: f64, g: f64) -> Vec<f64> {
+    let scale = (g / lpp).sqrt();
+    let n = (crate::kernels::OMEGA_MAX_NONDIM / 0.2).round() as usize;
+    (1..=n).map(|i| 0.2 * i as f64 * scale).collect()
+}
+
+/// Relative size below which a negative even damping moment is treated as round-off noise.
+pub const DAMPING_NOISE: f64 = 1e-6;
+
+/// Set to zero the negative values of the even damping moments `B^(0)`, `B^(2)` whose magnitude
+/// is below [`DAMPING_NOISE`] × max|B^(m)|: at high frequency deep sections radiate almost
+/// nothing (b33 ∝ e^{−2KT}) and the close-fit solution there is round-off around zero, which the
+/// kernel generator's passivity check (B^(0), B^(2) ≥ 0) would otherwise reject. Larger negative
+/// values are left alone (and rejected downstream). Returns how many values were zeroed.
+pub fn clean_damping_noise(moments: &mut RadiationMoments) -> usize {
+    let mut count = 0;
+    for m in [0usize, 2] {
+        let max = moments
+            .damping
+            .iter()
+            .map(|b| b[m].abs())
+            .fold(0.0, f64::max);
+        for b in moments.damping.iter_mut() {
+            if b[m] < 0.0 && -b[m] <= DAMPING_NOISE * max {
+                b[m] = 0.0;
+                count += 1;
+            }
+        }
+    }
+    count
+}
+
+/// Drop the high-frequency end of the moments from the first frequency above the damping peak at
+/// which an even damping moment `B^(0)` or `B^(2)` is negative (impossible physically: a passive
+/// section radiates energy). Returns the last frequency kept [rad/s], or `None` if nothing was
+/// dropped.
+///
+/// Why: at high frequency (KT ≫ 1) the deep sections radiate almost nothing and the close-fit
+/// solutions there were seen to go wrong (tanker: B^(0) < 0 from 2.77 rad/s, values up to −40% of
+/// the peak further up; containership from 3.13 rad/s). Beyond the kept range the kernel generator
+/// extends B^(m) by its fitted power-law tail (kernels module), which is what docs/theory.md §6.3 does
+/// above ω_max anyway. At least 16 frequencies are always kept.
+pub fn trim_unreliable_damping(moments: &mut RadiationMoments) -> Option<f64> {
+    let n = moments.omega.len();
+    let peak = (0..n)
+        .max_by(|&a, &b| moments.damping[a][0].total_cmp(&moments.damping[b][0]))
+        .unwrap_or(0);
+    let bad = (peak..n).find(|&i| moments.damping[i][0] < 0.0 || moments.damping[i][2] < 0.0)?;
+    let keep = bad.max(16).min(n);
+    if keep == n {
+        return None;
+    }
+    moments.omega.truncate(keep);
+    moments.added_mass.truncate(keep);
+    moments.damping.truncate(keep);
+    moments.omega.last().copied()
+}
+
+/// A shared one-thread rayon pool for reproducible reductions (None if it cannot be built).
+fn single_thread_pool() -> Option<&'static rayon::ThreadPool> {
+    static POOL: std::sync::OnceLock<Option<rayon::ThreadPool>> = std::sync::OnceLock::new();
+    POOL.get_or_init(|| rayon::ThreadPoolBuilder::new().num_threads(1).build().ok())
+        .as_ref()
+}
