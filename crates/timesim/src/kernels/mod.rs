@@ -1,9 +1,9 @@
-//! Retardation kernels and constant radiation matrices from the zero-speed moments (THEORY §6.2).
+//! Retardation kernels and constant radiation matrices from the zero-speed moments (docs/theory.md §6.2).
 //! OWNER: kernel helper.
 //!
 //! # Model
 //!
-//! The radiation force on the hull in the time domain is (THEORY §6.2, index order (heave, pitch) =
+//! The radiation force on the hull in the time domain is (docs/theory.md §6.2, index order (heave, pitch) =
 //! (3, 5), x3 in m positive up, x5 in rad positive bow down, `e^{+iωt}`)
 //!
 //! ```text
@@ -18,11 +18,11 @@
 //! K^(m)(t) = (2/π) ∫₀^∞ B^(m)(ω) cos ωt dω,     Λ(t) = ∫₀ᵗ K0 = (2/π) ∫₀^∞ B^(0)(ω)/ω · sin ωt dω
 //! ```
 //!
-//! This is an exact image of the Salvesen–Tuck–Faltinsen table without end terms (THEORY §3): every
+//! This is an exact image of the Salvesen–Tuck–Faltinsen table without end terms (docs/theory.md §3): every
 //! kernel comes from a zero-speed damping moment, which vanishes linearly at ω → 0, so no
 //! low-frequency cut-off is needed (the `U²B^(0)/ω²` part of B55 is carried by Λ).
 //!
-//! # Numerical recipe (THEORY §6.3)
+//! # Numerical recipe (docs/theory.md §6.3)
 //!
 //! * **Frequency data.** `B^(m)(ω)` is given on any strictly ascending grid ω₁ < … < ω_N (the
 //!   recommended one is [`KernelOptions::frequency_grid`]). It is extended linearly to `B = 0` at
@@ -48,7 +48,7 @@
 //!   If the moment changes sign inside the fit window (possible for the odd moment B^(1)) the
 //!   exponent of B^(0) is used. The exponent must be positive (a decaying tail): a
 //!   [`KernelError::TailFit`] is returned if it is not. The tail is integrated out to
-//!   `ω_end = min(tail_extent·ω_N, π/dt)` (default `tail_extent` = 20, as THEORY §6.3 suggests) on
+//!   `ω_end = min(tail_extent·ω_N, π/dt)` (default `tail_extent` = 20, as docs/theory.md §6.3 suggests) on
 //!   a geometric grid of `tail_segments` (256) nodes, where the linear interpolant of `ω^{-n}` is
 //!   within `n²·1.4e-5` of it; what lies beyond is neglected and reported
 //!   ([`KernelReport::neglected_tail`]). The cap at the Nyquist frequency π/dt is deliberate: the
@@ -75,12 +75,19 @@
 //!   sampling (aliasing) effects, so a history filled with the rebuilt frequency-domain solution is
 //!   an exact periodic solution of the discrete model.
 
+mod data;
+mod options;
+mod transform;
+
 use hydro_coeffs::strip::RadiationMoments;
 use nalgebra::Matrix2;
 use num_complex::Complex64;
-use rayon::prelude::*;
 use std::f64::consts::PI;
 use thiserror::Error;
+
+use data::{check_passivity, checked_nodes, fit_exponent, reject_spikes};
+pub use options::{KernelOptions, D_OMEGA_NONDIM, MEMORY_LENGTH_NONDIM, OMEGA_MAX_NONDIM};
+use transform::{transforms, Segment};
 
 /// Errors of the kernel generator. Every variant names the offending field and value.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -153,153 +160,6 @@ pub enum KernelError {
     /// `rebuild` needs a positive, finite frequency.
     #[error("rebuild frequency omega = {0} rad/s must be positive and finite")]
     InvalidFrequency(f64),
-}
-
-/// Non-dimensional default memory length `t_m·√(g/L)`; 30 gives 127 s for the 175 m S-175.
-pub const MEMORY_LENGTH_NONDIM: f64 = 30.0;
-/// Non-dimensional default highest frequency `ω_max·√(L/g)`; 15 gives 3.55 rad/s for the S-175.
-pub const OMEGA_MAX_NONDIM: f64 = 15.0;
-/// Non-dimensional default frequency step `Δω·√(L/g)`; 0.1 gives 0.024 rad/s for the S-175.
-pub const D_OMEGA_NONDIM: f64 = 0.1;
-
-/// Settings of the kernel generator.
-///
-/// Frequencies in rad/s (encounter frequency), times in s. [`KernelOptions::for_ship`] scales the
-/// frequency and time settings with `√(L/g)` so that a 3 m model and a 175 m ship are treated alike.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct KernelOptions {
-    /// Kernel sampling step \[s\]; must equal the simulation time step.
-    pub dt: f64,
-    /// Memory length t_m \[s\]: kernels are zero beyond the first sample at or after t_m.
-    pub memory_length: f64,
-    /// Highest frequency of the recommended grid \[rad/s\].
-    pub omega_max: f64,
-    /// Step of the recommended uniform grid \[rad/s\]; also its lowest frequency.
-    pub d_omega: f64,
-    /// Fraction of the data's frequency range (at its top) used for the tail regression (0.2).
-    pub tail_fit_fraction: f64,
-    /// The fitted tail is integrated from ω_N to `min(tail_extent·ω_N, π/dt)` (default 20).
-    pub tail_extent: f64,
-    /// Irregular-frequency spike rejection threshold (default `Some(0.15)`, `None` disables); see
-    /// the module documentation. A data point whose damping moment deviates from a robust local
-    /// line through its neighbours by more than this fraction of the local level is replaced.
-    pub spike_threshold: Option<f64>,
-    /// Number of geometric segments of the tail quadrature (256; ratio 1000^(1/256) = 1.027 per segment).
-    pub tail_segments: usize,
-}
-
-impl Default for KernelOptions {
-    /// Full-scale defaults for a 175 m ship with a 0.05 s time step.
-    fn default() -> Self {
-        Self::for_ship(175.0, 9.81, 0.05)
-    }
-}
-
-impl KernelOptions {
-    /// Options scaled with the ship: `t_m = 30√(L/g)`, `ω_max = 15√(g/L)`, `Δω = 0.1√(g/L)`.
-    ///
-    /// `lpp` \[m\], `g` \[m/s²\], `dt` the simulation time step \[s\]. For the S-175 (L = 175 m) this
-    /// gives t_m = 127 s, ω_max = 3.55 rad/s (KT ≈ 12), Δω = 0.0237 rad/s (THEORY §6.3: t_m ≥
-    /// 100 s at full scale, Δω ≤ 0.02–0.05 rad/s); for a 3 m model t_m = 16.6 s, ω_max = 27 rad/s.
-    /// ω_max is below THEORY's 6–8 rad/s to keep the section solves cheap (their cost grows with
-    /// frequency); the fitted tail carries the rest. For the S-175, doubling ω_max to 7.1 rad/s
-    /// changes the A(ω), B(ω) realised at the run frequencies by < 0.05% of their maxima and
-    /// K^(0) by 0.8% of max|K^(0)|, but K^(1), K^(2) near t = 0 by 6% and 3% (slowly decaying
-    /// moments; see `tests/kernels_s175.rs`). Invalid arguments are reported by
-    /// [`KernelOptions::validate`].
-    pub fn for_ship(lpp: f64, g: f64, dt: f64) -> Self {
-        let time_scale = (lpp / g).sqrt();
-        Self {
-            dt,
-            memory_length: MEMORY_LENGTH_NONDIM * time_scale,
-            omega_max: OMEGA_MAX_NONDIM / time_scale,
-            d_omega: D_OMEGA_NONDIM / time_scale,
-            tail_fit_fraction: 0.2,
-            tail_extent: 20.0,
-            spike_threshold: Some(0.15),
-            tail_segments: 256,
-        }
-    }
-
-    /// Check every field (finite, positive, consistent); the first violation is returned.
-    pub fn validate(&self) -> Result<(), KernelError> {
-        let positive = |field: &'static str, value: f64| {
-            if value.is_finite() && value > 0.0 {
-                Ok(())
-            } else {
-                Err(KernelError::InvalidOption {
-                    field,
-                    value,
-                    reason: "must be positive and finite",
-                })
-            }
-        };
-        positive("dt", self.dt)?;
-        positive("memory_length", self.memory_length)?;
-        positive("omega_max", self.omega_max)?;
-        positive("d_omega", self.d_omega)?;
-        if self.memory_length < self.dt {
-            return Err(KernelError::InvalidOption {
-                field: "memory_length",
-                value: self.memory_length,
-                reason: "must be at least one time step dt",
-            });
-        }
-        if self.d_omega * 4.0 > self.omega_max {
-            return Err(KernelError::InvalidOption {
-                field: "d_omega",
-                value: self.d_omega,
-                reason: "must be at most omega_max / 4 (a grid needs several points)",
-            });
-        }
-        if !(self.tail_fit_fraction > 0.0 && self.tail_fit_fraction < 1.0) {
-            return Err(KernelError::InvalidOption {
-                field: "tail_fit_fraction",
-                value: self.tail_fit_fraction,
-                reason: "must lie strictly between 0 and 1",
-            });
-        }
-        if !(self.tail_extent.is_finite() && self.tail_extent > 1.0) {
-            return Err(KernelError::InvalidOption {
-                field: "tail_extent",
-                value: self.tail_extent,
-                reason: "must be finite and greater than 1",
-            });
-        }
-        if let Some(t) = self.spike_threshold {
-            if !(t.is_finite() && t > 0.0) {
-                return Err(KernelError::InvalidOption {
-                    field: "spike_threshold",
-                    value: t,
-                    reason: "must be positive and finite (or None to disable)",
-                });
-            }
-        }
-        if self.tail_segments < 8 {
-            return Err(KernelError::InvalidOption {
-                field: "tail_segments",
-                value: self.tail_segments as f64,
-                reason: "must be at least 8",
-            });
-        }
-        Ok(())
-    }
-
-    /// Recommended frequencies \[rad/s\] for `StripModel::radiation_moments`: the uniform grid
-    /// `Δω, 2Δω, …, ω_max` (ω = 0 is added by the generator as B = 0). Empty if the options are
-    /// invalid (see [`KernelOptions::validate`]).
-    pub fn frequency_grid(&self) -> Vec<f64> {
-        if self.validate().is_err() {
-            return Vec::new();
-        }
-        let n = (self.omega_max / self.d_omega).round() as usize;
-        (1..=n).map(|k| k as f64 * self.d_omega).collect()
-    }
-
-    /// Number of kernel samples, `⌈t_m/dt⌉ + 1` (t = 0 included).
-    pub fn samples(&self) -> usize {
-        (self.memory_length / self.dt - 1e-9).ceil().max(1.0) as usize + 1
-    }
 }
 
 /// Fitted high-frequency tail `B^(m)(ω) ≈ coefficient · ω^{-exponent}` for ω > `omega_start`.
@@ -384,298 +244,8 @@ pub struct RadiationKernels {
     pub displacement: Vec<Matrix2<f64>>,
 }
 
-/// One segment of the piecewise-linear interpolant: centre, half width, and for each of the four
-/// transformed functions (B0, B1, B2 for cosine; B0/ω for sine) its mean value and slope·half-width.
-#[derive(Clone, Copy)]
-struct Segment {
-    mid: f64,
-    half: f64,
-    mean: [f64; 4],
-    slope_half: [f64; 4],
-}
-
-/// sin(x)/x, accurate near 0.
-fn sinc(x: f64) -> f64 {
-    if x.abs() < 0.1 {
-        let x2 = x * x;
-        1.0 - x2 / 6.0 * (1.0 - x2 / 20.0 * (1.0 - x2 / 42.0 * (1.0 - x2 / 72.0)))
-    } else {
-        x.sin() / x
-    }
-}
-
-/// Spherical Bessel j₁(x) = (sin x − x cos x)/x², accurate near 0.
-fn bessel_j1(x: f64) -> f64 {
-    if x.abs() < 0.1 {
-        let x2 = x * x;
-        x / 3.0 * (1.0 - x2 / 10.0 * (1.0 - x2 / 28.0 * (1.0 - x2 / 54.0)))
-    } else {
-        let (s, c) = x.sin_cos();
-        (s / x - c) / x
-    }
-}
-
-/// Validate moments; returns the nodes (ω = 0 prepended) and node values of B0, B1, B2.
-fn checked_nodes(m: &RadiationMoments) -> Result<(Vec<f64>, [Vec<f64>; 3]), KernelError> {
-    let n = m.omega.len();
-    if n < 4 {
-        return Err(KernelError::BadGrid {
-            index: n,
-            value: m.omega.last().copied().unwrap_or(f64::NAN),
-            reason: "at least 4 frequencies are needed",
-        });
-    }
-    if m.damping.len() != n {
-        return Err(KernelError::LengthMismatch {
-            field: "damping",
-            len: m.damping.len(),
-            expected: n,
-        });
-    }
-    if m.added_mass.len() != n {
-        return Err(KernelError::LengthMismatch {
-            field: "added_mass",
-            len: m.added_mass.len(),
-            expected: n,
-        });
-    }
-    let mut prev = 0.0;
-    for (i, &w) in m.omega.iter().enumerate() {
-        if !w.is_finite() {
-            return Err(KernelError::NonFinite {
-                field: "omega",
-                index: i,
-                value: w,
-            });
-        }
-        if w <= prev {
-            return Err(KernelError::BadGrid {
-                index: i,
-                value: w,
-                reason: if i == 0 {
-                    "frequencies must be positive"
-                } else {
-                    "frequencies must be strictly ascending"
-                },
-            });
-        }
-        prev = w;
-    }
-    const B_FIELDS: [&str; 3] = ["damping[B^(0)]", "damping[B^(1)]", "damping[B^(2)]"];
-    const A_FIELDS: [&str; 3] = [
-        "added_mass[A^(0)]",
-        "added_mass[A^(1)]",
-        "added_mass[A^(2)]",
-    ];
-    for (i, (b, a)) in m.damping.iter().zip(&m.added_mass).enumerate() {
-        for k in 0..3 {
-            if !b[k].is_finite() {
-                return Err(KernelError::NonFinite {
-                    field: B_FIELDS[k],
-                    index: i,
-                    value: b[k],
-                });
-            }
-            if !a[k].is_finite() {
-                return Err(KernelError::NonFinite {
-                    field: A_FIELDS[k],
-                    index: i,
-                    value: a[k],
-                });
-            }
-        }
-    }
-    for (k, &a) in m.added_mass_inf.iter().enumerate() {
-        if !a.is_finite() {
-            return Err(KernelError::NonFinite {
-                field: "added_mass_inf",
-                index: k,
-                value: a,
-            });
-        }
-    }
-    let mut nodes = Vec::with_capacity(n + 1);
-    nodes.push(0.0);
-    nodes.extend_from_slice(&m.omega);
-    let column = |k: usize| {
-        let mut v = Vec::with_capacity(n + 1);
-        v.push(0.0);
-        v.extend(m.damping.iter().map(|b| b[k]));
-        v
-    };
-    Ok((nodes, [column(0), column(1), column(2)]))
-}
-
-/// Passivity of the even moments (nodes include ω = 0 at index 0). A relative tolerance of 1e-6
-/// of the peak admits round-off of the sectional solver at high frequency, where B is many orders
-/// below its peak.
-fn check_passivity(nodes: &[f64], values: &[Vec<f64>; 3]) -> Result<(), KernelError> {
-    for k in [0usize, 2] {
-        let peak = values[k].iter().map(|b| b.abs()).fold(0.0, f64::max);
-        for (i, &b) in values[k].iter().enumerate() {
-            if b < -1e-6 * peak {
-                return Err(KernelError::NegativeDamping {
-                    moment: k,
-                    omega: nodes[i],
-                    value: b,
-                });
-            }
-        }
-    }
-    Ok(())
-}
-
-/// Theil–Sen line through `(x, y)` evaluated at `x0`: median pairwise slope, median intercept.
-fn theil_sen_at(x: &[f64], y: &[f64], x0: f64, scratch: &mut Vec<f64>) -> f64 {
-    let median = |v: &mut Vec<f64>| {
-        v.sort_by(|a, b| a.total_cmp(b));
-        let n = v.len();
-        if n % 2 == 1 {
-            v[n / 2]
-        } else {
-            0.5 * (v[n / 2 - 1] + v[n / 2])
-        }
-    };
-    scratch.clear();
-    for a in 0..x.len() {
-        for b in a + 1..x.len() {
-            scratch.push((y[b] - y[a]) / (x[b] - x[a]));
-        }
-    }
-    let slope = median(scratch);
-    scratch.clear();
-    scratch.extend(x.iter().zip(y).map(|(xi, yi)| yi - slope * (xi - x0)));
-    median(scratch)
-}
-
-/// Irregular-frequency spike rejection (see the module documentation). `values[k][0]` is the
-/// ω = 0 node and is never flagged. Returns the flagged node indices (ascending); their values
-/// are replaced in place.
-fn reject_spikes(nodes: &[f64], values: &mut [Vec<f64>; 3], threshold: f64) -> Vec<usize> {
-    const HALF: usize = 6;
-    let n = nodes.len();
-    let mut flagged = vec![false; n];
-    let mut scratch = Vec::with_capacity(2 * HALF * HALF * 2);
-    let (mut wx, mut wy, mut wa) = (Vec::new(), Vec::new(), Vec::new());
-    // Prediction of node i of moment k from up to 2·HALF unflagged data neighbours.
-    let mut predict = |i: usize, k: usize, flagged: &[bool], values: &[Vec<f64>; 3]| {
-        wx.clear();
-        wy.clear();
-        wa.clear();
-        let (mut lo, mut hi) = (i, i);
-        while wx.len() < 2 * HALF && (lo > 0 || hi + 1 < n) {
-            // Alternate sides so the window stays centred where possible.
-            for side in [0, 1] {
-                let j = if side == 0 {
-                    if lo > 0 {
-                        lo -= 1;
-                        lo
-                    } else {
-                        continue;
-                    }
-                } else if hi + 1 < n {
-                    hi += 1;
-                    hi
-                } else {
-                    continue;
-                };
-                if !flagged[j] && wx.len() < 2 * HALF {
-                    wx.push(nodes[j]);
-                    wy.push(values[k][j]);
-                    wa.push(values[k][j].abs());
-                }
-            }
-            if hi - lo > 6 * HALF {
-                break;
-            }
-        }
-        if wx.len() < 4 {
-            return None;
-        }
-        let p = theil_sen_at(&wx, &wy, nodes[i], &mut scratch);
-        let level = wa.iter().fold(p.abs(), |m, &v| m.max(v));
-        Some((p, level))
-    };
-    let max_passes = n / 4;
-    for _ in 0..max_passes {
-        let mut worst: Option<(usize, f64)> = None;
-        for i in 1..n {
-            if flagged[i] {
-                continue;
-            }
-            // Detection on the even (positive) moments only: the odd B^(1) can be near zero and
-            // change sign, which makes its relative deviation meaningless; an irregular frequency
-            // of any station spikes B^(0) and B^(2) alike.
-            for k in [0usize, 2] {
-                if let Some((p, level)) = predict(i, k, &flagged, values) {
-                    if level <= 0.0 {
-                        continue;
-                    }
-                    let rel = (values[k][i] - p).abs() / level;
-                    if rel > threshold && worst.is_none_or(|(_, w)| rel > w) {
-                        worst = Some((i, rel));
-                    }
-                }
-            }
-        }
-        match worst {
-            Some((i, _)) => flagged[i] = true,
-            None => break,
-        }
-    }
-    // Irregular-frequency spikes are narrow: a run of more than MAX_RUN flagged neighbours is a
-    // feature of the data (or a wide defect that must be reported, not hidden), so unflag it.
-    const MAX_RUN: usize = 6;
-    let mut i = 1;
-    while i < n {
-        if flagged[i] {
-            let start = i;
-            while i < n && flagged[i] {
-                i += 1;
-            }
-            if i - start > MAX_RUN {
-                flagged[start..i].iter_mut().for_each(|f| *f = false);
-            }
-        } else {
-            i += 1;
-        }
-    }
-    let out: Vec<usize> = (1..n).filter(|&i| flagged[i]).collect();
-    for &i in &out {
-        for k in 0..3 {
-            if let Some((p, _)) = predict(i, k, &flagged, values) {
-                values[k][i] = p;
-            }
-        }
-    }
-    out
-}
-
-/// Log–log regression of |B| on ω over the fit window; `None` if the window changes sign or has zeros.
-fn fit_exponent(omega: &[f64], values: &[f64]) -> Option<f64> {
-    let sign = values[0].signum();
-    if values.iter().any(|v| *v == 0.0 || v.signum() != sign) {
-        return None;
-    }
-    let npts = omega.len() as f64;
-    let (mut sx, mut sy, mut sxx, mut sxy) = (0.0, 0.0, 0.0, 0.0);
-    for (w, v) in omega.iter().zip(values) {
-        let x = w.ln();
-        let y = v.abs().ln();
-        sx += x;
-        sy += y;
-        sxx += x * x;
-        sxy += x * y;
-    }
-    let denom = npts * sxx - sx * sx;
-    if denom <= 0.0 {
-        return None;
-    }
-    Some(-(npts * sxy - sx * sy) / denom)
-}
-
 impl RadiationKernels {
-    /// Build the kernels and constant matrices of THEORY §6.2 from zero-speed moments.
+    /// Build the kernels and constant matrices of docs/theory.md §6.2 from zero-speed moments.
     ///
     /// `m`: moments on a strictly ascending positive grid (at least 4 points, spacing below
     /// `2π/t_m` so that the interpolant's kinks put no echo inside the memory). `speed`: U \[m/s\].
@@ -966,7 +536,7 @@ impl RadiationKernels {
     }
 
     /// A(ω), B(ω) \[2×2, (3,5) order\] realised by the truncated, discretised kernels and the
-    /// constant matrices (THEORY §6.1–6.2 with the trapezoid sums of [`RadiationKernels::impedance`]):
+    /// constant matrices (docs/theory.md §6.1–6.2 with the trapezoid sums of [`RadiationKernels::impedance`]):
     /// `B = Re Z`, `A = Im Z / ω`. Use it for the no-transient initialisation. For ω ≤ 0 or
     /// non-finite ω the result is undefined and both matrices are NaN; use
     /// [`RadiationKernels::try_rebuild`] to get the error instead.
@@ -1011,116 +581,5 @@ impl RadiationKernels {
             d[(1, 0)],
             d[(1, 1)],
         ])
-    }
-}
-
-/// `[K0, K1, K2, Λ](t_j)`, t_j = j·dt: exact transforms of the piecewise-linear interpolants,
-/// times 2/π. Segments are processed in parallel chunks; along t the phases `e^{iω̄t_j}` and
-/// `e^{iht_j}` advance by complex rotation, recomputed exactly every 64 samples (drift ≤ 64 ulp).
-fn transforms(segments: &[Segment], dt: f64, samples: usize) -> Vec<[f64; 4]> {
-    const RESYNC: usize = 64;
-    let zero = || vec![[0.0f64; 4]; samples];
-    let mut out = segments
-        .par_chunks(32)
-        .fold(zero, |mut acc, chunk| {
-            for s in chunk {
-                let w = 2.0 * s.half;
-                let (rot_ms, rot_mc) = (s.mid * dt).sin_cos();
-                let (rot_hs, rot_hc) = (s.half * dt).sin_cos();
-                let (mut sin_m, mut cos_m, mut sin_h, mut cos_h) = (0.0, 1.0, 0.0, 1.0);
-                for (j, a) in acc.iter_mut().enumerate() {
-                    let t = j as f64 * dt;
-                    if j % RESYNC == 0 && j > 0 {
-                        (sin_m, cos_m) = (s.mid * t).sin_cos();
-                        (sin_h, cos_h) = (s.half * t).sin_cos();
-                    }
-                    let x = s.half * t;
-                    let (sc, j1) = if x.abs() < 0.1 {
-                        (sinc(x), bessel_j1(x))
-                    } else {
-                        let sc = sin_h / x;
-                        (sc, (sc - cos_h) / x)
-                    };
-                    let (cs, sj) = (w * cos_m * sc, w * sin_m * j1);
-                    a[0] += s.mean[0] * cs - s.slope_half[0] * sj;
-                    a[1] += s.mean[1] * cs - s.slope_half[1] * sj;
-                    a[2] += s.mean[2] * cs - s.slope_half[2] * sj;
-                    a[3] += w * (s.mean[3] * sin_m * sc + s.slope_half[3] * cos_m * j1);
-                    (sin_m, cos_m) = (
-                        sin_m * rot_mc + cos_m * rot_ms,
-                        cos_m * rot_mc - sin_m * rot_ms,
-                    );
-                    (sin_h, cos_h) = (
-                        sin_h * rot_hc + cos_h * rot_hs,
-                        cos_h * rot_hc - sin_h * rot_hs,
-                    );
-                }
-            }
-            acc
-        })
-        .reduce(zero, |mut a, b| {
-            for (x, y) in a.iter_mut().zip(&b) {
-                for k in 0..4 {
-                    x[k] += y[k];
-                }
-            }
-            a
-        });
-    for a in out.iter_mut() {
-        *a = a.map(|v| v * (2.0 / PI));
-    }
-    out
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn series_and_closed_forms_agree_at_the_switch() {
-        // Both branches at x = 0.1 ± ε must agree to round-off of the closed form (~1e-15/x²).
-        for x in [0.0999999, 0.1, 0.1000001] {
-            let (s, c) = f64::sin_cos(x);
-            let sc = s / x;
-            let j1 = (s / x - c) / x;
-            assert!((sinc(x) - sc).abs() < 1e-14, "sinc {x}");
-            assert!((bessel_j1(x) - j1).abs() < 1e-13, "j1 {x}");
-        }
-    }
-
-    #[test]
-    fn segment_transform_matches_fine_quadrature() {
-        // One linear segment f = 2 + 3(ω − 1) on [0.5, 1.5]: exact Filon formula against composite
-        // Simpson with 20,000 panels (error ~1e-13 for these t) — an independent check.
-        let seg = Segment {
-            mid: 1.0,
-            half: 0.5,
-            mean: [2.0, 0.0, 0.0, 2.0],
-            slope_half: [1.5, 0.0, 0.0, 1.5],
-        };
-        let dt = 0.37;
-        let out = transforms(&[seg], dt, 200);
-        for (j, o) in out.iter().enumerate() {
-            let t = j as f64 * dt;
-            let n = 20_000;
-            let h = 1.0 / n as f64;
-            let (mut c, mut s) = (0.0, 0.0);
-            for i in 0..=n {
-                let w = 0.5 + i as f64 * h;
-                let f = 2.0 + 3.0 * (w - 1.0);
-                let wt = if i == 0 || i == n {
-                    1.0
-                } else if i % 2 == 1 {
-                    4.0
-                } else {
-                    2.0
-                };
-                c += wt * f * (w * t).cos();
-                s += wt * f * (w * t).sin();
-            }
-            let (c, s) = (c * h / 3.0 * 2.0 / PI, s * h / 3.0 * 2.0 / PI);
-            assert!((o[0] - c).abs() < 1e-10, "cos t = {t}: {} vs {c}", o[0]);
-            assert!((o[3] - s).abs() < 1e-10, "sin t = {t}: {} vs {s}", o[3]);
-        }
     }
 }
