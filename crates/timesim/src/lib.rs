@@ -8,7 +8,9 @@
 //! memory convolution ([`integrate`]) → observers that stream each step ([`observe`]) and
 //! steady-state statistics ([`stats`]) → parallel sweeps and pseudo-transfer functions ([`sweep`]).
 //! The user-facing pieces: the ship model ([`ship::ShipModel`]: a hull prepared once), a run's
-//! configuration ([`simulation::Simulation`]) and its errors ([`error::SimError`]).
+//! configuration ([`simulation::Simulation`]) and its errors ([`error::SimError`]). Optional
+//! state-space radiation replaces the memory convolution ([`state_space`]); sea-state statistics
+//! and their spectral predictions are in [`sea_stats`].
 //!
 //! Conventions are those of `hydro-coeffs`: SI units, `e^{+iωt}`, z up, x forward, pitch positive
 //! bow down, reference origin above the LCG, head waves `ζ = ζa cos(kx + ω_e t)`.
@@ -19,8 +21,10 @@ pub mod integrate;
 pub mod kernels;
 pub mod model;
 pub mod observe;
+pub mod sea_stats;
 pub mod ship;
 pub mod simulation;
+pub mod state_space;
 pub mod stats;
 pub mod sweep;
 pub mod wave;
