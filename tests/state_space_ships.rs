@@ -8,11 +8,11 @@ use std::path::Path;
 use num_complex::Complex64;
 use shipsim::hydro_coeffs::hull::Hull;
 use shipsim::hydro_coeffs::strip::StripOptions;
-use shipsim::timesim::ShipModel;
 use shipsim::timesim::kernels::OMEGA_MAX_NONDIM;
 use shipsim::timesim::model::MemoryKernels;
 use shipsim::timesim::nalgebra::Vector2;
 use shipsim::timesim::state_space::{FitOptions, StateSpaceRadiation};
+use shipsim::timesim::ShipModel;
 
 fn ship(name: &str) -> ShipModel {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("hulls/{name}.toml"));
