@@ -12,11 +12,14 @@ use crate::output::Format;
 #[derive(Debug, Parser)]
 #[command(
     name = "shipsim",
-    version,
+    version = crate::VERSION,
     about = "shipsim — time-domain seakeeping: heave and pitch of a ship in head waves",
     long_about = None
 )]
 pub struct Cli {
+    /// No progress bars or warnings on standard error (errors are still reported).
+    #[arg(long, short = 'q', global = true)]
+    pub quiet: bool,
     /// The command to run.
     #[command(subcommand)]
     pub command: Command,
@@ -71,6 +74,8 @@ pub struct SectionArgs {
 /// `shipsim hull …`.
 #[derive(Debug, Subcommand)]
 pub enum HullCommand {
+    /// List the hulls built into the program (usable as `--hull NAME` in any directory).
+    List,
     /// Hydrostatics at the design draft, even keel (SI; lcb, lcf from midship, + forward).
     Info(HullInfoArgs),
     /// Draw the body plan (fore body right, aft body left, design waterline) as PNG or SVG.
@@ -82,7 +87,7 @@ pub enum HullCommand {
 /// `shipsim hull info`.
 #[derive(Debug, Args)]
 pub struct HullInfoArgs {
-    /// Hull TOML file.
+    /// Hull TOML file, or the name of a built-in hull (`shipsim hull list`).
     #[arg(long, value_name = "FILE")]
     pub hull: PathBuf,
     /// Print one JSON object instead of a table.
@@ -93,7 +98,7 @@ pub struct HullInfoArgs {
 /// `shipsim hull plot`.
 #[derive(Debug, Args)]
 pub struct HullPlotArgs {
-    /// Hull TOML file.
+    /// Hull TOML file, or the name of a built-in hull (`shipsim hull list`).
     #[arg(long, value_name = "FILE")]
     pub hull: PathBuf,
     /// Output image; the extension (.png or .svg) selects the format.
@@ -115,7 +120,8 @@ pub struct HullDesignArgs {
 /// Hull and speed selection shared by the hull-based commands.
 #[derive(Debug, Args)]
 pub struct ShipArgs {
-    /// Hull TOML file.
+    /// Hull TOML file, or the name of a built-in hull (`tanker`, `tanker.toml`, …; a file on
+    /// disk of that name wins; see `shipsim hull list`).
     #[arg(long, value_name = "FILE")]
     pub hull: PathBuf,
     /// Forward speed [knots]; defaults to the hull file's speed. 0 is allowed.

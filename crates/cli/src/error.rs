@@ -11,6 +11,8 @@ pub enum ErrorKind {
     Input,
     /// Valid input, but the computation or I/O failed: exit code 1.
     Runtime,
+    /// Stopped by the signal with this number: exit code 128 + signal (the shell convention).
+    Signal(i32),
 }
 
 impl ErrorKind {
@@ -19,6 +21,7 @@ impl ErrorKind {
         match self {
             ErrorKind::Input => 2,
             ErrorKind::Runtime => 1,
+            ErrorKind::Signal(s) => (128 + s.clamp(1, 127)) as u8,
         }
     }
 }
@@ -30,6 +33,9 @@ pub struct CliError {
     pub kind: ErrorKind,
     /// The message chain (outermost context first).
     pub error: anyhow::Error,
+    /// Results computed before the failure, printed on standard output before the error is
+    /// reported (so a late failure never loses what was promised on stdout).
+    pub output: Option<String>,
 }
 
 impl CliError {
@@ -38,6 +44,7 @@ impl CliError {
         CliError {
             kind: ErrorKind::Input,
             error: anyhow::anyhow!("{message}"),
+            output: None,
         }
     }
 
@@ -46,7 +53,23 @@ impl CliError {
         CliError {
             kind: ErrorKind::Runtime,
             error: anyhow::anyhow!("{message}"),
+            output: None,
         }
+    }
+
+    /// A run stopped by signal `signal` (exit code 128 + signal).
+    pub fn signal(signal: i32, message: impl Display) -> Self {
+        CliError {
+            kind: ErrorKind::Signal(signal),
+            error: anyhow::anyhow!("{message}"),
+            output: None,
+        }
+    }
+
+    /// The same error, carrying `text` for standard output (results computed before it).
+    pub fn with_output(mut self, text: String) -> Self {
+        self.output = Some(text);
+        self
     }
 }
 
@@ -69,6 +92,7 @@ where
         self.map_err(|e| CliError {
             kind: ErrorKind::Input,
             error: anyhow::Error::new(e).context(context()),
+            output: None,
         })
     }
 
@@ -76,6 +100,53 @@ where
         self.map_err(|e| CliError {
             kind: ErrorKind::Runtime,
             error: anyhow::Error::new(e).context(context()),
+            output: None,
         })
+    }
+}
+
+/// Rewrites every decimal number with more than 17 digits in `text` (what `{}` prints for, e.g.,
+/// 1e308) in compact scientific form, so messages stay short and readable.
+pub fn compact_numbers(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = String::with_capacity(text.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let starts_number = bytes[i].is_ascii_digit()
+            && (i == 0 || !(bytes[i - 1].is_ascii_alphanumeric() || bytes[i - 1] == b'_'));
+        if !starts_number {
+            let c = text[i..].chars().next().unwrap_or(' ');
+            out.push(c);
+            i += c.len_utf8();
+            continue;
+        }
+        let mut j = i;
+        while j < bytes.len() && (bytes[j].is_ascii_digit() || bytes[j] == b'.') {
+            j += 1;
+        }
+        let token = &text[i..j];
+        let digits = token.bytes().filter(u8::is_ascii_digit).count();
+        match token.parse::<f64>() {
+            Ok(v) if digits > 17 => out.push_str(&format!("{v:e}")),
+            _ => out.push_str(token),
+        }
+        i = j;
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn long_numbers_become_scientific() {
+        let big = format!("value {} and -{} ok 12.5", 1e308, 2.5e40);
+        assert_eq!(compact_numbers(&big), "value 1e308 and -2.5e40 ok 12.5");
+        assert_eq!(
+            compact_numbers("x1234567890123456789y"),
+            "x1234567890123456789y"
+        );
+        assert_eq!(compact_numbers("t = 0.000000000000000000001"), "t = 1e-21");
     }
 }

@@ -8,15 +8,30 @@ pub mod cli;
 pub mod commands;
 pub mod config;
 pub mod error;
+pub mod files;
+pub mod input;
+pub mod limits;
 pub mod mcap_out;
 pub mod output;
 pub mod plot;
+pub mod signals;
+pub mod ui;
 
 use crate::cli::{Cli, Command};
 use crate::error::CliResult;
 
+/// Program version with the git revision it was built from (`0.1.0 (git 1a2b3c4d5e6f)`, or
+/// `(git revision unknown)` when built outside a git checkout).
+pub const VERSION: &str = concat!(
+    env!("CARGO_PKG_VERSION"),
+    " (",
+    env!("SHIPSIM_GIT_REVISION"),
+    ")"
+);
+
 /// Runs one parsed command line; returns the text for standard output.
 pub fn run(cli: Cli) -> CliResult<String> {
+    ui::set_quiet(cli.quiet);
     match cli.command {
         Command::Merge(args) => commands::merge::run(&args.files),
         Command::Section(a) => commands::section::run(&a),

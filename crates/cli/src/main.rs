@@ -1,5 +1,6 @@
 //! The `shipsim` binary: parses the command line, runs it (see the `shipsim_cli` library), prints
-//! the output, and maps failures to exit codes (2 bad input, 1 runtime failure).
+//! the output, and maps failures to exit codes (2 bad input, 1 runtime failure, 128 + N stopped
+//! by signal N).
 
 use std::io::Write as _;
 use std::process::ExitCode;
@@ -11,7 +12,14 @@ fn main() -> ExitCode {
     match shipsim_cli::run(cli) {
         Ok(text) => write_stdout(&text),
         Err(e) => {
-            eprintln!("error: {}", message_chain(&e.error));
+            if let Some(text) = &e.output {
+                // Results computed before the failure: printed, then the failure is reported.
+                let _ = write_stdout(text);
+            }
+            eprintln!(
+                "error: {}",
+                shipsim_cli::error::compact_numbers(&message_chain(&e.error))
+            );
             ExitCode::from(e.kind.exit_code())
         }
     }

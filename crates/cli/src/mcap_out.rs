@@ -120,6 +120,17 @@ impl RunMetadata {
     }
 }
 
+/// How a recording ended, written as the metadata record `shipsim_status`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct RunStatus {
+    /// `complete` or `interrupted`.
+    pub status: &'static str,
+    /// The signal that interrupted the run (`SIGINT`, `SIGTERM`, `SIGHUP`), if any.
+    pub signal: Option<&'static str>,
+    /// Steps the run was going to take.
+    pub steps_planned: usize,
+}
+
 /// One step of the run as recorded (SI; pitch positive bow down).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
@@ -205,13 +216,16 @@ impl McapRecorder {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
         };
-        let name = path
+        // The temporary name must fit the 255-byte file-name limit whatever the final name's
+        // length: at most 64 characters of the final name go into it.
+        let name: String = path
             .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
+            .map(|n| n.to_string_lossy().chars().take(64).collect())
             .unwrap_or_else(|| "out.mcap".to_string());
         let temp = tempfile::Builder::new()
             .prefix(&format!(".{name}."))
             .suffix(".partial")
+            .permissions(crate::files::new_file_permissions())
             .tempfile_in(&dir)
             .map_err(io)?;
         let (file, temp_path) = temp.into_parts();
@@ -371,9 +385,33 @@ impl McapRecorder {
         Ok(())
     }
 
-    /// Writes the summary section, syncs, and renames the temporary file to the final name.
-    pub fn finish(mut self) -> Result<PathBuf, McapOutError> {
+    /// Writes the status metadata record `shipsim_status` (`status` = `complete` or
+    /// `interrupted`, samples, simulated time, signal), the summary section, syncs, and renames
+    /// the temporary file to the final name.
+    pub fn finish(mut self, status: &RunStatus) -> Result<PathBuf, McapOutError> {
         let path = self.path.clone();
+        if let Some(writer) = self.writer.as_mut() {
+            let mut m = BTreeMap::new();
+            m.insert("status".to_string(), status.status.to_string());
+            m.insert("samples".to_string(), self.messages_per_channel.to_string());
+            m.insert("simulated_time_s".to_string(), self.last_time.to_string());
+            m.insert(
+                "steps_planned".to_string(),
+                status.steps_planned.to_string(),
+            );
+            if let Some(sig) = status.signal {
+                m.insert("signal".to_string(), sig.to_string());
+            }
+            writer
+                .write_metadata(&Metadata {
+                    name: "shipsim_status".to_string(),
+                    metadata: m,
+                })
+                .map_err(|source| McapOutError::Mcap {
+                    path: path.clone(),
+                    source,
+                })?;
+        }
         let mcap_err = |source| McapOutError::Mcap {
             path: path.clone(),
             source,
@@ -418,38 +456,67 @@ pub struct McapObserver {
     path: PathBuf,
     hull_name: String,
     hull_file: String,
+    hull_attachment: String,
     hull_bytes: Vec<u8>,
     lambda_over_l: f64,
     g: f64,
+    steps_planned: usize,
     recorder: Option<McapRecorder>,
+    interrupted: Option<InterruptedFile>,
+}
+
+/// What an interrupted run left: the completed file and how far it got.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InterruptedFile {
+    /// The signal number.
+    pub signal: i32,
+    /// The final MCAP path, or the error that prevented completing it (then nothing is left).
+    pub result: Result<PathBuf, String>,
+    /// Samples in the file.
+    pub samples: u64,
+    /// Steps the run was going to take.
+    pub steps_planned: usize,
 }
 
 impl McapObserver {
-    /// An observer that will write `path`, describing the hull (`hull_name`, its file path and
-    /// bytes for the attachment), the wave's λ/L and gravity `g` [m/s²] (for ω0 from k).
+    /// An observer that will write `path`, describing the hull (`hull_name`, and its source:
+    /// label for the metadata, text for the attachment), the wave's λ/L and gravity `g` [m/s²]
+    /// (for ω0 from k).
     pub fn new(
         path: &Path,
         hull_name: &str,
-        hull_file: &Path,
-        hull_bytes: Vec<u8>,
+        hull: &crate::input::HullSource,
         lambda_over_l: f64,
         g: f64,
     ) -> Self {
         McapObserver {
             path: path.to_path_buf(),
             hull_name: hull_name.to_string(),
-            hull_file: hull_file.display().to_string(),
-            hull_bytes,
+            hull_file: hull.label(),
+            hull_attachment: hull.file_name(),
+            hull_bytes: hull.text.as_bytes().to_vec(),
             lambda_over_l,
             g,
+            steps_planned: 0,
             recorder: None,
+            interrupted: None,
         }
+    }
+
+    /// After a failed run: what a signal left, if the run was interrupted by one.
+    pub fn interrupted(&self) -> Option<&InterruptedFile> {
+        self.interrupted.as_ref()
     }
 
     /// Completes the file (summary section, sync, rename); returns its path.
     pub fn finish(mut self) -> Result<PathBuf, McapOutError> {
+        let status = RunStatus {
+            status: "complete",
+            signal: None,
+            steps_planned: self.steps_planned,
+        };
         match self.recorder.take() {
-            Some(r) => r.finish(),
+            Some(r) => r.finish(&status),
             None => Err(McapOutError::Io {
                 path: self.path.clone(),
                 source: std::io::Error::other("the run never started"),
@@ -467,6 +534,16 @@ impl McapObserver {
 
 impl timesim::Observer for McapObserver {
     fn begin(&mut self, info: &timesim::RunInfo) -> Result<(), timesim::ObserverError> {
+        self.steps_planned = info.steps;
+        if let Some(signal) = crate::signals::received() {
+            self.interrupted = Some(InterruptedFile {
+                signal,
+                result: Err("interrupted before the first step; no file written".to_string()),
+                samples: 0,
+                steps_planned: info.steps,
+            });
+            return Err(interrupt_error(signal));
+        }
         let k = info.wavenumber;
         let metadata = RunMetadata {
             hull_name: self.hull_name.clone(),
@@ -485,12 +562,13 @@ impl timesim::Observer for McapObserver {
             dt: info.dt,
             duration: info.duration,
         };
-        let name = Path::new(&self.hull_file)
-            .file_name()
-            .map(|n| n.to_string_lossy().into_owned())
-            .unwrap_or_else(|| "hull.toml".to_string());
-        let recorder = McapRecorder::create(&self.path, &metadata, &name, &self.hull_bytes)
-            .map_err(|e| self.observer_error(e))?;
+        let recorder = McapRecorder::create(
+            &self.path,
+            &metadata,
+            &self.hull_attachment,
+            &self.hull_bytes,
+        )
+        .map_err(|e| self.observer_error(e))?;
         self.recorder = Some(recorder);
         Ok(())
     }
@@ -499,6 +577,9 @@ impl timesim::Observer for McapObserver {
         &mut self,
         s: &timesim::StepSample,
     ) -> Result<std::ops::ControlFlow<()>, timesim::ObserverError> {
+        if let Some(signal) = crate::signals::received() {
+            return Err(self.complete_interrupted(signal));
+        }
         let sample = Sample {
             time: s.time,
             heave: s.heave,
@@ -517,6 +598,39 @@ impl timesim::Observer for McapObserver {
         };
         result.map_err(|e| self.observer_error(e))?;
         Ok(std::ops::ControlFlow::Continue(()))
+    }
+}
+
+impl McapObserver {
+    /// Completes the file with the samples so far, marked interrupted; returns the error that
+    /// stops the run.
+    fn complete_interrupted(&mut self, signal: i32) -> timesim::ObserverError {
+        let status = RunStatus {
+            status: "interrupted",
+            signal: Some(crate::signals::name(signal)),
+            steps_planned: self.steps_planned,
+        };
+        let (samples, result) = match self.recorder.take() {
+            Some(r) => {
+                let n = r.samples();
+                (n, r.finish(&status).map_err(|e| e.to_string()))
+            }
+            None => (0, Err("no file was started".to_string())),
+        };
+        self.interrupted = Some(InterruptedFile {
+            signal,
+            result,
+            samples,
+            steps_planned: self.steps_planned,
+        });
+        interrupt_error(signal)
+    }
+}
+
+fn interrupt_error(signal: i32) -> timesim::ObserverError {
+    timesim::ObserverError::Other {
+        observer: "MCAP".to_string(),
+        message: format!("interrupted by {}", crate::signals::name(signal)),
     }
 }
 
@@ -564,7 +678,12 @@ mod tests {
         for i in 0..steps {
             rec.record(&fake(i)).unwrap();
         }
-        rec.finish().unwrap();
+        rec.finish(&RunStatus {
+            status: "complete",
+            signal: None,
+            steps_planned: steps,
+        })
+        .unwrap();
         let entries: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
         assert_eq!(entries.len(), 1, "only the final file remains");
         let bytes = std::fs::read(&path).unwrap();
@@ -575,7 +694,7 @@ mod tests {
         let stats = summary.stats.expect("statistics");
         assert_eq!(stats.message_count, 4 * steps as u64);
         assert_eq!(stats.attachment_count, 1);
-        assert_eq!(stats.metadata_count, 1);
+        assert_eq!(stats.metadata_count, 2, "run description and status");
         let mut last = [0u64; 4];
         let mut count = [0usize; 4];
         for m in mcap::MessageStream::new(&bytes).unwrap() {

@@ -75,12 +75,18 @@ fn text_summary() {
     }
 }
 
-/// The README's main job, exactly as a fresh clone runs it (paths relative to the workspace root).
+/// The README's main job: first exactly as the design card gives it, from an empty directory
+/// (`--hull tanker.toml` is then the built-in hull), then as a fresh clone runs it (paths
+/// relative to the workspace root).
 #[test]
 fn readme_main_job_tanker() {
-    let text = shipsim(&["simulate", "--hull", "hulls/tanker.toml", "--lambda", "2.4"])
-        .ok()
-        .stdout;
+    let empty = tempfile::tempdir().unwrap();
+    let text = shipsim_in(
+        empty.path(),
+        &["simulate", "--hull", "tanker.toml", "--lambda", "2.4"],
+    )
+    .ok()
+    .stdout;
     assert!(
         text.contains("Tanker") && text.contains("heave [m]"),
         "{text}"
@@ -154,7 +160,7 @@ fn mcap_output_is_complete_and_readable() {
         let _: serde_json::Value = serde_json::from_slice(&s.data).unwrap();
         assert_eq!(c.message_encoding, "json");
     }
-    assert_eq!(summary.stats.as_ref().unwrap().metadata_count, 1);
+    assert_eq!(summary.stats.as_ref().unwrap().metadata_count, 2);
     assert_eq!(summary.stats.as_ref().unwrap().attachment_count, 1);
     let mut count = std::collections::BTreeMap::<String, usize>::new();
     let mut last = std::collections::BTreeMap::<String, u64>::new();
@@ -252,7 +258,8 @@ fn failed_run_leaves_no_file_and_bad_inputs_exit_2() {
         o,
     ])
     .fails_with(2, &["bad_station.toml"]);
-    // Too short for the steady-state analysis (10 encounter periods needed): a runtime failure.
+    // Too short for the steady-state analysis (10 encounter periods needed): refused as bad input
+    // before the run, naming the option and the limit.
     shipsim(&[
         "simulate",
         "--hull",
@@ -264,7 +271,7 @@ fn failed_run_leaves_no_file_and_bad_inputs_exit_2() {
         "--out",
         o,
     ])
-    .fails_with(1, &[]);
+    .fails_with(2, &["--duration", "5 s", "10 encounter periods"]);
     assert_eq!(
         std::fs::read_dir(dir.path()).unwrap().count(),
         0,

@@ -5,27 +5,60 @@ use hydro_coeffs::hull::{Hull, HullError};
 
 use crate::cli::{HullCommand, HullDesignArgs, HullInfoArgs, HullPlotArgs};
 use crate::error::{Classify, CliError, CliResult};
+use crate::input::{self, HullSource};
 use crate::output::json_text;
 use crate::plot::{self, BodyPlan, ImageFormat};
 
-/// Loads a hull file; every failure is bad input (exit code 2) naming file, station and field.
-/// A TOML syntax or type error also quotes the offending line, so the field is named.
-pub fn load_hull(path: &std::path::Path) -> CliResult<Hull> {
-    let err = match Hull::from_toml_file(path) {
-        Ok(hull) => return Ok(hull),
+/// Longest accepted hull `name` [characters].
+pub const MAX_NAME_CHARS: usize = 200;
+
+/// Loads the hull given to `--{option}` (a file, or a built-in hull: [`crate::input`]); every
+/// failure is bad input (exit code 2) naming file, station and field. A TOML syntax or type error
+/// also quotes the offending line (cut to a safe length), so the field is named.
+pub fn load_hull(option: &str, path: &std::path::Path) -> CliResult<(Hull, HullSource)> {
+    let source = input::hull_source(option, path)?;
+    let label = source.label();
+    let err = match Hull::from_toml_str(&source.text, &label) {
+        Ok(hull) => {
+            check_name(&hull.name, &label)?;
+            return Ok((hull, source));
+        }
         Err(e) => e,
     };
     let quoted = match &err {
-        HullError::Toml { line, .. } if *line > 0 => {
-            std::fs::read_to_string(path).ok().and_then(|t| {
-                t.lines()
-                    .nth(line - 1)
-                    .map(|l| format!(" (line {line}: `{}`)", l.trim()))
-            })
-        }
+        HullError::Toml { line, .. } if *line > 0 => source
+            .text
+            .lines()
+            .nth(line - 1)
+            .map(|l| format!(" (line {line}: `{}`)", input::echo(l.trim()))),
         _ => None,
     };
-    Err(err).input_err(|| format!("hull file{}", quoted.unwrap_or_default()))
+    // The TOML parser's own message may quote the line too: cut it to a safe length.
+    let message = input::echo_message(&err.to_string());
+    Err(CliError::input(format!(
+        "hull file{}: {message}",
+        quoted.unwrap_or_default()
+    )))
+}
+
+/// A hull name is printed on terminals and in files: no control characters, bounded length.
+fn check_name(name: &str, label: &str) -> CliResult<()> {
+    if let Some((i, c)) = name.chars().enumerate().find(|(_, c)| c.is_control()) {
+        return Err(CliError::input(format!(
+            "{label}: field `name` = \"{}\": character {} is the control character U+{:04X}; \
+             names must be printable text",
+            input::echo(name),
+            i + 1,
+            c as u32
+        )));
+    }
+    let n = name.chars().count();
+    if n > MAX_NAME_CHARS {
+        return Err(CliError::input(format!(
+            "{label}: field `name` has {n} characters; the limit is {MAX_NAME_CHARS}"
+        )));
+    }
+    Ok(())
 }
 
 /// Units of the hydrostatic particulars printed by `hull info`.
@@ -47,14 +80,34 @@ fn unit(key: &str) -> &'static str {
 /// Runs a `shipsim hull` subcommand; returns the text for standard output.
 pub fn run(command: &HullCommand) -> CliResult<String> {
     match command {
+        HullCommand::List => list(),
         HullCommand::Info(a) => info(a),
         HullCommand::Plot(a) => plot_body(a),
         HullCommand::Design(a) => design(a),
     }
 }
 
+/// `shipsim hull list`: the built-in hulls with their particulars.
+fn list() -> CliResult<String> {
+    let mut out = String::from(
+        "built-in hulls (use as `--hull NAME` or `--hull NAME.toml`; a file of that name on disk wins):\n",
+    );
+    for (name, file, text) in input::SHIPPED {
+        let hull =
+            Hull::from_toml_str(text, file).runtime_err(|| format!("built-in hull `{name}`"))?;
+        out.push_str(&format!(
+            "  {name:<14} Lpp {:>7} m  T {:>6} m  {:>5.2} kn  {}\n",
+            hull.lpp,
+            hull.draft,
+            hull.speed_knots(),
+            hull.name
+        ));
+    }
+    Ok(out)
+}
+
 fn info(args: &HullInfoArgs) -> CliResult<String> {
-    let hull = load_hull(&args.hull)?;
+    let (hull, source) = load_hull("hull", &args.hull)?;
     let hydro = hull.hydrostatics();
     let value = serde_json::to_value(&hydro)
         .map_err(|e| CliError::runtime(format!("hydrostatics to JSON: {e}")))?;
@@ -69,7 +122,7 @@ fn info(args: &HullInfoArgs) -> CliResult<String> {
     {
         return Err(CliError::runtime(format!(
             "{}: hydrostatic particular `{k}` is not a finite number",
-            args.hull.display()
+            source.label()
         )));
     }
     if args.json {
@@ -88,15 +141,25 @@ fn info(args: &HullInfoArgs) -> CliResult<String> {
 }
 
 fn plot_body(args: &HullPlotArgs) -> CliResult<String> {
+    crate::files::check_output("out", &args.out, &[&args.hull])?;
     ImageFormat::from_path("out", &args.out)?;
-    let hull = load_hull(&args.hull)?;
+    let (hull, _) = load_hull("hull", &args.hull)?;
     plot::save(&BodyPlan { hull: &hull }, "out", &args.out)?;
     Ok(String::new())
 }
 
 fn design(args: &HullDesignArgs) -> CliResult<String> {
-    let params =
-        FormParameters::from_toml_file(&args.params).input_err(|| "form parameters".to_string())?;
+    let params = {
+        let text = input::read_text("params", &args.params)?;
+        let label = input::echo(&args.params.display().to_string());
+        FormParameters::from_toml_str(&text, &label).map_err(|e| {
+            CliError::input(format!(
+                "form parameters: {}",
+                input::echo_message(&e.to_string())
+            ))
+        })?
+    };
+    crate::files::check_output("out", &args.out, &[&args.params])?;
     let hull = hydro_coeffs::hull::design::design(&params)
         .input_err(|| format!("{}: hull design", args.params.display()))?;
     std::fs::write(&args.out, hull.to_toml_string())

@@ -18,11 +18,29 @@ pub fn default_kernel_dt(lpp: f64) -> f64 {
 
 /// Runs `shipsim kernels`; returns the table text (CSV) or the JSON object.
 pub fn run(args: &KernelsArgs) -> CliResult<String> {
-    let ship = TimeDomainShip::load(&args.ship)?;
+    let (hull, source, speed) = TimeDomainShip::load_hull(&args.ship)?;
     let dt = match args.dt {
-        Some(dt) => crate::config::positive("dt", dt)?,
-        None => default_kernel_dt(ship.model.hull().lpp),
+        Some(dt) => {
+            let dt = crate::config::positive("dt", dt)?;
+            let time_scale = (hull.lpp / hull.g).sqrt();
+            let memory = timesim::kernels::MEMORY_LENGTH_NONDIM * time_scale;
+            let samples = memory / dt;
+            if dt > time_scale || samples > crate::limits::MAX_KERNEL_SAMPLES as f64 {
+                return Err(crate::error::CliError::input(format!(
+                    "--dt: {} s is outside the accepted range {}..={} s (between 30 and {} \
+                     samples over the memory t_m = 30·√(L/g) = {} s)",
+                    crate::limits::num(dt),
+                    crate::limits::num(memory / crate::limits::MAX_KERNEL_SAMPLES as f64),
+                    crate::limits::num(time_scale),
+                    crate::limits::MAX_KERNEL_SAMPLES,
+                    crate::limits::num(memory)
+                )));
+            }
+            dt
+        }
+        None => default_kernel_dt(hull.lpp),
     };
+    let ship = TimeDomainShip::prepare(&hull, source, speed)?;
     // The prepared model's moments are cleaned of unphysical negative high-frequency damping
     // (timesim::ship::trim_unreliable_damping) before the transforms.
     let kernels = ship

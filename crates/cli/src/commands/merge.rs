@@ -11,8 +11,7 @@ pub fn run(files: &[impl AsRef<Path>]) -> CliResult<String> {
     let mut parts = Vec::with_capacity(files.len());
     for file in files {
         let file = file.as_ref();
-        let text = std::fs::read_to_string(file)
-            .input_err(|| format!("{}: cannot read sweep CSV", file.display()))?;
+        let text = crate::input::read_text("merge", file)?;
         parts.push((file.display().to_string(), text));
     }
     timesim::merge_csv(&parts).input_err(|| "merge".to_string())

@@ -22,9 +22,11 @@ pub const RAO_COLUMNS: [&str; 7] = [
 pub fn run(args: &RaoArgs) -> CliResult<String> {
     let lambdas = config::positive_values("lambda", &args.lambda, false)?;
     if let Some(p) = &args.plot {
+        crate::files::check_output("plot", p, &[&args.ship.hull])?;
         ImageFormat::from_path("plot", p)?;
     }
     let ship = Ship::load(&args.ship)?;
+    crate::limits::wavelengths("lambda", ship.hull(), ship.speed, &lambdas)?;
     let omega0: Vec<f64> = lambdas.iter().map(|&l| ship.omega0(l)).collect();
     let responses = ship
         .strip

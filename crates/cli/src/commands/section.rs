@@ -2,12 +2,13 @@
 
 use std::path::Path;
 
-use hydro_coeffs::hull::read_offsets_csv;
+use hydro_coeffs::hull::parse_offsets_csv;
 use hydro_coeffs::section::{SectionSolver, SolverOptions};
 
 use crate::cli::SectionArgs;
 use crate::config;
 use crate::error::{Classify, CliError, CliResult};
+use crate::limits;
 use crate::output::Table;
 
 /// CSV columns of `shipsim section`, exactly.
@@ -64,36 +65,94 @@ pub fn clip_at_waterline(file: &Path, points: &[[f64; 2]]) -> CliResult<Vec<[f64
 }
 
 /// Runs `shipsim section`; returns the table text.
+///
+/// Each frequency is solved on its own: a frequency beyond the solver's validity range
+/// (K·b > [`limits::MAX_KB`], b the larger of half-beam and draft) or one whose solve fails is
+/// left out of the table and reported on standard error; the other rows are printed, and the exit
+/// code is then 2 (a frequency out of range) or 1 (a solve failed).
 pub fn run(args: &SectionArgs) -> CliResult<String> {
     let omegas = config::positive_values("omega", &args.omega, true)?;
+    limits::spec_count("omega", omegas.len())?;
     let rho = config::positive("rho", args.rho)?;
     let g = config::positive("g", args.g)?;
-    if args.segments < 2 {
-        return Err(CliError::input(format!(
-            "--segments: {} must be at least 2",
-            args.segments
-        )));
-    }
-    let points = read_offsets_csv(&args.offsets).input_err(|| "offsets CSV".to_string())?;
+    let segments = limits::segments(args.segments)?;
+    let text = crate::input::read_text("offsets", &args.offsets)?;
+    let label = crate::input::echo(&args.offsets.display().to_string());
+    let points = parse_offsets_csv(&text, &label).map_err(|e| {
+        CliError::input(format!(
+            "offsets CSV: {}",
+            crate::input::echo_message(&e.to_string())
+        ))
+    })?;
     let contour = clip_at_waterline(&args.offsets, &points)?;
     let options = SolverOptions {
-        segments: args.segments,
+        segments,
         ..SolverOptions::default()
     };
-    let solver = SectionSolver::new(&contour, &options)
-        .input_err(|| format!("{}: section contour", args.offsets.display()))?;
+    let solver =
+        SectionSolver::new(&contour, &options).input_err(|| format!("{label}: section contour"))?;
+    let b = contour
+        .iter()
+        .map(|p| p[0].abs().max(p[1].abs()))
+        .fold(0.0, f64::max);
+    let omega_max = limits::max_section_omega(b, g);
     let mut table = Table::new(&SECTION_COLUMNS);
+    let mut out_of_range = Vec::new();
+    let mut failed = Vec::new();
     for &omega in &omegas {
         if omega == f64::INFINITY {
             table.push(vec![omega, solver.added_mass_inf(rho), 0.0, 0.0])?;
+        } else if omega > omega_max {
+            out_of_range.push(omega);
         } else {
-            let s = solver
-                .solve(omega, rho, g)
-                .runtime_err(|| format!("section solve at ω = {omega} rad/s"))?;
-            table.push(vec![omega, s.added_mass, s.damping, s.wave_amplitude_ratio])?;
+            match solver.solve(omega, rho, g) {
+                Ok(s) => {
+                    table.push(vec![omega, s.added_mass, s.damping, s.wave_amplitude_ratio])?
+                }
+                Err(e) => failed.push(format!("ω = {} rad/s: {e}", limits::num(omega))),
+            }
         }
     }
-    Ok(table.render(args.format))
+    let text = table.render(args.format);
+    if out_of_range.is_empty() && failed.is_empty() {
+        return Ok(text);
+    }
+    let mut message = String::new();
+    if !out_of_range.is_empty() {
+        let list: Vec<String> = out_of_range
+            .iter()
+            .take(5)
+            .map(|w| limits::num(*w))
+            .collect();
+        message.push_str(&format!(
+            "--omega: {} of {} frequencies ({}{}) rad/s exceed the section solver's validity \
+             limit {} rad/s (K·b = ω²·b/g ≤ {} with b = {} m, the larger of half-beam and \
+             draft); their rows are left out, the other rows are printed",
+            out_of_range.len(),
+            omegas.len(),
+            list.join(", "),
+            if out_of_range.len() > 5 { ", …" } else { "" },
+            limits::num(omega_max),
+            limits::MAX_KB,
+            limits::num(b)
+        ));
+    }
+    if !failed.is_empty() {
+        if !message.is_empty() {
+            message.push_str("; ");
+        }
+        message.push_str(&format!(
+            "{} solve(s) failed, rows left out: {}",
+            failed.len(),
+            failed.join("; ")
+        ));
+    }
+    let error = if out_of_range.is_empty() {
+        CliError::runtime(message)
+    } else {
+        CliError::input(message)
+    };
+    Err(error.with_output(text))
 }
 
 #[cfg(test)]

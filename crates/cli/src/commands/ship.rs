@@ -1,7 +1,5 @@
 //! Shared set-up of the hull-based commands: load the hull, resolve the speed, build the strip model.
 
-use std::path::PathBuf;
-
 use hydro_coeffs::hull::Hull;
 use hydro_coeffs::strip::{StripModel, StripOptions};
 
@@ -9,11 +7,12 @@ use crate::cli::ShipArgs;
 use crate::commands::hull::load_hull;
 use crate::config;
 use crate::error::{Classify, CliResult};
+use crate::input::HullSource;
 
 /// A loaded hull with its strip-theory model and the resolved forward speed.
 pub struct Ship {
-    /// Path of the hull file as given.
-    pub path: PathBuf,
+    /// Where the hull came from (file or built in) and its text.
+    pub source: HullSource,
     /// Strip-theory model (owns the hull).
     pub strip: StripModel,
     /// Forward speed U [m/s] (from `--speed-knots` or the hull file).
@@ -23,12 +22,12 @@ pub struct Ship {
 impl Ship {
     /// Loads the hull (bad input on any file problem) and builds the strip model.
     pub fn load(args: &ShipArgs) -> CliResult<Ship> {
-        let hull = load_hull(&args.hull)?;
+        let (hull, source) = load_hull("hull", &args.hull)?;
         let speed = config::speed(args.speed_knots, hull.speed)?;
         let strip = StripModel::new(&hull, &StripOptions::default())
-            .input_err(|| format!("{}: strip-theory model of the hull", args.hull.display()))?;
+            .input_err(|| format!("{}: strip-theory model of the hull", source.label()))?;
         Ok(Ship {
-            path: args.hull.clone(),
+            source,
             strip,
             speed,
         })

@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use hydro_coeffs::hull::Hull;
 use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
 use timesim::{ShipModel, Simulation, Summary, WaveAmplitude};
 
@@ -10,8 +11,10 @@ use crate::cli::{HydrostaticsArg, PressureArg, ShipArgs, SimulateArgs, WaveArgs}
 use crate::commands::hull::load_hull;
 use crate::config::{self, WaveHeight};
 use crate::error::{Classify, CliError, CliResult};
-use crate::mcap_out::McapObserver;
+use crate::input::HullSource;
+use crate::mcap_out::{InterruptedFile, McapObserver};
 use crate::output::json_text;
+use crate::{files, limits, signals};
 
 /// A hull prepared for time-domain runs (strip model, radiation moments, wetted-surface tables).
 pub struct TimeDomainShip {
@@ -19,16 +22,33 @@ pub struct TimeDomainShip {
     pub model: ShipModel,
     /// Forward speed U [m/s] (from `--speed-knots` or the hull file).
     pub speed: f64,
+    /// Where the hull came from and its text (attached to MCAP files).
+    pub source: HullSource,
 }
 
 impl TimeDomainShip {
     /// Loads the hull (bad input on any file problem) and prepares it.
     pub fn load(args: &ShipArgs) -> CliResult<Self> {
-        let hull = load_hull(&args.hull)?;
+        let (hull, source, speed) = Self::load_hull(args)?;
+        Self::prepare(&hull, source, speed)
+    }
+
+    /// Loads the hull and resolves the speed (cheap: no model yet), for checks before the work.
+    pub fn load_hull(args: &ShipArgs) -> CliResult<(Hull, HullSource, f64)> {
+        let (hull, source) = load_hull("hull", &args.hull)?;
         let speed = config::speed(args.speed_knots, hull.speed)?;
-        let model = ShipModel::new(&hull, &Default::default())
-            .runtime_err(|| format!("{}: preparing the time-domain model", args.hull.display()))?;
-        Ok(TimeDomainShip { model, speed })
+        Ok((hull, source, speed))
+    }
+
+    /// Prepares the time-domain model of a loaded hull (the expensive part).
+    pub fn prepare(hull: &Hull, source: HullSource, speed: f64) -> CliResult<Self> {
+        let model = ShipModel::new(hull, &Default::default())
+            .runtime_err(|| format!("{}: preparing the time-domain model", source.label()))?;
+        Ok(TimeDomainShip {
+            model,
+            speed,
+            source,
+        })
     }
 }
 
@@ -72,6 +92,18 @@ impl RunSettings {
         })
     }
 
+    /// Checks the run at λ/L `lambda_over_l` on `hull` at `speed` [m/s] against the limits
+    /// ([`crate::limits`]) before any work: wave length, step, duration, step count, amplitude.
+    pub fn check(&self, hull: &Hull, speed: f64, lambda_over_l: f64) -> CliResult<limits::RunPlan> {
+        limits::wavelengths("lambda", hull, speed, &[lambda_over_l])?;
+        let wave = limits::WaveCase::new(hull, speed, lambda_over_l);
+        let amplitude = match self.height {
+            WaveHeight::Amplitude(a) => Some(a),
+            WaveHeight::Steepness(_) => None,
+        };
+        limits::run_plan(hull, &wave, self.dt, self.duration, amplitude)
+    }
+
     /// The simulation request at speed `speed` [m/s] and λ/L.
     pub fn simulation(&self, speed: f64, lambda_over_l: f64) -> Simulation {
         let amplitude = match self.height {
@@ -103,9 +135,11 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         args.dt,
     )?;
     if let Some(out) = &args.out {
-        check_output_dir(out)?;
+        files::check_output("out", out, &[&args.ship.hull])?;
     }
-    let ship = TimeDomainShip::load(&args.ship)?;
+    let (hull, source, speed) = TimeDomainShip::load_hull(&args.ship)?;
+    settings.check(&hull, speed, lambda)?;
+    let ship = TimeDomainShip::prepare(&hull, source, speed)?;
     let sim = settings.simulation(ship.speed, lambda);
     let hull = ship.model.hull();
     let summary = match &args.out {
@@ -113,14 +147,13 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             .run(&ship.model, &mut [])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
-            let bytes = std::fs::read(&args.ship.hull).runtime_err(|| {
-                format!("{}: re-reading the hull file", args.ship.hull.display())
-            })?;
-            let mut observer =
-                McapObserver::new(out, &hull.name, &args.ship.hull, bytes, lambda, hull.g);
-            let summary = sim
-                .run(&ship.model, &mut [&mut observer])
-                .runtime_err(|| "simulation".to_string())?;
+            let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g);
+            signals::install();
+            let result = sim.run(&ship.model, &mut [&mut observer]);
+            if let Some(i) = observer.interrupted() {
+                return Err(interrupted_error(i, out));
+            }
+            let summary = result.runtime_err(|| "simulation".to_string())?;
             observer
                 .finish()
                 .runtime_err(|| "completing the MCAP file".to_string())?;
@@ -152,21 +185,24 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     }
 }
 
-/// The output directory must exist (checked before the run, so a typo fails fast as bad input).
-fn check_output_dir(out: &Path) -> CliResult<()> {
-    let dir = match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p,
-        _ => Path::new("."),
-    };
-    if dir.is_dir() {
-        Ok(())
-    } else {
-        Err(CliError::input(format!(
-            "--out: directory `{}` of `{}` does not exist",
-            dir.display(),
+/// The report of a run stopped by a signal (exit code 128 + signal).
+fn interrupted_error(i: &InterruptedFile, out: &Path) -> CliError {
+    let name = signals::name(i.signal);
+    let message = match &i.result {
+        Ok(path) => format!(
+            "interrupted by {name} after {} of {} steps; {} is a complete MCAP file with the \
+             {} steps simulated (metadata record `shipsim_status`: status = interrupted)",
+            i.samples,
+            i.steps_planned,
+            path.display(),
+            i.samples
+        ),
+        Err(why) => format!(
+            "interrupted by {name}; {}: {why} (no file left)",
             out.display()
-        )))
-    }
+        ),
+    };
+    CliError::signal(i.signal, message)
 }
 
 /// The JSON summary: the keys of the issue plus the full library summary.

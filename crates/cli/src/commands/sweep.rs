@@ -43,16 +43,24 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
         .map(|s| s.parse::<timesim::Shard>())
         .transpose()
         .input_err(|| "--shard".to_string())?;
-    if args.jobs == Some(0) {
-        return Err(CliError::input("--jobs: 0 must be at least 1"));
-    }
+    let jobs = crate::limits::jobs(args.jobs)?;
     if let Some(p) = &args.plot {
+        crate::files::check_output("plot", p, &[&args.ship.hull])?;
         ImageFormat::from_path("plot", p)?;
     }
-    let ship = TimeDomainShip::load(&args.ship)?;
+    let (hull, source, speed) = TimeDomainShip::load_hull(&args.ship)?;
+    crate::limits::wavelengths("lambda", &hull, speed, &lambdas)?;
+    for &l in &lambdas {
+        settings.check(&hull, speed, l)?;
+    }
+    let ship = TimeDomainShip::prepare(&hull, source, speed)?;
     let template = settings.simulation(ship.speed, 1.0);
     let selected = timesim::sweep::shard_indices(lambdas.len(), shard).len();
-    let bar = indicatif::ProgressBar::new(selected as u64);
+    let bar = if crate::ui::quiet() {
+        indicatif::ProgressBar::hidden()
+    } else {
+        indicatif::ProgressBar::new(selected as u64)
+    };
     bar.set_style(
         indicatif::ProgressStyle::with_template(
             "{bar:40} {pos}/{len} runs, {elapsed} elapsed, ETA {eta}",
@@ -60,14 +68,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );
     let progress = || bar.inc(1);
-    let result = timesim::sweep_ship(
-        &ship.model,
-        &template,
-        &lambdas,
-        shard,
-        args.jobs,
-        &progress,
-    );
+    let result = timesim::sweep_ship(&ship.model, &template, &lambdas, shard, jobs, &progress);
     bar.finish_and_clear();
     let mut points = result.runtime_err(|| "sweep".to_string())?;
     points.sort_by(|a, b| a.lambda_over_l.total_cmp(&b.lambda_over_l));
@@ -75,14 +76,16 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     for p in &points {
         table.push(row_values(p))?;
     }
-    if let Some(p) = &args.plot {
-        let fig = sweep_figure(&ship.model.hull().name, args.hydrostatics.name(), &points);
-        plot::save(&fig, "plot", p)?;
-    }
-    Ok(match args.format {
+    let text = match args.format {
         Format::Csv => timesim::sweep::to_csv(&points),
         Format::Json => table.render(Format::Json),
-    })
+    };
+    if let Some(p) = &args.plot {
+        let fig = sweep_figure(&ship.model.hull().name, args.hydrostatics.name(), &points);
+        // A plot that fails after the runs must not lose the computed table.
+        plot::save(&fig, "plot", p).map_err(|e| e.with_output(text.clone()))?;
+    }
+    Ok(text)
 }
 
 /// A sweep point's values in [`SWEEP_COLUMNS`] order (all dimensionless; pitch over kζa).

@@ -47,9 +47,14 @@ impl Run {
 
 /// Runs `shipsim` with `args` from the workspace root.
 pub fn shipsim(args: &[&str]) -> Run {
+    shipsim_in(&workspace_root(), args)
+}
+
+/// Runs `shipsim` with `args` in directory `dir`.
+pub fn shipsim_in(dir: &Path, args: &[&str]) -> Run {
     let out: Output = Command::new(env!("CARGO_BIN_EXE_shipsim"))
         .args(args)
-        .current_dir(workspace_root())
+        .current_dir(dir)
         .output()
         .expect("start shipsim");
     Run {

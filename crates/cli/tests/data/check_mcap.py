@@ -1,6 +1,9 @@
 """Validate a shipsim MCAP file with the official Python reader (pip package `mcap`).
 
-Usage: python3 check_mcap.py FILE.mcap EXPECTED_SAMPLES
+Usage: python3 check_mcap.py FILE.mcap EXPECTED_SAMPLES [EXPECTED_STATUS]
+EXPECTED_SAMPLES may be `any` (an interrupted run: any count, equal on the three channels and
+equal to the `samples` of the `shipsim_status` record). EXPECTED_STATUS (`complete` or
+`interrupted`) is checked against the `shipsim_status` metadata record when given.
 Prints one JSON line with what it found; exits non-zero on any failed check.
 """
 import json
@@ -8,7 +11,9 @@ import sys
 
 from mcap.reader import make_reader
 
-path, expected = sys.argv[1], int(sys.argv[2])
+path = sys.argv[1]
+expected = None if sys.argv[2] == "any" else int(sys.argv[2])
+expected_status = sys.argv[3] if len(sys.argv) > 3 else None
 with open(path, "rb") as f:
     reader = make_reader(f)
     summary = reader.get_summary()
@@ -33,10 +38,18 @@ with open(path, "rb") as f:
     f.seek(0)
     reader = make_reader(f)
     attachments = [a.name for a in reader.iter_attachments()]
+assert "shipsim" in metadata, metadata
+assert "shipsim_status" in metadata, metadata
+status = metadata["shipsim_status"]
+if expected is None:
+    expected = int(status["samples"])
 for t in ["/heave", "/pitch", "/wetted_volume"]:
     assert t in topics, "missing channel " + t
     assert counts.get(t) == expected, (t, counts.get(t), expected)
-assert "shipsim" in metadata, metadata
+assert int(status["samples"]) == expected, (status, expected)
+if expected_status is not None:
+    assert status["status"] == expected_status, (status, expected_status)
 assert len(attachments) == 1, attachments
 print(json.dumps({"topics": topics, "counts": counts, "metadata": metadata["shipsim"],
+                  "status": status,
                   "attachments": attachments}))
