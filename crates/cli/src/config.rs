@@ -49,9 +49,17 @@ pub fn non_negative(flag: &str, v: f64) -> CliResult<f64> {
     }
 }
 
-/// Forward speed [m/s] from `--speed-knots` (finite, ≥ 0) or the hull's default speed [m/s].
+/// Largest forward speed accepted [knots] (also the limit of a hull file's `speed_knots`).
+pub const MAX_SPEED_KNOTS: f64 = 100.0;
+
+/// Forward speed [m/s] from `--speed-knots` (finite, 0 to [`MAX_SPEED_KNOTS`]) or the hull's
+/// default speed [m/s].
 pub fn speed(speed_knots: Option<f64>, hull_default: f64) -> CliResult<f64> {
     match speed_knots {
+        Some(kn) if kn > MAX_SPEED_KNOTS => Err(CliError::input(format!(
+            "--speed-knots: {} exceeds the limit of {MAX_SPEED_KNOTS} kn",
+            crate::limits::num(kn)
+        ))),
         Some(kn) => Ok(non_negative("speed-knots", kn)? * KNOT),
         None => Ok(hull_default),
     }

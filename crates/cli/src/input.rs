@@ -85,24 +85,26 @@ fn echo_n(text: &str, max: usize) -> String {
     out
 }
 
-/// Reads the text file `path` given to option `--{option}`, within the bounds of the module docs.
-/// Every failure is bad input (exit code 2) naming the option, the file and the limit.
-pub fn read_text(option: &str, path: &Path) -> CliResult<String> {
+/// Reads the text file `path` given to `what` (an option such as `--hull`, or `merge input`),
+/// within the bounds of the module docs. Every failure is bad input (exit code 2) naming the
+/// option, the file and the limit.
+pub fn read_text(what: &str, path: &Path) -> CliResult<String> {
+    let option = what;
     let shown = echo(&path.display().to_string());
     let meta = std::fs::metadata(path).map_err(|e| {
         CliError::input(format!(
-            "--{option}: cannot read `{shown}`: {}",
+            "{option}: cannot read `{shown}`: {}",
             io_reason(&e)
         ))
     })?;
     if !meta.is_file() {
-        let what = if meta.is_dir() {
+        let kind = if meta.is_dir() {
             "a directory"
         } else {
             "not a regular file (device, FIFO or socket)"
         };
         return Err(CliError::input(format!(
-            "--{option}: `{shown}` is {what}; give a regular file"
+            "{option}: `{shown}` is {kind}; give a regular file"
         )));
     }
     if meta.len() > MAX_INPUT_BYTES {
@@ -110,7 +112,7 @@ pub fn read_text(option: &str, path: &Path) -> CliResult<String> {
     }
     let file = std::fs::File::open(path).map_err(|e| {
         CliError::input(format!(
-            "--{option}: cannot open `{shown}`: {}",
+            "{option}: cannot open `{shown}`: {}",
             io_reason(&e)
         ))
     })?;
@@ -119,7 +121,7 @@ pub fn read_text(option: &str, path: &Path) -> CliResult<String> {
         .read_to_end(&mut bytes)
         .map_err(|e| {
             CliError::input(format!(
-                "--{option}: cannot read `{shown}`: {}",
+                "{option}: cannot read `{shown}`: {}",
                 io_reason(&e)
             ))
         })?;
@@ -128,7 +130,7 @@ pub fn read_text(option: &str, path: &Path) -> CliResult<String> {
     }
     String::from_utf8(bytes).map_err(|e| {
         CliError::input(format!(
-            "--{option}: `{shown}` is not UTF-8 text (invalid byte at offset {})",
+            "{option}: `{shown}` is not UTF-8 text (invalid byte at offset {})",
             e.utf8_error().valid_up_to()
         ))
     })
@@ -136,7 +138,7 @@ pub fn read_text(option: &str, path: &Path) -> CliResult<String> {
 
 fn too_big(option: &str, shown: &str, len: u64) -> CliError {
     CliError::input(format!(
-        "--{option}: `{shown}` has {len} bytes; the limit is {MAX_INPUT_BYTES} bytes (16 MiB)"
+        "{option}: `{shown}` has {len} bytes; the limit is {MAX_INPUT_BYTES} bytes (16 MiB)"
     ))
 }
 
@@ -212,7 +214,7 @@ pub fn hull_source(option: &str, path: &Path) -> CliResult<HullSource> {
     if std::fs::symlink_metadata(path).is_ok() {
         return Ok(HullSource {
             origin: HullOrigin::File(path.to_path_buf()),
-            text: read_text(option, path)?,
+            text: read_text(&format!("--{option}"), path)?,
         });
     }
     let bare = path.components().count() == 1 && path.parent() == Some(Path::new(""));

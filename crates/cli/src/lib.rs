@@ -9,6 +9,7 @@ pub mod commands;
 pub mod config;
 pub mod error;
 pub mod files;
+pub mod hull_bounds;
 pub mod input;
 pub mod limits;
 pub mod mcap_out;

@@ -152,7 +152,7 @@ pub fn wavelengths(option: &str, hull: &Hull, speed: f64, lambdas: &[f64]) -> Cl
             )));
         }
         let w = WaveCase::new(hull, speed, l);
-        if !(w.omega_e <= omega_max) {
+        if w.omega_e.is_nan() || w.omega_e > omega_max {
             return Err(CliError::input(format!(
                 "--{option}: λ/L = {} is too short a wave for this hull: its encounter frequency \
                  ω_e = {} rad/s exceeds the section solver's validity limit {} rad/s \

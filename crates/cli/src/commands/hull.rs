@@ -18,6 +18,7 @@ pub const MAX_NAME_CHARS: usize = 200;
 pub fn load_hull(option: &str, path: &std::path::Path) -> CliResult<(Hull, HullSource)> {
     let source = input::hull_source(option, path)?;
     let label = source.label();
+    crate::hull_bounds::check(&source.text, &label)?;
     let err = match Hull::from_toml_str(&source.text, &label) {
         Ok(hull) => {
             check_name(&hull.name, &label)?;
@@ -149,8 +150,9 @@ fn plot_body(args: &HullPlotArgs) -> CliResult<String> {
 }
 
 fn design(args: &HullDesignArgs) -> CliResult<String> {
+    crate::files::check_output("out", &args.out, &[&args.params])?;
     let params = {
-        let text = input::read_text("params", &args.params)?;
+        let text = input::read_text("--params", &args.params)?;
         let label = input::echo(&args.params.display().to_string());
         FormParameters::from_toml_str(&text, &label).map_err(|e| {
             CliError::input(format!(
@@ -159,7 +161,6 @@ fn design(args: &HullDesignArgs) -> CliResult<String> {
             ))
         })?
     };
-    crate::files::check_output("out", &args.out, &[&args.params])?;
     let hull = hydro_coeffs::hull::design::design(&params)
         .input_err(|| format!("{}: hull design", args.params.display()))?;
     std::fs::write(&args.out, hull.to_toml_string())

@@ -11,7 +11,7 @@ pub fn run(files: &[impl AsRef<Path>]) -> CliResult<String> {
     let mut parts = Vec::with_capacity(files.len());
     for file in files {
         let file = file.as_ref();
-        let text = crate::input::read_text("merge", file)?;
+        let text = crate::input::read_text("merge input", file)?;
         parts.push((file.display().to_string(), text));
     }
     timesim::merge_csv(&parts).input_err(|| "merge".to_string())

@@ -76,7 +76,7 @@ pub fn run(args: &SectionArgs) -> CliResult<String> {
     let rho = config::positive("rho", args.rho)?;
     let g = config::positive("g", args.g)?;
     let segments = limits::segments(args.segments)?;
-    let text = crate::input::read_text("offsets", &args.offsets)?;
+    let text = crate::input::read_text("--offsets", &args.offsets)?;
     let label = crate::input::echo(&args.offsets.display().to_string());
     let points = parse_offsets_csv(&text, &label).map_err(|e| {
         CliError::input(format!(
