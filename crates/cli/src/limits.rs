@@ -266,7 +266,7 @@ pub fn run_plan(
             }
             dt
         }
-        None => timesim::integrate::default_time_step(te, hull.lpp),
+        None => timesim::default_time_step(te, hull.lpp),
     };
     let duration_value = duration.unwrap_or(30.0 * te);
     if duration_value < MIN_PERIODS * te {
