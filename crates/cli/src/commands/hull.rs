@@ -17,12 +17,19 @@ pub const MAX_NAME_CHARS: usize = 200;
 /// also quotes the offending line (cut to a safe length), so the field is named.
 pub fn load_hull(option: &str, path: &std::path::Path) -> CliResult<(Hull, HullSource)> {
     let source = input::hull_source(option, path)?;
+    let hull = parse_hull(&source)?;
+    Ok((hull, source))
+}
+
+/// Parses and checks a hull's text (ranges, the hull parser, the name); the messages name
+/// `source.label()`. The part of [`load_hull`] after reading, also driven by the fuzz harness.
+pub fn parse_hull(source: &HullSource) -> CliResult<Hull> {
     let label = source.label();
     crate::hull_bounds::check(&source.text, &label)?;
     let err = match Hull::from_toml_str(&source.text, &label) {
         Ok(hull) => {
             check_name(&hull.name, &label)?;
-            return Ok((hull, source));
+            return Ok(hull);
         }
         Err(e) => e,
     };

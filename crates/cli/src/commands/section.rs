@@ -64,6 +64,30 @@ pub fn clip_at_waterline(file: &Path, points: &[[f64; 2]]) -> CliResult<Vec<[f64
     }
 }
 
+/// The offsets CSV `text` (from `file`) as a clipped half contour and its solver with `segments`
+/// panels; every failure is bad input naming the file. Also driven by the fuzz harness.
+pub fn section_from_text(
+    text: &str,
+    file: &Path,
+    segments: usize,
+) -> CliResult<(Vec<[f64; 2]>, SectionSolver)> {
+    let label = crate::input::echo(&file.display().to_string());
+    let points = parse_offsets_csv(text, &label).map_err(|e| {
+        CliError::input(format!(
+            "offsets CSV: {}",
+            crate::input::echo_message(&e.to_string())
+        ))
+    })?;
+    let contour = clip_at_waterline(file, &points)?;
+    let options = SolverOptions {
+        segments,
+        ..SolverOptions::default()
+    };
+    let solver =
+        SectionSolver::new(&contour, &options).input_err(|| format!("{label}: section contour"))?;
+    Ok((contour, solver))
+}
+
 /// Runs `shipsim section`; returns the table text.
 ///
 /// Each frequency is solved on its own: a frequency beyond the solver's validity range
@@ -77,20 +101,7 @@ pub fn run(args: &SectionArgs) -> CliResult<String> {
     let g = config::positive("g", args.g)?;
     let segments = limits::segments(args.segments)?;
     let text = crate::input::read_text("--offsets", &args.offsets)?;
-    let label = crate::input::echo(&args.offsets.display().to_string());
-    let points = parse_offsets_csv(&text, &label).map_err(|e| {
-        CliError::input(format!(
-            "offsets CSV: {}",
-            crate::input::echo_message(&e.to_string())
-        ))
-    })?;
-    let contour = clip_at_waterline(&args.offsets, &points)?;
-    let options = SolverOptions {
-        segments,
-        ..SolverOptions::default()
-    };
-    let solver =
-        SectionSolver::new(&contour, &options).input_err(|| format!("{label}: section contour"))?;
+    let (contour, solver) = section_from_text(&text, &args.offsets, segments)?;
     let b = contour
         .iter()
         .map(|p| p[0].abs().max(p[1].abs()))
