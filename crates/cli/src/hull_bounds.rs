@@ -20,19 +20,29 @@ pub const MAX_POINTS: usize = 1000;
 /// Largest length in a hull file [m] (`lpp`, station `x`, offsets, `lcg`, `vcg`, `kyy`).
 pub const MAX_LENGTH: f64 = 1e4;
 
-/// Accepted ranges of the scalar fields: (dotted name, lowest, highest, unit).
+/// Smallest non-zero length accepted in offsets and station positions [m]: anything smaller is
+/// round-off, not geometry (a subnormal `lpp = 5e-324` made the block coefficient NaN).
+pub const MIN_LENGTH: f64 = 1e-9;
+
+/// Accepted ranges of the scalar fields: (dotted name, lowest, highest, unit). A lowest value of
+/// 0 means the hull parser's own rule (> 0 or ≥ 0) applies.
 pub const RANGES: [(&str, f64, f64, &str); 10] = [
-    ("lpp", 0.0, MAX_LENGTH, "m"),
-    ("draft", 0.0, 1e3, "m"),
+    ("lpp", 0.01, MAX_LENGTH, "m"),
+    ("draft", 0.001, 1e3, "m"),
     ("rho", 1.0, 1e5, "kg/m³"),
     ("g", 0.01, 1e3, "m/s²"),
     ("speed_knots", 0.0, 100.0, "kn"),
-    ("mass.mass", 0.0, 1e13, "kg"),
-    ("mass.displacement", 0.0, 1e10, "t"),
+    ("mass.mass", 1e-3, 1e13, "kg"),
+    ("mass.displacement", 1e-6, 1e10, "t"),
     ("mass.lcg", -MAX_LENGTH, MAX_LENGTH, "m"),
     ("mass.vcg", -MAX_LENGTH, MAX_LENGTH, "m"),
-    ("mass.kyy", 0.0, MAX_LENGTH, "m"),
+    ("mass.kyy", 1e-3, MAX_LENGTH, "m"),
 ];
+
+/// A station coordinate: 0, or MIN_LENGTH ≤ |v| ≤ MAX_LENGTH.
+fn length_ok(v: f64) -> bool {
+    v == 0.0 || (v.abs() >= MIN_LENGTH && v.abs() <= MAX_LENGTH)
+}
 
 fn number(v: &Value) -> Option<f64> {
     match v {
@@ -48,6 +58,16 @@ fn out_of_range(label: &str, field: &str, value: f64, lo: f64, hi: f64, unit: &s
         num(value),
         num(lo),
         num(hi)
+    ))
+}
+
+fn length_error(label: &str, field: &str, value: f64) -> CliError {
+    CliError::input(format!(
+        "{label}: field `{field}` = {} is out of range: lengths are 0 or between {} and {} m in \
+         magnitude",
+        num(value),
+        num(MIN_LENGTH),
+        num(MAX_LENGTH)
     ))
 }
 
@@ -79,9 +99,9 @@ pub fn check(text: &str, label: &str) -> CliResult<()> {
     }
     for (i, st) in stations.iter().enumerate() {
         if let Some(x) = st.get("x").and_then(number) {
-            if x.is_finite() && x.abs() > MAX_LENGTH {
+            if x.is_finite() && !length_ok(x) {
                 let field = format!("station[{i}].x");
-                return Err(out_of_range(label, &field, x, -MAX_LENGTH, MAX_LENGTH, "m"));
+                return Err(length_error(label, &field, x));
             }
         }
         let Some(Value::Array(points)) = st.get("offsets") else {
@@ -130,6 +150,8 @@ mod tests {
         assert!(err("[[station]]\nx = 0\noffsets = [[0, 1, 2]]").contains("offsets[0]` has 3"));
         assert!(err("[[station]]\nx = 0\noffsets = [[0, 1e300]]").contains("offsets[0].z"));
         assert!(check("lpp = 100\n[mass]\nkyy = 25", "h").is_ok());
+        assert!(err("lpp = 5e-324").contains("`lpp`"));
+        assert!(err("[[station]]\nx = 0\noffsets = [[0, 1e-320]]").contains("offsets[0].z"));
         assert!(check("not toml ==", "h").is_ok());
         for (_, text) in crate::input::SHIPPED.iter().map(|s| (s.0, s.2)) {
             assert!(check(text, "shipped").is_ok());
