@@ -124,9 +124,9 @@ pub fn check(text: &str, label: &str) -> CliResult<()> {
             }
             for (v, name) in pair.iter().zip(["y", "z"]) {
                 if let Some(v) = number(v) {
-                    if v.is_finite() && v.abs() > MAX_LENGTH {
+                    if v.is_finite() && !length_ok(v) {
                         let field = format!("station[{i}].offsets[{j}].{name}");
-                        return Err(out_of_range(label, &field, v, -MAX_LENGTH, MAX_LENGTH, "m"));
+                        return Err(length_error(label, &field, v));
                     }
                 }
             }
@@ -151,7 +151,7 @@ mod tests {
         assert!(err("[[station]]\nx = 0\noffsets = [[0, 1e300]]").contains("offsets[0].z"));
         assert!(check("lpp = 100\n[mass]\nkyy = 25", "h").is_ok());
         assert!(err("lpp = 5e-324").contains("`lpp`"));
-        assert!(err("[[station]]\nx = 0\noffsets = [[0, 1e-320]]").contains("offsets[0].z"));
+        assert!(err("[[station]]\nx = 0\noffsets = [[0, 1e-12]]").contains("offsets[0].z"));
         assert!(check("not toml ==", "h").is_ok());
         for (_, text) in crate::input::SHIPPED.iter().map(|s| (s.0, s.2)) {
             assert!(check(text, "shipped").is_ok());
