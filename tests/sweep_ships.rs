@@ -4,12 +4,13 @@
 //! beside the linear RAO, with the ± asymmetry; wall times are reported.
 //! `cargo test --release --test sweep_ships -- --nocapture`.
 
+use shipsim::timesim::WaveFrequency;
 use std::path::Path;
 use std::time::Instant;
 
 use shipsim::hydro_coeffs::hull::Hull;
 use shipsim::hydro_coeffs::strip::StripOptions;
-use shipsim::timesim::sweep::{merge_csv, sweep_ship, to_csv, Shard};
+use shipsim::timesim::sweep::{merge, sweep_ship, Shard};
 use shipsim::timesim::{ShipModel, Simulation};
 
 fn load(name: &str) -> ShipModel {
@@ -36,31 +37,32 @@ fn thirty_point_sweeps_deterministic_and_shardable() {
         let t = Instant::now();
         let ship = load(name);
         println!("{name}: ship model in {:.1?}", t.elapsed());
-        let template = Simulation::regular(ship.hull().speed, 1.0);
+        let template =
+            Simulation::regular(WaveFrequency::LengthRatio(1.0)).with_speed(ship.hull().speed);
         let t = Instant::now();
         let one = sweep_ship(&ship, &template, &lambdas, None, Some(1), &|| {}).unwrap();
         let t1 = t.elapsed();
         let t = Instant::now();
         let two = sweep_ship(&ship, &template, &lambdas, None, Some(2), &|| {}).unwrap();
         let t2 = t.elapsed();
-        let csv = to_csv(&one);
-        assert_eq!(csv, to_csv(&two), "{name}: --jobs 1 and --jobs 2 differ");
+        assert_eq!(one, two, "{name}: --jobs 1 and --jobs 2 differ");
         let t = Instant::now();
-        let shards: Vec<(String, String)> = (0..3)
+        let shards: Vec<(String, Vec<_>)> = (0..3)
             .map(|k| {
                 let s = Shard { index: k, count: 3 };
                 let pts = sweep_ship(&ship, &template, &lambdas, Some(s), Some(2), &|| {}).unwrap();
-                (format!("{name}-{k}of3.csv"), to_csv(&pts))
+                (format!("{name}-{k}of3"), pts)
             })
             .collect();
         let t3 = t.elapsed();
         assert_eq!(
-            merge_csv(&shards).unwrap(),
-            csv,
+            merge(&shards).unwrap(),
+            one,
             "{name}: sharded + merged differs"
         );
+        let csv = table(&one);
         println!(
-            "{name}: 30-point sweep wall time: jobs 1 {t1:.1?}, jobs 2 {t2:.1?}, 3 shards (jobs 2) {t3:.1?}; jobs 1 = jobs 2 = merged shards (byte-identical CSV)"
+            "{name}: 30-point sweep wall time: jobs 1 {t1:.1?}, jobs 2 {t2:.1?}, 3 shards (jobs 2) {t3:.1?}; jobs 1 = jobs 2 = merged shards (bit-identical records)"
         );
         println!("{name} (nonlinear, H/λ = 1/40):\n{csv}");
         for p in &one {
@@ -79,4 +81,23 @@ fn thirty_point_sweeps_deterministic_and_shardable() {
             std::fs::write(format!("{dir}/sweep_{name}.csv"), &csv).unwrap();
         }
     }
+}
+
+/// The sweep as the CLI's CSV prints it (header, then one row per λ/L), for the printed figures.
+fn table(points: &[shipsim::timesim::SweepPoint]) -> String {
+    let mut s =
+        String::from("lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao\n");
+    for p in points {
+        s += &format!(
+            "{},{},{},{},{},{},{}\n",
+            p.lambda_over_l,
+            p.heave_pos,
+            p.heave_neg,
+            p.pitch_pos,
+            p.pitch_neg,
+            p.heave_rao,
+            p.pitch_rao
+        );
+    }
+    s
 }

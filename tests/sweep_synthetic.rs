@@ -5,7 +5,7 @@
 use num_complex::Complex64 as C64;
 use shipsim::timesim::model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels};
 use shipsim::timesim::nalgebra::Matrix2;
-use shipsim::timesim::sweep::{merge_csv, run_cases, to_csv, Shard, SweepPoint};
+use shipsim::timesim::sweep::{merge, run_cases, Shard, SweepPoint};
 use shipsim::timesim::wave::{RegularWave, Wave, WaveAmplitude};
 use shipsim::timesim::{simulate, RunOptions, SimError};
 
@@ -62,17 +62,16 @@ fn sweep_deterministic_and_shardable() {
     let two = run_cases(&values, None, Some(2), case, &|| {}).unwrap();
     let t2 = t.elapsed();
     println!("30 synthetic cases: jobs 1 {t1:?}, jobs 2 {t2:?}");
-    let csv1 = to_csv(&one);
-    assert_eq!(csv1, to_csv(&two));
+    assert_eq!(one, two);
     assert!(one.iter().zip(&values).all(|(p, &l)| p.lambda_over_l == l));
-    let shards: Vec<(String, String)> = (0..3)
+    let shards: Vec<(String, Vec<SweepPoint>)> = (0..3)
         .map(|k| {
             let s = Shard { index: k, count: 3 };
             let pts = run_cases(&values, Some(s), Some(2), case, &|| {}).unwrap();
             assert_eq!(pts.len(), 10);
-            (format!("shard{k}.csv"), to_csv(&pts))
+            (format!("shard{k}"), pts)
         })
         .collect();
-    assert_eq!(merge_csv(&shards).unwrap(), csv1);
-    println!("sharded 3 ways + merged == unsharded: {} bytes", csv1.len());
+    assert_eq!(merge(&shards).unwrap(), one);
+    println!("sharded 3 ways + merged == unsharded: {} points", one.len());
 }

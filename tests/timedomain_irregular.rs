@@ -5,6 +5,7 @@
 //! component frequencies (independent of the time-domain code).
 //! `cargo test --release --test timedomain_irregular -- --nocapture`.
 
+use shipsim::timesim::WaveFrequency;
 use std::path::Path;
 
 use shipsim::hydro_coeffs::hull::Hull;
@@ -19,7 +20,9 @@ fn irregular_sea_variance_matches_spectral_prediction() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("hulls/tanker.toml");
     let hull = Hull::from_toml_file(&path).unwrap();
     let ship = ShipModel::new(&hull, &StripOptions::default()).unwrap();
-    let mut sim = Simulation::regular(hull.speed, 1.0).with_hydrostatics(HydrostaticsMode::Linear);
+    let mut sim = Simulation::regular(WaveFrequency::LengthRatio(1.0))
+        .with_speed(hull.speed)
+        .with_hydrostatics(HydrostaticsMode::Linear);
     sim.wave = WaveSpec::Irregular {
         spectrum: Spectrum::PiersonMoskowitz { hs: 4.0, tp: 10.0 },
         options: IrregularOptions::default(),

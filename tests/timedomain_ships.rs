@@ -6,6 +6,7 @@
 //! independently of the time-domain code (kernels, convolution, RK4). Figures are printed;
 //! `cargo test --release --test timedomain_ships -- --nocapture`.
 
+use shipsim::timesim::WaveFrequency;
 use std::f64::consts::PI;
 use std::path::Path;
 use std::sync::OnceLock;
@@ -63,7 +64,9 @@ fn linear_td_matches_rao() {
         let s = ship(name);
         let speed = s.hull().speed;
         for l in cases {
-            let sim = Simulation::regular(speed, l).with_hydrostatics(HydrostaticsMode::Linear);
+            let sim = Simulation::regular(WaveFrequency::LengthRatio(l))
+                .with_speed(speed)
+                .with_hydrostatics(HydrostaticsMode::Linear);
             let out = sim.run(s, &mut []).unwrap();
             let za = out.wave_amplitude;
             let kza = za * out.wavenumber;
@@ -121,7 +124,8 @@ fn upcrossings(t: &[f64], x: &[f64]) -> Vec<f64> {
 }
 
 fn calm(speed: f64) -> Simulation {
-    let mut sim = Simulation::regular(speed, 1.0)
+    let mut sim = Simulation::regular(WaveFrequency::LengthRatio(1.0))
+        .with_speed(speed)
         .with_amplitude(WaveAmplitude::Amplitude(0.0))
         .with_hydrostatics(HydrostaticsMode::Linear);
     sim.statistics = Some(false);
@@ -264,7 +268,7 @@ fn energy_conserved_without_memory() {
 fn dt_halving_changes_peaks_little() {
     for (name, l) in [("tanker", 1.4), ("containership", 1.4)] {
         let s = ship(name);
-        let base = Simulation::regular(s.hull().speed, l); // nonlinear, steepness 1/40
+        let base = Simulation::regular(WaveFrequency::LengthRatio(l)).with_speed(s.hull().speed); // nonlinear, steepness 1/40
         let a = base.run(s, &mut []).unwrap();
         let b = base
             .clone()
@@ -290,8 +294,9 @@ fn dt_halving_changes_peaks_little() {
 
 /// Largest relative difference of nonlinear vs linear ± peaks and first harmonics, and the line.
 fn nonlinear_vs_linear(s: &ShipModel, l: f64, steepness: f64) -> (f64, String) {
-    let sim =
-        Simulation::regular(s.hull().speed, l).with_amplitude(WaveAmplitude::Steepness(steepness));
+    let sim = Simulation::regular(WaveFrequency::LengthRatio(l))
+        .with_speed(s.hull().speed)
+        .with_amplitude(WaveAmplitude::Steepness(steepness));
     let lin = sim
         .clone()
         .with_hydrostatics(HydrostaticsMode::Linear)
@@ -375,7 +380,8 @@ fn flare_asymmetry_at_steepness_one_fortieth() {
     for name in ["tanker", "containership"] {
         let s = ship(name);
         for l in [1.2, 1.4, 1.6] {
-            let base = Simulation::regular(s.hull().speed, l);
+            let base =
+                Simulation::regular(WaveFrequency::LengthRatio(l)).with_speed(s.hull().speed);
             let lin = base
                 .clone()
                 .with_hydrostatics(HydrostaticsMode::Linear)

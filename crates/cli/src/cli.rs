@@ -2,8 +2,11 @@
 //! parsing; [`crate::config`] turns these into ready, checked configurations.
 
 use std::path::PathBuf;
+use std::str::FromStr;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, Parser, Subcommand};
+
+use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
 
 use crate::output::Format;
 
@@ -184,35 +187,6 @@ pub struct KernelsArgs {
     pub format: Format,
 }
 
-/// Hydrostatics model of the time-domain runs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum HydrostaticsArg {
-    /// Linear restoring C·x.
-    Linear,
-    /// Hydrostatic pressure over the instantaneous wetted surface (the paper's model).
-    Nonlinear,
-}
-
-impl HydrostaticsArg {
-    /// The lower-case name used in summaries and metadata.
-    pub fn name(self) -> &'static str {
-        match self {
-            HydrostaticsArg::Linear => "linear",
-            HydrostaticsArg::Nonlinear => "nonlinear",
-        }
-    }
-}
-
-/// Pressure split of the nonlinear hydrostatics (THEORY §7.3); ignored with `--hydrostatics linear`.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum PressureArg {
-    /// Variant P (the paper's): hydrostatic pressure up to the wave profile with the lid term,
-    /// full linear Froude–Krylov + diffraction excitation.
-    Paper,
-    /// Variant B: buoyancy under the wave profile, Froude–Krylov reduced by its long-wave part.
-    Buoyancy,
-}
-
 /// Wave height selection shared by `simulate` and `sweep`.
 #[derive(Debug, Args)]
 pub struct WaveArgs {
@@ -253,12 +227,18 @@ pub struct SimulateArgs {
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Hydrostatics model.
-    #[arg(long, value_enum, default_value_t = HydrostaticsArg::Nonlinear)]
-    pub hydrostatics: HydrostaticsArg,
-    /// Pressure split of the nonlinear hydrostatics (paper = Variant P, buoyancy = Variant B).
-    #[arg(long, value_enum, default_value_t = PressureArg::Paper)]
-    pub pressure: PressureArg,
+    /// Hydrostatics model: `linear` (restoring C·x) or `nonlinear` (hydrostatic pressure over
+    /// the instantaneous wetted surface, the paper's model).
+    #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
+          value_parser = HydrostaticsMode::from_str)]
+    pub hydrostatics: HydrostaticsMode,
+    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3): `paper` (Variant P:
+    /// pressure up to the wave profile with the lid term, full Froude–Krylov + diffraction
+    /// excitation) or `buoyancy` (Variant B: buoyancy under the profile, Froude–Krylov reduced by
+    /// its long-wave part); ignored with `--hydrostatics linear`.
+    #[arg(long, value_name = "VARIANT", default_value_t = PressureVariant::Paper,
+          value_parser = PressureVariant::from_str)]
+    pub pressure: PressureVariant,
 }
 
 /// `shipsim sweep`.
@@ -273,12 +253,18 @@ pub struct SweepArgs {
     /// Wave height.
     #[command(flatten)]
     pub wave: WaveArgs,
-    /// Hydrostatics model.
-    #[arg(long, value_enum, default_value_t = HydrostaticsArg::Nonlinear)]
-    pub hydrostatics: HydrostaticsArg,
-    /// Pressure split of the nonlinear hydrostatics (paper = Variant P, buoyancy = Variant B).
-    #[arg(long, value_enum, default_value_t = PressureArg::Paper)]
-    pub pressure: PressureArg,
+    /// Hydrostatics model: `linear` (restoring C·x) or `nonlinear` (hydrostatic pressure over
+    /// the instantaneous wetted surface, the paper's model).
+    #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
+          value_parser = HydrostaticsMode::from_str)]
+    pub hydrostatics: HydrostaticsMode,
+    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3): `paper` (Variant P:
+    /// pressure up to the wave profile with the lid term, full Froude–Krylov + diffraction
+    /// excitation) or `buoyancy` (Variant B: buoyancy under the profile, Froude–Krylov reduced by
+    /// its long-wave part); ignored with `--hydrostatics linear`.
+    #[arg(long, value_name = "VARIANT", default_value_t = PressureVariant::Paper,
+          value_parser = PressureVariant::from_str)]
+    pub pressure: PressureVariant,
     /// Simulated duration of each run [s]; default 30 encounter periods.
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,

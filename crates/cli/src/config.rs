@@ -1,7 +1,7 @@
 //! Validation of raw arguments into ready values: every check that can fail on user input lives
 //! here and yields a bad-input error (exit code 2) naming the flag and the value.
 
-use hydro_coeffs::spec;
+use crate::spec;
 
 use crate::error::{CliError, CliResult};
 

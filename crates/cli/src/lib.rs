@@ -7,6 +7,7 @@
 pub mod cli;
 pub mod commands;
 pub mod config;
+pub mod csv;
 pub mod error;
 pub mod files;
 pub mod hull_bounds;
@@ -16,6 +17,7 @@ pub mod mcap_out;
 pub mod output;
 pub mod plot;
 pub mod signals;
+pub mod spec;
 pub mod ui;
 
 use crate::cli::{Cli, Command};

@@ -556,7 +556,7 @@ impl timesim::Observer for McapObserver {
                 0.0
             },
             wave_amplitude: info.wave_amplitude,
-            omega0: (self.g * k).sqrt(),
+            omega0: hydro_coeffs::waves::deep_water_frequency(k, self.g),
             omega_e: info.omega_e,
             hydrostatics: info.hydrostatics.clone(),
             dt: info.dt,

@@ -88,7 +88,7 @@ impl StripModel {
     /// Diffraction force and moment from a sweep of section solutions at ω_e (THEORY §4.2).
     pub(crate) fn diffraction(&self, sweep: &SectionSweep, omega0: f64, speed: f64) -> [C64; 2] {
         let rho = self.hull().rho;
-        let k = omega0 * omega0 / self.hull().g;
+        let k = crate::waves::deep_water_wavenumber(omega0, self.hull().g);
         let omega_e = sweep.omega_e;
         let mut int_h = C64::new(0.0, 0.0);
         let mut int_xh = C64::new(0.0, 0.0);

@@ -22,10 +22,11 @@
 pub mod error;
 pub mod excitation;
 pub mod hull;
+pub mod linalg;
 pub mod response;
 pub mod section;
-pub mod spec;
 pub mod strip;
+pub mod waves;
 
 /// Complex number type used throughout (shared with faer, nalgebra and rustfft).
 pub type C64 = num_complex::Complex64;

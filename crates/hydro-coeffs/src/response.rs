@@ -19,7 +19,9 @@
 //!   VERES) have `−ξ̂5`.
 
 use crate::excitation::Excitation;
+use crate::linalg;
 use crate::strip::{check_frequency, check_speed, StripError, StripModel};
+use crate::waves::{deep_water_wavenumber, encounter_frequency};
 use crate::C64;
 use nalgebra::Matrix2;
 use rayon::prelude::*;
@@ -81,8 +83,8 @@ impl FrequencyResponse {
     }
 }
 
-/// Solve `[−ω²(M + A) + iωB + C] ξ = X` (complex 2×2, Cramer's rule). Returns `None` when the
-/// determinant is zero or not finite.
+/// Solve `[−ω²(M + A) + iωB + C] ξ = X` (complex 2×2, Cramer's rule, [`crate::linalg`]).
+/// Returns `None` when the determinant is zero or not finite.
 pub fn solve_motion(
     omega_e: f64,
     mass: &Matrix2<f64>,
@@ -91,21 +93,10 @@ pub fn solve_motion(
     restoring: &Matrix2<f64>,
     excitation: &[C64; 2],
 ) -> Option<[C64; 2]> {
-    let w2 = omega_e * omega_e;
-    let z = |i: usize, j: usize| {
-        C64::new(
-            -w2 * (mass[(i, j)] + added_mass[(i, j)]) + restoring[(i, j)],
-            omega_e * damping[(i, j)],
-        )
-    };
-    let (z11, z12, z21, z22) = (z(0, 0), z(0, 1), z(1, 0), z(1, 1));
-    let det = z11 * z22 - z12 * z21;
-    if !(det.norm().is_finite() && det.norm() > 0.0) {
-        return None;
-    }
-    let x3 = (excitation[0] * z22 - z12 * excitation[1]) / det;
-    let x5 = (z11 * excitation[1] - z21 * excitation[0]) / det;
-    Some([x3, x5])
+    linalg::solve(
+        &linalg::impedance(omega_e, &(mass + added_mass), damping, restoring),
+        excitation,
+    )
 }
 
 impl StripModel {
@@ -118,8 +109,8 @@ impl StripModel {
         check_frequency("omega0", 0, omega0)?;
         check_speed(speed)?;
         let g = self.hull().g;
-        let k = omega0 * omega0 / g;
-        let omega_e = omega0 + k * speed;
+        let k = deep_water_wavenumber(omega0, g);
+        let omega_e = encounter_frequency(omega0, speed, g);
         let sweep = self.solve_sections(omega_e, true)?;
         Ok(Excitation {
             froude_krylov: self.froude_krylov(k),
@@ -134,8 +125,8 @@ impl StripModel {
         parallel_sections: bool,
     ) -> Result<FrequencyResponse, StripError> {
         let g = self.hull().g;
-        let k = omega0 * omega0 / g;
-        let omega_e = omega0 + k * speed;
+        let k = deep_water_wavenumber(omega0, g);
+        let omega_e = encounter_frequency(omega0, speed, g);
         check_frequency("omega_e", 0, omega_e)?;
         let sweep = self.solve_sections(omega_e, parallel_sections)?;
         let (added_mass, damping) = self.stf_matrices(&sweep, speed);
@@ -166,18 +157,15 @@ impl StripModel {
             &restoring,
             &excitation,
         )
-        .ok_or_else(|| {
-            let w2 = omega_e * omega_e;
-            let z = |i: usize, j: usize| {
-                C64::new(
-                    -w2 * (mass[(i, j)] + added_mass[(i, j)]) + restoring[(i, j)],
-                    omega_e * damping[(i, j)],
-                )
-            };
-            StripError::SingularEquations {
-                omega0,
-                determinant: (z(0, 0) * z(1, 1) - z(0, 1) * z(1, 0)).norm(),
-            }
+        .ok_or_else(|| StripError::SingularEquations {
+            omega0,
+            determinant: linalg::determinant(&linalg::impedance(
+                omega_e,
+                &(mass + added_mass),
+                &damping,
+                &restoring,
+            ))
+            .norm(),
         })?;
         for (quantity, value) in [
             ("heave motion", motion[0].norm()),
@@ -227,36 +215,5 @@ impl StripModel {
             .par_iter()
             .map(|&w| self.response_at(w, speed, false))
             .collect()
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn cramer_solution_satisfies_the_system() {
-        // Residual of the complex 2×2 system must vanish to round-off.
-        let m = Matrix2::new(2.0, 0.0, 0.0, 5.0);
-        let a = Matrix2::new(1.0, 0.3, -0.2, 4.0);
-        let b = Matrix2::new(0.5, 0.1, 0.2, 0.7);
-        let c = Matrix2::new(10.0, -1.0, -1.0, 30.0);
-        let x = [C64::new(1.0, 0.5), C64::new(-0.3, 2.0)];
-        let w = 1.3;
-        let xi = solve_motion(w, &m, &a, &b, &c, &x).expect("regular system");
-        for i in 0..2 {
-            let mut r = -x[i];
-            for j in 0..2 {
-                let z = C64::new(-w * w * (m[(i, j)] + a[(i, j)]) + c[(i, j)], w * b[(i, j)]);
-                r += z * xi[j];
-            }
-            assert!(r.norm() < 1e-12, "residual {r}");
-        }
-    }
-
-    #[test]
-    fn singular_system_is_reported() {
-        let z = Matrix2::zeros();
-        assert!(solve_motion(1.0, &z, &z, &z, &z, &[C64::new(1.0, 0.0); 2]).is_none());
     }
 }

@@ -81,7 +81,8 @@ fn bench(c: &mut Criterion) {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../hulls/tanker.toml");
     let hull = hydro_coeffs::hull::Hull::from_toml_file(&path).unwrap();
     let ship = timesim::ShipModel::new(&hull, &Default::default()).unwrap();
-    let prepared = timesim::Simulation::regular(hull.speed, 1.4)
+    let prepared = timesim::Simulation::regular(timesim::WaveFrequency::LengthRatio(1.4))
+        .with_speed(hull.speed)
         .with_duration(1800.0)
         .prepare(&ship)
         .unwrap();

@@ -36,9 +36,10 @@ pub use observe::{MemoryRecorder, Observer, ObserverError, RunInfo, StepSample, 
 pub use ship::{ShipModel, WettedRestoring};
 pub use simulation::{default_time_step, simulate, PreparedRun, RunOptions, Simulation, WaveSpec};
 pub use stats::{MotionStatistics, PeakStatistics, StatisticsError};
-pub use sweep::{merge_csv, run_cases, sweep_ship, Shard, SweepError, SweepPoint};
+pub use sweep::{merge, run_cases, sweep_ship, Shard, SweepError, SweepPoint};
 pub use wave::{
     IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveField,
+    WaveFrequency,
 };
 
 /// Re-export of the linear-algebra crate used in the public API (`Matrix2`, `Vector2`).

@@ -15,6 +15,7 @@
 //! what [`CumminsModel::harmonic_response`] solves: the history before t = 0 is then the exact
 //! periodic solution of the discrete model, and a linear run has no start transient.
 
+use hydro_coeffs::linalg;
 use nalgebra::{Matrix2, Vector2};
 use num_complex::Complex64 as C64;
 use thiserror::Error;
@@ -245,12 +246,21 @@ impl MemoryKernels {
 
     /// The realised transforms `(Ẑ^v(ω), Ẑ^d(ω))`, `Ẑ = Σ_j Δt w_j K(t_j) e^{−iω t_j}`.
     pub fn transforms(&self, omega: f64) -> (Matrix2<C64>, Matrix2<C64>) {
+        self.weighted_sums(|lag| C64::from_polar(1.0, -omega * lag * self.dt))
+    }
+
+    /// The realised transforms at a complex frequency s: `Ẑ(s) = Σ_j Δt w_j K(t_j) e^{−s t_j}`.
+    pub fn transforms_laplace(&self, s: C64) -> (Matrix2<C64>, Matrix2<C64>) {
+        self.weighted_sums(|lag| (-s * (lag * self.dt)).exp())
+    }
+
+    /// `Σ_j Δt w_j K(t_j) · phase(j)` for velocity and displacement kernels (lag-0 term included).
+    fn weighted_sums(&self, phase: impl Fn(f64) -> C64) -> (Matrix2<C64>, Matrix2<C64>) {
         let mut zv = self.velocity_end.map(|v| C64::new(v, 0.0));
         let mut zd = self.displacement_end.map(|v| C64::new(v, 0.0));
         let idx = [(0, 0), (0, 1), (1, 0), (1, 1)];
         for i in 0..self.len {
-            let j = (self.len - i) as f64;
-            let e = C64::from_polar(1.0, -omega * j * self.dt);
+            let e = phase((self.len - i) as f64);
             for (n, &(r, c)) in idx.iter().enumerate() {
                 zv[(r, c)] += e * self.past_velocity[n][i];
                 zd[(r, c)] += e * self.past_displacement[n][i];
@@ -397,59 +407,37 @@ impl CumminsModel {
     /// `Z = −ω²(M + A∞) + iω B∞ + C + C^R + iω Ẑ^v + Ẑ^d` (so `Z ξ = F̂`).
     pub fn impedance(&self, omega: f64) -> Matrix2<C64> {
         let (zv, zd) = self.memory.transforms(omega);
-        let c = self.restoring.linear_restoring() + self.radiation_restoring;
         let iw = C64::new(0.0, omega);
-        let mut z = Matrix2::<C64>::zeros();
-        for r in 0..2 {
-            for k in 0..2 {
-                z[(r, k)] = C64::new(
-                    -omega * omega * (self.mass[(r, k)] + self.added_mass_inf[(r, k)]) + c[(r, k)],
-                    0.0,
-                ) + iw * self.damping_inf[(r, k)]
-                    + iw * zv[(r, k)]
-                    + zd[(r, k)];
-            }
-        }
-        z
+        linalg::impedance(omega, &self.inertia(), &self.damping_inf, &self.stiffness())
+            + zv * iw
+            + zd
     }
 
     /// The model's linear impedance at a complex frequency `s` (Laplace variable, `x ∝ e^{st}`):
     /// `Z(s) = s²(M + A∞) + s B∞ + C + C^R + s Ẑ^v(s) + Ẑ^d(s)`,
     /// `Ẑ(s) = Σ_j Δt w_j K(t_j) e^{−s t_j}`; `Z(iω)` equals [`CumminsModel::impedance`].
     pub fn impedance_laplace(&self, s: C64) -> Matrix2<C64> {
-        let idx = [(0, 0), (0, 1), (1, 0), (1, 1)];
-        let mut zv = self.memory.velocity_end.map(|v| C64::new(v, 0.0));
-        let mut zd = self.memory.displacement_end.map(|v| C64::new(v, 0.0));
-        for i in 0..self.memory.len {
-            let j = (self.memory.len - i) as f64;
-            let e = (-s * (j * self.memory.dt)).exp();
-            for (n, &(r, c)) in idx.iter().enumerate() {
-                zv[(r, c)] += e * self.memory.past_velocity[n][i];
-                zd[(r, c)] += e * self.memory.past_displacement[n][i];
-            }
-        }
-        let c = self.restoring.linear_restoring() + self.radiation_restoring;
-        let mut z = Matrix2::<C64>::zeros();
-        for r in 0..2 {
-            for k in 0..2 {
-                z[(r, k)] = s * s * (self.mass[(r, k)] + self.added_mass_inf[(r, k)])
-                    + s * self.damping_inf[(r, k)]
-                    + c[(r, k)]
-                    + s * zv[(r, k)]
-                    + zd[(r, k)];
-            }
-        }
-        z
+        let (zv, zd) = self.memory.transforms_laplace(s);
+        linalg::impedance_laplace(s, &self.inertia(), &self.damping_inf, &self.stiffness())
+            + zv * s
+            + zd
+    }
+
+    /// Generalised inertia `M + A∞`.
+    fn inertia(&self) -> Matrix2<f64> {
+        self.mass + self.added_mass_inf
+    }
+
+    /// Linear stiffness `C + C^R` (restoring plus radiation restoring).
+    fn stiffness(&self) -> Matrix2<f64> {
+        self.restoring.linear_restoring() + self.radiation_restoring
     }
 
     /// A free (unforced) mode of the linear model: the root `s` of `det Z(s) = 0` nearest to
     /// `guess` by Newton's method, and its mode shape normalised to unit heave (or unit pitch if
     /// the heave component vanishes). `x(t) = Re[ξ e^{st}]` solves the homogeneous equations.
     pub fn free_mode(&self, guess: C64) -> Result<(C64, [C64; 2]), ModelError> {
-        let det = |s: C64| {
-            let z = self.impedance_laplace(s);
-            z[(0, 0)] * z[(1, 1)] - z[(0, 1)] * z[(1, 0)]
-        };
+        let det = |s: C64| linalg::determinant(&self.impedance_laplace(s));
         let mut s = guess;
         for _ in 0..100 {
             let h = 1e-7 * s.norm().max(1e-3);
@@ -483,14 +471,7 @@ impl CumminsModel {
 
     /// Frequency-domain response `ξ = Z(ω)⁻¹ F̂` of the discretised linear model.
     pub fn harmonic_response(&self, omega: f64, force: [C64; 2]) -> Result<[C64; 2], ModelError> {
-        let z = self.impedance(omega);
-        let det = z[(0, 0)] * z[(1, 1)] - z[(0, 1)] * z[(1, 0)];
-        if det.norm() == 0.0 || !det.norm().is_finite() {
-            return Err(ModelError::SingularImpedance { omega });
-        }
-        let x3 = (z[(1, 1)] * force[0] - z[(0, 1)] * force[1]) / det;
-        let x5 = (z[(0, 0)] * force[1] - z[(1, 0)] * force[0]) / det;
-        Ok([x3, x5])
+        linalg::solve(&self.impedance(omega), &force).ok_or(ModelError::SingularImpedance { omega })
     }
 
     /// The equivalent frequency-domain coefficients `(A(ω), B(ω))` the discretised kernels realise

@@ -21,7 +21,10 @@ use crate::model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKer
 use crate::observe::{Observer, RunInfo, Summary};
 use crate::ship::{ShipModel, WettedRestoring};
 use crate::stats::{MotionStatistics, PeakStatistics};
-use crate::wave::{IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude};
+use crate::wave::{
+    IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveError,
+    WaveFrequency,
+};
 
 /// Default time step [s] for encounter period `encounter_period` [s] and ship length `lpp` [m]
 /// (module docs): a whole number n ≥ 60 of steps per period, Δt ≤ 0.1 s · min(1, √(L/100)).
@@ -215,19 +218,13 @@ pub fn simulate(
 
 /// The incident wave of a simulation.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
 pub enum WaveSpec {
-    /// Regular head wave of length `lambda_over_l · Lpp`.
+    /// Regular head wave.
     Regular {
-        /// λ/L [–].
-        lambda_over_l: f64,
+        /// Its frequency: ω0, wavelength, λ/L or period.
+        frequency: WaveFrequency,
         /// Amplitude or steepness (default H/λ = 1/40).
-        amplitude: WaveAmplitude,
-    },
-    /// Regular head wave of earth-frame frequency `omega0` [rad/s].
-    RegularFrequency {
-        /// ω0 [rad/s].
-        omega0: f64,
-        /// Amplitude or steepness.
         amplitude: WaveAmplitude,
     },
     /// Irregular long-crested head sea.
@@ -241,14 +238,14 @@ pub enum WaveSpec {
 
 /// A simulation request: the builder/config a CLI fills in and runs on a [`ShipModel`].
 ///
-/// Defaults: hull speed, H/λ = 1/40, nonlinear hydrostatics (the paper's model) with the paper's
-/// pressure variant, memory on, Δt from [`default_time_step`], duration 30 encounter periods for
-/// regular waves (the first `max(5, ⅓)` discarded, the rest analysed) and 3 h for irregular seas
-/// (tanh ramp over 3 peak encounter periods, no peak statistics).
+/// Defaults: the hull's speed, H/λ = 1/40, nonlinear hydrostatics (the paper's model) with the
+/// paper's pressure variant, memory on, Δt from [`default_time_step`], duration 30 encounter
+/// periods for regular waves (the first `max(5, ⅓)` discarded, the rest analysed) and 3 h for
+/// irregular seas (tanh ramp over 3 peak encounter periods, no peak statistics).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Simulation {
-    /// Forward speed U [m/s].
-    pub speed: f64,
+    /// Forward speed U [m/s]; `None` → the hull's service speed.
+    pub speed: Option<f64>,
     /// Incident wave.
     pub wave: WaveSpec,
     /// Linear or nonlinear hydrostatics.
@@ -274,14 +271,20 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// A regular-wave run at λ/L with defaults (module docs), at speed `speed` [m/s].
-    pub fn regular(speed: f64, lambda_over_l: f64) -> Self {
+    /// A regular-wave run with defaults (module docs) at the hull's speed, e.g.
+    /// `Simulation::regular(WaveFrequency::LengthRatio(2.4))`.
+    pub fn regular(frequency: WaveFrequency) -> Self {
+        Self::new(WaveSpec::Regular {
+            frequency,
+            amplitude: WaveAmplitude::default(),
+        })
+    }
+
+    /// A run in the wave `wave` with every other setting at its default.
+    pub fn new(wave: WaveSpec) -> Self {
         Simulation {
-            speed,
-            wave: WaveSpec::Regular {
-                lambda_over_l,
-                amplitude: WaveAmplitude::default(),
-            },
+            speed: None,
+            wave,
             hydrostatics: HydrostaticsMode::default(),
             variant: PressureVariant::default(),
             dt: None,
@@ -295,12 +298,15 @@ impl Simulation {
         }
     }
 
+    /// Set the forward speed U [m/s] (default: the hull's).
+    pub fn with_speed(mut self, speed: f64) -> Self {
+        self.speed = Some(speed);
+        self
+    }
     /// Set the wave amplitude/steepness of a regular wave (no effect on irregular seas).
     pub fn with_amplitude(mut self, a: WaveAmplitude) -> Self {
         match &mut self.wave {
-            WaveSpec::Regular { amplitude, .. } | WaveSpec::RegularFrequency { amplitude, .. } => {
-                *amplitude = a
-            }
+            WaveSpec::Regular { amplitude, .. } => *amplitude = a,
             WaveSpec::Irregular { .. } => {}
         }
         self
@@ -330,29 +336,47 @@ impl Simulation {
     pub fn prepare(&self, ship: &ShipModel) -> Result<PreparedRun, SimError> {
         let hull = ship.hull();
         let g = hull.g;
-        if !self.speed.is_finite() || self.speed < 0.0 {
+        let speed = self.speed.unwrap_or(hull.speed);
+        if !speed.is_finite() || speed < 0.0 {
             return Err(SimError::InvalidOption {
                 field: "speed",
-                value: self.speed,
+                value: speed,
                 reason: "must be finite and ≥ 0 (head seas)",
             });
         }
         let wave = match self.wave {
             WaveSpec::Regular {
-                lambda_over_l,
+                frequency: WaveFrequency::LengthRatio(lambda_over_l),
                 amplitude,
             } => Wave::Regular(RegularWave::from_length_ratio(
                 lambda_over_l,
                 hull.lpp,
-                self.speed,
+                speed,
                 g,
                 amplitude,
             )?),
-            WaveSpec::RegularFrequency { omega0, amplitude } => Wave::Regular(
-                RegularWave::from_frequency(omega0, self.speed, g, amplitude)?,
-            ),
+            WaveSpec::Regular {
+                frequency,
+                amplitude,
+            } => {
+                let v = frequency.value();
+                if !(v.is_finite() && v > 0.0) {
+                    return Err(WaveError::InvalidParameter {
+                        field: frequency.field(),
+                        value: v,
+                        reason: "must be finite and > 0",
+                    }
+                    .into());
+                }
+                Wave::Regular(RegularWave::from_frequency(
+                    frequency.omega0(hull.lpp, g),
+                    speed,
+                    g,
+                    amplitude,
+                )?)
+            }
             WaveSpec::Irregular { spectrum, options } => {
-                Wave::Irregular(IrregularWave::new(spectrum, self.speed, g, options)?)
+                Wave::Irregular(IrregularWave::new(spectrum, speed, g, options)?)
             }
         };
         let omega_e = wave.characteristic_encounter_frequency();
@@ -393,10 +417,10 @@ impl Simulation {
             None => 30.0 * period,
         };
         let steps = (duration / dt * (1.0 + 1e-12)).floor().max(1.0) as usize;
-        let kernels = ship.kernels(self.speed, dt, self.memory_length)?;
+        let kernels = ship.kernels(speed, dt, self.memory_length)?;
         // Linear excitation per component from strip theory (FK + diffraction).
         let omegas: Vec<f64> = wave.components().iter().map(|c| c.omega0).collect();
-        let responses = ship.strip.frequency_response(&omegas, self.speed)?;
+        let responses = ship.strip.frequency_response(&omegas, speed)?;
         let nonlinear = self.hydrostatics == HydrostaticsMode::Nonlinear;
         let excitation: Vec<ExcitationComponent> = wave
             .components()

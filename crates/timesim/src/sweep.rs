@@ -5,10 +5,8 @@
 //!   collected in case order, so the output does not depend on the number of threads.
 //! * `--shard K/N` (zero-based K, 0 ≤ K < N) runs every N-th case starting at case K;
 //!   [`merge`] / [`merge_csv`] put shard results back into one table identical to an unsharded run.
-//! * CSV columns exactly `lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao`:
-//!   heave ± peaks over ζa [m/m], pitch ± peaks over kζa [–], peaks as positive magnitudes, beside
-//!   the linear strip-theory RAOs. Numbers are written in Rust's shortest round-trip form, so a
-//!   parse and re-print reproduces them byte for byte.
+//! * The results are plain [`SweepPoint`] records (the CLI writes them as CSV); [`merge`] joins
+//!   the records of shards into those of one unsharded run.
 
 use std::str::FromStr;
 
@@ -18,14 +16,11 @@ use thiserror::Error;
 use crate::error::SimError;
 use crate::ship::ShipModel;
 use crate::simulation::{Simulation, WaveSpec};
-use crate::wave::WaveAmplitude;
-
-/// CSV header of a sweep.
-pub const CSV_HEADER: &str =
-    "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao";
+use crate::wave::{WaveAmplitude, WaveFrequency};
 
 /// Errors of sweeps, shards and merges.
 #[derive(Debug, Error)]
+#[non_exhaustive]
 pub enum SweepError {
     /// A case failed.
     #[error("case {index} (λ/L = {lambda_over_l}): {source}")]
@@ -53,16 +48,6 @@ pub enum SweepError {
         jobs: usize,
         /// Cause.
         message: String,
-    },
-    /// A CSV file is malformed.
-    #[error("{file}:{line}: {reason}")]
-    Csv {
-        /// File name.
-        file: String,
-        /// 1-based line.
-        line: usize,
-        /// What is wrong (names the field/value).
-        reason: String,
     },
     /// Shards overlap (the same case twice).
     #[error("case λ/L = {lambda_over_l} appears in more than one shard ({first} and {second})")]
@@ -137,22 +122,6 @@ pub struct SweepPoint {
     pub pitch_rao: f64,
 }
 
-impl SweepPoint {
-    /// The CSV row (no newline).
-    pub fn csv_row(&self) -> String {
-        format!(
-            "{},{},{},{},{},{},{}",
-            self.lambda_over_l,
-            self.heave_pos,
-            self.heave_neg,
-            self.pitch_pos,
-            self.pitch_neg,
-            self.heave_rao,
-            self.pitch_rao
-        )
-    }
-}
-
 /// Indices of the cases a shard runs (all cases without a shard).
 pub fn shard_indices(n_cases: usize, shard: Option<Shard>) -> Vec<usize> {
     (0..n_cases)
@@ -217,15 +186,13 @@ pub fn sweep_ship(
     progress: &(dyn Fn() + Sync),
 ) -> Result<Vec<SweepPoint>, SweepError> {
     let amplitude = match template.wave {
-        WaveSpec::Regular { amplitude, .. } | WaveSpec::RegularFrequency { amplitude, .. } => {
-            amplitude
-        }
+        WaveSpec::Regular { amplitude, .. } => amplitude,
         WaveSpec::Irregular { .. } => WaveAmplitude::default(),
     };
     let case = |_i: usize, lambda_over_l: f64| -> Result<SweepPoint, SimError> {
         let mut sim = template.clone();
         sim.wave = WaveSpec::Regular {
-            lambda_over_l,
+            frequency: WaveFrequency::LengthRatio(lambda_over_l),
             amplitude,
         };
         let s = sim.run(ship, &mut [])?;
@@ -251,65 +218,6 @@ pub fn sweep_ship(
     run_cases(lambdas, shard, jobs, case, progress)
 }
 
-/// CSV text of `points` (header + rows, newline-terminated).
-pub fn to_csv(points: &[SweepPoint]) -> String {
-    let mut s = String::with_capacity(64 * (points.len() + 1));
-    s.push_str(CSV_HEADER);
-    s.push('\n');
-    for p in points {
-        s.push_str(&p.csv_row());
-        s.push('\n');
-    }
-    s
-}
-
-/// Parse a sweep CSV (`file` names it in errors).
-pub fn parse_csv(text: &str, file: &str) -> Result<Vec<SweepPoint>, SweepError> {
-    let mut lines = text.lines().enumerate();
-    let header = lines.next().map(|(_, l)| l.trim()).unwrap_or("");
-    if header != CSV_HEADER {
-        return Err(SweepError::Csv {
-            file: file.into(),
-            line: 1,
-            reason: format!("header `{header}` is not `{CSV_HEADER}`"),
-        });
-    }
-    let names: Vec<&str> = CSV_HEADER.split(',').collect();
-    let mut out = Vec::new();
-    for (i, line) in lines {
-        let line = line.trim();
-        if line.is_empty() {
-            continue;
-        }
-        let fields: Vec<&str> = line.split(',').collect();
-        if fields.len() != 7 {
-            return Err(SweepError::Csv {
-                file: file.into(),
-                line: i + 1,
-                reason: format!("{} fields, expected 7", fields.len()),
-            });
-        }
-        let mut v = [0.0; 7];
-        for (k, f) in fields.iter().enumerate() {
-            v[k] = f.trim().parse::<f64>().map_err(|_| SweepError::Csv {
-                file: file.into(),
-                line: i + 1,
-                reason: format!("field `{}` = `{f}` is not a number", names[k]),
-            })?;
-        }
-        out.push(SweepPoint {
-            lambda_over_l: v[0],
-            heave_pos: v[1],
-            heave_neg: v[2],
-            pitch_pos: v[3],
-            pitch_neg: v[4],
-            heave_rao: v[5],
-            pitch_rao: v[6],
-        });
-    }
-    Ok(out)
-}
-
 /// Merge shard results (`(name, points)`) into one table ordered by ascending λ/L (the order of an
 /// unsharded run over an ascending λ/L list); a λ/L in two parts is an error.
 pub fn merge(parts: &[(String, Vec<SweepPoint>)]) -> Result<Vec<SweepPoint>, SweepError> {
@@ -330,15 +238,6 @@ pub fn merge(parts: &[(String, Vec<SweepPoint>)]) -> Result<Vec<SweepPoint>, Swe
     Ok(all.into_iter().map(|(_, _, p)| p).collect())
 }
 
-/// Merge shard CSV texts (`(file name, text)`) into the CSV of one unsharded run.
-pub fn merge_csv(files: &[(String, String)]) -> Result<String, SweepError> {
-    let mut parts = Vec::with_capacity(files.len());
-    for (name, text) in files {
-        parts.push((name.clone(), parse_csv(text, name)?));
-    }
-    Ok(to_csv(&merge(&parts)?))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -357,37 +256,5 @@ mod tests {
             shard_indices(7, Some(Shard { index: 1, count: 3 })),
             vec![1, 4]
         );
-    }
-
-    #[test]
-    fn csv_round_trip_and_merge() {
-        let pts: Vec<SweepPoint> = (0..5)
-            .map(|i| {
-                let l = 0.5 + 0.1 * i as f64;
-                SweepPoint {
-                    lambda_over_l: l,
-                    heave_pos: l / 3.0,
-                    heave_neg: 1.0 / l,
-                    pitch_pos: l.sqrt(),
-                    pitch_neg: 0.1,
-                    heave_rao: 1e-17,
-                    pitch_rao: 12345.678,
-                }
-            })
-            .collect();
-        let csv = to_csv(&pts);
-        assert_eq!(parse_csv(&csv, "a").unwrap(), pts);
-        let shards: Vec<(String, String)> = (0..2)
-            .map(|k| {
-                let s = Shard { index: k, count: 2 };
-                let sel: Vec<SweepPoint> =
-                    shard_indices(5, Some(s)).iter().map(|&i| pts[i]).collect();
-                (format!("s{k}"), to_csv(&sel))
-            })
-            .collect();
-        assert_eq!(merge_csv(&shards).unwrap(), csv);
-        let dup = vec![shards[0].clone(), shards[0].clone()];
-        assert!(matches!(merge_csv(&dup), Err(SweepError::Duplicate { .. })));
-        assert!(parse_csv("x,y\n", "f").is_err());
     }
 }

@@ -47,16 +47,7 @@ fn check(
     }
 }
 
-/// Deep-water wavenumber `k = ω0²/g` [1/m] of a wave of earth-frame frequency `omega0` [rad/s].
-pub fn deep_water_wavenumber(omega0: f64, g: f64) -> f64 {
-    omega0 * omega0 / g
-}
-
-/// Head-sea encounter frequency `ω_e = ω0 + ω0² U / g` [rad/s] for wave frequency `omega0` [rad/s]
-/// and forward speed `speed` [m/s] (THEORY §1).
-pub fn encounter_frequency(omega0: f64, speed: f64, g: f64) -> f64 {
-    omega0 + omega0 * omega0 * speed / g
-}
+pub use hydro_coeffs::waves::{deep_water_wavenumber, encounter_frequency, WaveFrequency};
 
 /// How the amplitude of a regular wave is specified.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -172,8 +163,12 @@ impl RegularWave {
         )?;
         check("lpp", lpp, lpp > 0.0, "must be finite and > 0")?;
         check("g", g, g > 0.0, "must be finite and > 0")?;
-        let k = 2.0 * PI / (lambda_over_l * lpp);
-        Self::from_frequency((g * k).sqrt(), speed, g, amplitude)
+        Self::from_frequency(
+            WaveFrequency::LengthRatio(lambda_over_l).omega0(lpp, g),
+            speed,
+            g,
+            amplitude,
+        )
     }
 
     /// Amplitude ζa [m].

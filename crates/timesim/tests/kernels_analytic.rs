@@ -448,25 +448,18 @@ fn typed_errors_for_bad_input() {
 }
 
 #[test]
-fn summary_and_csv_rows() {
+fn constant_matrices_at_speed() {
     let (m, _, opts) = rational_case(8.0);
     let kern = RadiationKernels::from_moments(&m, 5.0, &opts).unwrap();
-    let s = kern.summary();
-    assert_eq!(s.samples, kern.len());
-    // B∞ antisymmetric U·A^(0)_∞, C^R_55 = −U²A^(0)_∞ (THEORY §6.2), exact by construction.
-    assert_eq!(s.damping_inf[0][1], 5.0 * A_INF[0]);
-    assert_eq!(s.damping_inf[1][0], -5.0 * A_INF[0]);
-    assert_eq!(s.restoring[1][1], -25.0 * A_INF[0]);
-    assert_eq!(s.added_mass_inf[0][1], -A_INF[1]);
-    let row = kern.csv_row(3).unwrap();
-    assert!((row[0] - 3.0 * kern.dt).abs() < 1e-12);
-    assert_eq!(row[2], row[3]);
-    assert_eq!(row[6], -row[7]);
-    assert!(kern.csv_row(kern.len()).is_none());
-    assert_eq!(
-        timesim::kernels::KERNEL_CSV_HEADER.split(',').count(),
-        row.len()
-    );
+    // B∞ antisymmetric U·A^(0)_∞, C^R_55 = −U²A^(0)_∞ (docs/theory.md §6.2), exact by construction.
+    assert_eq!(kern.damping_inf[(0, 1)], 5.0 * A_INF[0]);
+    assert_eq!(kern.damping_inf[(1, 0)], -5.0 * A_INF[0]);
+    assert_eq!(kern.restoring[(1, 1)], -25.0 * A_INF[0]);
+    assert_eq!(kern.added_mass_inf[(0, 1)], -A_INF[1]);
+    // K^v symmetric (K35 = K53 = −K1), K^d antisymmetric off the diagonal (±U·K0).
+    let (v, d) = (kern.velocity[3], kern.displacement[3]);
+    assert_eq!(v[(0, 1)], v[(1, 0)]);
+    assert_eq!(d[(0, 1)], -d[(1, 0)]);
 }
 
 #[test]

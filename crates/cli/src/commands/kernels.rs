@@ -2,13 +2,11 @@
 
 use crate::cli::KernelsArgs;
 use crate::commands::simulate::TimeDomainShip;
+use crate::csv::{kernel_row, KERNEL_COLUMNS};
 use crate::error::{Classify, CliError, CliResult};
 use crate::output::{json_text, Format, Table};
-
-/// CSV columns of `shipsim kernels`: velocity kernels, then displacement kernels.
-pub const KERNEL_COLUMNS: [&str; 9] = [
-    "t", "K33", "K35", "K53", "K55", "Kd33", "Kd35", "Kd53", "Kd55",
-];
+use timesim::kernels::RadiationKernels;
+use timesim::nalgebra::Matrix2;
 
 /// Default kernel sampling step [s]: 0.1 s · min(1, √(Lpp/100 m)) (the simulation's upper bound on
 /// the time step at full scale, scaled down for models).
@@ -49,15 +47,14 @@ pub fn run(args: &KernelsArgs) -> CliResult<String> {
         .runtime_err(|| "retardation kernels".to_string())?;
     let mut table = Table::new(&KERNEL_COLUMNS);
     for j in 0..kernels.velocity.len() {
-        let row = kernels
-            .csv_row(j)
+        let row = kernel_row(&kernels, j)
             .ok_or_else(|| CliError::runtime(format!("kernel row {j} missing")))?;
         table.push(row.to_vec())?;
     }
     match args.format {
         Format::Csv => Ok(table.to_csv()),
         Format::Json => {
-            let mut obj = serde_json::to_value(kernels.summary())
+            let mut obj = serde_json::to_value(KernelSummary::of(&kernels))
                 .map_err(|e| CliError::runtime(format!("kernel summary to JSON: {e}")))?;
             let mut columns = serde_json::Map::new();
             for (c, name) in KERNEL_COLUMNS.iter().enumerate() {
@@ -68,6 +65,43 @@ pub fn run(args: &KernelsArgs) -> CliResult<String> {
             }
             obj["kernels"] = serde_json::Value::Object(columns);
             Ok(json_text(&obj))
+        }
+    }
+}
+
+/// The constant matrices of the kernels as `shipsim kernels --format json` prints them.
+///
+/// Matrices are nested arrays `[[m33, m35], [m53, m55]]` (row = force/moment, column = motion).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct KernelSummary {
+    /// Sampling step [s].
+    pub dt: f64,
+    /// Forward speed [m/s].
+    pub speed: f64,
+    /// Memory length `(samples − 1)·dt` [s].
+    pub memory_length: f64,
+    /// Number of kernel samples.
+    pub samples: usize,
+    /// A∞ [kg, kg·m; kg·m, kg·m²].
+    pub added_mass_inf: [[f64; 2]; 2],
+    /// B∞ [kg/s …], antisymmetric.
+    pub damping_inf: [[f64; 2]; 2],
+    /// C^R [N/m …].
+    pub restoring: [[f64; 2]; 2],
+}
+
+impl KernelSummary {
+    /// The summary of `k`.
+    pub fn of(k: &RadiationKernels) -> Self {
+        let nested = |m: &Matrix2<f64>| [[m[(0, 0)], m[(0, 1)]], [m[(1, 0)], m[(1, 1)]]];
+        KernelSummary {
+            dt: k.dt,
+            speed: k.speed,
+            memory_length: k.memory_length(),
+            samples: k.len(),
+            added_mass_inf: nested(&k.added_mass_inf),
+            damping_inf: nested(&k.damping_inf),
+            restoring: nested(&k.restoring),
         }
     }
 }

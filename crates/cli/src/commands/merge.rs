@@ -1,6 +1,6 @@
 //! `shipsim merge A.csv B.csv …`: the shards of a sweep joined into the CSV of one unsharded run
-//! (rows sorted by λ/L, as a sweep prints them; the timesim sweep module checks headers, fields
-//! and duplicate cases).
+//! (rows sorted by λ/L, as a sweep prints them; [`crate::csv`] checks headers, fields and duplicate
+//! cases).
 
 use std::path::Path;
 
@@ -14,5 +14,5 @@ pub fn run(files: &[impl AsRef<Path>]) -> CliResult<String> {
         let text = crate::input::read_text("merge input", file)?;
         parts.push((file.display().to_string(), text));
     }
-    timesim::merge_csv(&parts).input_err(|| "merge".to_string())
+    crate::csv::merge_sweep_csv(&parts).input_err(|| "merge".to_string())
 }

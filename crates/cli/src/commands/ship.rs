@@ -2,6 +2,7 @@
 
 use hydro_coeffs::hull::Hull;
 use hydro_coeffs::strip::{StripModel, StripOptions};
+use hydro_coeffs::waves::WaveFrequency;
 
 use crate::cli::ShipArgs;
 use crate::commands::hull::load_hull;
@@ -41,7 +42,6 @@ impl Ship {
     /// Wave frequency ω0 [rad/s] of a deep-water wave of length `lambda_over_l`·Lpp.
     pub fn omega0(&self, lambda_over_l: f64) -> f64 {
         let hull = self.hull();
-        let k = 2.0 * std::f64::consts::PI / (lambda_over_l * hull.lpp);
-        (hull.g * k).sqrt()
+        WaveFrequency::LengthRatio(lambda_over_l).omega0(hull.lpp, hull.g)
     }
 }

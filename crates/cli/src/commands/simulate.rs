@@ -5,9 +5,9 @@ use std::path::Path;
 
 use hydro_coeffs::hull::Hull;
 use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
-use timesim::{ShipModel, Simulation, Summary, WaveAmplitude};
+use timesim::{ShipModel, Simulation, Summary, WaveAmplitude, WaveFrequency};
 
-use crate::cli::{HydrostaticsArg, PressureArg, ShipArgs, SimulateArgs, WaveArgs};
+use crate::cli::{ShipArgs, SimulateArgs, WaveArgs};
 use crate::commands::hull::load_hull;
 use crate::config::{self, WaveHeight};
 use crate::error::{Classify, CliError, CliResult};
@@ -70,21 +70,15 @@ impl RunSettings {
     /// Validates the raw arguments.
     pub fn from_args(
         wave: &WaveArgs,
-        hydrostatics: HydrostaticsArg,
-        pressure: PressureArg,
+        hydrostatics: HydrostaticsMode,
+        variant: PressureVariant,
         duration: Option<f64>,
         dt: Option<f64>,
     ) -> CliResult<Self> {
         Ok(RunSettings {
             height: WaveHeight::from_args(wave.steepness.as_deref(), wave.amplitude)?,
-            hydrostatics: match hydrostatics {
-                HydrostaticsArg::Linear => HydrostaticsMode::Linear,
-                HydrostaticsArg::Nonlinear => HydrostaticsMode::Nonlinear,
-            },
-            variant: match pressure {
-                PressureArg::Paper => PressureVariant::Paper,
-                PressureArg::Buoyancy => PressureVariant::Buoyancy,
-            },
+            hydrostatics,
+            variant,
             duration: duration
                 .map(|d| config::positive("duration", d))
                 .transpose()?,
@@ -110,7 +104,8 @@ impl RunSettings {
             WaveHeight::Steepness(s) => WaveAmplitude::Steepness(s),
             WaveHeight::Amplitude(a) => WaveAmplitude::Amplitude(a),
         };
-        let mut sim = Simulation::regular(speed, lambda_over_l)
+        let mut sim = Simulation::regular(WaveFrequency::LengthRatio(lambda_over_l))
+            .with_speed(speed)
             .with_amplitude(amplitude)
             .with_hydrostatics(self.hydrostatics)
             .with_variant(self.variant);

@@ -1,4 +1,4 @@
-//! `shipsim sweep`: pseudo-transfer functions from time-domain runs over λ/L (THEORY §10).
+//! `shipsim sweep`: pseudo-transfer functions from time-domain runs over λ/L (docs/theory.md §10).
 //!
 //! Rows are written sorted by λ/L (ascending, stable), whatever the order of the SPEC, so that
 //! shards merged by `shipsim merge` reproduce the unsharded output byte for byte.
@@ -6,21 +6,11 @@
 use crate::cli::SweepArgs;
 use crate::commands::simulate::{RunSettings, TimeDomainShip};
 use crate::config::{self, WaveHeight};
+use crate::csv::{sweep_csv, sweep_values, SWEEP_COLUMNS};
 use crate::error::{Classify, CliError, CliResult};
 use crate::output::{Format, Table};
 use crate::plot::{self, colors, Curve, ImageFormat, Marker, Panel, Panels};
 use timesim::sweep::SweepPoint;
-
-/// CSV columns of a sweep, exactly.
-pub const SWEEP_COLUMNS: [&str; 7] = [
-    "lambda_over_l",
-    "heave_pos",
-    "heave_neg",
-    "pitch_pos",
-    "pitch_neg",
-    "heave_rao",
-    "pitch_rao",
-];
 
 /// Runs `shipsim sweep`; returns the CSV or JSON text (and writes the plot if asked).
 pub fn run(args: &SweepArgs) -> CliResult<String> {
@@ -74,31 +64,22 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     points.sort_by(|a, b| a.lambda_over_l.total_cmp(&b.lambda_over_l));
     let mut table = Table::new(&SWEEP_COLUMNS);
     for p in &points {
-        table.push(row_values(p))?;
+        table.push(sweep_values(p).to_vec())?;
     }
     let text = match args.format {
-        Format::Csv => timesim::sweep::to_csv(&points),
+        Format::Csv => sweep_csv(&points),
         Format::Json => table.render(Format::Json),
     };
     if let Some(p) = &args.plot {
-        let fig = sweep_figure(&ship.model.hull().name, args.hydrostatics.name(), &points);
+        let fig = sweep_figure(
+            &ship.model.hull().name,
+            &args.hydrostatics.to_string(),
+            &points,
+        );
         // A plot that fails after the runs must not lose the computed table.
         plot::save(&fig, "plot", p).map_err(|e| e.with_output(text.clone()))?;
     }
     Ok(text)
-}
-
-/// A sweep point's values in [`SWEEP_COLUMNS`] order (all dimensionless; pitch over kζa).
-fn row_values(p: &SweepPoint) -> Vec<f64> {
-    vec![
-        p.lambda_over_l,
-        p.heave_pos,
-        p.heave_neg,
-        p.pitch_pos,
-        p.pitch_neg,
-        p.heave_rao,
-        p.pitch_rao,
-    ]
 }
 
 /// The paper's Fig. 14–15 layout: heave (left) and pitch (right) against λ/L, linear RAO line,

@@ -196,30 +196,6 @@ pub struct KernelReport {
     pub rejected_frequencies: Vec<f64>,
 }
 
-/// Serialisable summary of the constant matrices (what `shipsim kernels --format json` prints).
-///
-/// Matrices are nested arrays `[[m33, m35], [m53, m55]]` (row = force/moment, column = motion).
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct KernelSummary {
-    /// Sampling step \[s\].
-    pub dt: f64,
-    /// Forward speed \[m/s\].
-    pub speed: f64,
-    /// Memory length `(samples − 1)·dt` \[s\].
-    pub memory_length: f64,
-    /// Number of kernel samples.
-    pub samples: usize,
-    /// A∞ \[kg, kg·m; kg·m, kg·m²\].
-    pub added_mass_inf: [[f64; 2]; 2],
-    /// B∞ \[kg/s …\], antisymmetric.
-    pub damping_inf: [[f64; 2]; 2],
-    /// C^R \[N/m …\].
-    pub restoring: [[f64; 2]; 2],
-}
-
-/// CSV header of [`RadiationKernels::csv_row`]: time, velocity kernels K^v, displacement kernels K^d.
-pub const KERNEL_CSV_HEADER: &str = "t,K33,K35,K53,K55,Kd33,Kd35,Kd53,Kd55";
-
 /// The time-domain radiation model: `F^R(t) = −A∞ ẍ − B∞ ẋ − C^R x − ∫K^v(τ) ẋ(t−τ)dτ − ∫K^d(τ) x(t−τ)dτ`.
 ///
 /// Index order of every 2×2 matrix: (heave, pitch) = (3, 5). Units follow from x3 \[m\], x5 \[rad\].
@@ -549,37 +525,5 @@ impl RadiationKernels {
     pub fn try_rebuild(&self, omega: f64) -> Result<(Matrix2<f64>, Matrix2<f64>), KernelError> {
         let z = self.impedance(omega)?;
         Ok((z.map(|x| x.im / omega), z.map(|x| x.re)))
-    }
-
-    /// Serialisable summary of the constant matrices (for `shipsim kernels --format json`).
-    pub fn summary(&self) -> KernelSummary {
-        let nested = |m: &Matrix2<f64>| [[m[(0, 0)], m[(0, 1)]], [m[(1, 0)], m[(1, 1)]]];
-        KernelSummary {
-            dt: self.dt,
-            speed: self.speed,
-            memory_length: self.memory_length(),
-            samples: self.len(),
-            added_mass_inf: nested(&self.added_mass_inf),
-            damping_inf: nested(&self.damping_inf),
-            restoring: nested(&self.restoring),
-        }
-    }
-
-    /// Row j of the kernel table, columns as in [`KERNEL_CSV_HEADER`]:
-    /// `t, K^v_33, K^v_35, K^v_53, K^v_55, K^d_33, K^d_35, K^d_53, K^d_55` (None if out of range).
-    pub fn csv_row(&self, j: usize) -> Option<[f64; 9]> {
-        let v = self.velocity.get(j)?;
-        let d = self.displacement.get(j)?;
-        Some([
-            j as f64 * self.dt,
-            v[(0, 0)],
-            v[(0, 1)],
-            v[(1, 0)],
-            v[(1, 1)],
-            d[(0, 0)],
-            d[(0, 1)],
-            d[(1, 0)],
-            d[(1, 1)],
-        ])
     }
 }

@@ -1,0 +1,228 @@
+//! The CSV formats of the program (the libraries return plain records and know no file format):
+//! sweep tables (write, parse, merge of shards) and the rows of the kernel table.
+//!
+//! Numbers are written in Rust's shortest round-trip form, so a parse and re-print reproduces a
+//! sweep table byte for byte (what makes `shipsim merge` of shards equal an unsharded run).
+
+use thiserror::Error;
+use timesim::kernels::RadiationKernels;
+use timesim::sweep::{merge, SweepError, SweepPoint};
+
+/// Columns of a sweep table, exactly: heave ± peaks over ζa [m/m], pitch ± peaks over kζa [–]
+/// (peaks as positive magnitudes), beside the linear strip-theory RAOs.
+pub const SWEEP_COLUMNS: [&str; 7] = [
+    "lambda_over_l",
+    "heave_pos",
+    "heave_neg",
+    "pitch_pos",
+    "pitch_neg",
+    "heave_rao",
+    "pitch_rao",
+];
+
+/// Columns of `shipsim kernels`: time [s], velocity kernels K^v, then displacement kernels K^d.
+pub const KERNEL_COLUMNS: [&str; 9] = [
+    "t", "K33", "K35", "K53", "K55", "Kd33", "Kd35", "Kd53", "Kd55",
+];
+
+/// A malformed sweep CSV file, or shards that do not merge.
+#[derive(Debug, Error)]
+pub enum CsvError {
+    /// A line of a file is malformed.
+    #[error("{file}:{line}: {reason}")]
+    Malformed {
+        /// File name.
+        file: String,
+        /// 1-based line.
+        line: usize,
+        /// What is wrong (names the field and value).
+        reason: String,
+    },
+    /// The shards overlap.
+    #[error(transparent)]
+    Merge(#[from] SweepError),
+}
+
+/// A sweep point's values in [`SWEEP_COLUMNS`] order.
+pub fn sweep_values(p: &SweepPoint) -> [f64; 7] {
+    [
+        p.lambda_over_l,
+        p.heave_pos,
+        p.heave_neg,
+        p.pitch_pos,
+        p.pitch_neg,
+        p.heave_rao,
+        p.pitch_rao,
+    ]
+}
+
+/// CSV text of `points` (header + rows, newline-terminated).
+pub fn sweep_csv(points: &[SweepPoint]) -> String {
+    let mut s = String::with_capacity(64 * (points.len() + 1));
+    s.push_str(&SWEEP_COLUMNS.join(","));
+    s.push('\n');
+    for p in points {
+        let row: Vec<String> = sweep_values(p).iter().map(f64::to_string).collect();
+        s.push_str(&row.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// Parse a sweep CSV (`file` names it in errors).
+pub fn parse_sweep_csv(text: &str, file: &str) -> Result<Vec<SweepPoint>, CsvError> {
+    let malformed = |line: usize, reason: String| CsvError::Malformed {
+        file: file.into(),
+        line,
+        reason,
+    };
+    let expected = SWEEP_COLUMNS.join(",");
+    let mut lines = text.lines().enumerate();
+    let header = lines.next().map(|(_, l)| l.trim()).unwrap_or("");
+    if header != expected {
+        return Err(malformed(
+            1,
+            format!("header `{header}` is not `{expected}`"),
+        ));
+    }
+    let mut out = Vec::new();
+    for (i, line) in lines {
+        let line = line.trim();
+        if line.is_empty() {
+            continue;
+        }
+        let fields: Vec<&str> = line.split(',').collect();
+        if fields.len() != SWEEP_COLUMNS.len() {
+            return Err(malformed(
+                i + 1,
+                format!("{} fields, expected {}", fields.len(), SWEEP_COLUMNS.len()),
+            ));
+        }
+        let mut v = [0.0; 7];
+        for (k, f) in fields.iter().enumerate() {
+            v[k] = f.trim().parse::<f64>().map_err(|_| {
+                malformed(
+                    i + 1,
+                    format!("field `{}` = `{f}` is not a number", SWEEP_COLUMNS[k]),
+                )
+            })?;
+        }
+        out.push(SweepPoint {
+            lambda_over_l: v[0],
+            heave_pos: v[1],
+            heave_neg: v[2],
+            pitch_pos: v[3],
+            pitch_neg: v[4],
+            heave_rao: v[5],
+            pitch_rao: v[6],
+        });
+    }
+    Ok(out)
+}
+
+/// Merge shard CSV texts (`(file name, text)`) into the CSV of one unsharded run.
+pub fn merge_sweep_csv(files: &[(String, String)]) -> Result<String, CsvError> {
+    let mut parts = Vec::with_capacity(files.len());
+    for (name, text) in files {
+        parts.push((name.clone(), parse_sweep_csv(text, name)?));
+    }
+    Ok(sweep_csv(&merge(&parts)?))
+}
+
+/// Row j of the kernel table in [`KERNEL_COLUMNS`] order (None if j is out of range).
+pub fn kernel_row(k: &RadiationKernels, j: usize) -> Option<[f64; 9]> {
+    let v = k.velocity.get(j)?;
+    let d = k.displacement.get(j)?;
+    Some([
+        j as f64 * k.dt,
+        v[(0, 0)],
+        v[(0, 1)],
+        v[(1, 0)],
+        v[(1, 1)],
+        d[(0, 0)],
+        d[(0, 1)],
+        d[(1, 0)],
+        d[(1, 1)],
+    ])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use timesim::sweep::{shard_indices, Shard};
+
+    #[test]
+    fn sweep_csv_round_trip_and_merge() {
+        // Values chosen to need all 17 significant digits (l/3, 1/l, √l) and extreme exponents:
+        // the shortest round-trip form must come back bit for bit.
+        let pts: Vec<SweepPoint> = (0..5)
+            .map(|i| {
+                let l = 0.5 + 0.1 * i as f64;
+                SweepPoint {
+                    lambda_over_l: l,
+                    heave_pos: l / 3.0,
+                    heave_neg: 1.0 / l,
+                    pitch_pos: l.sqrt(),
+                    pitch_neg: 0.1,
+                    heave_rao: 1e-17,
+                    pitch_rao: 12345.678,
+                }
+            })
+            .collect();
+        let csv = sweep_csv(&pts);
+        assert!(csv.starts_with(
+            "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao\n"
+        ));
+        assert_eq!(parse_sweep_csv(&csv, "a").unwrap(), pts);
+        let shards: Vec<(String, String)> = (0..2)
+            .map(|k| {
+                let s = Shard { index: k, count: 2 };
+                let sel: Vec<SweepPoint> =
+                    shard_indices(5, Some(s)).iter().map(|&i| pts[i]).collect();
+                (format!("s{k}"), sweep_csv(&sel))
+            })
+            .collect();
+        assert_eq!(merge_sweep_csv(&shards).unwrap(), csv);
+        let dup = vec![shards[0].clone(), shards[0].clone()];
+        assert!(matches!(
+            merge_sweep_csv(&dup),
+            Err(CsvError::Merge(SweepError::Duplicate { .. }))
+        ));
+        let e = parse_sweep_csv("x,y\n", "f").unwrap_err();
+        println!("{e}");
+        assert!(e.to_string().starts_with("f:1: header `x,y`"));
+        let e = parse_sweep_csv(
+            &format!("{}\n1,2,x,4,5,6,7\n", SWEEP_COLUMNS.join(",")),
+            "g",
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "g:2: field `heave_neg` = `x` is not a number"
+        );
+    }
+
+    #[test]
+    fn kernel_rows_follow_the_columns() {
+        use timesim::nalgebra::Matrix2;
+        // Rows built by hand: K^v_j = j·[[1, 2], [3, 4]], K^d_j = −K^v_j.
+        let kv: Vec<Matrix2<f64>> = (0..4)
+            .map(|j| Matrix2::new(1.0, 2.0, 3.0, 4.0) * j as f64)
+            .collect();
+        let k = RadiationKernels {
+            dt: 0.25,
+            speed: 0.0,
+            added_mass_inf: Matrix2::zeros(),
+            damping_inf: Matrix2::zeros(),
+            restoring: Matrix2::zeros(),
+            displacement: kv.iter().map(|m| -m).collect(),
+            velocity: kv,
+        };
+        assert_eq!(
+            kernel_row(&k, 3).unwrap(),
+            [0.75, 3.0, 6.0, 9.0, 12.0, -3.0, -6.0, -9.0, -12.0]
+        );
+        assert!(kernel_row(&k, 4).is_none());
+        assert_eq!(KERNEL_COLUMNS.len(), 9);
+    }
+}
