@@ -13,6 +13,9 @@ use crate::error::{CliError, CliResult};
 /// Values in one SPEC of `section`, `coeffs`, `rao` and `sweep`.
 pub const MAX_SPEC_VALUES: usize = 1000;
 
+/// Points in a section offsets CSV (the self-intersection check costs O(N²)).
+pub const MAX_OFFSET_POINTS: usize = 10_000;
+
 /// `section --segments` range (panels per half contour; the solve costs O(N²) per frequency).
 pub const SEGMENTS: (usize, usize) = (4, 1024);
 

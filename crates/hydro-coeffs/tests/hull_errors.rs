@@ -281,7 +281,9 @@ fn offsets_csv_errors_name_file_line_and_field() {
         ("y,z\n0,-1\n1,abc\n", 3, "z"),
         ("y,z\n0,-1\n-1,0\n", 3, "y"),
         ("y,z\n0,-1\nnan,0\n", 3, "y"),
-        ("y,z\n0,-1\n1,-2\n", 3, "z"),
+        // z may decrease along a contour (a twin-skeg section, issue 11): no error for
+        // "0,-1 then 1,-2"; a repeated point still is one.
+        ("y,z\n0,-1\n0,-1\n", 3, "row"),
         ("y,z\n0.2,-1\n1,0\n", 2, "y"),
         ("y,z\n0,-1\n1,0,3\n", 3, "row"),
         ("y,z\n0,-1\n", 2, "row"),

@@ -78,7 +78,15 @@ pub fn section_from_text(
             crate::input::echo_message(&e.to_string())
         ))
     })?;
+    if points.len() > limits::MAX_OFFSET_POINTS {
+        return Err(CliError::input(format!(
+            "--offsets: `{label}` has {} points; the limit is {}",
+            points.len(),
+            limits::MAX_OFFSET_POINTS
+        )));
+    }
     let contour = clip_at_waterline(file, &points)?;
+    check_simple(&label, &contour, &data_lines(text))?;
     let options = SolverOptions {
         segments,
         ..SolverOptions::default()
@@ -86,6 +94,94 @@ pub fn section_from_text(
     let solver =
         SectionSolver::new(&contour, &options).input_err(|| format!("{label}: section contour"))?;
     Ok((contour, solver))
+}
+
+/// 1-based line numbers of the data rows of an offsets CSV (after the header; blank lines and
+/// `#` comments skipped), in order: point i of the contour is on line `lines[i]`.
+fn data_lines(text: &str) -> Vec<usize> {
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| {
+            let l = l.trim().trim_start_matches('\u{feff}');
+            !l.is_empty() && !l.starts_with('#')
+        })
+        .skip(1)
+        .map(|(i, _)| i + 1)
+        .collect()
+}
+
+/// Where two segments a→b and c→d meet, if they do (endpoints included).
+fn intersection(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> Option<[f64; 2]> {
+    let cross = |o: [f64; 2], p: [f64; 2], q: [f64; 2]| {
+        (p[0] - o[0]) * (q[1] - o[1]) - (p[1] - o[1]) * (q[0] - o[0])
+    };
+    let (d1, d2) = (cross(c, d, a), cross(c, d, b));
+    let (d3, d4) = (cross(a, b, c), cross(a, b, d));
+    let on = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
+        r[0] >= p[0].min(q[0])
+            && r[0] <= p[0].max(q[0])
+            && r[1] >= p[1].min(q[1])
+            && r[1] <= p[1].max(q[1])
+    };
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        let t = d1 / (d1 - d2);
+        return Some([a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])]);
+    }
+    for (v, p, q, r) in [(d1, c, d, a), (d2, c, d, b), (d3, a, b, c), (d4, a, b, d)] {
+        if v == 0.0 && on(p, q, r) {
+            return Some(r);
+        }
+    }
+    None
+}
+
+/// The wetted half contour must be simple: no two of its segments may cross or touch, except
+/// consecutive ones at their shared point (and those must not fold back onto each other). A
+/// self-intersecting contour gives meaningless coefficients (a negative added mass was seen), so it
+/// is bad input naming both segments by their CSV lines. `lines[i]` is the line of point i; the
+/// last contour point may be the interpolated waterline crossing of the segment to the next line.
+pub fn check_simple(label: &str, contour: &[[f64; 2]], lines: &[usize]) -> CliResult<()> {
+    let n = contour.len();
+    if n < 3 {
+        return Ok(());
+    }
+    let line = |i: usize| match lines.get(i) {
+        Some(l) => format!("line {l}"),
+        None => "the waterline crossing".to_string(),
+    };
+    let segment = |i: usize| format!("segment {} → {}", line(i), line(i + 1));
+    for i in 0..n - 1 {
+        let (a, b) = (contour[i], contour[i + 1]);
+        // Consecutive segment: folds back if it runs the opposite way along the same line.
+        if i + 2 < n {
+            let c = contour[i + 2];
+            let (u, v) = ([b[0] - a[0], b[1] - a[1]], [c[0] - b[0], c[1] - b[1]]);
+            let cross = u[0] * v[1] - u[1] * v[0];
+            let dot = u[0] * v[0] + u[1] * v[1];
+            if cross == 0.0 && dot < 0.0 {
+                return Err(CliError::input(format!(
+                    "{label}: the section contour is self-intersecting: {} folds back onto {}",
+                    segment(i + 1),
+                    segment(i)
+                )));
+            }
+        }
+        for j in i + 2..n - 1 {
+            if let Some(p) = intersection(a, b, contour[j], contour[j + 1]) {
+                return Err(CliError::input(format!(
+                    "{label}: the section contour is self-intersecting: {} and {} meet at \
+                     (y = {}, z = {}); a contour keel → waterline must not cross itself",
+                    segment(i),
+                    segment(j),
+                    limits::num(p[0]),
+                    limits::num(p[1])
+                )));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Runs `shipsim section`; returns the table text.
@@ -169,6 +265,30 @@ pub fn run(args: &SectionArgs) -> CliResult<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn simple_and_self_intersecting_contours() {
+        // A twin-skeg-like contour: z goes down, then up (simple).
+        let twin = [[0.0, -1.0], [1.0, -1.5], [2.0, -1.0], [2.5, 0.0]];
+        assert!(check_simple("t", &twin, &[2, 3, 4, 5]).is_ok());
+        // A figure-of-eight: segment 0→1 and segment 2→3 cross.
+        let eight = [
+            [0.0, -2.0],
+            [2.0, -1.0],
+            [2.0, -2.0],
+            [0.5, -0.5],
+            [1.0, 0.0],
+        ];
+        let e = check_simple("e", &eight, &[2, 3, 4, 5, 6]).unwrap_err();
+        let m = e.error.to_string();
+        assert!(
+            m.contains("segment line 2 → line 3") && m.contains("segment line 4 → line 5"),
+            "{m}"
+        );
+        // Folding back along itself.
+        let fold = [[0.0, -2.0], [1.0, -1.0], [0.5, -1.5], [2.0, 0.0]];
+        assert!(check_simple("f", &fold, &[2, 3, 4, 5]).is_err());
+    }
 
     #[test]
     fn clipping_interpolates_the_waterline_point() {

@@ -745,13 +745,13 @@ impl Hull {
 // ---------------------------------------------------------------------------------------------
 
 /// Read a section offsets CSV: header `y,z`, then one `y,z` pair per line (half-breadth [m] and
-/// height [m] with the waterline at z = 0, z up), ordered from the keel on the centreline (y = 0)
-/// to the waterline. Blank lines and lines starting with `#` are skipped. Points above z = 0 are
+/// height [m] with the waterline at z = 0, z up), ordered along the contour from the keel on the
+/// centreline (y = 0) to the waterline (z may rise and fall on the way). Blank lines and lines starting with `#` are skipped. Points above z = 0 are
 /// returned as given (the consumer clips them).
 ///
 /// Errors name the file, the 1-based line number, the field and the value: unreadable file, bad
 /// header, wrong number of columns, unparsable or non-finite numbers, negative y, first point off
-/// the centreline, z decreasing, fewer than two points.
+/// the centreline, a repeated point, fewer than two points. z need not increase monotonically.
 pub fn read_offsets_csv(path: &Path) -> Result<Vec<[f64; 2]>, HullError> {
     let file = path.display().to_string();
     let text = std::fs::read_to_string(path).map_err(|source| HullError::Io {
@@ -817,18 +817,11 @@ pub fn parse_offsets_csv(text: &str, file: &str) -> Result<Vec<[f64; 2]>, HullEr
                 "the first point (keel) must lie on the centreline y = 0",
             ));
         }
+        // z may go down as well as up along the contour (a twin-skeg or tunnel stern, a Lewis
+        // form with its lowest point off the centreline): Frank's method needs a contour, not a
+        // monotone one. Whether the contour is simple (not self-intersecting) is the consumer's
+        // check, on the part below the waterline.
         if let Some(prev) = points.last() {
-            if v[1] < prev[1] {
-                return Err(err(
-                    line_no,
-                    "z",
-                    cols[1],
-                    &format!(
-                        "z below the previous point's z = {} (points must run keel -> waterline)",
-                        prev[1]
-                    ),
-                ));
-            }
             if v == *prev {
                 return Err(err(line_no, "row", line, "repeats the previous point"));
             }
