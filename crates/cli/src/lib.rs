@@ -16,6 +16,7 @@ pub mod limits;
 pub mod mcap_out;
 pub mod output;
 pub mod plot;
+pub mod provenance;
 pub mod signals;
 pub mod spec;
 pub mod ui;

@@ -1,10 +1,10 @@
 //! `shipsim merge A.csv B.csv …`: the shards of a sweep joined into the CSV of one unsharded run
-//! (rows sorted by λ/L, as a sweep prints them; [`crate::csv`] checks headers, fields and duplicate
-//! cases).
+//! (rows sorted by λ/L, as a sweep prints them), after [`crate::provenance`] checked that they are
+//! all the shards of one sweep, complete, without repeats, and with valid values.
 
 use std::path::Path;
 
-use crate::error::{Classify, CliResult};
+use crate::error::CliResult;
 
 /// Runs `shipsim merge`; returns the merged CSV text. Unreadable or malformed files are bad input.
 pub fn run(files: &[impl AsRef<Path>]) -> CliResult<String> {
@@ -12,7 +12,8 @@ pub fn run(files: &[impl AsRef<Path>]) -> CliResult<String> {
     for file in files {
         let file = file.as_ref();
         let text = crate::input::read_text("merge input", file)?;
-        parts.push((file.display().to_string(), text));
+        let name = crate::input::echo(&file.display().to_string());
+        parts.push(crate::provenance::parse(&text, &name)?);
     }
-    crate::csv::merge_sweep_csv(&parts).input_err(|| "merge".to_string())
+    crate::provenance::merge(&parts)
 }

@@ -6,10 +6,11 @@
 use crate::cli::SweepArgs;
 use crate::commands::simulate::{RunSettings, TimeDomainShip};
 use crate::config::{self, WaveHeight};
-use crate::csv::{sweep_csv, sweep_values, SWEEP_COLUMNS};
+use crate::csv::{sweep_values, SWEEP_COLUMNS};
 use crate::error::{Classify, CliError, CliResult};
 use crate::output::{Format, Table};
 use crate::plot::{self, colors, Curve, ImageFormat, Marker, Panel, Panels};
+use crate::provenance::{fnv1a64, Provenance};
 use timesim::sweep::SweepPoint;
 
 /// Runs `shipsim sweep`; returns the CSV or JSON text (and writes the plot if asked).
@@ -67,7 +68,11 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
         table.push(sweep_values(p).to_vec())?;
     }
     let text = match args.format {
-        Format::Csv => sweep_csv(&points),
+        Format::Csv => {
+            let provenance =
+                sweep_provenance(args, &settings, &ship, lambdas.len(), shard, points.len());
+            crate::provenance::sweep_file(&provenance, &points)
+        }
         Format::Json => table.render(Format::Json),
     };
     if let Some(p) = &args.plot {
@@ -80,6 +85,43 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
         plot::save(&fig, "plot", p).map_err(|e| e.with_output(text.clone()))?;
     }
     Ok(text)
+}
+
+/// The provenance lines of a sweep CSV ([`crate::provenance`]).
+fn sweep_provenance(
+    args: &SweepArgs,
+    settings: &RunSettings,
+    ship: &TimeDomainShip,
+    cases: usize,
+    shard: Option<timesim::Shard>,
+    shard_cases: usize,
+) -> Provenance {
+    let mut p = Provenance::default();
+    let hull = ship.model.hull();
+    p.push("format", crate::provenance::FORMAT);
+    p.push("program", format!("shipsim {}", crate::VERSION));
+    p.push("hull", &hull.name);
+    p.push("hull_file", ship.source.label());
+    p.push("hull_fnv1a64", fnv1a64(ship.source.text.as_bytes()));
+    p.push("speed_m_per_s", ship.speed);
+    p.push(
+        "wave_height",
+        match settings.height {
+            WaveHeight::Steepness(s) => format!("steepness {s}"),
+            WaveHeight::Amplitude(a) => format!("amplitude {a}"),
+        },
+    );
+    p.push("hydrostatics", settings.hydrostatics);
+    p.push("pressure", settings.variant);
+    let or_default = |v: Option<f64>| v.map_or("default".to_string(), |x| x.to_string());
+    p.push("dt_s", or_default(settings.dt));
+    p.push("duration_s", or_default(settings.duration));
+    p.push("lambda_spec", args.lambda.trim());
+    p.push("cases", cases);
+    let (k, n) = shard.map_or((0, 1), |s| (s.index, s.count));
+    p.push("shard", format!("{k}/{n}"));
+    p.push("shard_cases", shard_cases);
+    p
 }
 
 /// The paper's Fig. 14–15 layout: heave (left) and pitch (right) against λ/L, linear RAO line,

@@ -90,9 +90,11 @@ pub fn hull(name: &str) -> String {
         .into_owned()
 }
 
-/// Parses a CSV text into its header and rows of numbers; asserts every field is a number.
+/// Parses a CSV text into its header and rows of numbers (after any `#` provenance lines);
+/// asserts every field is a number.
 pub fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
-    let mut lines = text.lines();
+    // `#` lines before the header are provenance (sweep CSVs), not data.
+    let mut lines = text.lines().skip_while(|l| l.starts_with('#'));
     let header: Vec<String> = lines
         .next()
         .expect("header")
