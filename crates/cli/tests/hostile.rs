@@ -8,6 +8,8 @@
 //! complete MCAP file marked interrupted, read to the end by the official Python reader when it
 //! is importable (CI installs it), and always by the Rust reader.
 
+// The harness shared with the suite binary (`tests/suite/common.rs`).
+#[path = "suite/common.rs"]
 mod common;
 use common::*;
 

@@ -3,7 +3,7 @@
 //! tanker and containership, whose offsets are not published.
 //!
 //! Every hull file in `hulls/` is produced by one of these functions; the integration test
-//! `tests/hull_files.rs` regenerates them and checks the committed files are identical.
+//! `tests/suite/hull_files.rs` regenerates them and checks the committed files are identical.
 
 use super::{Hull, HullError, MassProperties, Station, KNOT};
 

@@ -52,7 +52,7 @@ impl KernelOptions {
     /// frequency); the fitted tail carries the rest. For the S-175, doubling ω_max to 7.1 rad/s
     /// changes the A(ω), B(ω) realised at the run frequencies by < 0.05% of their maxima and
     /// K^(0) by 0.8% of max|K^(0)|, but K^(1), K^(2) near t = 0 by 6% and 3% (slowly decaying
-    /// moments; see `tests/kernels_s175.rs`). Invalid arguments are reported by
+    /// moments; see `tests/validation/kernels_s175.rs`). Invalid arguments are reported by
     /// [`KernelOptions::validate`].
     pub fn for_ship(lpp: f64, g: f64, dt: f64) -> Self {
         let time_scale = (lpp / g).sqrt();

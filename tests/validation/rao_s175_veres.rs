@@ -11,11 +11,9 @@
 //! bow-up positive; the second test below compares the complex values with the crest at G (= O
 //! here, same x) and pitch negated, and reports the phase differences.
 
-mod strip_common;
-
+use crate::strip_common::*;
 use hydro_coeffs::strip::{StripModel, StripOptions};
 use hydro_coeffs::C64;
-use strip_common::*;
 
 struct Row {
     knots: f64,

@@ -1,7 +1,6 @@
 //! `shipsim hull info | plot`: output keys, exact hydrostatics of a box barge, and input errors.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 /// Keys `hull info --json` must carry (issue 2 item 2).
 const KEYS: [&str; 12] = [

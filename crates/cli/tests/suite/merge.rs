@@ -1,8 +1,7 @@
 //! `shipsim merge`: joining sweep shards only when their provenance proves they are the complete,
 //! non-overlapping shards of one sweep, with valid values; input errors name file, line, field.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 const HEADER: &str = "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao";
 

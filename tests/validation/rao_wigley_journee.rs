@@ -6,11 +6,9 @@
 //! coefficients are compared and reported. The file's pitch normalisation is θa/(2πζa/L) (the michell
 //! author's finding); shipsim's θa/(kζa) is converted with θa/(2πζa/L) = [θa/(kζa)]/(λ/L).
 
-mod strip_common;
-
+use crate::strip_common::*;
 use hydro_coeffs::hull::Hull;
 use hydro_coeffs::strip::{StripModel, StripOptions};
-use strip_common::*;
 
 struct Point {
     hull: String,

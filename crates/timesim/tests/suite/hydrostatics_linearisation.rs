@@ -2,8 +2,7 @@
 //! a finite-difference Jacobian of `restoring_force` at x = 0, ζ = 0 against `linear_restoring()`,
 //! `linear_restoring()` against closed-form C of hulls built in code, and the static equilibrium.
 
-#[path = "hydrostatics_support/mod.rs"]
-mod support;
+use crate::hydrostatics_support as support;
 
 use nalgebra::Matrix2;
 use support::*;

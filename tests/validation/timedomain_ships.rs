@@ -4,7 +4,7 @@
 //!
 //! The reference is the strip-theory RAO (`StripModel::frequency_response`), computed
 //! independently of the time-domain code (kernels, convolution, RK4). Figures are printed;
-//! `cargo test --release --test timedomain_ships -- --nocapture`.
+//! `cargo test --release -p shipsim --test validation timedomain_ships -- --nocapture`.
 
 use shipsim::timesim::WaveFrequency;
 use std::f64::consts::PI;

@@ -1,7 +1,6 @@
 //! `shipsim kernels`: CSV columns and the JSON constant matrices.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 #[test]
 fn kernels_csv_and_json() {

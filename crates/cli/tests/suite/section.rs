@@ -1,8 +1,7 @@
 //! `shipsim section`: output columns, the semicircle against its exact infinite-frequency added
 //! mass, clipping above the waterline, and input errors (SPEC, offsets CSV, numbers).
 
-mod common;
-use common::*;
+use crate::common::*;
 
 const COLUMNS: [&str; 4] = ["omega", "a33", "b33", "wave_amplitude_ratio"];
 

@@ -2,7 +2,7 @@
 //! variant, H/λ = 1/40) model: `--jobs 1` and `--jobs 2` must give identical CSV, and three shards
 //! merged must equal the unsharded run byte for byte. The pseudo-transfer functions are printed
 //! beside the linear RAO, with the ± asymmetry; wall times are reported.
-//! `cargo test --release --test sweep_ships -- --nocapture`.
+//! `cargo test --release -p shipsim --test validation sweep_ships -- --nocapture`.
 
 use shipsim::timesim::WaveFrequency;
 use std::path::Path;

@@ -1,8 +1,7 @@
 //! `restoring_force` allocates nothing per call (CONTRACT: hot paths allocation-free), checked with a
 //! counting global allocator; also prints the time per call.
 
-#[path = "hydrostatics_support/mod.rs"]
-mod support;
+use crate::hydrostatics_support as support;
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

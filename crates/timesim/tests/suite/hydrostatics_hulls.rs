@@ -2,8 +2,7 @@
 //! hydrostatics (an independent implementation: clipped contours per draft and trim) and the strip
 //! model's restoring matrix (THEORY §3, §7.2, V15).
 
-#[path = "hydrostatics_support/mod.rs"]
-mod support;
+use crate::hydrostatics_support as support;
 
 use std::path::{Path, PathBuf};
 

@@ -1,7 +1,7 @@
 //! The committed hull files in `hulls/` are exactly what the documented generators produce, and
 //! they load back through the TOML reader into equal hulls.
 //!
-//! Regenerate them with `SHIPSIM_WRITE_HULLS=1 cargo test --release -p hydro-coeffs --test hull_files`.
+//! Regenerate them with `SHIPSIM_WRITE_HULLS=1 cargo test --release -p hydro-coeffs --test suite hull_files`.
 
 use std::path::{Path, PathBuf};
 

@@ -2,8 +2,7 @@
 //! first-order wave force of Variant B against `long_wave_froude_krylov` (and a fine-quadrature
 //! reference), and the second-order long-wave force of a restrained flared hull against Archimedes.
 
-#[path = "hydrostatics_support/mod.rs"]
-mod support;
+use crate::hydrostatics_support as support;
 
 use std::f64::consts::PI;
 

@@ -3,8 +3,7 @@
 //! Paper variant, and its wetted volume must equal the displaced volume (THEORY §7.2, V14).
 //! References are closed-form box formulas, independent of the code.
 
-#[path = "hydrostatics_support/mod.rs"]
-mod support;
+use crate::hydrostatics_support as support;
 
 use support::*;
 use timesim::hydrostatics::{PressureVariant, WettedSurface};

@@ -2,9 +2,9 @@
 //! over 0.1 ≤ ω²(B/2)/g ≤ 4, mesh convergence, irregular-frequency detection and removal, the
 //! low-frequency limit and the 2D Haskind energy test (THEORY §2.6, §2.7, §4.4).
 
+use crate::support;
 use hydro_coeffs::section::{SectionSolution, SectionSolver, SolverOptions};
 use hydro_coeffs::C64;
-mod support;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

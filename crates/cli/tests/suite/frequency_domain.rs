@@ -1,7 +1,6 @@
 //! `shipsim coeffs | rao`: exact output columns, JSON forms, physical limits, errors.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 const COEFFS: [&str; 9] = [
     "omega_e", "A33", "A35", "A53", "A55", "B33", "B35", "B53", "B55",

@@ -8,10 +8,8 @@
 //! of C ξ = X^FK(k → 0) gives exactly this value. For ships it is 1.015–1.02.
 //! Short waves: the exciting forces decay like e^{−kT}, so both RAOs → 0.
 
-mod strip_common;
-
+use crate::strip_common::*;
 use hydro_coeffs::strip::{StripModel, StripOptions};
-use strip_common::*;
 
 #[test]
 fn long_and_short_wave_limits() {

@@ -2,10 +2,8 @@
 //! Timman–Newman, consistency of the restoring and mass matrices with the hull's hydrostatics, the
 //! Froude–Krylov long-wave limit, and the rayon-parallel moments.
 
-mod strip_common;
-
+use crate::strip_common::*;
 use hydro_coeffs::strip::{StripModel, StripOptions};
-use strip_common::*;
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(f64::MIN_POSITIVE)

@@ -3,7 +3,7 @@
 //! tanh ramp. The sample variance of heave and pitch after the ramp is compared with the
 //! frequency-domain prediction `m0 = Σ |ξ(ω_n)/ζa|² a_n²/2` from the strip-theory RAOs at the
 //! component frequencies (independent of the time-domain code).
-//! `cargo test --release --test timedomain_irregular -- --nocapture`.
+//! `cargo test --release -p shipsim --test validation timedomain_irregular -- --nocapture`.
 
 use shipsim::timesim::WaveFrequency;
 use std::path::Path;

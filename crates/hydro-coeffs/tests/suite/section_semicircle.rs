@@ -9,8 +9,8 @@
 //!   Ursell–Tasai theory curve (digitised, ±2–3 % reading error), and (iii) the exact
 //!   low-frequency slope. Passing those, we trust it to ~0.1 %, well inside the 1 % tolerance.
 
+use crate::support;
 use hydro_coeffs::section::{SectionSolver, SolverOptions};
-mod support;
 
 const RHO: f64 = 1025.0;
 const G: f64 = 9.81;

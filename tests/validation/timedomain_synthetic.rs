@@ -3,7 +3,7 @@
 //! * K^v(t) = e^{−αt} cos(βt) K0 has K̂(ω) = (α + iω)/((α + iω)² + β²) K0;
 //! * K^d(t) = e^{−γt} D0 has K̂(ω) = D0/(γ + iω).
 //!
-//! Run with `cargo test --release --test timedomain_synthetic -- --nocapture` to see the figures.
+//! Run with `cargo test --release -p shipsim --test validation timedomain_synthetic -- --nocapture` to see the figures.
 
 use std::f64::consts::PI;
 

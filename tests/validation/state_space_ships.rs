@@ -1,7 +1,7 @@
 //! State-space radiation (THEORY §6.3 item 6) on the paper's two ships at their Table 1 speeds:
 //! the fitted K̂^(m) against the convolution's own transforms (order, error, stability,
 //! passivity), and the linear responses of the two memory models compared.
-//! `cargo test --release --test state_space_ships -- --nocapture`.
+//! `cargo test --release -p shipsim --test validation state_space_ships -- --nocapture`.
 
 use std::path::Path;
 

@@ -1,8 +1,7 @@
 //! `shipsim simulate`: the JSON summary, linear time domain against the frequency domain, the
 //! MCAP file (official Python reader when importable, always the Rust reader), input errors.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 const SUMMARY_KEYS: [&str; 11] = [
     "heave_pos",

@@ -1,7 +1,6 @@
 //! `shipsim sweep`: columns, determinism across `--jobs`, shard + merge = unsharded, plot, errors.
 
-mod common;
-use common::*;
+use crate::common::*;
 
 const COLUMNS: [&str; 7] = [
     "lambda_over_l",
