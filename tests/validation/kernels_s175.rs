@@ -1,4 +1,4 @@
-//! Identity and Kramers–Kronig tests of the retardation kernels on the S-175 (THEORY §6.2, §12 V7–V8).
+//! Identity and Kramers–Kronig tests of the retardation kernels on the S-175 (docs/theory.md §6.2, §12 V7–V8).
 //!
 //! The kernels are built from the strip model's zero-speed damping moments alone; the references
 //! are independent of them: the STF coefficients of `StripModel::coefficients` (which use the
@@ -113,7 +113,7 @@ fn identity(speed_knots: f64) {
         worst = worst.max(ea.0).max(eb.0);
     }
     println!("  worst identity error: {:.3e}", worst);
-    // 1%: the acceptance criterion of the identity test (THEORY §6.2, V8). The expected error is
+    // 1%: the acceptance criterion of the identity test (docs/theory.md §6.2, V8). The expected error is
     // dominated by the truncation of Λ ~ 1/t at t_m (≈ 2/(π ω t_m) of the U² parts of A55, B55).
     assert!(worst < 0.01, "identity error {worst}");
 }
@@ -185,7 +185,7 @@ fn kramers_kronig_s175_zero_speed() {
             "Kramers–Kronig at run frequencies, A^({k}): {:.3e} of max|A^({k})|",
             e / mx
         );
-        // 2%: THEORY §6.3 / V7 tolerance for the Kramers–Kronig reconstruction.
+        // 2%: docs/theory.md §6.3 / V7 tolerance for the Kramers–Kronig reconstruction.
         assert!(e / mx < 0.02);
     }
     // 2% of the peak of A − A∞ over 0.2 rad/s ≤ ω ≤ ω_max/2: the same tolerance, on the stricter scale.
@@ -194,7 +194,7 @@ fn kramers_kronig_s175_zero_speed() {
     }
 }
 
-/// Convergence in ω_max (THEORY §6.3): the default grid (ω_max = 3.55 rad/s) is extended to
+/// Convergence in ω_max (docs/theory.md §6.3): the default grid (ω_max = 3.55 rad/s) is extended to
 /// 2·ω_max = 7.1 rad/s; to keep the section solves affordable the added band uses twice the
 /// default step, still within the echo limit Δω·t_m < 2π (0.047 rad/s × 127 s = 6.0).
 /// The brief's criterion, K changing by < 1% of max|K|, is asserted for K^(0) and measured and
@@ -254,7 +254,7 @@ fn omega_max_convergence_s175() {
                     d / mx
                 );
                 if k == 0 {
-                    // THEORY §6.3: < 1% of max|K| (met by K^(0) only, see above).
+                    // docs/theory.md §6.3: < 1% of max|K| (met by K^(0) only, see above).
                     assert!(d / mx < 0.01, "K^(0) changes by {}", d / mx);
                 }
             }

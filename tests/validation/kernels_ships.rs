@@ -1,4 +1,4 @@
-//! Identity test of the retardation kernels (THEORY §6.2, V8) for the paper's two ships at their
+//! Identity test of the retardation kernels (docs/theory.md §6.2, V8) for the paper's two ships at their
 //! Table 1 speeds and the λ/L of the time-domain acceptance runs (tanker 0.8, 1.4, 2.4;
 //! containership 1.0, 1.4, 2.0), plus the longest waves of the paper (λ/L = 3).
 //!
@@ -62,7 +62,7 @@ fn identity(file: &str, lambdas: &[f64]) {
         println!("{line}");
     }
     println!("  worst identity error {worst:.3e} of max|coefficient|");
-    // 1%: acceptance criterion of the identity test (THEORY §6.2, V8); the expected error is the
+    // 1%: acceptance criterion of the identity test (docs/theory.md §6.2, V8); the expected error is the
     // truncation of Λ ~ 1/t at t_m, ≈ 2/(π ω t_m) of the U² parts of A55, B55.
     assert!(worst < 0.01);
 }

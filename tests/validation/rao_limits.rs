@@ -1,4 +1,4 @@
-//! Long- and short-wave limits of the heave and pitch RAOs (THEORY §5, V13).
+//! Long- and short-wave limits of the heave and pitch RAOs (docs/theory.md §5, V13).
 //!
 //! Long waves: the ship follows the wave, heave → 1 with phase 0, bow-down pitch lags the crest by
 //! a quarter period (phase → −90°). The pitch amplitude tends to I′/(I′ + ∇(z_B − z_G)), with

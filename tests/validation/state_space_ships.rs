@@ -1,4 +1,4 @@
-//! State-space radiation (THEORY §6.3 item 6) on the paper's two ships at their Table 1 speeds:
+//! State-space radiation (docs/theory.md §6.3 item 6) on the paper's two ships at their Table 1 speeds:
 //! the fitted K̂^(m) against the convolution's own transforms (order, error, stability,
 //! passivity), and the linear responses of the two memory models compared.
 //! `cargo test --release -p shipsim --test validation state_space_ships -- --nocapture`.

@@ -100,7 +100,7 @@ fn restoring_and_mass_agree_with_hull_hydrostatics() {
 
 #[test]
 fn froude_krylov_tends_to_hydrostatic_restoring_in_long_waves() {
-    // THEORY §4.1: as k → 0, f3 → ρ g b(x), so X3 → ρgA_wp = C33 and X5 → −ρgM_wp = C35,
+    // docs/theory.md §4.1: as k → 0, f3 → ρ g b(x), so X3 → ρgA_wp = C33 and X5 → −ρgM_wp = C35,
     // with relative corrections O(kT) in the amplitude and O(kL) in phase.
     let hull = load_hull("s175");
     let model = StripModel::new(&hull, &StripOptions::default()).expect("model");
@@ -180,7 +180,7 @@ fn end_terms_change_only_speed_dependent_coefficients() {
 
 #[test]
 fn diffraction_tends_to_the_relative_motion_force_in_long_waves() {
-    // THEORY §4.2 sanity check: replacing e^{kz} by 1 in the Haskind integral gives the classical
+    // docs/theory.md §4.2 sanity check: replacing e^{kz} by 1 in the Haskind integral gives the classical
     // relative-motion force h3 = (−ω_e ω0 a33 + i ω0 b33) e^{ikx}. In long waves (kT ≪ 1) the
     // two must agree to O(kT); this guards the sign and normalisation of ψ3 in the excitation.
     // Zero speed (ω_e = ω0); e^{ikx} expanded to second order from the moments A^(m), B^(m)

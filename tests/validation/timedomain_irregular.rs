@@ -1,4 +1,4 @@
-//! Linear run in an irregular head sea (THEORY §9, V16): tanker at its Table 1 speed in a
+//! Linear run in an irregular head sea (docs/theory.md §9, V16): tanker at its Table 1 speed in a
 //! Pierson–Moskowitz sea Hs = 4 m, Tp = 10 s, 200 components, 3 h, started from rest with the
 //! tanh ramp. The sample variance of heave and pitch after the ramp is compared with the
 //! frequency-domain prediction `m0 = Σ |ξ(ω_n)/ζa|² a_n²/2` from the strip-theory RAOs at the

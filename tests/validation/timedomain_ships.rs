@@ -1,4 +1,4 @@
-//! Linear time domain vs frequency domain on the paper's two ships (THEORY V9), free decay (V11,
+//! Linear time domain vs frequency domain on the paper's two ships (docs/theory.md V9), free decay (V11,
 //! V12), energy conservation without memory (V10) and time-step halving, on the hull files
 //! `hulls/tanker.toml` and `hulls/containership.toml` at the Table 1 speeds.
 //!
@@ -373,7 +373,7 @@ fn nonlinear_small_amplitude_limit() {
 
 #[test]
 fn flare_asymmetry_at_steepness_one_fortieth() {
-    // Issue 5 / THEORY §10: ± peak asymmetry at H/λ = 1/40, λ/L 1.2–1.6, paper variant (default)
+    // Issue 5 / docs/theory.md §10: ± peak asymmetry at H/λ = 1/40, λ/L 1.2–1.6, paper variant (default)
     // and buoyancy variant. Ratios are reported as they come out. Checked: finite, positive, and
     // the linear run is symmetric to 1e-4 (so the asymmetry is the hydrostatics' own).
     use shipsim::timesim::hydrostatics::PressureVariant;
