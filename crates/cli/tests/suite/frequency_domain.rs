@@ -31,7 +31,7 @@ fn coeffs_columns_and_zero_speed_symmetry_of_a_box() {
     assert_eq!(rows.len(), 3);
     for r in &rows {
         // Fore-aft symmetric box about O at zero speed: A35 = A53 = 0 and B35 = B53 = 0 up to
-        // round-off relative to A33·L (THEORY §3).
+        // round-off relative to A33·L (docs/theory.md §3).
         let scale_a = r[1] * 100.0;
         let scale_b = r[5] * 100.0;
         println!(
@@ -65,7 +65,7 @@ fn rao_columns_and_long_wave_limit() {
     let run = shipsim(&["rao", "--hull", &data("box.toml"), "--lambda", "0.5,1,30"]).ok();
     let rows = assert_columns(&run.stdout, &RAO);
     assert_eq!(rows.len(), 3);
-    // λ/L = 30: the ship follows the wave; heave and pitch RAO → 1 (THEORY §5). The remaining
+    // λ/L = 30: the ship follows the wave; heave and pitch RAO → 1 (docs/theory.md §5). The remaining
     // deviation is O((kL)²) with kL = 2π/30 ≈ 0.21, so 10% is the honest band.
     let long = &rows[2];
     println!("λ/L = 30: heave_amp {}, pitch_amp {}", long[3], long[5]);

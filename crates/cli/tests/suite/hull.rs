@@ -144,7 +144,7 @@ fn design_reproduces_table_1_of_the_tanker() {
     println!("{}", run.stdout.trim());
     let info = shipsim(&["hull", "info", "--hull", out.to_str().unwrap(), "--json"]).ok();
     let v: serde_json::Value = serde_json::from_str(&info.stdout).unwrap();
-    // Paper Table 1 (THEORY §11): Lpp 168.56 m, B 28.0 m, T 10.9 m, ∇ 42 596 m³, LCB 1.66 m fwd;
+    // Paper Table 1 (docs/theory.md §11): Lpp 168.56 m, B 28.0 m, T 10.9 m, ∇ 42 596 m³, LCB 1.66 m fwd;
     // the bar is 0.5% (LCB: 0.5% of Lpp).
     for (k, want) in [
         ("lpp", 168.56),

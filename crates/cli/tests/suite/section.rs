@@ -20,7 +20,7 @@ fn semicircle_columns_and_infinite_frequency_added_mass() {
     let first = lines.next().unwrap();
     assert!(first.starts_with("inf,"), "{first}");
     let a33_inf: f64 = first.split(',').nth(1).unwrap().parse().unwrap();
-    // Exact: a33∞ = ρπR²/2 for a semicircle of radius R = 1 m (THEORY §2.7). The 32-point input
+    // Exact: a33∞ = ρπR²/2 for a semicircle of radius R = 1 m (docs/theory.md §2.7). The 32-point input
     // polygon has 0.04% less area than the circle; the issue sets 0.5% for a33∞ at 32 panels.
     let exact = 1025.0 * std::f64::consts::PI / 2.0;
     let err = (a33_inf - exact).abs() / exact;

@@ -101,7 +101,7 @@ fn readme_main_job_tanker() {
     assert_eq!(v["hydrostatics"], "nonlinear");
     let f = |k: &str| v[k].as_f64().unwrap();
     // The tanker is nearly wall-sided: the paper finds its nonlinear peaks close to the linear
-    // ones (THEORY §10); 5% leaves room for the small asymmetry it does have at steepness 1/40.
+    // ones (docs/theory.md §10); 5% leaves room for the small asymmetry it does have at steepness 1/40.
     for (p, n, fd) in [
         ("heave_pos", "heave_neg", "heave_fd"),
         ("pitch_pos", "pitch_neg", "pitch_fd"),
@@ -280,7 +280,7 @@ fn failed_run_leaves_no_file_and_bad_inputs_exit_2() {
 
 #[test]
 fn pressure_variants_both_reduce_to_the_linear_model() {
-    // THEORY §7.3: Variant P (paper) and Variant B (buoyancy under the profile, Froude–Krylov
+    // docs/theory.md §7.3: Variant P (paper) and Variant B (buoyancy under the profile, Froude–Krylov
     // reduced by its long-wave part) agree at first order. At H/λ = 1/1000 the nonlinear part is
     // ~1/40 of the 1/40-steepness asymmetry, so both must match the frequency-domain amplitude
     // within the 2% band of the linear test above. Were B's long-wave FK not removed, the

@@ -1,4 +1,4 @@
-//! The generated tanker and containership reproduce the paper's Table 1 (THEORY.md §11), and the
+//! The generated tanker and containership reproduce the paper's Table 1 (docs/theory.md §11), and the
 //! form generator has the shape features the brief asks for (parallel body / flare, deck height).
 
 use std::path::{Path, PathBuf};
@@ -23,7 +23,7 @@ struct Table1 {
     speed_knots: f64,
 }
 
-// Paper Table 1 (THEORY.md §11). Containership Cb = ∇/(LBT) = 0.595 (the printed 0.598 disagrees
+// Paper Table 1 (docs/theory.md §11). Containership Cb = ∇/(LBT) = 0.595 (the printed 0.598 disagrees
 // with its own ∇, issue 3).
 const SHIPS: [Table1; 2] = [
     Table1 {
@@ -117,7 +117,7 @@ fn containership_has_marked_flare_and_tanker_vertical_sides() {
         if d_end < 0.3 * l {
             in_zone += 1;
             // The deck-edge cap at B/2 may reduce the mean angle near the mid-body; count stations
-            // whose mean side angle lies in the 10–30° band of THEORY §11.
+            // whose mean side angle lies in the 10–30° band of docs/theory.md §11.
             if (10.0 - 1e-9..=30.0 + 1e-9).contains(&a) {
                 in_band += 1;
             }

@@ -1,4 +1,4 @@
-//! `exp_e1(Z) = e^Z E1(Z)`: the 12–13 digit reference table of THEORY §2.2 (checked there against
+//! `exp_e1(Z) = e^Z E1(Z)`: the 12–13 digit reference table of docs/theory.md §2.2 (checked there against
 //! an arbitrary-precision evaluation), continuity across every method switch, and the defining
 //! differential equation f′ = f − 1/Z (an independent check in every region).
 

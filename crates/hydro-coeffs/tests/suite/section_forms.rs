@@ -1,6 +1,6 @@
 //! Rectangle (B/T = 2, sharp corners), Lewis form (B/T = 2, σ = 0.7) and semicircle: no spikes
 //! over 0.1 ≤ ω²(B/2)/g ≤ 4, mesh convergence, irregular-frequency detection and removal, the
-//! low-frequency limit and the 2D Haskind energy test (THEORY §2.6, §2.7, §4.4).
+//! low-frequency limit and the 2D Haskind energy test (docs/theory.md §2.6, §2.7, §4.4).
 
 use crate::support;
 use hydro_coeffs::section::{SectionSolution, SectionSolver, SolverOptions};
@@ -176,7 +176,7 @@ fn convergence_doubling_segments() {
 
 #[test]
 fn low_frequency_limit() {
-    // b33/(ρ ω b²) → 1 as ω → 0 (THEORY §2.7, derived): 0.98 at x = 0.05 for the semicircle.
+    // b33/(ρ ω b²) → 1 as ω → 0 (docs/theory.md §2.7, derived): 0.98 at x = 0.05 for the semicircle.
     for (name, c) in [
         ("semicircle", semicircle()),
         ("rectangle", rectangle()),
@@ -203,7 +203,7 @@ fn low_frequency_limit() {
 
 #[test]
 fn haskind_energy_semicircle() {
-    // THEORY §4.4: |f_FK + f_D| = g √(ρ b33/ω), beam sea, zero speed, unit wave amplitude.
+    // docs/theory.md §4.4: |f_FK + f_D| = g √(ρ b33/ω), beam sea, zero speed, unit wave amplitude.
     // f_FK on the exact circle by 4000-point midpoint quadrature; f_D from the solver's
     // contour potential. A sign error in ψ breaks this by O(1).
     let s = SectionSolver::new(&semicircle(), &SolverOptions::default()).unwrap();

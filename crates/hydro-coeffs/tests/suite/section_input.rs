@@ -114,7 +114,7 @@ fn send_sync() {
 
 #[test]
 fn repanelling_keeps_corners_and_length_ratio() {
-    // THEORY §2.3: neighbouring panel lengths within a factor ~3; chine points kept as nodes.
+    // docs/theory.md §2.3: neighbouring panel lengths within a factor ~3; chine points kept as nodes.
     let semi: Vec<[f64; 2]> = (0..=50)
         .map(|k| {
             let th = std::f64::consts::FRAC_PI_2 * k as f64 / 50.0;

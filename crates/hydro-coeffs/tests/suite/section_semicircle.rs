@@ -1,5 +1,5 @@
 //! Semicircle heave: the close-fit solver against the exact (Ursell multipole) solution, the
-//! infinite-frequency exact value, the energy identity and mesh convergence (THEORY §2.5–2.7).
+//! infinite-frequency exact value, the energy identity and mesh convergence (docs/theory.md §2.5–2.7).
 //!
 //! References and how far they are trusted:
 //! * a33∞ = ρπR²/2 is exact (odd image → full circle in unbounded fluid).
@@ -166,7 +166,7 @@ fn semicircle_against_ursell_and_energy() {
     // Acceptance tolerances: 1 % on a33, b33 (reference trusted to ~0.1 %), 0.5 % energy.
     assert!(worst.0 < 0.01 && worst.1 < 0.01);
     assert!(worst.2 < 0.005);
-    // 2.5 < ξ ≤ 3 is beyond the Ursell table: compare with THEORY §2.7's independent
+    // 2.5 < ξ ≤ 3 is beyond the Ursell table: compare with docs/theory.md §2.7's independent
     // implementation (N = 64, lid f = 0.9, ~0.5 % discretisation error, 3 printed digits):
     // ξ = 3: a' = 0.818, b' = 0.080. Tolerance 1.5 % (its own error plus rounding of 0.080).
     let w = 3.0f64.sqrt() * G.sqrt();

@@ -1,6 +1,6 @@
 //! Wall-sided box hull: the nonlinear hydrostatics must be exactly linear in heave, equal to the
 //! linear model in pitch up to the cubic `−ρg x5 ∫q_s` term, insensitive to the wave under the
-//! Paper variant, and its wetted volume must equal the displaced volume (THEORY §7.2, V14).
+//! Paper variant, and its wetted volume must equal the displaced volume (docs/theory.md §7.2, V14).
 //! References are closed-form box formulas, independent of the code.
 
 use crate::hydrostatics_support as support;

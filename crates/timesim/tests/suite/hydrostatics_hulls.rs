@@ -1,6 +1,6 @@
 //! The wetted-surface hydrostatics on the project's hull files against the hull module's own
 //! hydrostatics (an independent implementation: clipped contours per draft and trim) and the strip
-//! model's restoring matrix (THEORY §3, §7.2, V15).
+//! model's restoring matrix (docs/theory.md §3, §7.2, V15).
 
 use crate::hydrostatics_support as support;
 
@@ -136,7 +136,7 @@ fn static_equilibrium_matches_the_hull_module() {
 #[test]
 fn restrained_hulls_in_a_long_wave_second_order_force() {
     // Uniform elevation ±ζ (k → 0), ship held at x = 0: the second-order heave force per variant
-    // (THEORY §7.3). Where the waterline breadth grows with z (flare) B's is positive and P's negative.
+    // (docs/theory.md §7.3). Where the waterline breadth grows with z (flare) B's is positive and P's negative.
     for path in hull_files() {
         let hull = load(&path);
         let ws = WettedSurface::new(&hull, hull.mass.lcg).unwrap();
@@ -169,7 +169,7 @@ fn restrained_hulls_in_a_long_wave_second_order_force() {
 
 #[test]
 fn long_wave_froude_krylov_is_the_strip_froude_krylov_long_wave_limit() {
-    // The strip model's Froude–Krylov f3 = ρg e^{ikx} ∫ e^{kz} dy → ρg b e^{ikx} as kT → 0 (THEORY
+    // The strip model's Froude–Krylov f3 = ρg e^{ikx} ∫ e^{kz} dy → ρg b e^{ikx} as kT → 0 (docs/theory.md
     // §4.1): X_FK − X_lw must vanish like O(kT) at fixed kL, and its phase convention (e^{+ikx}, x from
     // O, pitch −∫x f3) must agree with long_wave_froude_krylov's.
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../hulls/s175.toml");

@@ -1,4 +1,4 @@
-//! The nonlinear hydrostatics linearise to the linear restoring matrix C (THEORY §3, §7.2, V15):
+//! The nonlinear hydrostatics linearise to the linear restoring matrix C (docs/theory.md §3, §7.2, V15):
 //! a finite-difference Jacobian of `restoring_force` at x = 0, ζ = 0 against `linear_restoring()`,
 //! `linear_restoring()` against closed-form C of hulls built in code, and the static equilibrium.
 

@@ -161,7 +161,7 @@ impl WaveField for UniformElevation {
     }
 }
 
-/// Regular head wave ζ = ζa cos(kx + ω_e t) (THEORY §1), written here independently of `wave.rs`.
+/// Regular head wave ζ = ζa cos(kx + ω_e t) (docs/theory.md §1), written here independently of `wave.rs`.
 pub struct Regular {
     /// Amplitude [m].
     pub amplitude: f64,

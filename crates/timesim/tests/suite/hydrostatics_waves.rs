@@ -1,4 +1,4 @@
-//! Wave terms of the two pressure variants (THEORY §7.2–7.3, V14): the small-amplitude limit, the
+//! Wave terms of the two pressure variants (docs/theory.md §7.2–7.3, V14): the small-amplitude limit, the
 //! first-order wave force of Variant B against `long_wave_froude_krylov` (and a fine-quadrature
 //! reference), and the second-order long-wave force of a restrained flared hull against Archimedes.
 
@@ -71,7 +71,7 @@ fn small_amplitude_limit_is_linear_with_order_zeta_error() {
                 let s0 = ws.static_force();
                 let e = C64::from_polar(za, omega * t);
                 let (wave3, wave5) = match variant {
-                    // Variant P carries no first-order wave force (THEORY §7.2).
+                    // Variant P carries no first-order wave force (docs/theory.md §7.2).
                     PressureVariant::Paper => (0.0, 0.0),
                     // Variant B carries the long-wave Froude–Krylov part Re[X_lw ζa e^{iωt}].
                     PressureVariant::Buoyancy => ((lw[0] * e).re, (lw[1] * e).re),
@@ -158,7 +158,7 @@ fn buoyancy_first_order_wave_term_equals_long_wave_froude_krylov() {
         // the integrand scale, the breadth (quadratic) adds nothing. 1e-4 leaves margin.
         assert!(e_ref < 1e-4);
 
-        // Identity of THEORY §7.3: FK_linear − X_lw (Variant B's reduced excitation) + the linearised
+        // Identity of docs/theory.md §7.3: FK_linear − X_lw (Variant B's reduced excitation) + the linearised
         // B buoyancy wave term = FK_linear. FK_linear of this section in closed form:
         // f3 = ρg e^{ikx} 2 (1 − ξ²)[y_k e^{−kT} + s (1 − e^{−kT})/k].
         let fk_sec = |x: f64| {
@@ -176,7 +176,7 @@ fn buoyancy_first_order_wave_term_equals_long_wave_froude_krylov() {
         println!("  FK_linear = ({:.5e}, {:.5e}); |FK − X_lw + B_lin − FK| rel {e_id:.1e}; dynamic remainder |FK − X_lw|/|FK| = {:.3}", fk3.re, fk3.im, (fk3 - lw[0]).norm() / fk3.norm().max(1.0));
         assert!(e_id < 1e-6);
     }
-    // Long-wave limit k → 0: X_lw → ρg A_wp (the heave FK limit of THEORY §4.1).
+    // Long-wave limit k → 0: X_lw → ρg A_wp (the heave FK limit of docs/theory.md §4.1).
     let lw0 = ws.long_wave_froude_krylov(1e-9);
     let c33 = ws.linear_restoring()[(0, 0)];
     assert!((lw0[0].re - c33).abs() < 1e-9 * c33 && lw0[0].im.abs() < 1e-6 * c33);
@@ -260,7 +260,7 @@ fn restrained_flared_hull_in_a_long_wave_shows_the_second_order_signs() {
 
 #[test]
 fn moving_flared_hull_nonlinear_parts_match_theory_formulas() {
-    // THEORY §7.3: with a_s = a0 + b z* + ½ b' z*² (straight flare), P's nonlinear part is
+    // docs/theory.md §7.3: with a_s = a0 + b z* + ½ b' z*² (straight flare), P's nonlinear part is
     // ρg b'(z*²/2 − ζ z*) and B's ρg b' z*²/2, z* = ζ − w. Heaving hull in a uniform elevation.
     let (_hull, ws) = flared();
     let c33 = ws.linear_restoring()[(0, 0)];

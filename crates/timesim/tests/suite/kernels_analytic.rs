@@ -217,7 +217,7 @@ fn rational_system_rebuild_reproduces_added_mass_and_damping() {
     }
 }
 
-/// The STF table (THEORY §3, no end terms) built from the exact moments.
+/// The STF table (docs/theory.md §3, no end terms) built from the exact moments.
 fn stf(a: [f64; 3], b: [f64; 3], u: f64, w: f64) -> ([[f64; 2]; 2], [[f64; 2]; 2]) {
     let w2 = w * w;
     (
@@ -293,7 +293,7 @@ fn doubling_omega_max_changes_kernels_by_less_than_one_percent() {
             "K^({k}): omega_max 16 -> 32 changes K by {:.3e} of max|K|",
             d / mx
         );
-        // THEORY §6.3 criterion: < 1%.
+        // docs/theory.md §6.3 criterion: < 1%.
         assert!(d / mx < 0.01);
     }
 }
@@ -335,7 +335,7 @@ fn linear_low_frequency_damping_gives_strip_theory_tails() {
 
     // B55 = B^(2) + U² B^(0)/ω² rebuilt from the truncated Λ (t_m = 100 s): Λ ~ (2β/π)/t is cut at
     // t_m, which leaves U²(2β/π)cos(ωt_m)/(ω² t_m) in B55, i.e. 2β/(π t_m B^(0)(ω)) of its U² part
-    // (THEORY §6.2's 2/(π ω t_m) where B^(0) ≈ βω).
+    // (docs/theory.md §6.2's 2/(π ω t_m) where B^(0) ≈ βω).
     let mut worst = 0.0f64;
     for i in 4..=60 {
         let w = 0.05 * i as f64;
@@ -357,7 +357,7 @@ fn options_scale_with_ship() {
     let full = KernelOptions::for_ship(175.0, 9.81, 0.05);
     let model = KernelOptions::for_ship(3.0, 9.81, 0.005);
     println!("S-175: {full:?}\n3 m model: {model:?}");
-    // THEORY §6.2–6.3: t_m ≥ 100 s at full scale, Δω ≤ 0.05 rad/s; ω_max above the run
+    // docs/theory.md §6.2–6.3: t_m ≥ 100 s at full scale, Δω ≤ 0.05 rad/s; ω_max above the run
     // frequencies (≤ 1.6 rad/s) with margin.
     assert!(full.memory_length >= 100.0);
     assert!(full.omega_max > 3.0 && full.d_omega <= 0.05);
