@@ -1,5 +1,8 @@
 //! Raw command-line arguments (clap derive). Nothing here is validated beyond clap's own number
 //! parsing; [`crate::config`] turns these into ready, checked configurations.
+// The doc comments below are clap's `--help` text, which prints them verbatim: unit brackets such
+// as `[s]` stay unescaped there, so rustdoc must not read them as links.
+#![allow(rustdoc::broken_intra_doc_links)]
 
 use std::path::PathBuf;
 use std::str::FromStr;

@@ -49,7 +49,7 @@ pub fn non_negative(flag: &str, v: f64) -> CliResult<f64> {
     }
 }
 
-/// Largest forward speed accepted [knots] (also the limit of a hull file's `speed_knots`).
+/// Largest forward speed accepted \[knots\] (also the limit of a hull file's `speed_knots`).
 pub const MAX_SPEED_KNOTS: f64 = 100.0;
 
 /// Forward speed [m/s] from `--speed-knots` (finite, 0 to [`MAX_SPEED_KNOTS`]) or the hull's
@@ -100,7 +100,7 @@ pub fn steepness(text: &str) -> CliResult<f64> {
 pub enum WaveHeight {
     /// Steepness H/λ; ζa = H/2 = steepness·λ/2.
     Steepness(f64),
-    /// Amplitude ζa [m] (0 allowed: still water).
+    /// Amplitude ζa \[m\] (0 allowed: still water).
     Amplitude(f64),
 }
 
@@ -117,7 +117,7 @@ impl WaveHeight {
         }
     }
 
-    /// Amplitude ζa [m] for a wave of length `wavelength` [m].
+    /// Amplitude ζa \[m\] for a wave of length `wavelength` \[m\].
     pub fn amplitude(self, wavelength: f64) -> f64 {
         match self {
             WaveHeight::Steepness(s) => 0.5 * s * wavelength,

@@ -20,7 +20,7 @@ pub const SWEEP_COLUMNS: [&str; 7] = [
     "pitch_rao",
 ];
 
-/// Columns of `shipsim kernels`: time [s], velocity kernels K^v, then displacement kernels K^d.
+/// Columns of `shipsim kernels`: time \[s\], velocity kernels K^v, then displacement kernels K^d.
 pub const KERNEL_COLUMNS: [&str; 9] = [
     "t", "K33", "K35", "K53", "K55", "Kd33", "Kd35", "Kd53", "Kd55",
 ];

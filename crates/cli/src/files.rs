@@ -18,7 +18,7 @@ use std::path::Path;
 use crate::error::{CliError, CliResult};
 use crate::input::echo;
 
-/// Longest file name accepted [bytes] (the limit of common Unix file systems).
+/// Longest file name accepted \[bytes\] (the limit of common Unix file systems).
 pub const MAX_NAME_BYTES: usize = 255;
 
 /// The directory an output path lies in (`.` for a bare name).

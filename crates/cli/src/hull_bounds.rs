@@ -17,10 +17,10 @@ pub const MAX_STATIONS: usize = 1000;
 /// Most offset points in one station.
 pub const MAX_POINTS: usize = 1000;
 
-/// Largest length in a hull file [m] (`lpp`, station `x`, offsets, `lcg`, `vcg`, `kyy`).
+/// Largest length in a hull file \[m\] (`lpp`, station `x`, offsets, `lcg`, `vcg`, `kyy`).
 pub const MAX_LENGTH: f64 = 1e4;
 
-/// Smallest non-zero length accepted in offsets and station positions [m]: anything smaller is
+/// Smallest non-zero length accepted in offsets and station positions \[m\]: anything smaller is
 /// round-off, not geometry (a subnormal `lpp = 5e-324` made the block coefficient NaN).
 pub const MIN_LENGTH: f64 = 1e-9;
 

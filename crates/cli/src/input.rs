@@ -17,10 +17,10 @@ use std::path::{Path, PathBuf};
 
 use crate::error::{CliError, CliResult};
 
-/// Largest input file accepted [bytes] (16 MiB; the largest shipped hull is about 30 kB).
+/// Largest input file accepted \[bytes\] (16 MiB; the largest shipped hull is about 30 kB).
 pub const MAX_INPUT_BYTES: u64 = 16 * 1024 * 1024;
 
-/// Longest piece of file text quoted in a message [characters].
+/// Longest piece of file text quoted in a message \[characters\].
 pub const MAX_ECHO_CHARS: usize = 120;
 
 /// The shipped hulls: (name, file name, TOML text), compiled in from `hulls/`.
@@ -59,7 +59,7 @@ pub fn echo(text: &str) -> String {
     echo_n(text, MAX_ECHO_CHARS)
 }
 
-/// Longest library message passed through [`echo_message`] [characters] (it may quote a value
+/// Longest library message passed through [`echo_message`] \[characters\] (it may quote a value
 /// and still name file, line and field).
 pub const MAX_MESSAGE_CHARS: usize = 400;
 

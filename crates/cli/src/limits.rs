@@ -96,13 +96,13 @@ pub fn jobs(n: Option<usize>) -> CliResult<Option<usize>> {
     }
 }
 
-/// Size `b` [m] of the hull's sections for the frequency limit: the larger of half-beam and draft.
+/// Size `b` \[m\] of the hull's sections for the frequency limit: the larger of half-beam and draft.
 pub fn section_size(hull: &Hull) -> f64 {
     let h = hull.hydrostatics();
     (0.5 * h.beam).max(h.draft)
 }
 
-/// Largest radiation frequency [rad/s] the section solver is trusted at for size `b` [m]
+/// Largest radiation frequency [rad/s] the section solver is trusted at for size `b` \[m\]
 /// and gravity `g` [m/s²]: ω = √([`MAX_KB`]·g/b).
 pub fn max_section_omega(b: f64, g: f64) -> f64 {
     (MAX_KB * g / b).sqrt()
@@ -113,7 +113,7 @@ pub fn max_section_omega(b: f64, g: f64) -> f64 {
 pub struct WaveCase {
     /// λ/L.
     pub lambda_over_l: f64,
-    /// Wave length λ [m].
+    /// Wave length λ \[m\].
     pub wavelength: f64,
     /// Wave frequency ω0 [rad/s].
     pub omega0: f64,
@@ -135,7 +135,7 @@ impl WaveCase {
         }
     }
 
-    /// Encounter period T_e [s].
+    /// Encounter period T_e \[s\].
     pub fn encounter_period(&self) -> f64 {
         2.0 * PI / self.omega_e
     }
@@ -185,7 +185,7 @@ fn shortest_lambda(hull: &Hull, speed: f64, omega_e_max: f64) -> f64 {
     2.0 * PI * g / (omega0 * omega0) / hull.lpp
 }
 
-/// `--{option}` radiation (encounter) frequencies on a section of size `b` [m]: each within the
+/// `--{option}` radiation (encounter) frequencies on a section of size `b` \[m\]: each within the
 /// solver's validity (K·b ≤ [`MAX_KB`]). Returns the indices of the values beyond it.
 pub fn frequencies_beyond(b: f64, g: f64, omegas: &[f64]) -> Vec<usize> {
     let omega_max = max_section_omega(b, g);
@@ -200,16 +200,16 @@ pub fn frequencies_beyond(b: f64, g: f64, omegas: &[f64]) -> Vec<usize> {
 /// Step, duration and step count of one regular-wave run, as the library will choose them.
 #[derive(Debug, Clone, Copy)]
 pub struct RunPlan {
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
-    /// Duration [s].
+    /// Duration \[s\].
     pub duration: f64,
     /// Steps.
     pub steps: u64,
 }
 
 /// Checks `--dt`, `--duration` (either may be the default) and the wave height against the
-/// limits for `wave` on `hull`; `amplitude` is ζa [m] when given by `--amplitude`.
+/// limits for `wave` on `hull`; `amplitude` is ζa \[m\] when given by `--amplitude`.
 pub fn run_plan(
     hull: &Hull,
     wave: &WaveCase,

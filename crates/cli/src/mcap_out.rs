@@ -48,7 +48,7 @@ pub enum McapOutError {
     /// A sample carried a non-finite value (never written to the file).
     #[error("sample at t = {time} s: `{field}` is not finite ({value})")]
     NonFinite {
-        /// Simulated time [s].
+        /// Simulated time \[s\].
         time: f64,
         /// Field name.
         field: &'static str,
@@ -58,9 +58,9 @@ pub enum McapOutError {
     /// Samples must have non-decreasing, non-negative times.
     #[error("sample time {time} s is negative or earlier than the previous sample ({previous} s)")]
     Time {
-        /// Offending time [s].
+        /// Offending time \[s\].
         time: f64,
-        /// Previous time [s].
+        /// Previous time \[s\].
         previous: f64,
     },
 }
@@ -74,11 +74,11 @@ pub struct RunMetadata {
     pub hull_file: String,
     /// Forward speed [m/s].
     pub speed: f64,
-    /// Wave description: λ/L, λ [m], ζa [m], ω0, ω_e [rad/s].
+    /// Wave description: λ/L, λ \[m\], ζa \[m\], ω0, ω_e [rad/s].
     pub lambda_over_l: f64,
-    /// Wave length λ [m].
+    /// Wave length λ \[m\].
     pub wavelength: f64,
-    /// Wave amplitude ζa [m].
+    /// Wave amplitude ζa \[m\].
     pub wave_amplitude: f64,
     /// Absolute wave frequency ω0 [rad/s].
     pub omega0: f64,
@@ -86,9 +86,9 @@ pub struct RunMetadata {
     pub omega_e: f64,
     /// `linear` or `nonlinear`.
     pub hydrostatics: String,
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
-    /// Simulated duration [s].
+    /// Simulated duration \[s\].
     pub duration: f64,
 }
 
@@ -134,19 +134,19 @@ pub struct RunStatus {
 /// One step of the run as recorded (SI; pitch positive bow down).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
-    /// Simulated time [s] (≥ 0, non-decreasing).
+    /// Simulated time \[s\] (≥ 0, non-decreasing).
     pub time: f64,
-    /// Heave x3 [m], positive up.
+    /// Heave x3 \[m\], positive up.
     pub heave: f64,
-    /// Pitch x5 [rad], positive bow down.
+    /// Pitch x5 \[rad\], positive bow down.
     pub pitch: f64,
     /// Heave velocity [m/s].
     pub heave_velocity: f64,
     /// Pitch velocity [rad/s].
     pub pitch_velocity: f64,
-    /// Instantaneous immersed volume [m³].
+    /// Instantaneous immersed volume \[m³\].
     pub wetted_volume: f64,
-    /// Incident-wave elevation at O [m].
+    /// Incident-wave elevation at O \[m\].
     pub wave_elevation: f64,
 }
 

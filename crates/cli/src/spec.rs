@@ -1,4 +1,4 @@
-//! Parsing of value lists used on the command line and in sweeps (OWNER: cli helper).
+//! Parsing of value lists used on the command line and in sweeps.
 //!
 //! A *SPEC* is one of
 //! * `A:B:N` — `N` values evenly spaced from `A` to `B`, both ends included (`N ≥ 1`; `N = 1`

@@ -1,16 +1,16 @@
 //! Head-wave exciting forces: Froude–Krylov plus diffraction by Haskind–Newman with the STF speed
-//! correction (THEORY §4).
+//! correction (docs/theory.md §4).
 //!
 //! Per unit wave amplitude, head waves `ζ = ζa cos(kx + ω_e t)` (crest at O at t = 0),
 //! `k = ω0²/g`, time factor `e^{+iω_e t}`:
 //!
 //! * Froude–Krylov, sectional: `f3(x) = −ρg e^{ikx} ∮ e^{kz} n3 ds`, the segment integral of
-//!   `e^{kz}` in closed form over the straight segments of the wetted contour (THEORY §4.1);
+//!   `e^{kz}` in closed form over the straight segments of the wetted contour (docs/theory.md §4.1);
 //!   totals `X3 = ∫ f3 dx`, `X5 = −∫ x f3 dx`. No speed term.
 //! * Diffraction (Haskind, STF), sectional: `h3(x) = ρ ω_e ω0 e^{ikx} ∮ ψ3(ω_e) n3 e^{kz} ds`
 //!   with ψ3 the unit-heave-velocity potential of the section solved at ω_e; totals
 //!   `X3 = ∫ h3 dx [+ U/(iω_e) h3(x_A)]`,
-//!   `X5 = −∫ x h3 dx − U/(iω_e) ∫ h3 dx [− U/(iω_e) x_A h3(x_A)]` (THEORY §4.2; bracketed transom
+//!   `X5 = −∫ x h3 dx − U/(iω_e) ∫ h3 dx [− U/(iω_e) x_A h3(x_A)]` (docs/theory.md §4.2; bracketed transom
 //!   terms only with [`crate::strip::StripOptions::end_terms`]).
 //!
 //! Units: heave force per unit wave amplitude [N/m], pitch moment [N·m/m]; pitch moment positive
@@ -67,7 +67,7 @@ pub fn froude_krylov_section(contour: &[[f64; 2]], k: f64) -> f64 {
 
 impl StripModel {
     /// Froude–Krylov force and moment per unit wave amplitude in head waves of wave number `k`
-    /// [rad/m] (THEORY §4.1), `[X3 N/m, X5 N·m/m]`. Independent of speed.
+    /// [rad/m] (docs/theory.md §4.1), `[X3 N/m, X5 N·m/m]`. Independent of speed.
     pub fn froude_krylov(&self, k: f64) -> [C64; 2] {
         let rho_g = self.hull().rho * self.hull().g;
         let mut x3 = C64::new(0.0, 0.0);
@@ -85,7 +85,7 @@ impl StripModel {
         [x3, x5]
     }
 
-    /// Diffraction force and moment from a sweep of section solutions at ω_e (THEORY §4.2).
+    /// Diffraction force and moment from a sweep of section solutions at ω_e (docs/theory.md §4.2).
     pub(crate) fn diffraction(&self, sweep: &SectionSweep, omega0: f64, speed: f64) -> [C64; 2] {
         let rho = self.hull().rho;
         let k = crate::waves::deep_water_wavenumber(omega0, self.hull().g);

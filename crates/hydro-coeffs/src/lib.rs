@@ -6,7 +6,7 @@
 //! head-wave exciting forces, Froude–Krylov plus Haskind–Newman diffraction ([`excitation`]) →
 //! 2×2 equations of motion and transfer functions ([`response`]).
 //!
-//! ## Conventions (binding at every public boundary; THEORY.md §0–1)
+//! ## Conventions (binding at every public boundary; docs/theory.md §0–1)
 //! * SI units: m, s, kg, N, rad. Frequencies in rad/s.
 //! * Time factor `e^{+iωt}`: a harmonic quantity is `q(t) = Re[q̂ e^{iω_e t}]`.
 //! * Axes: x forward, y to port, z up; the still waterline is z = 0 in the ship-fixed frame that moves
@@ -18,6 +18,8 @@
 //! * Head waves travel towards −x: `ζ(x,t) = ζa cos(kx + ω_e t)`, crest at O at t = 0,
 //!   `ω_e = ω0 + ω0²U/g`.
 //! * Radiation force: `F_k = −A_kj ẍ_j − B_kj ẋ_j`.
+
+#![warn(missing_docs)]
 
 pub mod error;
 pub mod excitation;

@@ -1,4 +1,4 @@
-//! The 2×2 complex equations of motion and heave/pitch transfer functions (THEORY §5).
+//! The 2×2 complex equations of motion and heave/pitch transfer functions (docs/theory.md §5).
 //!
 //! `[−ω_e²(M + A(ω_e)) + iω_e B(ω_e) + C] ξ̂ = X(ω_e)` per unit wave amplitude, solved by
 //! Cramer's rule, with `M = diag(m, m·kyy²)` about O (on the waterline above the LCG, `x_G = 0`),

@@ -1,4 +1,4 @@
-//! Salvesen–Tuck–Faltinsen strip theory with forward speed: heave/pitch coefficients (THEORY §3).
+//! Salvesen–Tuck–Faltinsen strip theory with forward speed: heave/pitch coefficients (docs/theory.md §3).
 //!
 //! The hull is cut into its stations. Every station with an immersed part at the design draft gets
 //! one 2-D Frank close-fit solver ([`SectionSolver`]) built once, in [`StripModel::new`]. At each
@@ -8,7 +8,7 @@
 //! `A^(m) = ∫ x^m a33 dx`, `B^(m) = ∫ x^m b33 dx` (m = 0, 1, 2), with `x` measured from the
 //! reference origin O on the still waterline above the LCG (`x = x_station − LCG`).
 //!
-//! The speed-dependent ship coefficients follow the STF table (THEORY §3), `ω` = encounter
+//! The speed-dependent ship coefficients follow the STF table (docs/theory.md §3), `ω` = encounter
 //! frequency ω_e, `U` = forward speed:
 //!
 //! | | added mass | damping |
@@ -19,7 +19,7 @@
 //! | 55 | `A^(2) + U²/ω²·A^(0)` | `B^(2) + U²/ω²·B^(0)` |
 //!
 //! The transom (end) terms of the aftmost station `x_A` are added when
-//! [`StripOptions::end_terms`] is set (off by default; THEORY §3 second table).
+//! [`StripOptions::end_terms`] is set (off by default; docs/theory.md §3 second table).
 //!
 //! Matrix index order everywhere: 0 = heave (mode 3, m, positive up), 1 = pitch (mode 5, rad,
 //! positive **bow down**). `A[(0, 1)]` is `A35` (heave force per pitch acceleration).
@@ -101,7 +101,7 @@ pub enum StripError {
 }
 
 /// Zero-speed sectional-coefficient moments over the hull, the plain data type that crosses into
-/// the time domain (THEORY §3, §6.2). All moments are taken about the reference origin O
+/// the time domain (docs/theory.md §3, §6.2). All moments are taken about the reference origin O
 /// (above the LCG): `A^(m)(ω) = ∫ x^m a33(x; ω) dx`, `B^(m)(ω) = ∫ x^m b33(x; ω) dx`, m = 0, 1, 2.
 ///
 /// Units: `A^(m)` in kg·m^m, `B^(m)` in kg·m^m/s, ω in rad/s (encounter frequency).
@@ -121,7 +121,7 @@ pub struct RadiationMoments {
 #[derive(Debug, Clone, Default)]
 pub struct StripOptions {
     /// Add the STF transom (end) terms of the aftmost station to the coefficients and to the
-    /// diffraction excitation (THEORY §3, §4.2). Default `false`.
+    /// diffraction excitation (docs/theory.md §3, §4.2). Default `false`.
     pub end_terms: bool,
     /// Options of the 2-D close-fit solver used for every section.
     pub solver: SolverOptions,
@@ -217,7 +217,7 @@ impl StripModel {
     /// Build the strip model: one [`SectionSolver`] per immersed station at the design draft
     /// (`Station::wetted_contour(hull.draft)`), station x taken relative to O (`x − mass.lcg`);
     /// dry stations contribute zero. The mass matrix is about O with `x_G = 0`; the restoring
-    /// matrix is that of [`Hull::hydrostatics`] (THEORY §3).
+    /// matrix is that of [`Hull::hydrostatics`] (docs/theory.md §3).
     ///
     /// # Errors
     /// [`StripError::InvalidHull`] for non-positive or non-finite mass, radius of gyration, draft,
@@ -366,14 +366,14 @@ impl StripModel {
     }
 
     /// Mass matrix about O [kg, kg·m²]: `diag(m, m·kyy²)` since `x_G = 0` with O above the LCG
-    /// (THEORY §5).
+    /// (docs/theory.md §5).
     pub fn mass_matrix(&self) -> Matrix2<f64> {
         self.mass
     }
 
     /// Linear restoring matrix about O, `[[C33, C35], [C53, C55]]` [N/m, N, N, N·m/rad], taken from
     /// [`Hull::hydrostatics`]: `C33 = ρgA_wp`, `C35 = C53 = −ρgM_wp`,
-    /// `C55 = ρgI_wp + ρg∇(z_B − z_G)` (THEORY §3).
+    /// `C55 = ρgI_wp + ρg∇(z_B − z_G)` (docs/theory.md §3).
     pub fn restoring(&self) -> Matrix2<f64> {
         self.restoring
     }
@@ -492,7 +492,7 @@ impl StripModel {
         (a, b)
     }
 
-    /// STF added-mass and damping matrices from the moments of a sweep (THEORY §3), with the end
+    /// STF added-mass and damping matrices from the moments of a sweep (docs/theory.md §3), with the end
     /// terms of the aftmost strip when enabled.
     pub(crate) fn stf_matrices(
         &self,
@@ -531,7 +531,7 @@ impl StripModel {
     }
 
     /// STF added mass `A` [kg, kg·m, kg·m²] and damping `B` [kg/s, kg·m/s, kg·m²/s] at encounter
-    /// frequency `omega_e` [rad/s] and forward speed `speed` [m/s] (THEORY §3); sections solved in
+    /// frequency `omega_e` [rad/s] and forward speed `speed` [m/s] (docs/theory.md §3); sections solved in
     /// parallel. Index 0 = heave, 1 = pitch (bow down).
     ///
     /// # Errors

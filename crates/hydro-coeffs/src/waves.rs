@@ -1,7 +1,7 @@
 //! Deep-water head waves: the one home of the dispersion and encounter relations
 //! (docs/theory.md §1).
 //!
-//! * Dispersion (deep water): `k = ω0²/g` [1/m], `λ = 2π/k` [m], `ω0 = √(g k)` [rad/s].
+//! * Dispersion (deep water): `k = ω0²/g` [1/m], `λ = 2π/k` \[m\], `ω0 = √(g k)` [rad/s].
 //! * Encounter in head seas at forward speed U [m/s]: `ω_e = ω0 + k U = ω0 + ω0² U/g` [rad/s].
 //!
 //! A user names a wave by the quantity they think in — ω0, wavelength, λ/L or period — through
@@ -45,11 +45,11 @@ pub fn encounter_frequency(omega0: f64, speed: f64, g: f64) -> f64 {
 pub enum WaveFrequency {
     /// Earth-frame circular frequency ω0 [rad/s].
     Omega(f64),
-    /// Wavelength λ [m].
+    /// Wavelength λ \[m\].
     Wavelength(f64),
     /// Wavelength over the ship's length between perpendiculars, λ/L [–].
     LengthRatio(f64),
-    /// Wave period T = 2π/ω0 [s] (earth frame).
+    /// Wave period T = 2π/ω0 \[s\] (earth frame).
     Period(f64),
 }
 
@@ -74,7 +74,7 @@ impl WaveFrequency {
         }
     }
 
-    /// Earth-frame frequency ω0 [rad/s] on a ship of length `lpp` [m] under gravity `g` [m/s²].
+    /// Earth-frame frequency ω0 [rad/s] on a ship of length `lpp` \[m\] under gravity `g` [m/s²].
     /// Not checked: a non-positive or non-finite input gives a non-positive or NaN result.
     pub fn omega0(self, lpp: f64, g: f64) -> f64 {
         match self {
@@ -94,7 +94,7 @@ impl WaveFrequency {
         }
     }
 
-    /// Wavelength λ [m].
+    /// Wavelength λ \[m\].
     pub fn wavelength(self, lpp: f64, g: f64) -> f64 {
         match self {
             WaveFrequency::Wavelength(l) => l,

@@ -39,7 +39,7 @@ pub enum SimError {
     NonFinite {
         /// Step number (1-based).
         step: usize,
-        /// Time [s].
+        /// Time \[s\].
         time: f64,
         /// Which quantity.
         field: &'static str,

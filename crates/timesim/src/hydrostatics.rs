@@ -1,17 +1,15 @@
-//! Hydrostatic restoring forces, linear and over the instantaneous wetted surface (THEORY §3, §7, §8).
-//!
-//! OWNER: hydrostatics helper.
+//! Hydrostatic restoring forces, linear and over the instantaneous wetted surface (docs/theory.md §3, §7, §8).
 //!
 //! # Model
 //! Every station of the hull is a vertical cross-section. At time `t` a station at `x` (metres
 //! from the reference origin O, positive forward) is displaced vertically by `w = x3 − x·x5`
 //! (heave `x3` positive up, pitch `x5` positive **bow down**) and the incident wave stands at
 //! `ζ(x, t)`. In body coordinates (z up, `z = 0` on the still waterline) the section is immersed to
-//! `z* = ζ − w` (THEORY §7.1). From the station's offsets the immersed area `a_s(z*)`, its first
+//! `z* = ζ − w` (docs/theory.md §7.1). From the station's offsets the immersed area `a_s(z*)`, its first
 //! moment about the still waterline `q_s(z*)` (negative below the waterline) and the waterline
 //! breadth `b_w(z*)` follow.
 //!
-//! Forces (THEORY §7.2, §7.3), with `ρ` and `g` of the hull and `m` its mass:
+//! Forces (docs/theory.md §7.2, §7.3), with `ρ` and `g` of the hull and `m` its mass:
 //! * [`PressureVariant::Paper`] (default): hydrostatic pressure `−ρ g z_e` over the wetted hull up
 //!   to the wave profile, closed by the lid; per unit length `f = a_s − ζ b_w`.
 //! * [`PressureVariant::Buoyancy`]: buoyancy of the volume under the profile, `f = a_s` (no lid
@@ -162,9 +160,9 @@ pub enum HydrostaticsError {
 )]
 #[serde(rename_all = "lowercase")]
 pub enum HydrostaticsMode {
-    /// Linear restoring `−C x` (THEORY §3).
+    /// Linear restoring `−C x` (docs/theory.md §3).
     Linear,
-    /// Hydrostatics over the instantaneous wetted surface (THEORY §7), the paper's model (default).
+    /// Hydrostatics over the instantaneous wetted surface (docs/theory.md §7), the paper's model (default).
     #[default]
     Nonlinear,
 }
@@ -191,7 +189,7 @@ impl FromStr for HydrostaticsMode {
     }
 }
 
-/// How the incident-wave pressure is split between hydrostatics and excitation (THEORY §7.3).
+/// How the incident-wave pressure is split between hydrostatics and excitation (docs/theory.md §7.3).
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
 )]
@@ -394,7 +392,7 @@ pub struct HydrostaticForce {
 }
 
 /// Hull hydrostatics over the instantaneous wetted surface: per-station tables built once, force
-/// evaluation allocation-free (THEORY §7).
+/// evaluation allocation-free (docs/theory.md §7).
 #[derive(Debug, Clone)]
 pub struct WettedSurface {
     sections: Vec<SectionTable>,
@@ -605,7 +603,7 @@ impl WettedSurface {
     }
 
     /// Hydrostatic force and moment on the hull, including the weight, for heave `heave` \[m, up\],
-    /// pitch `pitch` \[rad, bow down\] and the incident wave `wave` at time `t` \[s\] (THEORY §7.2–7.3).
+    /// pitch `pitch` \[rad, bow down\] and the incident wave `wave` at time `t` \[s\] (docs/theory.md §7.2–7.3).
     ///
     /// Allocation-free. Never returns NaN: sections with a non-finite immersion contribute nothing and
     /// are counted in [`HydrostaticForce::non_finite_sections`].
@@ -703,7 +701,7 @@ impl WettedSurface {
     }
 
     /// Force and moment at rest in still water (`x = 0`, `ζ = 0`), weight included:
-    /// `[ρg∇ − m g, −ρg∫x a_s dx + m g x_G]` \[N, N·m\]. Zero when `ρ∇ = m` and LCB = LCG (THEORY V15).
+    /// `[ρg∇ − m g, −ρg∫x a_s dx + m g x_G]` \[N, N·m\]. Zero when `ρ∇ = m` and LCB = LCG (docs/theory.md V15).
     pub fn static_force(&self) -> [f64; 2] {
         let rg = self.rho * self.g;
         let mg = self.mass * self.g;
@@ -716,7 +714,7 @@ impl WettedSurface {
     }
 
     /// The linear restoring matrix `C` about O that [`WettedSurface::restoring_force`] linearises to at
-    /// `x = 0`, `ζ = 0` (THEORY §3, §7.2), same tables and quadrature weights:
+    /// `x = 0`, `ζ = 0` (docs/theory.md §3, §7.2), same tables and quadrature weights:
     /// `C33 = ρg A_wp`, `C35 = C53 = −ρg M_wp`, `C55 = ρg I_wp + ρg ∫q_s dx − m g z_G`
     /// (`∫ q_s dx = ∇ z_B`, so with `m = ρ∇` this is `ρg I_wp + ρg∇(z_B − z_G)`).
     /// Units: N/m, N, N·m/rad. Force is `−C x` with `x = (x3, x5)`.
@@ -762,7 +760,7 @@ impl WettedSurface {
     /// amplitude, `[ρg ∫ b e^{ikx} dx, −ρg ∫ x b e^{ikx} dx]` \[N/m, N·m/m\], `b` the still-water
     /// waterline breadth, `x` from O, `k` the wave number \[rad/m\] of `ζ = Re[ζa e^{i(kx + ω_e t)}]`.
     /// This is what Variant B's buoyancy contains at first order; subtract it from the linear
-    /// Froude–Krylov excitation when running [`PressureVariant::Buoyancy`] (THEORY §7.3).
+    /// Froude–Krylov excitation when running [`PressureVariant::Buoyancy`] (docs/theory.md §7.3).
     pub fn long_wave_froude_krylov(&self, wavenumber: f64) -> [C64; 2] {
         let rg = self.rho * self.g;
         let mut heave = C64::new(0.0, 0.0);
@@ -778,7 +776,7 @@ impl WettedSurface {
     /// The linear wave excitation \[N, N·m per unit wave amplitude\] to use with `variant` for a wave
     /// component of wave number `wavenumber` \[rad/m\]: unchanged for [`PressureVariant::Paper`]; for
     /// [`PressureVariant::Buoyancy`] reduced by [`WettedSurface::long_wave_froude_krylov`] (the
-    /// dynamic, Smith-type remainder of Froude–Krylov plus the unchanged diffraction, THEORY §7.3).
+    /// dynamic, Smith-type remainder of Froude–Krylov plus the unchanged diffraction, docs/theory.md §7.3).
     /// For an irregular sea apply it per component.
     pub fn excitation_for(
         &self,

@@ -29,9 +29,9 @@ pub enum InitialCondition {
     Rest,
     /// Held at a displacement for t < 0 and released at t = 0 with zero velocity (free decay).
     Displaced {
-        /// Heave [m].
+        /// Heave \[m\].
         heave: f64,
-        /// Pitch [rad].
+        /// Pitch \[rad\].
         pitch: f64,
     },
     /// `x(t) = Re[ξ e^{iωt}]` for t ≤ 0.
@@ -238,11 +238,11 @@ impl<'a> Integrator<'a> {
         (a, r)
     }
 
-    /// Current time [s].
+    /// Current time \[s\].
     pub fn time(&self) -> f64 {
         self.step as f64 * self.dt
     }
-    /// Current displacement (x3 [m], x5 [rad]).
+    /// Current displacement (x3 \[m\], x5 \[rad\]).
     pub fn displacement(&self) -> Vector2<f64> {
         self.x
     }

@@ -15,6 +15,8 @@
 //! Conventions are those of `hydro-coeffs`: SI units, `e^{+iωt}`, z up, x forward, pitch positive
 //! bow down, reference origin above the LCG, head waves `ζ = ζa cos(kx + ω_e t)`.
 
+#![warn(missing_docs)]
+
 pub mod error;
 pub mod hydrostatics;
 pub mod integrate;

@@ -1,4 +1,4 @@
-//! The Cummins equations of heave and pitch (THEORY §6.2, §8). OWNER: simulation helper.
+//! The Cummins equations of heave and pitch (docs/theory.md §6.2, §8).
 //!
 //! ```text
 //! (M + A∞) ẍ + B∞ ẋ + C^R x + μ(t) = F_exc(t) + F_rest(x, t)
@@ -6,7 +6,7 @@
 //! ```
 //! with x = (x3 [m, up], x5 [rad, bow down]) at the origin O above the LCG. The restoring force is
 //! either linear, `F_rest = −C x` with C from strip theory, or nonlinear over the instantaneous
-//! wetted surface (THEORY §7, hydrostatics weight included); C^R and all radiation terms stay linear.
+//! wetted surface (docs/theory.md §7, hydrostatics weight included); C^R and all radiation terms stay linear.
 //! Excitation is linear: `F_exc(t) = Σ_n Re[F̂_n e^{iω_{e,n} t}]`, `F̂_n = a_n e^{iε_n} X(ω_n)`.
 //!
 //! The discretised model realises, for harmonic motion `x = Re[ξ e^{iωt}]`, the impedance
@@ -51,9 +51,9 @@ pub enum ModelError {
         "kernel step {kernel_dt} s differs from the simulation step {dt} s (they must be equal)"
     )]
     KernelStep {
-        /// Kernel step [s].
+        /// Kernel step \[s\].
         kernel_dt: f64,
-        /// Requested simulation step [s].
+        /// Requested simulation step \[s\].
         dt: f64,
     },
     /// Kernel arrays are inconsistent.
@@ -71,7 +71,7 @@ pub struct RestoringSample {
     pub heave: f64,
     /// Pitch moment [N·m, bow down positive].
     pub pitch: f64,
-    /// Immersed volume [m³].
+    /// Immersed volume \[m³\].
     pub wetted_volume: f64,
     /// Sections with the keel out of the water.
     pub emerged_sections: u32,
@@ -82,7 +82,7 @@ pub struct RestoringSample {
 /// The restoring (hydrostatic + weight) force model; evaluated at every RK4 stage, so it must not
 /// allocate.
 pub trait Restoring: Send + Sync {
-    /// Force at heave `heave` [m], pitch `pitch` [rad] and time `t` [s] in the wave `wave`.
+    /// Force at heave `heave` \[m\], pitch `pitch` \[rad\] and time `t` \[s\] in the wave `wave`.
     fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample;
     /// Its linearisation C about x = 0 in still water (`F ≈ −C x`).
     fn linear_restoring(&self) -> Matrix2<f64>;
@@ -90,13 +90,13 @@ pub trait Restoring: Send + Sync {
     fn mode_name(&self) -> &'static str;
 }
 
-/// Linear restoring `F = −C x` (THEORY §3). The reported volume is the linearised still-water
+/// Linear restoring `F = −C x` (docs/theory.md §3). The reported volume is the linearised still-water
 /// volume `∇ − A_wp x3 + M_wp x5 = ∇ − (C33 x3 + C35 x5)/(ρg)`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LinearRestoring {
     /// Restoring matrix C about O [N/m, N, N·m/rad].
     pub stiffness: Matrix2<f64>,
-    /// Still-water displaced volume ∇ [m³].
+    /// Still-water displaced volume ∇ \[m³\].
     pub displaced_volume: f64,
     /// ρ g [N/m³].
     pub rho_g: f64,
@@ -135,7 +135,7 @@ pub struct ExcitationComponent {
 
 impl ExcitationComponent {
     /// Component for wave component `w` with the per-unit-amplitude excitation `x_per_unit`
-    /// (crest at O at t = 0 convention, THEORY §4.3).
+    /// (crest at O at t = 0 convention, docs/theory.md §4.3).
     pub fn from_wave(w: &WaveComponent, x_per_unit: [C64; 2]) -> Self {
         let a = C64::from_polar(w.amplitude, w.phase);
         ExcitationComponent {
@@ -152,7 +152,7 @@ impl ExcitationComponent {
 /// `Δt/2 K(0)` multiplies the current stage value.
 #[derive(Debug, Clone, PartialEq)]
 pub struct MemoryKernels {
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
     /// Number of past samples (lags 1..=len).
     pub len: usize,
@@ -391,7 +391,7 @@ impl CumminsModel {
         &self.inertia_inv
     }
 
-    /// Linear excitation force at time `t` [s] (heave N, pitch N·m), not ramped.
+    /// Linear excitation force at time `t` \[s\] (heave N, pitch N·m), not ramped.
     #[inline]
     pub fn excitation_force(&self, t: f64) -> Vector2<f64> {
         let mut f = Vector2::zeros();
@@ -496,7 +496,7 @@ impl CumminsModel {
         (a, b)
     }
 
-    /// Pseudo-energy `E = ½ vᵀ(M + A∞)v + ½ xᵀ(C + C^R)x` [J] (THEORY V10).
+    /// Pseudo-energy `E = ½ vᵀ(M + A∞)v + ½ xᵀ(C + C^R)x` \[J\] (docs/theory.md V10).
     pub fn energy(&self, x: &Vector2<f64>, v: &Vector2<f64>) -> f64 {
         let c = self.restoring.linear_restoring() + self.radiation_restoring;
         0.5 * v.dot(&((self.mass + self.added_mass_inf) * v)) + 0.5 * x.dot(&(c * x))

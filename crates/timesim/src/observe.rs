@@ -62,25 +62,25 @@ impl ObserverError {
 /// What a run is about to do; passed to [`Observer::begin`].
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct RunInfo {
-    /// Time step Δt [s].
+    /// Time step Δt \[s\].
     pub dt: f64,
     /// Number of steps the run will take.
     pub steps: usize,
-    /// Simulated duration `steps · dt` [s].
+    /// Simulated duration `steps · dt` \[s\].
     pub duration: f64,
     /// Forward speed U [m/s].
     pub speed: f64,
     /// (Characteristic) encounter frequency ω_e [rad/s]; for irregular seas that of the peak.
     pub omega_e: f64,
-    /// Encounter period 2π/ω_e [s].
+    /// Encounter period 2π/ω_e \[s\].
     pub encounter_period: f64,
-    /// Wave amplitude ζa [m] (regular wave) or Hs/2 (irregular sea).
+    /// Wave amplitude ζa \[m\] (regular wave) or Hs/2 (irregular sea).
     pub wave_amplitude: f64,
     /// Wavenumber k [1/m] (regular wave) or that of the spectral peak.
     pub wavenumber: f64,
     /// `"linear"` or `"nonlinear"`.
     pub hydrostatics: String,
-    /// Heave x3 [m] at t = 0.
+    /// Heave x3 \[m\] at t = 0.
     pub initial_heave: f64,
     /// Pitch x5 [rad, bow down] at t = 0.
     pub initial_pitch: f64,
@@ -91,7 +91,7 @@ pub struct RunInfo {
 pub struct StepSample {
     /// Step number, 1-based (the sample after the first step is 1).
     pub step: usize,
-    /// Simulated time t [s].
+    /// Simulated time t \[s\].
     pub time: f64,
     /// Heave x3 [m, up] at O.
     pub heave: f64,
@@ -101,12 +101,12 @@ pub struct StepSample {
     pub heave_velocity: f64,
     /// Pitch velocity [rad/s].
     pub pitch_velocity: f64,
-    /// Instantaneous immersed volume [m³]: in nonlinear mode under the incident-wave profile; in
+    /// Instantaneous immersed volume \[m³\]: in nonlinear mode under the incident-wave profile; in
     /// linear mode the linearised still-water volume `∇ − A_wp x3 + M_wp x5`.
     pub wetted_volume: f64,
-    /// Incident-wave elevation at O [m].
+    /// Incident-wave elevation at O \[m\].
     pub wave_elevation_at_origin: f64,
-    /// Restoring heave force [N] (linear −(Cx)₃, or nonlinear hydrostatic force including weight).
+    /// Restoring heave force \[N\] (linear −(Cx)₃, or nonlinear hydrostatic force including weight).
     pub restoring_heave: f64,
     /// Restoring pitch moment [N·m].
     pub restoring_pitch: f64,
@@ -119,38 +119,38 @@ pub struct StepSample {
 /// Totals and results of a run; passed to [`Observer::end`] and returned by the simulation.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Summary {
-    /// Heave statistics [m].
+    /// Heave statistics \[m\].
     pub heave: MotionStatistics,
-    /// Pitch statistics [rad].
+    /// Pitch statistics \[rad\].
     pub pitch: MotionStatistics,
     /// Number of encounter periods analysed (the last ones of the run).
     pub periods_analysed: usize,
     /// Number of leading encounter periods discarded as transient.
     pub periods_discarded: usize,
-    /// Frequency-domain (strip-theory RAO) heave amplitude |ξ3| [m] for this wave, if known.
+    /// Frequency-domain (strip-theory RAO) heave amplitude |ξ3| \[m\] for this wave, if known.
     pub heave_fd: f64,
-    /// Frequency-domain pitch amplitude |ξ5| [rad].
+    /// Frequency-domain pitch amplitude |ξ5| \[rad\].
     pub pitch_fd: f64,
-    /// Frequency-domain heave phase [rad].
+    /// Frequency-domain heave phase \[rad\].
     pub heave_fd_phase: f64,
-    /// Frequency-domain pitch phase [rad].
+    /// Frequency-domain pitch phase \[rad\].
     pub pitch_fd_phase: f64,
     /// Heave amplitude of the frequency-domain solution the discretised time-domain model realises
-    /// (the one used for the history before t = 0) [m].
+    /// (the one used for the history before t = 0) \[m\].
     pub heave_fd_realised: f64,
-    /// Pitch amplitude of that realised frequency-domain solution [rad].
+    /// Pitch amplitude of that realised frequency-domain solution \[rad\].
     pub pitch_fd_realised: f64,
-    /// Wave amplitude ζa [m].
+    /// Wave amplitude ζa \[m\].
     pub wave_amplitude: f64,
     /// Wavenumber k [1/m].
     pub wavenumber: f64,
     /// Encounter frequency ω_e [rad/s].
     pub omega_e: f64,
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
     /// Number of steps.
     pub steps: usize,
-    /// Simulated duration [s].
+    /// Simulated duration \[s\].
     pub duration: f64,
     /// `"linear"` or `"nonlinear"`.
     pub hydrostatics: String,

@@ -1,4 +1,4 @@
-//! Sea-state statistics of a time record and their frequency-domain predictions (THEORY §9).
+//! Sea-state statistics of a time record and their frequency-domain predictions (docs/theory.md §9).
 //!
 //! * From a record `x_i = x(i·Δt)` (ramp discarded): mean, standard deviation, significant
 //!   amplitude `2σ`, the mean of the one-third highest crests and of the one-third deepest troughs
@@ -7,8 +7,8 @@
 //!   differences, which bias it by `−(ωΔt)²/3`, < 0.1% at ω = 1 rad/s, Δt = 0.05 s). Cycles are
 //!   delimited by the up-crossings of the record's mean; crests and troughs are the largest and
 //!   smallest value of each cycle, measured from the equilibrium 0 (not from the mean), so a mean
-//!   offset shows in them as it does in THEORY §10's H±.
-//! * From the frequency domain: `m_n = ∫ ω_e^n |H(ω)|² S(ω) dω` over the wave frequency (THEORY §9:
+//!   offset shows in them as it does in docs/theory.md §10's H±.
+//! * From the frequency domain: `m_n = ∫ ω_e^n |H(ω)|² S(ω) dω` over the wave frequency (docs/theory.md §9:
 //!   the variance does not depend on the variable), the significant amplitude `2√m0`,
 //!   `T_z = 2π√(m0/m2)` and, for a narrow-banded Gaussian response (Rayleigh peaks), the mean of
 //!   the one-third highest crests `2.0034√m0` (Longuet-Higgins 1952: H1/3 = 4.0068√m0 for

@@ -5,7 +5,9 @@
 use std::sync::Arc;
 
 use hydro_coeffs::hull::Hull;
+use hydro_coeffs::response::FrequencyResponse;
 use hydro_coeffs::strip::{RadiationMoments, StripModel, StripOptions};
+use hydro_coeffs::waves::WaveFrequency;
 use nalgebra::Matrix2;
 
 use crate::error::SimError;
@@ -15,7 +17,7 @@ use crate::model::{Restoring, RestoringSample};
 use crate::wave::WaveField;
 
 /// Restoring over the instantaneous wetted surface (docs/theory.md §7), weight included, with the static
-/// imbalance at rest in still water (hull-table precision, THEORY V15) removed so that x = 0 is the
+/// imbalance at rest in still water (hull-table precision, docs/theory.md V15) removed so that x = 0 is the
 /// equilibrium of both the linear and the nonlinear model.
 #[derive(Debug, Clone)]
 pub struct WettedRestoring {
@@ -101,6 +103,24 @@ impl ShipModel {
         Self::assemble(hull, strip, moments)
     }
 
+    /// As [`ShipModel::new`] with the default strip-theory options.
+    pub fn from_hull(hull: &Hull) -> Result<Self, SimError> {
+        Self::new(hull, &StripOptions::default())
+    }
+
+    /// Strip-theory responses per unit wave amplitude (RAOs, phases, coefficients) at the waves
+    /// `waves` and forward speed `speed` [m/s], e.g. `ship.rao(&waves, ship.hull().speed)`; see
+    /// [`FrequencyResponse::heave_rao`] and [`FrequencyResponse::pitch_rao`].
+    pub fn rao(
+        &self,
+        waves: &[WaveFrequency],
+        speed: f64,
+    ) -> Result<Vec<FrequencyResponse>, SimError> {
+        let h = self.hull();
+        let omegas: Vec<f64> = waves.iter().map(|w| w.omega0(h.lpp, h.g)).collect();
+        Ok(self.strip.frequency_response(&omegas, speed)?)
+    }
+
     /// As [`ShipModel::new`] with precomputed radiation moments (for example read back from a
     /// file), cleaned in the same way.
     pub fn with_moments(
@@ -149,7 +169,7 @@ impl ShipModel {
         o
     }
 
-    /// Retardation kernels at speed `speed` [m/s] and step `dt` [s].
+    /// Retardation kernels at speed `speed` [m/s] and step `dt` \[s\].
     pub fn kernels(
         &self,
         speed: f64,

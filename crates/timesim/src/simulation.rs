@@ -26,7 +26,7 @@ use crate::wave::{
     WaveFrequency,
 };
 
-/// Default time step [s] for encounter period `encounter_period` [s] and ship length `lpp` [m]
+/// Default time step \[s\] for encounter period `encounter_period` \[s\] and ship length `lpp` \[m\]
 /// (module docs): a whole number n ≥ 60 of steps per period, Δt ≤ 0.1 s · min(1, √(L/100)).
 pub fn default_time_step(encounter_period: f64, lpp: f64) -> f64 {
     let dt_max = 0.1 * (lpp / 100.0).sqrt().min(1.0);
@@ -37,13 +37,13 @@ pub fn default_time_step(encounter_period: f64, lpp: f64) -> f64 {
 /// Options of one run of an assembled model.
 #[derive(Debug, Clone, PartialEq)]
 pub struct RunOptions {
-    /// Time step [s] (must equal the kernel step).
+    /// Time step \[s\] (must equal the kernel step).
     pub dt: f64,
     /// Number of steps.
     pub steps: usize,
     /// Initial condition.
     pub initial: InitialCondition,
-    /// Ramp time T_r [s] on excitation and elevation (0: none).
+    /// Ramp time T_r \[s\] on excitation and elevation (0: none).
     pub ramp_time: f64,
     /// Compute steady-state peak statistics (requires ≥ `discard + analyse` encounter periods).
     pub statistics: bool,
@@ -252,19 +252,19 @@ pub struct Simulation {
     pub hydrostatics: HydrostaticsMode,
     /// Pressure split of the nonlinear mode.
     pub variant: PressureVariant,
-    /// Time step [s]; `None` → [`default_time_step`].
+    /// Time step \[s\]; `None` → [`default_time_step`].
     pub dt: Option<f64>,
-    /// Duration [s]; `None` → 30 encounter periods (regular) or 3 h (irregular).
+    /// Duration \[s\]; `None` → 30 encounter periods (regular) or 3 h (irregular).
     pub duration: Option<f64>,
     /// Memory convolution on (default) or off (K ≡ 0, for the V10 energy check).
     pub memory: bool,
-    /// Kernel memory length override [s].
+    /// Kernel memory length override \[s\].
     pub memory_length: Option<f64>,
     /// Initial condition; `None` → frequency-domain history (regular) or rest (irregular).
     pub initial: Option<InitialCondition>,
     /// Leading periods discarded by the statistics; `None` → max(5, periods/3).
     pub discard_periods: Option<usize>,
-    /// Ramp time [s]; `None` → 0 (regular) or 3 peak encounter periods (irregular).
+    /// Ramp time \[s\]; `None` → 0 (regular) or 3 peak encounter periods (irregular).
     pub ramp_time: Option<f64>,
     /// Steady-state peak statistics; `None` → on for regular waves, off for irregular seas.
     pub statistics: Option<bool>,
@@ -321,12 +321,12 @@ impl Simulation {
         self.variant = variant;
         self
     }
-    /// Set the time step [s].
+    /// Set the time step \[s\].
     pub fn with_dt(mut self, dt: f64) -> Self {
         self.dt = Some(dt);
         self
     }
-    /// Set the duration [s].
+    /// Set the duration \[s\].
     pub fn with_duration(mut self, duration: f64) -> Self {
         self.duration = Some(duration);
         self

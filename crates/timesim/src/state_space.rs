@@ -1,9 +1,9 @@
 //! State-space radiation: the memory convolutions replaced by stable rational models of
-//! automatically chosen order (THEORY §6.3, item 6; Perez & Fossen 2008; Gustavsen & Semlyen 1999).
+//! automatically chosen order (docs/theory.md §6.3, item 6; Perez & Fossen 2008; Gustavsen & Semlyen 1999).
 //!
 //! # What is fitted
 //!
-//! The memory force of the kernels module (THEORY §6.2),
+//! The memory force of the kernels module (docs/theory.md §6.2),
 //! `μ(t) = ∫K^v(τ) ẋ(t−τ)dτ + ∫K^d(τ) x(t−τ)dτ` with `K^v = [[K0, −K1], [−K1, K2]]` and
 //! `K^d = [[0, U·K0], [−U·K0, −U²·Λ]]`, `Λ = ∫₀ᵗK0`, is driven by three scalar zero-speed kernels
 //! K^(m), m = 0, 1, 2. Each has the transfer function `K̂^(m)(s) = ∫₀^∞ K^(m)(t) e^{−st} dt`, with
@@ -17,7 +17,7 @@
 //! pole relocation by the linearised least-squares problem `σ(s)K̂(s) ≈ p(s)` on the frequency
 //! samples (Gustavsen & Semlyen 1999), unstable poles reflected into the left half-plane after
 //! every iteration, then the residues by linear least squares with the poles fixed and the exact
-//! constraint `K̂(0) = Σ −r_n/p_n = 0` (the relative degree THEORY §6.3 asks for: `K̂(0) = B(0) = 0`
+//! constraint `K̂(0) = Σ −r_n/p_n = 0` (the relative degree docs/theory.md §6.3 asks for: `K̂(0) = B(0) = 0`
 //! and `K̂ ~ K(0)/s`). Because `K̂(0) = 0`, `Λ̂(s) = K̂(s)/s = Σ (r_n/p_n)/(s − p_n)` has the same
 //! poles and no pole at 0: one state vector per input serves K0 and Λ.
 //!

@@ -23,7 +23,7 @@ pub struct MotionStatistics {
     pub mean: f64,
     /// First-harmonic amplitude |x̂| at ω_e over the analysed periods [m or rad].
     pub harmonic_amplitude: f64,
-    /// First-harmonic phase arg x̂ [rad] with x ≈ |x̂| cos(ω_e t + phase) (wave crest at O at t = 0).
+    /// First-harmonic phase arg x̂ \[rad\] with x ≈ |x̂| cos(ω_e t + phase) (wave crest at O at t = 0).
     pub harmonic_phase: f64,
     /// Largest relative difference of successive per-period maxima (settling indicator, docs/theory.md §10
     /// asks < 0.5%).
@@ -96,9 +96,9 @@ pub enum StatisticsError {
     /// Fewer whole periods than discard + analysis needs.
     #[error("run of {duration} s holds {periods} encounter periods of {period} s; need ≥ {needed} ({discard} discarded + {analyse} analysed)")]
     TooShort {
-        /// Run duration [s].
+        /// Run duration \[s\].
         duration: f64,
-        /// Encounter period [s].
+        /// Encounter period \[s\].
         period: f64,
         /// Whole periods in the run.
         periods: usize,
@@ -112,7 +112,7 @@ pub enum StatisticsError {
     /// `begin` was not called, or the period is invalid.
     #[error("peak statistics not initialised with a valid encounter period ({period} s)")]
     NotInitialised {
-        /// Period given [s].
+        /// Period given \[s\].
         period: f64,
     },
 }
@@ -135,7 +135,7 @@ impl PeakStatistics {
         }
     }
 
-    /// Number of whole periods a run of `duration` [s] and `period` [s] holds, with the tolerance
+    /// Number of whole periods a run of `duration` \[s\] and `period` \[s\] holds, with the tolerance
     /// of a tiny round-off.
     pub fn whole_periods(duration: f64, period: f64) -> usize {
         ((duration / period) * (1.0 + 1e-9)).floor() as usize
@@ -315,7 +315,7 @@ impl PeakStatistics {
         ))
     }
 
-    /// Minimum run duration [s] for `period` [s] with the default 5 + 5 periods plus `extra`.
+    /// Minimum run duration \[s\] for `period` \[s\] with the default 5 + 5 periods plus `extra`.
     pub fn minimum_duration(period: f64, discard: usize, analyse: usize) -> f64 {
         (discard + analyse) as f64 * period
     }
@@ -332,7 +332,7 @@ impl Observer for PeakStatistics {
     }
 }
 
-/// Phase difference a − b wrapped into (−π, π] [rad].
+/// Phase difference a − b wrapped into (−π, π] \[rad\].
 pub fn wrap_phase(d: f64) -> f64 {
     let mut x = d % (2.0 * PI);
     if x > PI {

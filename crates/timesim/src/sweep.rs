@@ -1,10 +1,10 @@
-//! Parallel sweeps over λ/L producing pseudo-transfer functions (THEORY §10), sharding and the merge
-//! of shard results. OWNER: simulation helper.
+//! Parallel sweeps over λ/L producing pseudo-transfer functions (docs/theory.md §10), sharding and the merge
+//! of shard results.
 //!
 //! * Each case is independent and deterministic (no shared state, fixed seeds), and results are
 //!   collected in case order, so the output does not depend on the number of threads.
 //! * `--shard K/N` (zero-based K, 0 ≤ K < N) runs every N-th case starting at case K;
-//!   [`merge`] / [`merge_csv`] put shard results back into one table identical to an unsharded run.
+//!   [`merge`] puts the records of shards back into one table identical to an unsharded run.
 //! * The results are plain [`SweepPoint`] records (the CLI writes them as CSV); [`merge`] joins
 //!   the records of shards into those of one unsharded run.
 

@@ -1,4 +1,4 @@
-//! Incident head waves in the ship frame: regular and irregular (THEORY §1, §9). OWNER: simulation helper.
+//! Incident head waves in the ship frame: regular and irregular (docs/theory.md §1, §9).
 //!
 //! Conventions: the ship moves forward (+x) at speed `U` [m/s] into waves travelling towards −x.
 //! In the ship-fixed frame a single component is `ζ(x, t) = a cos(k x + ω_e t + ε)`, with the wave
@@ -11,7 +11,7 @@ use thiserror::Error;
 
 /// An incident wave elevation field in the ship-fixed frame moving with the ship.
 pub trait WaveField: Send + Sync {
-    /// Elevation ζ [m] at longitudinal position `x` [m, relative to O, positive forward] and time `t` [s].
+    /// Elevation ζ \[m\] at longitudinal position `x` [m, relative to O, positive forward] and time `t` \[s\].
     fn elevation(&self, x: f64, t: f64) -> f64;
 }
 
@@ -52,9 +52,9 @@ pub use hydro_coeffs::waves::{deep_water_wavenumber, encounter_frequency, WaveFr
 /// How the amplitude of a regular wave is specified.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum WaveAmplitude {
-    /// Wave amplitude ζa [m] (half the wave height). Zero is allowed (still water).
+    /// Wave amplitude ζa \[m\] (half the wave height). Zero is allowed (still water).
     Amplitude(f64),
-    /// Steepness H/λ = 2ζa/λ [–]. The paper's value is 1/40 (THEORY §8, the default).
+    /// Steepness H/λ = 2ζa/λ [–]. The paper's value is 1/40 (docs/theory.md §8, the default).
     Steepness(f64),
 }
 
@@ -66,7 +66,7 @@ impl Default for WaveAmplitude {
 }
 
 impl WaveAmplitude {
-    /// Amplitude ζa [m] for a wave of length `wavelength` [m].
+    /// Amplitude ζa \[m\] for a wave of length `wavelength` \[m\].
     pub fn amplitude(&self, wavelength: f64) -> Result<f64, WaveError> {
         match *self {
             WaveAmplitude::Amplitude(a) => {
@@ -83,7 +83,7 @@ impl WaveAmplitude {
 /// One harmonic wave component in the ship frame: `ζ = amplitude · cos(k x + ω_e t + phase)`.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WaveComponent {
-    /// Amplitude a [m].
+    /// Amplitude a \[m\].
     pub amplitude: f64,
     /// Earth-frame wave frequency ω0 [rad/s].
     pub omega0: f64,
@@ -91,12 +91,12 @@ pub struct WaveComponent {
     pub wavenumber: f64,
     /// Encounter frequency ω_e [rad/s].
     pub omega_e: f64,
-    /// Phase ε [rad] at O, t = 0 (0: crest at O at t = 0).
+    /// Phase ε \[rad\] at O, t = 0 (0: crest at O at t = 0).
     pub phase: f64,
 }
 
 impl WaveComponent {
-    /// Elevation [m] of this component at `x` [m from O] and `t` [s].
+    /// Elevation \[m\] of this component at `x` [m from O] and `t` \[s\].
     #[inline]
     pub fn elevation(&self, x: f64, t: f64) -> f64 {
         self.amplitude * (self.wavenumber * x + self.omega_e * t + self.phase).cos()
@@ -147,7 +147,7 @@ impl RegularWave {
         })
     }
 
-    /// Wave of length `λ = lambda_over_l · lpp` [m] met at forward speed `speed` [m/s].
+    /// Wave of length `λ = lambda_over_l · lpp` \[m\] met at forward speed `speed` [m/s].
     pub fn from_length_ratio(
         lambda_over_l: f64,
         lpp: f64,
@@ -171,7 +171,7 @@ impl RegularWave {
         )
     }
 
-    /// Amplitude ζa [m].
+    /// Amplitude ζa \[m\].
     pub fn amplitude(&self) -> f64 {
         self.component.amplitude
     }
@@ -183,7 +183,7 @@ impl RegularWave {
     pub fn wavenumber(&self) -> f64 {
         self.component.wavenumber
     }
-    /// Wavelength λ = 2π/k [m].
+    /// Wavelength λ = 2π/k \[m\].
     pub fn wavelength(&self) -> f64 {
         2.0 * PI / self.component.wavenumber
     }
@@ -191,7 +191,7 @@ impl RegularWave {
     pub fn encounter_frequency(&self) -> f64 {
         self.component.omega_e
     }
-    /// Encounter period T_e = 2π/ω_e [s].
+    /// Encounter period T_e = 2π/ω_e \[s\].
     pub fn encounter_period(&self) -> f64 {
         2.0 * PI / self.component.omega_e
     }
@@ -204,30 +204,30 @@ impl WaveField for RegularWave {
     }
 }
 
-/// One-sided wave spectra S(ω) [m²·s/rad] over the earth-frame wave frequency ω [rad/s] (THEORY §9).
+/// One-sided wave spectra S(ω) [m²·s/rad] over the earth-frame wave frequency ω [rad/s] (docs/theory.md §9).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Spectrum {
     /// Pierson–Moskowitz, modal form: `S = 5/16 Hs² ωp⁴ ω⁻⁵ exp(−5/4 (ωp/ω)⁴)`, ωp = 2π/Tp.
     PiersonMoskowitz {
-        /// Significant wave height Hs [m].
+        /// Significant wave height Hs \[m\].
         hs: f64,
-        /// Peak period Tp [s].
+        /// Peak period Tp \[s\].
         tp: f64,
     },
     /// JONSWAP: `A_γ S_PM γ^r`, r = exp(−(ω−ωp)²/(2σ²ωp²)), σ = 0.07 (ω ≤ ωp) / 0.09, A_γ = 1 − 0.287 ln γ.
     Jonswap {
-        /// Significant wave height Hs [m].
+        /// Significant wave height Hs \[m\].
         hs: f64,
-        /// Peak period Tp [s].
+        /// Peak period Tp \[s\].
         tp: f64,
         /// Peak enhancement γ [–] (3.3 typical).
         gamma: f64,
     },
     /// ITTC / Bretschneider with mean period T1: `S = 173 Hs² T1⁻⁴ ω⁻⁵ exp(−691 T1⁻⁴ ω⁻⁴)`.
     Ittc {
-        /// Significant wave height Hs [m].
+        /// Significant wave height Hs \[m\].
         hs: f64,
-        /// Mean period T1 [s] (T1 = 0.772 Tp).
+        /// Mean period T1 \[s\] (T1 = 0.772 Tp).
         t1: f64,
     },
 }
@@ -261,7 +261,7 @@ impl Spectrum {
         }
     }
 
-    /// Significant wave height Hs [m].
+    /// Significant wave height Hs \[m\].
     pub fn significant_height(&self) -> f64 {
         match *self {
             Spectrum::PiersonMoskowitz { hs, .. }
@@ -298,7 +298,7 @@ impl Spectrum {
 /// Options of the random-phase realisation of an irregular sea.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct IrregularOptions {
-    /// Number of components N_w (≥ 200 recommended, THEORY §9).
+    /// Number of components N_w (≥ 200 recommended, docs/theory.md §9).
     pub components: usize,
     /// Seed of the phase and frequency generator (same seed → same sea).
     pub seed: u64,
@@ -338,7 +338,7 @@ impl SplitMix64 {
     }
 }
 
-/// A long-crested irregular head sea: `ζ(x,t) = Σ a_n cos(k_n x + ω_{e,n} t + ε_n)` (THEORY §9).
+/// A long-crested irregular head sea: `ζ(x,t) = Σ a_n cos(k_n x + ω_{e,n} t + ε_n)` (docs/theory.md §9).
 ///
 /// The band `[f_min ωp, f_max ωp]` is cut into `N` bins whose boundaries are randomly perturbed
 /// (unequal widths Δω_n, so the record does not repeat within any practical run length); each
@@ -433,7 +433,7 @@ impl IrregularWave {
         })
     }
 
-    /// Variance of the realised elevation, `Σ a_n²/2` [m²] (→ m0 = Hs²/16 of the spectrum, less the
+    /// Variance of the realised elevation, `Σ a_n²/2` \[m²\] (→ m0 = Hs²/16 of the spectrum, less the
     /// energy outside the band).
     pub fn variance(&self) -> f64 {
         self.components
@@ -486,17 +486,17 @@ impl WaveField for Wave {
     }
 }
 
-/// A wave field multiplied by a start-up ramp `tanh(t / T_r)` (t ≥ 0; zero before), THEORY §8.
+/// A wave field multiplied by a start-up ramp `tanh(t / T_r)` (t ≥ 0; zero before), docs/theory.md §8.
 #[derive(Clone, Copy)]
 pub struct RampedWave<'a> {
     /// The underlying field.
     pub wave: &'a dyn WaveField,
-    /// Ramp time T_r [s]; `0` disables the ramp.
+    /// Ramp time T_r \[s\]; `0` disables the ramp.
     pub ramp_time: f64,
 }
 
 impl RampedWave<'_> {
-    /// Ramp factor at time `t` [s]: `tanh(t/T_r)` for t > 0, 0 for t ≤ 0, 1 if the ramp is disabled.
+    /// Ramp factor at time `t` \[s\]: `tanh(t/T_r)` for t > 0, 0 for t ≤ 0, 1 if the ramp is disabled.
     #[inline]
     pub fn factor(&self, t: f64) -> f64 {
         ramp_factor(self.ramp_time, t)
@@ -533,7 +533,7 @@ mod tests {
 
     #[test]
     fn regular_wave_kinematics() {
-        // Table of THEORY §11: tanker λ/L = 2.4 at 7.202 m/s: ω0 = 0.390, ω_e = 0.502 rad/s
+        // Table of docs/theory.md §11: tanker λ/L = 2.4 at 7.202 m/s: ω0 = 0.390, ω_e = 0.502 rad/s
         // (printed to 3 decimals, so compare within 0.0006).
         let w = RegularWave::from_length_ratio(2.4, 168.56, 7.202, 9.81, WaveAmplitude::default())
             .unwrap();

@@ -9,7 +9,7 @@ use crate::input::{self, HullSource};
 use crate::output::json_text;
 use crate::plot::{self, BodyPlan, ImageFormat};
 
-/// Longest accepted hull `name` [characters].
+/// Longest accepted hull `name` \[characters\].
 pub const MAX_NAME_CHARS: usize = 200;
 
 /// Loads the hull given to `--{option}` (a file, or a built-in hull: [`crate::input`]); every

@@ -8,7 +8,7 @@ use crate::output::{json_text, Format, Table};
 use timesim::kernels::RadiationKernels;
 use timesim::nalgebra::Matrix2;
 
-/// Default kernel sampling step [s]: 0.1 s · min(1, √(Lpp/100 m)) (the simulation's upper bound on
+/// Default kernel sampling step \[s\]: 0.1 s · min(1, √(Lpp/100 m)) (the simulation's upper bound on
 /// the time step at full scale, scaled down for models).
 pub fn default_kernel_dt(lpp: f64) -> f64 {
     0.1 * (lpp / 100.0).sqrt().min(1.0)
@@ -74,11 +74,11 @@ pub fn run(args: &KernelsArgs) -> CliResult<String> {
 /// Matrices are nested arrays `[[m33, m35], [m53, m55]]` (row = force/moment, column = motion).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct KernelSummary {
-    /// Sampling step [s].
+    /// Sampling step \[s\].
     pub dt: f64,
     /// Forward speed [m/s].
     pub speed: f64,
-    /// Memory length `(samples − 1)·dt` [s].
+    /// Memory length `(samples − 1)·dt` \[s\].
     pub memory_length: f64,
     /// Number of kernel samples.
     pub samples: usize,

@@ -60,9 +60,9 @@ pub struct RunSettings {
     pub hydrostatics: HydrostaticsMode,
     /// Pressure variant of the nonlinear hydrostatics.
     pub variant: PressureVariant,
-    /// Duration override [s].
+    /// Duration override \[s\].
     pub duration: Option<f64>,
-    /// Time step override [s].
+    /// Time step override \[s\].
     pub dt: Option<f64>,
 }
 
@@ -162,7 +162,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         &hull.name,
         args.out.as_deref(),
     )?;
-    // The pressure split only acts in nonlinear mode (THEORY §7.3).
+    // The pressure split only acts in nonlinear mode (docs/theory.md §7.3).
     value["pressure"] = match settings.hydrostatics {
         HydrostaticsMode::Nonlinear => serde_json::Value::from(settings.variant.to_string()),
         HydrostaticsMode::Linear => serde_json::Value::Null,

@@ -24,11 +24,11 @@ pub struct WigleyParameters {
     pub name: String,
     /// α of the formula (1: Wigley I/II, 0: Wigley III/IV).
     pub alpha: f64,
-    /// Length L [m].
+    /// Length L \[m\].
     pub lpp: f64,
-    /// Beam B [m].
+    /// Beam B \[m\].
     pub beam: f64,
-    /// Draft T [m].
+    /// Draft T \[m\].
     pub draft: f64,
     /// Number of stations (uniform from −L/2 to L/2); odd so that Simpson's rule applies evenly.
     pub stations: usize,
@@ -42,9 +42,9 @@ pub struct WigleyParameters {
     pub rho: f64,
     /// KG [m above baseline] (not published; taken as T).
     pub vcg: f64,
-    /// Pitch radius of gyration [m].
+    /// Pitch radius of gyration \[m\].
     pub kyy: f64,
-    /// Default speed [kn].
+    /// Default speed \[kn\].
     pub speed_knots: f64,
 }
 
@@ -188,9 +188,9 @@ fn finish_hull(
 pub struct SectionTableParameters {
     /// Hull name.
     pub name: String,
-    /// Lpp [m].
+    /// Lpp \[m\].
     pub lpp: f64,
-    /// Design draft [m].
+    /// Design draft \[m\].
     pub draft: f64,
     /// Water density [kg/m³].
     pub rho: f64,
@@ -198,9 +198,9 @@ pub struct SectionTableParameters {
     pub lcg: Option<f64>,
     /// KG [m above baseline].
     pub vcg: f64,
-    /// Pitch radius of gyration [m].
+    /// Pitch radius of gyration \[m\].
     pub kyy: f64,
-    /// Default speed [kn].
+    /// Default speed \[kn\].
     pub speed_knots: f64,
 }
 
@@ -348,13 +348,13 @@ fn default_points_above() -> usize {
 pub struct FormParameters {
     /// Ship name.
     pub name: String,
-    /// Length between perpendiculars [m]; stations run from −Lpp/2 (AP) to +Lpp/2 (FP).
+    /// Length between perpendiculars \[m\]; stations run from −Lpp/2 (AP) to +Lpp/2 (FP).
     pub lpp: f64,
-    /// Moulded beam B [m].
+    /// Moulded beam B \[m\].
     pub beam: f64,
-    /// Design draft T [m] (even keel, flat keel at z = 0).
+    /// Design draft T \[m\] (even keel, flat keel at z = 0).
     pub draft: f64,
-    /// Deck height above the baseline [m] (> T).
+    /// Deck height above the baseline \[m\] (> T).
     pub depth: f64,
     /// Water density [kg/m³] (default 1025).
     #[serde(default = "default_rho")]
@@ -362,7 +362,7 @@ pub struct FormParameters {
     /// Gravitational acceleration [m/s²] (default 9.81).
     #[serde(default = "default_g")]
     pub g: f64,
-    /// Target displaced volume ∇ at the design draft [m³].
+    /// Target displaced volume ∇ at the design draft \[m³\].
     pub volume: f64,
     /// Target LCB [m from midship, + forward].
     pub lcb: f64,
@@ -374,10 +374,10 @@ pub struct FormParameters {
     /// Section area coefficient σ_e at the ends (0.5 < σ_e ≤ C_M; default 0.6).
     #[serde(default = "default_end_sigma")]
     pub end_section_coefficient: f64,
-    /// Flare angle from the vertical at the forward perpendicular [deg] (default 0).
+    /// Flare angle from the vertical at the forward perpendicular \[deg\] (default 0).
     #[serde(default)]
     pub bow_flare_deg: f64,
-    /// Flare angle from the vertical at the aft perpendicular [deg] (default 0).
+    /// Flare angle from the vertical at the aft perpendicular \[deg\] (default 0).
     #[serde(default)]
     pub stern_flare_deg: f64,
     /// Length over which the flare acts at each end, fraction of Lpp (default 0.3).
@@ -401,12 +401,12 @@ pub struct FormParameters {
     pub points_above: usize,
     /// KG [m above baseline].
     pub vcg: f64,
-    /// Pitch radius of gyration about G [m].
+    /// Pitch radius of gyration about G \[m\].
     pub kyy: f64,
     /// LCG [m from midship]; absent: the LCB of the generated hull.
     #[serde(default)]
     pub lcg: Option<f64>,
-    /// Default speed [kn].
+    /// Default speed \[kn\].
     #[serde(default)]
     pub speed_knots: f64,
 }

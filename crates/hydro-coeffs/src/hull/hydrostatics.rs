@@ -1,4 +1,4 @@
-//! Hydrostatics from the offsets at any draft and trim (THEORY §3 "Restoring coefficients").
+//! Hydrostatics from the offsets at any draft and trim (docs/theory.md §3 "Restoring coefficients").
 //!
 //! Per station, the immersed area, its vertical moment and the waterline breadth are exact for the
 //! polygon of the offsets clipped at the local waterline ([`Station::immersed`]). Along the hull the
@@ -15,28 +15,28 @@ use super::{Hull, HullError, Station};
 /// Immersed properties of one full (two-sided) section below a waterline.
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct SectionProperties {
-    /// Immersed area of the full section [m²].
+    /// Immersed area of the full section \[m²\].
     pub area: f64,
-    /// First moment of the immersed area about the baseline, ∫ z dA [m³] (z above baseline).
+    /// First moment of the immersed area about the baseline, ∫ z dA \[m³\] (z above baseline).
     pub moment_z: f64,
-    /// Waterline half-breadth [m] (zero when dry or when the waterline is above the deck).
+    /// Waterline half-breadth \[m\] (zero when dry or when the waterline is above the deck).
     pub half_breadth: f64,
 }
 
 /// Hydrostatic particulars of a hull floating at a given draft and trim (SI units).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Hydrostatics {
-    /// Length between perpendiculars [m] (from the hull file).
+    /// Length between perpendiculars \[m\] (from the hull file).
     pub lpp: f64,
-    /// Maximum waterline beam over the stations, 2·max y_wl [m].
+    /// Maximum waterline beam over the stations, 2·max y_wl \[m\].
     pub beam: f64,
-    /// Draft at midship above the baseline [m].
+    /// Draft at midship above the baseline \[m\].
     pub draft: f64,
-    /// Trim [rad], positive bow down.
+    /// Trim \[rad\], positive bow down.
     pub trim: f64,
-    /// Displaced volume ∇ [m³].
+    /// Displaced volume ∇ \[m³\].
     pub volume: f64,
-    /// Displacement ρ∇ [kg].
+    /// Displacement ρ∇ \[kg\].
     pub displacement: f64,
     /// Block coefficient ∇/(Lpp·B·T) [-].
     pub cb: f64,
@@ -50,19 +50,19 @@ pub struct Hydrostatics {
     pub lcb: f64,
     /// Vertical centre of buoyancy KB [m above baseline].
     pub kb: f64,
-    /// Waterplane area A_wp = ∫ b dx [m²].
+    /// Waterplane area A_wp = ∫ b dx \[m²\].
     pub awp: f64,
     /// Longitudinal centre of flotation [m from midship, + forward].
     pub lcf: f64,
-    /// Longitudinal second moment of the waterplane about the LCF, ∫ (x − LCF)² b dx [m⁴].
+    /// Longitudinal second moment of the waterplane about the LCF, ∫ (x − LCF)² b dx \[m⁴\].
     pub i_long: f64,
-    /// Longitudinal metacentric radius BM_L = I_long/∇ [m].
+    /// Longitudinal metacentric radius BM_L = I_long/∇ \[m\].
     pub bml: f64,
-    /// Longitudinal metacentric height GM_L = KB + BM_L − KG [m].
+    /// Longitudinal metacentric height GM_L = KB + BM_L − KG \[m\].
     pub gml: f64,
     /// Heave restoring C33 = ρ g A_wp [N/m].
     pub c33: f64,
-    /// Heave–pitch restoring C35 = C53 = −ρ g ∫ (x − x_O) b dx [N] (about O above the LCG).
+    /// Heave–pitch restoring C35 = C53 = −ρ g ∫ (x − x_O) b dx \[N\] (about O above the LCG).
     pub c35: f64,
     /// Pitch restoring about O: C55 = ρ g ∫ (x − x_O)² b dx + ρ g ∇ (z_B − z_G) [N·m/rad],
     /// with z_B − z_G = KB − KG.
@@ -76,7 +76,7 @@ pub struct Hydrostatics {
 pub struct Equilibrium {
     /// Draft at midship [m above baseline].
     pub draft: f64,
-    /// Trim [rad], positive bow down.
+    /// Trim \[rad\], positive bow down.
     pub trim: f64,
     /// Newton iterations used.
     pub iterations: usize,
@@ -121,7 +121,7 @@ pub fn simpson_uneven(x: &[f64], f: &[f64]) -> f64 {
     sum
 }
 
-/// Weights `w_i` of [`simpson_uneven`] for the grid `x`, so that `∫ f dx ≈ Σ w_i f(x_i)` [m].
+/// Weights `w_i` of [`simpson_uneven`] for the grid `x`, so that `∫ f dx ≈ Σ w_i f(x_i)` \[m\].
 /// Empty for fewer than two nodes. Useful to integrate many quantities on the same stations.
 pub fn simpson_weights(x: &[f64]) -> Vec<f64> {
     let n = x.len();
@@ -264,7 +264,7 @@ impl Hull {
         self.equilibrium_from(self.draft, 0.0)
     }
 
-    /// [`Hull::equilibrium`] started from midship draft `draft_mid` [m] and trim `trim` [rad].
+    /// [`Hull::equilibrium`] started from midship draft `draft_mid` \[m\] and trim `trim` \[rad\].
     pub fn equilibrium_from(&self, draft_mid: f64, trim: f64) -> Result<Equilibrium, HullError> {
         let target_v = self.mass.mass / self.rho;
         let (lcg, kg) = (self.mass.lcg, self.mass.vcg);

@@ -12,7 +12,6 @@
 //! * [`design`]: the Wigley formula hulls and the form generator ([`design::FormParameters`] →
 //!   [`Hull`]) for the paper's tanker and containership.
 //!
-//! OWNER: hull helper.
 
 pub mod design;
 pub mod hydrostatics;
@@ -43,7 +42,7 @@ pub enum StationProblem {
     NonFiniteX,
     /// Stations must be strictly ascending in x; this one is not greater than its predecessor.
     NotAscending {
-        /// x of the previous station [m].
+        /// x of the previous station \[m\].
         previous_x: f64,
     },
     /// Fewer than two offset points.
@@ -64,21 +63,21 @@ pub enum StationProblem {
     NegativeHalfBreadth {
         /// Point index (0 = keel).
         point: usize,
-        /// The value found [m].
+        /// The value found \[m\].
         value: f64,
     },
     /// The first point (the keel) is not on the centreline `y = 0`.
     KeelOffCentreline {
-        /// The half-breadth of point 0 [m].
+        /// The half-breadth of point 0 \[m\].
         y: f64,
     },
     /// z decreases along the girth (points must run keel → deck with z non-decreasing).
     ZDecreasing {
         /// Index of the point whose z is below its predecessor's.
         point: usize,
-        /// Its z [m].
+        /// Its z \[m\].
         z: f64,
-        /// The predecessor's z [m].
+        /// The predecessor's z \[m\].
         previous_z: f64,
     },
     /// Two consecutive points coincide.
@@ -204,7 +203,7 @@ pub enum HullError {
     NoDisplacement {
         /// File the hull came from.
         file: String,
-        /// The design draft [m].
+        /// The design draft \[m\].
         draft: f64,
     },
     /// Offsets CSV problem.
@@ -246,13 +245,13 @@ pub enum HullError {
 /// Mass properties of the ship.
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MassProperties {
-    /// Ship mass [kg].
+    /// Ship mass \[kg\].
     pub mass: f64,
     /// Longitudinal centre of gravity [m from midship, positive forward].
     pub lcg: f64,
     /// Vertical centre of gravity KG [m above baseline].
     pub vcg: f64,
-    /// Pitch radius of gyration about G [m].
+    /// Pitch radius of gyration about G \[m\].
     pub kyy: f64,
 }
 
@@ -261,7 +260,7 @@ pub struct MassProperties {
 pub struct Station {
     /// Station position [m from midship, positive forward].
     pub x: f64,
-    /// Offset points `[y, z]`: half-breadth [m] and height above baseline [m], keel → deck.
+    /// Offset points `[y, z]`: half-breadth \[m\] and height above baseline \[m\], keel → deck.
     pub points: Vec<[f64; 2]>,
 }
 
@@ -270,7 +269,7 @@ pub struct Station {
 pub struct Hull {
     /// Ship name.
     pub name: String,
-    /// Length between perpendiculars [m].
+    /// Length between perpendiculars \[m\].
     pub lpp: f64,
     /// Design draft T (even keel) [m above baseline].
     pub draft: f64,
@@ -297,7 +296,7 @@ impl Station {
         self.points.partition_point(|p| p[1] <= z_cut)
     }
 
-    /// The half contour below the local waterline `waterline_z` (height above the baseline [m]),
+    /// The half contour below the local waterline `waterline_z` (height above the baseline \[m\]),
     /// as `[y, z - waterline_z]` (so every z ≤ 0), ordered keel (on the centreline) → waterline and
     /// clipped exactly at the waterline by linear interpolation along the girth.
     ///
@@ -341,7 +340,7 @@ impl Station {
         out
     }
 
-    /// Half-breadth [m] at height `z` above the baseline: the outermost crossing of the offset
+    /// Half-breadth \[m\] at height `z` above the baseline: the outermost crossing of the offset
     /// polyline with the horizontal line at `z` (linear interpolation between points). Zero below
     /// the keel and above the highest point.
     pub fn half_breadth_at(&self, z: f64) -> f64 {
@@ -366,19 +365,19 @@ impl Station {
         }
     }
 
-    /// Lowest point (keel) height above baseline [m].
+    /// Lowest point (keel) height above baseline \[m\].
     pub fn keel_z(&self) -> f64 {
         self.points.first().map_or(0.0, |p| p[1])
     }
 
-    /// Highest point (deck edge) height above baseline [m].
+    /// Highest point (deck edge) height above baseline \[m\].
     pub fn deck_z(&self) -> f64 {
         self.points.last().map_or(0.0, |p| p[1])
     }
 
     /// Immersed properties of the full section (both sides) below the waterline `waterline_z`
-    /// (height above baseline [m]): area [m²], its first moment about the baseline ∫z dA [m³]
-    /// and the waterline half-breadth [m]. Exact for the polygon of the offsets; a waterline above
+    /// (height above baseline \[m\]): area \[m²\], its first moment about the baseline ∫z dA \[m³\]
+    /// and the waterline half-breadth \[m\]. Exact for the polygon of the offsets; a waterline above
     /// the deck clamps the area at the deck (no green water), and gives zero half-breadth.
     pub fn immersed(&self, waterline_z: f64) -> SectionProperties {
         let pts = self.clipped(waterline_z);
@@ -728,12 +727,12 @@ impl Hull {
         s
     }
 
-    /// Forward speed [knots] (the file's `speed_knots`).
+    /// Forward speed \[knots\] (the file's `speed_knots`).
     pub fn speed_knots(&self) -> f64 {
         self.speed / KNOT
     }
 
-    /// x of the reference origin O (above the LCG) from midship [m]; station x relative to O is
+    /// x of the reference origin O (above the LCG) from midship \[m\]; station x relative to O is
     /// `station.x - hull.origin_x()`.
     pub fn origin_x(&self) -> f64 {
         self.mass.lcg
@@ -744,8 +743,8 @@ impl Hull {
 // Offsets CSV
 // ---------------------------------------------------------------------------------------------
 
-/// Read a section offsets CSV: header `y,z`, then one `y,z` pair per line (half-breadth [m] and
-/// height [m] with the waterline at z = 0, z up), ordered along the contour from the keel on the
+/// Read a section offsets CSV: header `y,z`, then one `y,z` pair per line (half-breadth \[m\] and
+/// height \[m\] with the waterline at z = 0, z up), ordered along the contour from the keel on the
 /// centreline (y = 0) to the waterline (z may rise and fall on the way). Blank lines and lines starting with `#` are skipped. Points above z = 0 are
 /// returned as given (the consumer clips them).
 ///

@@ -1,5 +1,5 @@
 //! The complex exponential integral in the form the pulsating-source Green function needs:
-//! `f(Z) = e^Z E1(Z)` in the quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` (THEORY §2.2).
+//! `f(Z) = e^Z E1(Z)` in the quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` (docs/theory.md §2.2).
 //!
 //! Method (chosen for speed in the Green-function inner loop, ~40–70 ns per call):
 //! * `|Z| < 2`: the power series of A&S 5.1.11, `E1 = −γ − ln Z − Σ (−Z)^n/(n·n!)`.
@@ -248,7 +248,7 @@ fn locate(z: C64) -> Option<(usize, C64)> {
 /// the negative real axis `Im e^Z E1 = −π e^Z`).
 ///
 /// Accuracy: better than 1e-12 relative over the quarter plane (tested against the 12-digit table
-/// of THEORY §2.2 and across method switches). Arguments outside the quarter plane are evaluated by
+/// of docs/theory.md §2.2 and across method switches). Arguments outside the quarter plane are evaluated by
 /// the same formulas (series/asymptotic) and are less accurate; `Z = 0` returns +∞ (log
 /// singularity). Dimensionless.
 pub fn exp_e1(z: C64) -> C64 {

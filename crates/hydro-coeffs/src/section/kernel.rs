@@ -1,4 +1,4 @@
-//! Segment integrals of the pulsating-source Green function (THEORY §2.2–2.3).
+//! Segment integrals of the pulsating-source Green function (docs/theory.md §2.2–2.3).
 //!
 //! Split used everywhere: `G = ln r + ln r1 + H` with the logarithms integrated in closed form
 //! over straight segments and the bounded wave part `H` by Gauss–Legendre quadrature. For the

@@ -1,8 +1,6 @@
 //! Two-dimensional sectional hydrodynamics by Frank's close-fit pulsating-source method
-//! (THEORY §2): heave added mass `a33`, damping `b33`, radiated-wave amplitude ratio and the
+//! (docs/theory.md §2): heave added mass `a33`, damping `b33`, radiated-wave amplitude ratio and the
 //! contour potential `ψ3` of a symmetric section in deep water.
-//!
-//! OWNER: section helper.
 //!
 //! # Method
 //! * The half contour (keel on the centreline → waterline, `[y, z]`, waterline `z = 0`, fluid in
@@ -10,13 +8,13 @@
 //!   and the waterline (corners with a turning angle above 25° are kept as nodes). Each panel
 //!   carries a constant source strength; its mirror image `y → −y` carries the same strength
 //!   (heave is a symmetric mode). Collocation at the panel midpoints.
-//! * Green function `G = ln r − ln r1 − 2F + 2πi e^{KV} cos KX` (THEORY §2.2, `e^{+iωt}`,
+//! * Green function `G = ln r − ln r1 − 2F + 2πi e^{KV} cos KX` (docs/theory.md §2.2, `e^{+iωt}`,
 //!   outgoing waves), `K = ω²/g`. The logarithms, and the two non-smooth parts of `∇H`, are
 //!   integrated in closed form; the bounded wave part by Gauss–Legendre (graded near the free
 //!   surface). `e^Z E1(Z)` comes from [`exp_e1`] (series / Taylor table / asymptotic).
 //! * The complex dense system is solved by LU with partial pivoting (faer, `Par::Seq`; callers
 //!   parallelise over sections and frequencies).
-//! * `a33 = −ρ Re ∮ ψ3 n3 ds`, both halves (THEORY §2.4). The radiated-wave amplitude ratio
+//! * `a33 = −ρ Re ∮ ψ3 n3 ds`, both halves (docs/theory.md §2.4). The radiated-wave amplitude ratio
 //!   `Ā` is the far-field amplitude of the radiated wave, `ψ3 → A e^{Kz − iK|y|}`, `Ā = K|A|`,
 //!   with `A` from Green's theorem between `ψ3` and `e^{Kz + iKy}` on the hull,
 //!   `A = −i ∮_C e^{Kz+iKy} [Kψ3 (n_z + i n_y) − n3] ds` (equivalent to summing the far fields of
@@ -30,7 +28,7 @@
 //!   method"). No irregular frequencies there.
 //!
 //! # Irregular frequencies
-//! The plain source method fails at the eigenfrequencies of the interior problem (THEORY §2.6:
+//! The plain source method fails at the eigenfrequencies of the interior problem (docs/theory.md §2.6:
 //! `u = 0` on C, `u_z = K u` on the interior waterline); for a semicircle the first is at
 //! `KR ≈ 1.82`. With `SolverOptions::irregular_frequency_removal` (default) the solver adds an
 //! **interior rigid lid**: `M ≈ N/4` extra source panels on `z = 0` covering the whole interior
@@ -41,11 +39,11 @@
 //! The interior problem becomes Dirichlet on C / Neumann on the lid, uniquely solvable at every
 //! K (∫|∇u|² = 0 ⇒ u ≡ 0), so no irregular frequency remains; the exterior solution is unchanged.
 //!
-//! Deviation from THEORY §2.6, which recommends `ψ = 0` on the lid: with the lid reaching the
+//! Deviation from docs/theory.md §2.6, which recommends `ψ = 0` on the lid: with the lid reaching the
 //! corner, `ψ = 0` makes the interior Dirichlet data jump at the waterline corner (from `ψ_ext`
 //! to 0), which produces 1/r source densities there; we measured a33 +24 % and b33 −16 % at
 //! ξ = ω²R/g = 0.25 for the semicircle with it (N = 32, with or without Richardson), the kind of
-//! error THEORY reports ("about 10 % at all frequencies"). The Neumann lid keeps the interior
+//! error docs/theory.md reports ("about 10 % at all frequencies"). The Neumann lid keeps the interior
 //! data continuous and agrees with the plain method to ~0.1 % away from the irregular frequency.
 //!
 //! **High frequency.** The lid sources end abruptly at the corner and radiate with full
@@ -100,15 +98,15 @@ pub enum SectionError {
     NegativeHalfBreadth {
         /// Index of the point in the input contour.
         index: usize,
-        /// The offending value [m].
+        /// The offending value \[m\].
         value: f64,
     },
     /// The wetted contour does not reach the waterline `z = 0`.
     #[error("section contour does not reach the waterline z = 0: it ends at y = {last_y} m, z = {last_z} m")]
     OpenContour {
-        /// Last point's half-breadth [m].
+        /// Last point's half-breadth \[m\].
         last_y: f64,
-        /// Last point's z [m] (< 0).
+        /// Last point's z \[m\] (< 0).
         last_z: f64,
     },
     /// Invalid solver option.
@@ -621,11 +619,11 @@ enum Potential {
 }
 
 impl SectionSolution {
-    /// `∮_C ψ3 f(y, z, n_y, n_z) ds` over the FULL contour (both halves), where `ψ3` [m] is the
+    /// `∮_C ψ3 f(y, z, n_y, n_z) ds` over the FULL contour (both halves), where `ψ3` \[m\] is the
     /// unit-heave-velocity potential (`∂ψ3/∂n = n3` on C, velocity potential
-    /// `Φ = Re[iω ξ̂3 ψ3 e^{iωt}]`, THEORY §2.4), `(n_y, n_z)` the unit normal INTO THE FLUID, `y`
+    /// `Φ = Re[iω ξ̂3 ψ3 e^{iωt}]`, docs/theory.md §2.4), `(n_y, n_z)` the unit normal INTO THE FLUID, `y`
     /// port positive, `z ≤ 0` below the waterline. Midpoint rule on the panels (the mirror half
-    /// evaluated at `(−y, z, −n_y, n_z)`); Richardson-extrapolated when enabled. Units: m × [f] × m.
+    /// evaluated at `(−y, z, −n_y, n_z)`); Richardson-extrapolated when enabled. Units: m × \[f\] × m.
     ///
     /// Example: `−ρ·contour_integral(|_, _, _, nz| nz.into())` equals `a33 − i b33/ω`.
     pub fn contour_integral(&self, f: impl Fn(f64, f64, f64, f64) -> C64) -> C64 {
@@ -764,17 +762,17 @@ impl SectionSolver {
         }
     }
 
-    /// Waterline beam (full) [m].
+    /// Waterline beam (full) \[m\].
     pub fn beam(&self) -> f64 {
         2.0 * self.half_beam
     }
 
-    /// Draft (depth of the deepest contour point below the waterline) [m].
+    /// Draft (depth of the deepest contour point below the waterline) \[m\].
     pub fn draft(&self) -> f64 {
         self.draft
     }
 
-    /// Full (both halves) immersed section area [m²].
+    /// Full (both halves) immersed section area \[m²\].
     pub fn area(&self) -> f64 {
         self.area
     }
@@ -898,7 +896,7 @@ impl SectionSolver {
             None => (af, bf, sf.far),
         };
         let w = k * far.norm();
-        // Damping from the radiated energy flux (THEORY §2.7): b33 = ρ g² Ā² / ω³.
+        // Damping from the radiated energy flux (docs/theory.md §2.7): b33 = ρ g² Ā² / ω³.
         let b = rho * g * g * w * w / (omega * omega * omega);
         for (what, v) in [
             ("added mass", a),

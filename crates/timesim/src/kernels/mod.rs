@@ -1,6 +1,4 @@
 //! Retardation kernels and constant radiation matrices from the zero-speed moments (docs/theory.md §6.2).
-//! OWNER: kernel helper.
-//!
 //! # Model
 //!
 //! The radiation force on the hull in the time domain is (docs/theory.md §6.2, index order (heave, pitch) =

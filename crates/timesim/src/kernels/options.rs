@@ -48,7 +48,7 @@ impl KernelOptions {
     /// `lpp` \[m\], `g` \[m/s²\], `dt` the simulation time step \[s\]. For the S-175 (L = 175 m) this
     /// gives t_m = 127 s, ω_max = 3.55 rad/s (KT ≈ 12), Δω = 0.0237 rad/s (docs/theory.md §6.3: t_m ≥
     /// 100 s at full scale, Δω ≤ 0.02–0.05 rad/s); for a 3 m model t_m = 16.6 s, ω_max = 27 rad/s.
-    /// ω_max is below THEORY's 6–8 rad/s to keep the section solves cheap (their cost grows with
+    /// ω_max is below docs/theory.md's 6–8 rad/s to keep the section solves cheap (their cost grows with
     /// frequency); the fitted tail carries the rest. For the S-175, doubling ω_max to 7.1 rad/s
     /// changes the A(ω), B(ω) realised at the run frequencies by < 0.05% of their maxima and
     /// K^(0) by 0.8% of max|K^(0)|, but K^(1), K^(2) near t = 0 by 6% and 3% (slowly decaying
