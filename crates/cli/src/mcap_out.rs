@@ -525,10 +525,24 @@ impl McapObserver {
     }
 
     fn observer_error(&self, e: McapOutError) -> timesim::ObserverError {
-        timesim::ObserverError::Io {
-            resource: self.path.display().to_string(),
-            message: e.to_string(),
+        // The whole cause chain, so that e.g. "No space left on device (os error 28)" under the
+        // MCAP writer's "I/O error from writing" reaches the user.
+        let resource = self.path.display().to_string();
+        let mut message = e.to_string();
+        let mut cause = std::error::Error::source(&e);
+        while let Some(c) = cause {
+            let text = c.to_string();
+            if !message.contains(&text) {
+                message.push_str(": ");
+                message.push_str(&text);
+            }
+            cause = c.source();
         }
+        let message = message
+            .strip_prefix(&format!("{resource}: "))
+            .map(str::to_string)
+            .unwrap_or(message);
+        timesim::ObserverError::Io { resource, message }
     }
 }
 

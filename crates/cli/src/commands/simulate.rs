@@ -52,6 +52,12 @@ impl TimeDomainShip {
     }
 }
 
+/// Runs longer than this many steps get an estimate of time and file size on standard error.
+pub const BIG_RUN_STEPS: u64 = 200_000;
+
+/// MCAP bytes per step (four zstd-compressed JSON messages), measured: 160 MB for 1.06·10⁶ steps.
+pub const MCAP_BYTES_PER_STEP: f64 = 151.0;
+
 /// Validated settings shared by `simulate` and `sweep`.
 pub struct RunSettings {
     /// Wave height selection.
@@ -133,7 +139,23 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         files::check_output("out", out, &[&args.ship.hull])?;
     }
     let (hull, source, speed) = TimeDomainShip::load_hull(&args.ship)?;
-    settings.check(&hull, speed, lambda)?;
+    let plan = settings.check(&hull, speed, lambda)?;
+    if plan.steps > BIG_RUN_STEPS {
+        // Estimates from a 1.06·10⁶-step run of the test box: 160 MB of MCAP, 10–35 s.
+        let mcap = match &args.out {
+            Some(_) => format!(
+                ", an MCAP file of about {} MB",
+                (plan.steps as f64 * MCAP_BYTES_PER_STEP / 1e6).round()
+            ),
+            None => String::new(),
+        };
+        crate::ui::warn(format!(
+            "a long run: {} steps (about {}–{} s of computing{mcap}; memory stays flat)",
+            plan.steps,
+            (plan.steps as f64 * 1e-5).round().max(1.0),
+            (plan.steps as f64 * 4e-5).round().max(1.0)
+        ));
+    }
     let ship = TimeDomainShip::prepare(&hull, source, speed)?;
     let sim = settings.simulation(ship.speed, lambda);
     let hull = ship.model.hull();

@@ -174,3 +174,37 @@ fn design_reproduces_table_1_of_the_tanker() {
     ])
     .fails_with(2, &["bad-form.toml"]);
 }
+
+/// The shipped hulls work from any directory (a file on disk of that name wins), `hull list`
+/// names them, `--version` carries the git revision, `--quiet` is accepted by every command.
+#[test]
+fn built_in_hulls_version_and_quiet() {
+    let dir = tempfile::tempdir().unwrap();
+    let list = shipsim_in(dir.path(), &["hull", "list"]).ok().stdout;
+    for name in ["tanker", "containership", "s175", "wigley1", "wigley3"] {
+        assert!(list.contains(name), "{name} in {list}");
+    }
+    let built_in = shipsim_in(
+        dir.path(),
+        &["--quiet", "hull", "info", "--hull", "tanker", "--json"],
+    )
+    .ok();
+    let v: serde_json::Value = serde_json::from_str(&built_in.stdout).unwrap();
+    assert_eq!(v["lpp"], 168.56);
+    assert!(built_in.stderr.is_empty(), "quiet: {}", built_in.stderr);
+    // A file on disk wins over the built-in hull of the same name.
+    std::fs::copy(data("box.toml"), dir.path().join("tanker.toml")).unwrap();
+    let disk = shipsim_in(
+        dir.path(),
+        &["hull", "info", "--hull", "tanker.toml", "--json"],
+    )
+    .ok();
+    let v: serde_json::Value = serde_json::from_str(&disk.stdout).unwrap();
+    assert_eq!(v["lpp"], 100.0, "the box on disk, not the built-in tanker");
+    let version = shipsim_in(dir.path(), &["--version"]).ok().stdout;
+    println!("{}", version.trim());
+    assert!(
+        version.starts_with("shipsim 0.") && version.contains("git"),
+        "{version}"
+    );
+}
