@@ -502,6 +502,21 @@ fn corpus() -> Vec<Case> {
             "y,z\n0,-2\n1,-1\n",
             &["o.csv", "z = 0"],
         ),
+        offsets_case(
+            "self-intersecting contour",
+            "y,z\n0,-2\n2,-1\n2,-2\n0.5,-0.5\n1,0\n",
+            &[
+                "o.csv",
+                "self-intersecting",
+                "line 2 → line 3",
+                "line 4 → line 5",
+            ],
+        ),
+        offsets_case(
+            "contour folding back on itself",
+            "y,z\n0,-2\n1,-1\n0.5,-1.5\n2,0\n",
+            &["o.csv", "folds back"],
+        ),
         // --- output files ---
         case(
             "out is the hull",
