@@ -272,10 +272,10 @@ impl MemoryKernels {
 
 /// The assembled equations of motion.
 pub struct CumminsModel {
-    /// Rigid-body mass matrix M about O [kg, kg·m, kg·m²].
-    pub mass: Matrix2<f64>,
-    /// Infinite-frequency added mass A∞.
-    pub added_mass_inf: Matrix2<f64>,
+    /// Rigid-body mass matrix M about O (private: the cached inverse of M + A∞ depends on it).
+    mass: Matrix2<f64>,
+    /// Infinite-frequency added mass A∞ (private, as `mass`).
+    added_mass_inf: Matrix2<f64>,
     /// Infinite-frequency damping B∞ (antisymmetric speed term).
     pub damping_inf: Matrix2<f64>,
     /// Radiation restoring C^R.
@@ -389,6 +389,17 @@ impl CumminsModel {
     /// `(M + A∞)⁻¹`.
     pub fn inertia_inverse(&self) -> &Matrix2<f64> {
         &self.inertia_inv
+    }
+
+    /// Rigid-body mass matrix M about O \[kg, kg·m, kg·m²\] (set at construction only, so that
+    /// the cached `(M + A∞)⁻¹` stays consistent).
+    pub fn mass(&self) -> &Matrix2<f64> {
+        &self.mass
+    }
+
+    /// Infinite-frequency added mass A∞ (set at construction only, as [`CumminsModel::mass`]).
+    pub fn added_mass_inf(&self) -> &Matrix2<f64> {
+        &self.added_mass_inf
     }
 
     /// Linear excitation force at time `t` \[s\] (heave N, pitch N·m), not ramped.

@@ -415,7 +415,9 @@ impl FormParameters {
     /// Parse form parameters from TOML text; `file` names the source in errors.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, HullError> {
         toml::from_str(text).map_err(|e| {
-            let (line, column) = e.span().map_or((0, 0), |s| super::line_col(text, s.start));
+            let (line, column) = e
+                .span()
+                .map_or((0, 0), |s| super::file::line_col(text, s.start));
             HullError::Toml {
                 file: file.to_string(),
                 line,
