@@ -7,7 +7,7 @@
 use std::path::PathBuf;
 use std::str::FromStr;
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
 
@@ -212,13 +212,25 @@ pub struct SimulateArgs {
     /// Hull and speed.
     #[command(flatten)]
     pub ship: ShipArgs,
-    /// Wave length over ship length λ/Lpp.
-    #[arg(long, value_name = "λ/L", allow_negative_numbers = true)]
-    pub lambda: f64,
+    /// Wave length over ship length λ/Lpp of a regular wave (or give `--sea`).
+    #[arg(
+        long,
+        value_name = "λ/L",
+        allow_negative_numbers = true,
+        required_unless_present = "sea",
+        conflicts_with = "sea"
+    )]
+    pub lambda: Option<f64>,
     /// Wave height.
     #[command(flatten)]
     pub wave: WaveArgs,
-    /// Simulated duration [s]; default 30 encounter periods.
+    /// Irregular head sea instead of a regular wave.
+    #[command(flatten)]
+    pub sea: SeaArgs,
+    /// Memory model of the radiation force (docs/theory.md §6.3).
+    #[arg(long, value_enum, default_value_t = RadiationArg::Convolution)]
+    pub radiation: RadiationArg,
+    /// Simulated duration [s]; default 30 encounter periods (regular) or 3 h (sea state).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Time step [s]; default from the encounter period.
@@ -242,6 +254,86 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "VARIANT", default_value_t = PressureVariant::Paper,
           value_parser = PressureVariant::from_str)]
     pub pressure: PressureVariant,
+}
+
+/// Spectrum of an irregular sea (docs/theory.md §9).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum SeaKind {
+    /// JONSWAP (Hs, Tp, γ; σ = 0.07 / 0.09).
+    Jonswap,
+    /// Pierson–Moskowitz (Hs, Tp).
+    Pm,
+    /// ITTC / Bretschneider (Hs, T1).
+    Ittc,
+}
+
+/// Irregular-sea selection of `simulate`.
+#[derive(Debug, Args)]
+pub struct SeaArgs {
+    /// Irregular long-crested head sea with this spectrum (instead of `--lambda`); started from
+    /// rest with a tanh ramp of 3 peak encounter periods, statistics after 3 ramp times.
+    #[arg(long, value_enum, value_name = "SPECTRUM",
+          conflicts_with_all = ["steepness", "amplitude"])]
+    pub sea: Option<SeaKind>,
+    /// Significant wave height Hs [m] (with `--sea`).
+    #[arg(
+        long,
+        value_name = "M",
+        requires = "sea",
+        allow_negative_numbers = true
+    )]
+    pub hs: Option<f64>,
+    /// Peak period Tp [s] (jonswap, pm).
+    #[arg(
+        long,
+        value_name = "S",
+        requires = "sea",
+        allow_negative_numbers = true
+    )]
+    pub tp: Option<f64>,
+    /// Mean period T1 [s] (ittc).
+    #[arg(
+        long,
+        value_name = "S",
+        requires = "sea",
+        allow_negative_numbers = true
+    )]
+    pub t1: Option<f64>,
+    /// JONSWAP peak enhancement γ (default 3.3).
+    #[arg(
+        long,
+        value_name = "γ",
+        requires = "sea",
+        allow_negative_numbers = true
+    )]
+    pub gamma: Option<f64>,
+    /// Seed of the random phases and frequencies (same seed → bit-identical run).
+    #[arg(long, value_name = "N", default_value_t = 1, requires = "sea")]
+    pub seed: u64,
+    /// Number of wave components (random frequencies within unequal bins over [0.5, 3]·ωp).
+    #[arg(long, value_name = "N", default_value_t = 200, requires = "sea")]
+    pub components: usize,
+}
+
+/// Memory model of the radiation force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum RadiationArg {
+    /// Trapezoid convolution over the sampled retardation kernels.
+    Convolution,
+    /// Fitted stable, passive state-space model (order chosen for a 1% fit error).
+    StateSpace,
+}
+
+impl RadiationArg {
+    /// The library's memory model.
+    pub fn model(self) -> timesim::RadiationModel {
+        match self {
+            RadiationArg::Convolution => timesim::RadiationModel::Convolution,
+            RadiationArg::StateSpace => {
+                timesim::RadiationModel::StateSpace(timesim::FitOptions::default())
+            }
+        }
+    }
 }
 
 /// `shipsim sweep`.
@@ -268,6 +360,9 @@ pub struct SweepArgs {
     #[arg(long, value_name = "VARIANT", default_value_t = PressureVariant::Paper,
           value_parser = PressureVariant::from_str)]
     pub pressure: PressureVariant,
+    /// Memory model of the radiation force (docs/theory.md §6.3).
+    #[arg(long, value_enum, default_value_t = RadiationArg::Convolution)]
+    pub radiation: RadiationArg,
     /// Simulated duration of each run [s]; default 30 encounter periods.
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,

@@ -6,6 +6,7 @@ use crate::hydrostatics::HydrostaticsError;
 use crate::kernels::KernelError;
 use crate::model::ModelError;
 use crate::observe::ObserverError;
+use crate::state_space::StateSpaceError;
 use crate::stats::StatisticsError;
 use crate::wave::WaveError;
 
@@ -31,6 +32,9 @@ pub enum SimError {
     /// The kernel generator failed.
     #[error("kernels: {0}")]
     Kernels(#[from] KernelError),
+    /// The state-space radiation fit failed or is not passive.
+    #[error("state-space radiation: {0}")]
+    StateSpace(#[from] StateSpaceError),
     /// The hydrostatics tables could not be built.
     #[error("hydrostatics: {0}")]
     Hydrostatics(#[from] HydrostaticsError),

@@ -20,6 +20,7 @@ use num_complex::Complex64 as C64;
 use crate::error::SimError;
 use crate::model::{CumminsModel, ModelError, RestoringSample};
 use crate::observe::StepSample;
+use crate::state_space::StateSpaceStepper;
 use crate::wave::{ramp_factor, RampedWave, WaveField};
 
 /// How the motion before t = 0 is set.
@@ -117,6 +118,15 @@ fn convolve(model: &CumminsModel, h: &History) -> Vector2<f64> {
     Vector2::new(s3, s5)
 }
 
+/// Memory force of the state-space radiation states (zero without state-space radiation).
+#[inline]
+fn radiation_output(model: &CumminsModel, r: Option<&StateSpaceStepper>) -> Vector2<f64> {
+    match (model.state_space.as_ref(), r) {
+        (Some(ss), Some(r)) => r.output(ss),
+        _ => Vector2::zeros(),
+    }
+}
+
 /// The RK4 integrator over an assembled model and a wave.
 pub struct Integrator<'a> {
     model: &'a CumminsModel,
@@ -132,6 +142,8 @@ pub struct Integrator<'a> {
     /// Acceleration and restoring sample at the current state (FSAL: stage 1 of the next step).
     a_cur: Vector2<f64>,
     rest_cur: RestoringSample,
+    /// Radiation states when the model uses state-space radiation instead of the convolution.
+    radiation: Option<StateSpaceStepper>,
 }
 
 impl<'a> Integrator<'a> {
@@ -196,6 +208,19 @@ impl<'a> Integrator<'a> {
         let s0 = state_at(0.0);
         history.push(s0);
         let h_next = convolve(model, &history);
+        let radiation = model.state_space.as_ref().map(|ss| {
+            let motion = match initial {
+                InitialCondition::Rest | InitialCondition::FrequencyDomain => None,
+                InitialCondition::Displaced { heave, pitch } => Some((
+                    C64::new(0.0, 0.0),
+                    [C64::new(heave, 0.0), C64::new(pitch, 0.0)],
+                )),
+                InitialCondition::Harmonic { omega, xi } => Some((C64::new(0.0, omega), xi)),
+                InitialCondition::Mode { s, xi } => Some((s, xi)),
+            };
+            StateSpaceStepper::new(ss, motion)
+        });
+        let h_cur = h_cur + radiation_output(model, radiation.as_ref());
         let mut it = Integrator {
             model,
             wave: RampedWave { wave, ramp_time },
@@ -209,14 +234,30 @@ impl<'a> Integrator<'a> {
             h_next,
             a_cur: Vector2::zeros(),
             rest_cur: RestoringSample::default(),
+            radiation,
         };
-        let (a, r) = it.derivative(0.0, &it.x.clone(), &it.v.clone(), &it.h_cur.clone());
+        let f0 = it.excitation(0.0);
+        let (a, r) = it.derivative(0.0, &it.x.clone(), &it.v.clone(), &it.h_cur.clone(), &f0);
+        it.h_cur -= radiation_output(model, it.radiation.as_ref());
         it.a_cur = a;
         it.rest_cur = r;
         Ok(it)
     }
 
-    /// Acceleration at time `t` for stage state (x, v) and past-memory part `h`.
+    /// Ramped excitation force at time `t` (computed once per distinct stage time: stages 2 and
+    /// 3 share t + Δt/2, stage 4 and the next step's first stage share t + Δt).
+    #[inline]
+    fn excitation(&self, t: f64) -> Vector2<f64> {
+        let ramp = ramp_factor(self.wave.ramp_time, t);
+        if ramp == 0.0 {
+            Vector2::zeros()
+        } else {
+            self.model.excitation_force(t) * ramp
+        }
+    }
+
+    /// Acceleration at time `t` for stage state (x, v), past-memory part `h` and excitation
+    /// `f_exc` (from [`Self::excitation`] at `t`).
     #[inline]
     fn derivative(
         &self,
@@ -224,17 +265,12 @@ impl<'a> Integrator<'a> {
         x: &Vector2<f64>,
         v: &Vector2<f64>,
         h: &Vector2<f64>,
+        f_exc: &Vector2<f64>,
     ) -> (Vector2<f64>, RestoringSample) {
         let m = self.model;
-        let ramp = ramp_factor(self.wave.ramp_time, t);
-        let f_exc = if ramp == 0.0 {
-            Vector2::zeros()
-        } else {
-            m.excitation_force(t) * ramp
-        };
         let r = m.restoring.restoring(x[0], x[1], &self.wave, t);
         let mu = h + m.memory.velocity_end * v + m.memory.displacement_end * x;
-        let a = m.acceleration(x, v, &f_exc, &Vector2::new(r.heave, r.pitch), &mu);
+        let a = m.acceleration(x, v, f_exc, &Vector2::new(r.heave, r.pitch), &mu);
         (a, r)
     }
 
@@ -261,13 +297,27 @@ impl<'a> Integrator<'a> {
         let v1 = v;
         let x2 = x + v1 * (0.5 * dt);
         let v2 = v + a1 * (0.5 * dt);
-        let (a2, _) = self.derivative(t + 0.5 * dt, &x2, &v2, &h_mid);
+        // State-space radiation: the radiation states take the same RK4 stages (zero otherwise).
+        let ss = self.model.state_space.as_ref();
+        let mut radiation = self.radiation.take();
+        let mut stage =
+            |i: usize, xs: &Vector2<f64>, vs: &Vector2<f64>| match (ss, radiation.as_mut()) {
+                (Some(ss), Some(r)) => r.stage(ss, i, xs, vs, dt),
+                _ => Vector2::zeros(),
+            };
+        let m2 = stage(0, &x, &v);
+        let (f_mid, f_end) = (self.excitation(t + 0.5 * dt), self.excitation(t + dt));
+        let (a2, _) = self.derivative(t + 0.5 * dt, &x2, &v2, &(h_mid + m2), &f_mid);
         let x3 = x + v2 * (0.5 * dt);
         let v3 = v + a2 * (0.5 * dt);
-        let (a3, _) = self.derivative(t + 0.5 * dt, &x3, &v3, &h_mid);
+        let m3 = stage(1, &x2, &v2);
+        let (a3, _) = self.derivative(t + 0.5 * dt, &x3, &v3, &(h_mid + m3), &f_mid);
         let x4 = x + v3 * dt;
         let v4 = v + a3 * dt;
-        let (a4, _) = self.derivative(t + dt, &x4, &v4, &self.h_next);
+        let m4 = stage(2, &x3, &v3);
+        let (a4, _) = self.derivative(t + dt, &x4, &v4, &(self.h_next + m4), &f_end);
+        let m_new = stage(3, &x4, &v4);
+        self.radiation = radiation;
         let xn = x + (v1 + v2 * 2.0 + v3 * 2.0 + v4) * (dt / 6.0);
         let vn = v + (a1 + a2 * 2.0 + a3 * 2.0 + a4) * (dt / 6.0);
         self.step += 1;
@@ -288,7 +338,15 @@ impl<'a> Integrator<'a> {
         self.h_prev = self.h_cur;
         self.h_cur = self.h_next;
         self.h_next = convolve(self.model, &self.history);
-        let (a, r) = self.derivative(time, &xn, &vn, &self.h_cur);
+        if let Some((_, value)) = self.radiation.as_ref().and_then(|r| r.non_finite()) {
+            return Err(SimError::NonFinite {
+                step: self.step,
+                time,
+                field: "radiation state",
+                value,
+            });
+        }
+        let (a, r) = self.derivative(time, &xn, &vn, &(self.h_cur + m_new), &f_end);
         check_finite(
             self.step,
             time,

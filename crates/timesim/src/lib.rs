@@ -23,6 +23,7 @@ pub mod integrate;
 pub mod kernels;
 pub mod model;
 pub mod observe;
+pub mod response_table;
 pub mod sea_stats;
 pub mod ship;
 pub mod simulation;
@@ -37,6 +38,7 @@ pub use model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernel
 pub use observe::{MemoryRecorder, Observer, ObserverError, RunInfo, StepSample, Summary};
 pub use ship::{ShipModel, WettedRestoring};
 pub use simulation::{default_time_step, simulate, PreparedRun, RunOptions, Simulation, WaveSpec};
+pub use state_space::{FitOptions, FitReport, RadiationModel, StateSpaceRadiation};
 pub use stats::{MotionStatistics, PeakStatistics, StatisticsError};
 pub use sweep::{merge, run_cases, sweep_ship, Shard, SweepError, SweepPoint};
 pub use wave::{

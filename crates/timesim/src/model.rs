@@ -21,6 +21,7 @@ use num_complex::Complex64 as C64;
 use thiserror::Error;
 
 use crate::kernels::RadiationKernels;
+use crate::state_space::StateSpaceRadiation;
 use crate::wave::{WaveComponent, WaveField};
 
 /// Errors of model assembly.
@@ -286,6 +287,8 @@ pub struct CumminsModel {
     pub restoring: Box<dyn Restoring>,
     /// Excitation components.
     pub excitation: Vec<ExcitationComponent>,
+    /// State-space radiation replacing the convolution (then `memory` is empty), if chosen.
+    pub state_space: Option<StateSpaceRadiation>,
     inertia_inv: Matrix2<f64>,
 }
 
@@ -297,6 +300,10 @@ impl std::fmt::Debug for CumminsModel {
             .field("damping_inf", &self.damping_inf)
             .field("radiation_restoring", &self.radiation_restoring)
             .field("memory_len", &self.memory.len)
+            .field(
+                "state_space_states",
+                &self.state_space.as_ref().map(|s| s.state_len()),
+            )
             .field("restoring", &self.restoring.mode_name())
             .field("excitation_components", &self.excitation.len())
             .finish()
@@ -357,8 +364,31 @@ impl CumminsModel {
             memory,
             restoring,
             excitation,
+            state_space: None,
             inertia_inv,
         })
+    }
+
+    /// Replace the memory convolution by the state-space model `ss` (docs/theory.md §6.3): the
+    /// convolution kernels are dropped and every frequency-domain method of the model uses the
+    /// fitted transforms, so a frequency-domain start is the state-space model's own solution.
+    pub fn with_state_space(mut self, ss: StateSpaceRadiation) -> Self {
+        self.memory = MemoryKernels::none(self.memory.dt);
+        self.state_space = Some(ss);
+        self
+    }
+
+    /// The memory transforms `(Ẑ^v(ω), Ẑ^d(ω))` of the model: the convolution's trapezoid sums,
+    /// plus the fitted state-space transforms if state-space radiation is on.
+    pub fn memory_transforms(&self, omega: f64) -> (Matrix2<C64>, Matrix2<C64>) {
+        let (zv, zd) = self.memory.transforms(omega);
+        match &self.state_space {
+            Some(ss) => {
+                let (sv, sd) = ss.transforms_laplace(C64::new(0.0, omega));
+                (zv + sv, zd + sd)
+            }
+            None => (zv, zd),
+        }
     }
 
     /// Assemble with the constant matrices and kernels of `kernels` (step `dt`).
@@ -417,7 +447,7 @@ impl CumminsModel {
     /// The impedance the discretised model realises at ω [rad/s], with linear restoring:
     /// `Z = −ω²(M + A∞) + iω B∞ + C + C^R + iω Ẑ^v + Ẑ^d` (so `Z ξ = F̂`).
     pub fn impedance(&self, omega: f64) -> Matrix2<C64> {
-        let (zv, zd) = self.memory.transforms(omega);
+        let (zv, zd) = self.memory_transforms(omega);
         let iw = C64::new(0.0, omega);
         linalg::impedance(omega, &self.inertia(), &self.damping_inf, &self.stiffness())
             + zv * iw
@@ -428,7 +458,12 @@ impl CumminsModel {
     /// `Z(s) = s²(M + A∞) + s B∞ + C + C^R + s Ẑ^v(s) + Ẑ^d(s)`,
     /// `Ẑ(s) = Σ_j Δt w_j K(t_j) e^{−s t_j}`; `Z(iω)` equals [`CumminsModel::impedance`].
     pub fn impedance_laplace(&self, s: C64) -> Matrix2<C64> {
-        let (zv, zd) = self.memory.transforms_laplace(s);
+        let (mut zv, mut zd) = self.memory.transforms_laplace(s);
+        if let Some(ss) = &self.state_space {
+            let (sv, sd) = ss.transforms_laplace(s);
+            zv += sv;
+            zd += sd;
+        }
         linalg::impedance_laplace(s, &self.inertia(), &self.damping_inf, &self.stiffness())
             + zv * s
             + zd
@@ -488,7 +523,7 @@ impl CumminsModel {
     /// The equivalent frequency-domain coefficients `(A(ω), B(ω))` the discretised kernels realise
     /// (for comparison with strip theory): `ω²A − iωB = ω²A∞ − iωB∞ − C^R − iωẐ^v − Ẑ^d`.
     pub fn realised_coefficients(&self, omega: f64) -> (Matrix2<f64>, Matrix2<f64>) {
-        let (zv, zd) = self.memory.transforms(omega);
+        let (zv, zd) = self.memory_transforms(omega);
         let mut a = Matrix2::zeros();
         let mut b = Matrix2::zeros();
         let iw = C64::new(0.0, omega);

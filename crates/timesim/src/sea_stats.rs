@@ -21,9 +21,17 @@
 //!   encounter frequency ω_e \[rad/s\].
 
 use std::f64::consts::PI;
+use std::ops::ControlFlow;
 
-use rustfft::{num_complex::Complex64 as C64, FftPlanner};
+use hydro_coeffs::hull::Hull;
+use hydro_coeffs::response::FrequencyResponse;
+use num_complex::Complex64 as C64;
+use rustfft::FftPlanner;
 use thiserror::Error;
+
+use crate::observe::{Observer, ObserverError, RunInfo, StepSample};
+use crate::response_table::ResponseTable;
+use crate::wave::{ramp_factor, Spectrum, Wave, WaveField};
 
 /// Errors of the statistics.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -273,6 +281,246 @@ pub fn welch(x: &[f64], dt: f64, segment: usize) -> Result<(Vec<f64>, Vec<f64>),
     Ok((omegas, psd))
 }
 
+/// Spectral window of [`welch`]: the expected Welch estimate at bin frequency ω_k of a record with
+/// one-sided density S(ω) is `∫ S(ω') F(ω_k − ω') dω'` with
+/// `F(Δ) = Δt |W(Δ)|² / (2π N U)`, `W` the Hann window's transform (closed form from three
+/// Dirichlet kernels), `U = Σw²/N`; `∫F dΔ = 1` (Parseval). Returns F(Δ) \[s/rad\] for a segment
+/// of `segment` samples at `dt`.
+pub fn hann_spectral_window(delta: f64, dt: f64, segment: usize) -> f64 {
+    let n = segment as f64;
+    let dirichlet = |theta: f64| {
+        let h = 0.5 * theta * dt;
+        let mag = if h.sin().abs() < 1e-12 {
+            n
+        } else {
+            (n * h).sin() / h.sin()
+        };
+        C64::from_polar(mag, -theta * (n - 1.0) * dt / 2.0)
+    };
+    let d = 2.0 * PI / (n * dt);
+    let w = dirichlet(delta) * 0.5 - (dirichlet(delta - d) + dirichlet(delta + d)) * 0.25;
+    let u = 0.375; // mean of the squared Hann window
+    dt * w.norm_sqr() / (2.0 * PI * n * u)
+}
+
+/// Where the relative motion is taken and which levels count as events.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct BowPoint {
+    /// x of the bow point relative to the origin O \[m, forward\] (the forward perpendicular).
+    pub x: f64,
+    /// x of midship relative to O \[m\] (where the midship wave elevation is taken).
+    pub midship_x: f64,
+    /// Freeboard at the bow \[m\] (deck edge above the still waterline): deck immersion when the
+    /// relative motion exceeds it.
+    pub freeboard: f64,
+    /// Draught at the bow \[m\] (still waterline above the keel): emergence when the relative
+    /// motion falls below minus it.
+    pub draught: f64,
+}
+
+impl BowPoint {
+    /// The forward perpendicular (x = Lpp/2 from midship) of `hull`, its nearest station's
+    /// freeboard and draught.
+    pub fn of_hull(hull: &Hull) -> Self {
+        let x_fp = 0.5 * hull.lpp;
+        let st = hull
+            .stations
+            .iter()
+            .min_by(|a, b| (a.x - x_fp).abs().total_cmp(&(b.x - x_fp).abs()));
+        let (keel, deck) = st.map_or((0.0, hull.draft), |s| (s.keel_z(), s.deck_z()));
+        BowPoint {
+            x: x_fp - hull.origin_x(),
+            midship_x: -hull.origin_x(),
+            freeboard: deck - hull.draft,
+            draught: hull.draft - keel,
+        }
+    }
+
+    /// Relative motion transfer function `ζ(x_b)/ζa − (ξ3 − x_b ξ5)/ζa` for a component of
+    /// wavenumber `k` with motion RAOs `motion` (crest at O at t = 0).
+    pub fn relative_transfer(&self, k: f64, motion: [C64; 2]) -> C64 {
+        C64::from_polar(1.0, k * self.x) - (motion[0] - motion[1] * self.x)
+    }
+}
+
+/// Records heave, pitch, the relative motion at the bow and the wave elevation at midship and
+/// at the bow after `skip` seconds (the ramp), for [`SeaStateRecorder::statistics`]. Relative
+/// motion `r = ζ(x_b, t) − (x3 − x_b x5)` \[m\], positive when the water rises up the bow.
+/// Reserves its buffers in `begin`, so `observe` does not allocate.
+#[derive(Debug, Clone)]
+pub struct SeaStateRecorder {
+    wave: Wave,
+    ramp_time: f64,
+    bow: BowPoint,
+    skip: f64,
+    dt: f64,
+    /// Heave \[m\] after the ramp.
+    pub heave: Vec<f64>,
+    /// Pitch \[rad\].
+    pub pitch: Vec<f64>,
+    /// Relative motion at the bow \[m\].
+    pub relative_bow: Vec<f64>,
+    /// Incident-wave elevation at midship \[m\].
+    pub wave_midship: Vec<f64>,
+    /// Incident-wave elevation at the bow \[m\].
+    pub wave_bow: Vec<f64>,
+}
+
+impl SeaStateRecorder {
+    /// A recorder for a run in `wave` with ramp time `ramp_time` \[s\] (the elevation is ramped as
+    /// in the run), skipping the first `skip` \[s\].
+    pub fn new(wave: Wave, ramp_time: f64, bow: BowPoint, skip: f64) -> Self {
+        SeaStateRecorder {
+            wave,
+            ramp_time,
+            bow,
+            skip,
+            dt: 0.0,
+            heave: Vec::new(),
+            pitch: Vec::new(),
+            relative_bow: Vec::new(),
+            wave_midship: Vec::new(),
+            wave_bow: Vec::new(),
+        }
+    }
+
+    /// Statistics of the records, with event counts (module docs).
+    pub fn statistics(&self) -> Result<SeaStateStatistics, SeaStatsError> {
+        Ok(SeaStateStatistics {
+            duration: self.heave.len() as f64 * self.dt,
+            heave: record_statistics(&self.heave, self.dt)?,
+            pitch: record_statistics(&self.pitch, self.dt)?,
+            relative_bow: record_statistics(&self.relative_bow, self.dt)?,
+            wave_midship: record_statistics(&self.wave_midship, self.dt)?,
+            wave_bow: record_statistics(&self.wave_bow, self.dt)?,
+            deck_immersions: upcrossings(&self.relative_bow, self.bow.freeboard),
+            bow_emergences: upcrossings(
+                &self.relative_bow.iter().map(|r| -r).collect::<Vec<_>>(),
+                self.bow.draught,
+            ),
+            bow: self.bow,
+        })
+    }
+
+    /// Time step of the records \[s\] (known after `begin`).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+}
+
+impl Observer for SeaStateRecorder {
+    fn begin(&mut self, info: &RunInfo) -> Result<(), ObserverError> {
+        self.dt = info.dt;
+        let n = ((info.duration - self.skip) / info.dt).max(0.0) as usize + 1;
+        for v in [
+            &mut self.heave,
+            &mut self.pitch,
+            &mut self.relative_bow,
+            &mut self.wave_midship,
+            &mut self.wave_bow,
+        ] {
+            v.clear();
+            v.reserve(n);
+        }
+        Ok(())
+    }
+
+    fn observe(&mut self, s: &StepSample) -> Result<ControlFlow<()>, ObserverError> {
+        if s.time > self.skip {
+            let f = ramp_factor(self.ramp_time, s.time);
+            let zb = f * self.wave.elevation(self.bow.x, s.time);
+            self.heave.push(s.heave);
+            self.pitch.push(s.pitch);
+            self.relative_bow
+                .push(zb - (s.heave - self.bow.x * s.pitch));
+            self.wave_bow.push(zb);
+            self.wave_midship
+                .push(f * self.wave.elevation(self.bow.midship_x, s.time));
+        }
+        Ok(ControlFlow::Continue(()))
+    }
+}
+
+/// Statistics of a sea-state run (after the ramp).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SeaStateStatistics {
+    /// Analysed duration \[s\].
+    pub duration: f64,
+    /// Heave \[m\].
+    pub heave: RecordStatistics,
+    /// Pitch \[rad\].
+    pub pitch: RecordStatistics,
+    /// Relative motion at the bow \[m\].
+    pub relative_bow: RecordStatistics,
+    /// Wave elevation at midship \[m\].
+    pub wave_midship: RecordStatistics,
+    /// Wave elevation at the bow \[m\].
+    pub wave_bow: RecordStatistics,
+    /// Up-crossings of the bow freeboard by the relative motion (deck immersions).
+    pub deck_immersions: usize,
+    /// Down-crossings of minus the bow draught (bow emergences).
+    pub bow_emergences: usize,
+    /// The bow point used.
+    pub bow: BowPoint,
+}
+
+/// Frequency-domain predictions of a sea state (module docs).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct SeaStatePrediction {
+    /// Heave \[m\].
+    pub heave: SpectralPrediction,
+    /// Pitch \[rad\].
+    pub pitch: SpectralPrediction,
+    /// Relative motion at the bow \[m\].
+    pub relative_bow: SpectralPrediction,
+    /// Wave elevation (at any point) \[m\].
+    pub wave: SpectralPrediction,
+    /// Expected deck immersions in `duration` (Rice formula on the relative motion).
+    pub deck_immersions: f64,
+    /// Expected bow emergences in `duration`.
+    pub bow_emergences: f64,
+    /// Duration the expected counts are for \[s\].
+    pub duration: f64,
+}
+
+/// Predict heave, pitch, relative bow motion and wave statistics in `spectrum` from the
+/// strip-theory RAOs of `table` (its speed), integrated by the trapezoid rule on `points` wave
+/// frequencies uniform over the table's band (interpolated; use the realisation's band to compare
+/// with a run), for a record of `duration` \[s\] and the bow point `bow`. Independent of the
+/// time-domain code (kernels, memory, integrator).
+pub fn predict(
+    table: &ResponseTable,
+    bow: BowPoint,
+    spectrum: &Spectrum,
+    points: usize,
+    duration: f64,
+) -> SeaStatePrediction {
+    let n = points.max(8);
+    let (lo, hi) = (table.omega0[0], table.omega0[table.omega0.len() - 1]);
+    let fr: Vec<FrequencyResponse> = (0..n)
+        .map(|i| table.at(lo + (hi - lo) * i as f64 / (n - 1) as f64))
+        .collect();
+    let omega0: Vec<f64> = fr.iter().map(|r| r.omega0).collect();
+    let omega_e: Vec<f64> = fr.iter().map(|r| r.omega_e).collect();
+    let p = |h: &dyn Fn(&FrequencyResponse) -> f64| {
+        let density: Vec<f64> = fr
+            .iter()
+            .map(|r| h(r) * spectrum.density(r.omega0))
+            .collect();
+        SpectralPrediction::from_response_spectrum(&omega0, &omega_e, &density)
+    };
+    let relative_bow = p(&|r| bow.relative_transfer(r.wavenumber, r.motion).norm_sqr());
+    SeaStatePrediction {
+        heave: p(&|r| r.motion[0].norm_sqr()),
+        pitch: p(&|r| r.motion[1].norm_sqr()),
+        wave: p(&|_| 1.0),
+        deck_immersions: relative_bow.expected_upcrossings(bow.freeboard, duration),
+        bow_emergences: relative_bow.expected_upcrossings(bow.draught, duration),
+        relative_bow,
+        duration,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -332,5 +580,20 @@ mod tests {
         // 3 h record: ½√(2π/10800) = 1.2%.
         let r = p.significant_amplitude_relative_scatter(10_800.0);
         assert!((r - 0.5 * (2.0 * PI / 10_800.0f64).sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn hann_window_integrates_to_one() {
+        // Parseval: ∫F dΔ = 1 over (−π/Δt, π/Δt); the main lobe is ±2 bins wide.
+        let (dt, n) = (0.05, 1024);
+        let m = 200_000;
+        let h = 2.0 * PI / dt / m as f64;
+        let total: f64 = (0..m)
+            .map(|i| hann_spectral_window(-PI / dt + (i as f64 + 0.5) * h, dt, n) * h)
+            .sum();
+        println!("∫F = {total:.6}");
+        assert!((total - 1.0).abs() < 1e-3);
+        let bin = 2.0 * PI / (n as f64 * dt);
+        assert!(hann_spectral_window(2.0 * bin, dt, n) < 1e-12 * hann_spectral_window(0.0, dt, n));
     }
 }

@@ -9,6 +9,7 @@
 //! `tanh(t/T_r)` ramp.
 
 use std::f64::consts::PI;
+use std::sync::Arc;
 
 use hydro_coeffs::response::FrequencyResponse;
 use num_complex::Complex64 as C64;
@@ -16,10 +17,12 @@ use num_complex::Complex64 as C64;
 use crate::error::SimError;
 use crate::hydrostatics::{HydrostaticsMode, PressureVariant};
 use crate::integrate::{InitialCondition, Integrator};
-use crate::kernels::RadiationKernels;
+use crate::kernels::{RadiationKernels, OMEGA_MAX_NONDIM};
 use crate::model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring};
 use crate::observe::{Observer, RunInfo, Summary};
+use crate::response_table::{ResponseTable, DEFAULT_POINTS};
 use crate::ship::{ShipModel, WettedRestoring};
+use crate::state_space::{FitReport, RadiationModel, StateSpaceRadiation};
 use crate::stats::{MotionStatistics, PeakStatistics};
 use crate::wave::{
     IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveError,
@@ -268,6 +271,12 @@ pub struct Simulation {
     pub ramp_time: Option<f64>,
     /// Steady-state peak statistics; `None` → on for regular waves, off for irregular seas.
     pub statistics: Option<bool>,
+    /// Memory model: the convolution (default) or a fitted state-space model (docs/theory.md §6.3).
+    pub radiation: RadiationModel,
+    /// Precomputed responses for irregular seas (shared by the seeds of a batch); `None` → a
+    /// table of [`DEFAULT_POINTS`] frequencies is solved in `prepare`. Ignored if it does not
+    /// cover the sea's band at the run's speed.
+    pub response_table: Option<Arc<ResponseTable>>,
 }
 
 impl Simulation {
@@ -295,6 +304,8 @@ impl Simulation {
             discard_periods: None,
             ramp_time: None,
             statistics: None,
+            radiation: RadiationModel::Convolution,
+            response_table: None,
         }
     }
 
@@ -303,6 +314,13 @@ impl Simulation {
         self.speed = Some(speed);
         self
     }
+
+    /// Set the memory model (convolution or state space).
+    pub fn with_radiation(mut self, radiation: RadiationModel) -> Self {
+        self.radiation = radiation;
+        self
+    }
+
     /// Set the wave amplitude/steepness of a regular wave (no effect on irregular seas).
     pub fn with_amplitude(mut self, a: WaveAmplitude) -> Self {
         match &mut self.wave {
@@ -418,9 +436,24 @@ impl Simulation {
         };
         let steps = (duration / dt * (1.0 + 1e-12)).floor().max(1.0) as usize;
         let kernels = ship.kernels(speed, dt, self.memory_length)?;
-        // Linear excitation per component from strip theory (FK + diffraction).
+        // Linear excitation per component from strip theory (FK + diffraction); for an irregular
+        // sea interpolated from a response table over its band (module `response_table`).
         let omegas: Vec<f64> = wave.components().iter().map(|c| c.omega0).collect();
-        let responses = ship.strip.frequency_response(&omegas, speed)?;
+        let responses = match &wave {
+            Wave::Irregular(w) => {
+                let wp = w.spectrum.peak_frequency();
+                let (lo, hi) = (
+                    w.options.omega_min_factor * wp,
+                    w.options.omega_max_factor * wp,
+                );
+                let table = match &self.response_table {
+                    Some(t) if t.covers(speed, lo, hi) => t.clone(),
+                    _ => ResponseTable::new(ship, speed, lo, hi, DEFAULT_POINTS)?,
+                };
+                omegas.iter().map(|&w0| table.at(w0)).collect()
+            }
+            Wave::Regular(_) => ship.strip.frequency_response(&omegas, speed)?,
+        };
         let nonlinear = self.hydrostatics == HydrostaticsMode::Nonlinear;
         let excitation: Vec<ExcitationComponent> = wave
             .components()
@@ -450,7 +483,7 @@ impl Simulation {
         } else {
             MemoryKernels::none(dt)
         };
-        let model = CumminsModel::new(
+        let mut model = CumminsModel::new(
             ship.strip.mass_matrix(),
             kernels.added_mass_inf,
             kernels.damping_inf,
@@ -459,6 +492,14 @@ impl Simulation {
             restoring,
             excitation,
         )?;
+        let mut state_space = None;
+        if let (RadiationModel::StateSpace(fit), true) = (&self.radiation, self.memory) {
+            let band = OMEGA_MAX_NONDIM * (g / hull.lpp).sqrt();
+            // A non-passive or inaccurate fit is an error here, never used silently.
+            let ss = StateSpaceRadiation::from_kernels(&kernels, band, fit)?;
+            state_space = Some(ss.report.clone());
+            model = model.with_state_space(ss);
+        }
         let periods = PeakStatistics::whole_periods(steps as f64 * dt, period);
         let discard = self.discard_periods.unwrap_or((periods / 3).max(5));
         let mut options = RunOptions::new(dt, steps);
@@ -487,6 +528,7 @@ impl Simulation {
             kernels,
             frequency_response: fd,
             responses,
+            state_space,
         })
     }
 
@@ -515,6 +557,9 @@ pub struct PreparedRun {
     /// Strip-theory frequency responses (per unit amplitude) of every wave component, in the
     /// order of `wave.components()`.
     pub responses: Vec<FrequencyResponse>,
+    /// The state-space fit's report (order, error, stability, passivity) when state-space
+    /// radiation is used.
+    pub state_space: Option<FitReport>,
 }
 
 impl PreparedRun {

@@ -110,6 +110,27 @@ pub enum StateSpaceError {
     },
 }
 
+/// The memory model of a time-domain run.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize, serde::Deserialize)]
+#[non_exhaustive]
+pub enum RadiationModel {
+    /// Trapezoid convolution over the sampled kernels (docs/theory.md §6.3, item 5; the default).
+    #[default]
+    Convolution,
+    /// Fitted state-space model (module docs) with these fit settings.
+    StateSpace(FitOptions),
+}
+
+impl RadiationModel {
+    /// `"convolution"` or `"state-space"`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            RadiationModel::Convolution => "convolution",
+            RadiationModel::StateSpace(_) => "state-space",
+        }
+    }
+}
+
 /// Settings of the fit (frequencies in rad/s).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FitOptions {
@@ -879,11 +900,13 @@ impl StateSpaceRadiation {
         }
     }
 
-    /// The state of harmonic motion `x = Re[ξ e^{iωt}]` at time `t` (steady state of every block),
-    /// written into `z`: the state-space counterpart of a frequency-domain history.
-    pub fn harmonic_state(&self, omega: f64, xi: [C64; 2], t: f64, z: &mut [f64]) {
-        let s = C64::new(0.0, omega);
-        let e = C64::from_polar(1.0, omega * t);
+    /// The state that motion `x = Re[ξ e^{st}]` for all past times leaves at time `t` (the forced
+    /// solution of every block, `z = Re[(sI − A)⁻¹ B û e^{st}]`), written into `z`: the
+    /// state-space counterpart of a history. `s = iω` is harmonic motion, `s = 0` a held
+    /// displacement, a complex `s` a free mode (valid where the mode decays slower than the
+    /// blocks, as the convolution's history assumes too).
+    pub fn modal_state(&self, s: C64, xi: [C64; 2], t: f64, z: &mut [f64]) {
+        let e = (s * t).exp();
         let inputs = [
             s * xi[0] + self.speed * xi[1],
             xi[0],
@@ -907,7 +930,11 @@ impl StateSpaceRadiation {
     /// The transforms of the fitted memory, `(Ẑ^v(iω), Ẑ^d(iω))`, in the layout of
     /// [`crate::model::MemoryKernels::transforms`]: `μ̂ = (iω Ẑ^v + Ẑ^d) ξ`.
     pub fn transforms(&self, omega: f64) -> (Matrix2<C64>, Matrix2<C64>) {
-        let s = C64::new(0.0, omega);
+        self.transforms_laplace(C64::new(0.0, omega))
+    }
+
+    /// As [`Self::transforms`] at a complex frequency `s` (Laplace variable, `x ∝ e^{st}`).
+    pub fn transforms_laplace(&self, s: C64) -> (Matrix2<C64>, Matrix2<C64>) {
         let k0 = self.fits[0].eval(s);
         let k1 = self.fits[1].eval(s);
         let k2 = self.fits[2].eval(s);
@@ -917,6 +944,77 @@ impl StateSpaceRadiation {
             Matrix2::new(k0, -k1, -k1, k2),
             Matrix2::new(C64::new(0.0, 0.0), k0 * u, -k0 * u, -l * (u * u)),
         )
+    }
+}
+
+/// The radiation states of a run and the scratch of their RK4 stages (allocated once per run;
+/// the step loop allocates nothing).
+#[derive(Debug, Clone)]
+pub struct StateSpaceStepper {
+    z: Vec<f64>,
+    zs: Vec<f64>,
+    k: [Vec<f64>; 4],
+}
+
+impl StateSpaceStepper {
+    /// States of `ss` at t = 0 after the motion `x = Re[ξ e^{st}]` for t ≤ 0 (`None`: at rest).
+    pub fn new(ss: &StateSpaceRadiation, history: Option<(C64, [C64; 2])>) -> Self {
+        let n = ss.state_len();
+        let mut z = vec![0.0; n];
+        if let Some((s, xi)) = history {
+            ss.modal_state(s, xi, 0.0, &mut z);
+        }
+        StateSpaceStepper {
+            zs: z.clone(),
+            z,
+            k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
+        }
+    }
+
+    /// Memory force of the current (step-start) states.
+    #[inline]
+    pub fn output(&self, ss: &StateSpaceRadiation) -> Vector2<f64> {
+        ss.output(&self.z)
+    }
+
+    /// RK4 stage `i` (0–3) at the stage motion (x, v): the slope `k_i` of the stage states (the
+    /// step-start states for i = 0). For i < 3 the next stage states `z + h·k_i` are formed
+    /// (h = Δt/2, Δt/2, Δt) and their memory force returned; for i = 3 the step is completed
+    /// `z += Δt/6 (k0 + 2k1 + 2k2 + k3)` and the new memory force returned.
+    #[inline]
+    pub fn stage(
+        &mut self,
+        ss: &StateSpaceRadiation,
+        i: usize,
+        x: &Vector2<f64>,
+        v: &Vector2<f64>,
+        dt: f64,
+    ) -> Vector2<f64> {
+        let src = if i == 0 { &self.z } else { &self.zs };
+        ss.derivative(src, x, v, &mut self.k[i]);
+        if i < 3 {
+            let h = if i == 2 { dt } else { 0.5 * dt };
+            for ((zs, z), k) in self.zs.iter_mut().zip(&self.z).zip(&self.k[i]) {
+                *zs = z + h * k;
+            }
+            ss.output(&self.zs)
+        } else {
+            let c = dt / 6.0;
+            let [k0, k1, k2, k3] = &self.k;
+            for (j, z) in self.z.iter_mut().enumerate() {
+                *z += c * (k0[j] + 2.0 * k1[j] + 2.0 * k2[j] + k3[j]);
+            }
+            ss.output(&self.z)
+        }
+    }
+
+    /// The first non-finite state, if any (index, value).
+    pub fn non_finite(&self) -> Option<(usize, f64)> {
+        self.z
+            .iter()
+            .copied()
+            .enumerate()
+            .find(|(_, v)| !v.is_finite())
     }
 }
 

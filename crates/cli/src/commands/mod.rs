@@ -5,6 +5,7 @@ pub mod hull;
 pub mod kernels;
 pub mod merge;
 pub mod rao;
+pub mod sea;
 pub mod section;
 pub mod ship;
 pub mod simulate;

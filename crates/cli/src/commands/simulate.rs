@@ -5,7 +5,7 @@ use std::path::Path;
 
 use hydro_coeffs::hull::Hull;
 use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
-use timesim::{ShipModel, Simulation, Summary, WaveAmplitude, WaveFrequency};
+use timesim::{RadiationModel, ShipModel, Simulation, Summary, WaveAmplitude, WaveFrequency};
 
 use crate::cli::{ShipArgs, SimulateArgs, WaveArgs};
 use crate::commands::hull::load_hull;
@@ -70,6 +70,8 @@ pub struct RunSettings {
     pub duration: Option<f64>,
     /// Time step override \[s\].
     pub dt: Option<f64>,
+    /// Memory model of the radiation force (default: the convolution).
+    pub radiation: RadiationModel,
 }
 
 impl RunSettings {
@@ -89,6 +91,7 @@ impl RunSettings {
                 .map(|d| config::positive("duration", d))
                 .transpose()?,
             dt: dt.map(|d| config::positive("dt", d)).transpose()?,
+            radiation: RadiationModel::Convolution,
         })
     }
 
@@ -114,7 +117,8 @@ impl RunSettings {
             .with_speed(speed)
             .with_amplitude(amplitude)
             .with_hydrostatics(self.hydrostatics)
-            .with_variant(self.variant);
+            .with_variant(self.variant)
+            .with_radiation(self.radiation);
         if let Some(dt) = self.dt {
             sim = sim.with_dt(dt);
         }
@@ -127,14 +131,18 @@ impl RunSettings {
 
 /// Runs `shipsim simulate`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
-    let lambda = config::positive("lambda", args.lambda)?;
-    let settings = RunSettings::from_args(
+    if args.sea.sea.is_some() {
+        return crate::commands::sea::run(args);
+    }
+    let lambda = config::positive("lambda", args.lambda.unwrap_or(f64::NAN))?;
+    let mut settings = RunSettings::from_args(
         &args.wave,
         args.hydrostatics,
         args.pressure,
         args.duration,
         args.dt,
     )?;
+    settings.radiation = args.radiation.model();
     if let Some(out) = &args.out {
         files::check_output("out", out, &[&args.ship.hull])?;
     }
@@ -159,14 +167,17 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     let ship = TimeDomainShip::prepare(&hull, source, speed)?;
     let sim = settings.simulation(ship.speed, lambda);
     let hull = ship.model.hull();
+    let prepared = sim
+        .prepare(&ship.model)
+        .runtime_err(|| "preparing the simulation".to_string())?;
     let summary = match &args.out {
-        None => sim
-            .run(&ship.model, &mut [])
+        None => prepared
+            .run(&mut [])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
             let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g);
             signals::install();
-            let result = sim.run(&ship.model, &mut [&mut observer]);
+            let result = prepared.run(&mut [&mut observer]);
             if let Some(i) = observer.interrupted() {
                 return Err(interrupted_error(i, out));
             }
@@ -184,6 +195,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         &hull.name,
         args.out.as_deref(),
     )?;
+    value["radiation"] = radiation_json(&settings.radiation, prepared.state_space.as_ref());
     // The pressure split only acts in nonlinear mode (docs/theory.md §7.3).
     value["pressure"] = match settings.hydrostatics {
         HydrostaticsMode::Nonlinear => serde_json::Value::from(settings.variant.to_string()),
@@ -202,8 +214,20 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     }
 }
 
+/// The radiation model and, for the state-space model, its fit (orders, errors, stability,
+/// passivity) as JSON.
+pub fn radiation_json(
+    model: &RadiationModel,
+    fit: Option<&timesim::FitReport>,
+) -> serde_json::Value {
+    serde_json::json!({
+        "model": model.name(),
+        "fit": fit.map(|f| serde_json::to_value(f).unwrap_or(serde_json::Value::Null)),
+    })
+}
+
 /// The report of a run stopped by a signal (exit code 128 + signal).
-fn interrupted_error(i: &InterruptedFile, out: &Path) -> CliError {
+pub fn interrupted_error(i: &InterruptedFile, out: &Path) -> CliError {
     let name = signals::name(i.signal);
     let message = match &i.result {
         Ok(path) => format!(

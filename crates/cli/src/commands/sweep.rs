@@ -16,13 +16,14 @@ use timesim::sweep::SweepPoint;
 /// Runs `shipsim sweep`; returns the CSV or JSON text (and writes the plot if asked).
 pub fn run(args: &SweepArgs) -> CliResult<String> {
     let lambdas = config::positive_values("lambda", &args.lambda, false)?;
-    let settings = RunSettings::from_args(
+    let mut settings = RunSettings::from_args(
         &args.wave,
         args.hydrostatics,
         args.pressure,
         args.duration,
         args.dt,
     )?;
+    settings.radiation = args.radiation.model();
     if settings.height == WaveHeight::Amplitude(0.0) {
         return Err(CliError::input(
             "--amplitude 0: a sweep divides the peaks by the wave amplitude, which must be > 0",
