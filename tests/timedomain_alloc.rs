@@ -2,10 +2,11 @@
 //! allocator in this test binary, and an observer reads the counter at every step. Between the
 //! first and the last observed step (the whole loop: RK4 stages, restoring force, excitation,
 //! memory convolution over a 2,000-sample history, ring-buffer push, peak statistics and the
-//! in-memory recorder, which reserves its storage in `begin`) the count must not change.
+//! in-memory recorder, which reserves its storage in `begin`) the count must not change. The count
+//! is kept per thread: the test harness's own threads allocate now and then while the run goes on
+//! (seen as 4 stray allocations in about half the runs), and those are not the loop's.
 
 use std::alloc::{GlobalAlloc, Layout, System};
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 use num_complex::Complex64 as C64;
 use shipsim::timesim::model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels};
@@ -17,18 +18,21 @@ use shipsim::timesim::wave::{RegularWave, Wave, WaveAmplitude};
 use shipsim::timesim::{simulate, RunOptions};
 
 struct Counting;
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+thread_local! {
+    /// Allocations made by the current thread (const-initialised: reading it allocates nothing).
+    static THREAD_ALLOCATIONS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        THREAD_ALLOCATIONS.with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
         unsafe { System.dealloc(ptr, layout) }
     }
     unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        THREAD_ALLOCATIONS.with(|c| c.set(c.get() + 1));
         unsafe { System.realloc(ptr, layout, new_size) }
     }
 }
@@ -45,7 +49,7 @@ struct AllocProbe {
 
 impl Observer for AllocProbe {
     fn observe(&mut self, _s: &StepSample) -> Result<ControlFlow<()>, ObserverError> {
-        let n = ALLOCATIONS.load(Ordering::SeqCst);
+        let n = THREAD_ALLOCATIONS.with(|c| c.get());
         if self.first.is_none() {
             self.first = Some(n);
         }
