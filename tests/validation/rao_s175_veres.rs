@@ -235,6 +235,7 @@ fn s175_sensitivity_of_the_remaining_difference() {
             richardson: false,
             ..SolverOptions::default()
         },
+        ..StripOptions::default()
     };
     let mut heavier = hull.clone();
     heavier.mass.mass = 24_589.0e3; // VERES "specified" displacement [t → kg]

@@ -94,10 +94,10 @@ impl StripModel {
         let mut int_xh = C64::new(0.0, 0.0);
         let mut h_aft = C64::new(0.0, 0.0);
         for (i, s) in self.strips().iter().enumerate() {
-            let Some(sol) = &sweep.solutions[i] else {
+            if s.solver.is_none() {
                 continue;
-            };
-            let integral = sol.contour_integral(|_y, z, _ny, nz| C64::new(nz * (k * z).exp(), 0.0));
+            }
+            let integral = sweep.diffraction[i];
             let h = C64::from_polar(rho * omega_e * omega0, k * s.x) * integral;
             if i == 0 {
                 h_aft = h;

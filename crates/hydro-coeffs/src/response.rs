@@ -111,7 +111,8 @@ impl StripModel {
         let g = self.hull().g;
         let k = deep_water_wavenumber(omega0, g);
         let omega_e = encounter_frequency(omega0, speed, g);
-        let sweep = self.solve_sections(omega_e, true)?;
+        self.prepare_tables()?;
+        let sweep = self.solve_sections(omega_e, Some(k), true)?;
         Ok(Excitation {
             froude_krylov: self.froude_krylov(k),
             diffraction: self.diffraction(&sweep, omega0, speed),
@@ -128,7 +129,7 @@ impl StripModel {
         let k = deep_water_wavenumber(omega0, g);
         let omega_e = encounter_frequency(omega0, speed, g);
         check_frequency("omega_e", 0, omega_e)?;
-        let sweep = self.solve_sections(omega_e, parallel_sections)?;
+        let sweep = self.solve_sections(omega_e, Some(k), parallel_sections)?;
         let (added_mass, damping) = self.stf_matrices(&sweep, speed);
         let exc = Excitation {
             froude_krylov: self.froude_krylov(k),
@@ -208,6 +209,7 @@ impl StripModel {
         for (i, &w) in omega0.iter().enumerate() {
             check_frequency("omega0", i, w)?;
         }
+        self.prepare_tables()?;
         if omega0.len() == 1 {
             return Ok(vec![self.response_at(omega0[0], speed, true)?]);
         }

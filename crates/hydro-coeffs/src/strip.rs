@@ -25,13 +25,17 @@
 //! positive **bow down**). `A[(0, 1)]` is `A35` (heave force per pitch acceleration).
 
 use crate::hull::{simpson_weights, Hull};
-use crate::section::{SectionError, SectionSolution, SectionSolver, SolverOptions};
+use crate::section::{
+    FrequencyTable, SectionError, SectionSolver, SolverOptions, DEFAULT_TOLERANCE,
+};
+use crate::C64;
 use nalgebra::Matrix2;
 use rayon::prelude::*;
+use std::sync::OnceLock;
 use thiserror::Error;
 
 /// Errors of the strip-theory stage. Every variant names the offending quantity and value.
-#[derive(Debug, Error)]
+#[derive(Debug, Clone, Error)]
 pub enum StripError {
     /// A hull property needed by strip theory is missing, non-finite or out of range.
     #[error("hull `{hull}`: invalid {field} = {value}")]
@@ -125,6 +129,11 @@ pub struct StripOptions {
     pub end_terms: bool,
     /// Options of the 2-D close-fit solver used for every section.
     pub solver: SolverOptions,
+    /// Solve every section at every requested frequency instead of interpolating its
+    /// [`FrequencyTable`] (default `false`: each section is tabulated once, on first use, over all
+    /// frequencies with error control, and every speed, wavelength and frequency grid is
+    /// interpolated from it). For checking the interpolation; much slower for many frequencies.
+    pub direct_solves: bool,
 }
 
 /// One strip: a station of the hull at the design draft.
@@ -148,7 +157,8 @@ pub(crate) struct Strip {
     pub(crate) solver: Option<SectionSolver>,
 }
 
-/// Sectional solutions of all strips at one encounter frequency (one solve per section).
+/// Sectional coefficients of all strips at one encounter frequency (interpolated from the
+/// strips' frequency tables, or one solve per section).
 pub(crate) struct SectionSweep {
     /// Encounter frequency [rad/s].
     pub(crate) omega_e: f64,
@@ -156,8 +166,9 @@ pub(crate) struct SectionSweep {
     pub(crate) a33: Vec<f64>,
     /// `b33` per strip [kg/(m·s)].
     pub(crate) b33: Vec<f64>,
-    /// The solution per strip (for the diffraction integral); `None` for dry strips.
-    pub(crate) solutions: Vec<Option<SectionSolution>>,
+    /// Diffraction integral `∮ψ3(ω_e) n3 e^{kz} ds` per strip [m²] at the wave number asked
+    /// for (0 for dry strips, and when no wave number was given).
+    pub(crate) diffraction: Vec<C64>,
 }
 
 /// Salvesen–Tuck–Faltinsen strip-theory model of one hull at its design draft (even keel).
@@ -175,6 +186,9 @@ pub struct StripModel {
     restoring: Matrix2<f64>,
     volume: f64,
     added_mass_inf: [f64; 3],
+    direct_solves: bool,
+    /// Per strip, its frequency table (`None` for dry strips), built on first use.
+    tables: OnceLock<Result<Vec<Option<FrequencyTable>>, StripError>>,
 }
 
 /// Integration weights over the (possibly uneven, ascending) station abscissae `x`: those of the
@@ -337,6 +351,8 @@ impl StripModel {
             restoring,
             volume: hs.volume,
             added_mass_inf,
+            direct_solves: options.direct_solves,
+            tables: OnceLock::new(),
         })
     }
 
@@ -415,19 +431,119 @@ impl StripModel {
         &self.strips
     }
 
-    /// Solve every immersed section once at `omega_e`; `parallel` spreads the sections over the
-    /// rayon pool (used when a single frequency is asked for).
+    /// The strips' frequency tables (`None` for dry strips), built on first use: every section
+    /// in parallel on the rayon pool, so call this before entering a parallel loop.
+    ///
+    /// # Errors
+    /// A section solve failure while tabulating.
+    pub fn frequency_tables(&self) -> Result<&[Option<FrequencyTable>], StripError> {
+        let built = self.tables.get_or_init(|| {
+            let (rho, g) = (self.hull.rho, self.hull.g);
+            self.strips
+                .par_iter()
+                .map(|s| match &s.solver {
+                    None => Ok(None),
+                    Some(solver) => {
+                        FrequencyTable::build(solver, &s.contour, rho, g, DEFAULT_TOLERANCE)
+                            .map_err(|source| StripError::Section {
+                                station: s.index,
+                                x: s.x + self.origin_x,
+                                source,
+                            })
+                    }
+                })
+                .collect()
+        });
+        match built {
+            Ok(t) => Ok(t),
+            Err(e) => Err(e.clone()),
+        }
+    }
+
+    /// [`StripModel::new`] with the frequency tables given (e.g. read back from a cache, as
+    /// produced by [`StripModel::frequency_tables`] for the same hull and options): nothing is
+    /// solved until a frequency below a table's range is asked for.
+    ///
+    /// # Errors
+    /// Those of [`StripModel::new`], and [`StripError::NoWettedHull`] when the tables do not
+    /// fit the hull's stations (count, dry stations, or a waterline beam differing from the
+    /// table's).
+    pub fn with_frequency_tables(
+        hull: &Hull,
+        options: &StripOptions,
+        tables: Vec<Option<FrequencyTable>>,
+    ) -> Result<StripModel, StripError> {
+        let model = StripModel::new(hull, options)?;
+        let mismatch = |message: String| StripError::NoWettedHull {
+            hull: hull.name.clone(),
+            message: format!("frequency tables do not fit the hull: {message}"),
+        };
+        if tables.len() != model.strips.len() {
+            return Err(mismatch(format!(
+                "{} tables for {} stations",
+                tables.len(),
+                model.strips.len()
+            )));
+        }
+        for (s, t) in model.strips.iter().zip(&tables) {
+            let fits = match (&s.solver, t) {
+                (None, None) => true,
+                (Some(solver), Some(t)) => {
+                    (t.half_beam() - 0.5 * solver.beam()).abs() <= 1e-12 * solver.beam()
+                }
+                (Some(solver), None) => !(solver.beam() > 0.0 && solver.draft() > 0.0),
+                (None, Some(_)) => false,
+            };
+            if !fits {
+                return Err(mismatch(format!("station {}", s.index)));
+            }
+        }
+        let _ = model.tables.set(Ok(tables));
+        Ok(model)
+    }
+
+    /// Make sure the tables exist before a parallel loop over frequencies (no-op with
+    /// `direct_solves`).
+    pub(crate) fn prepare_tables(&self) -> Result<(), StripError> {
+        if !self.direct_solves {
+            self.frequency_tables()?;
+        }
+        Ok(())
+    }
+
+    /// Sectional coefficients of every strip at `omega_e`, and the diffraction integrals for wave
+    /// number `k` when given: interpolated from the frequency tables (solved directly with
+    /// `direct_solves`, or below a table's lowest frequency). `parallel` spreads the sections over
+    /// the rayon pool (used when a single frequency is asked for).
     pub(crate) fn solve_sections(
         &self,
         omega_e: f64,
+        k: Option<f64>,
         parallel: bool,
     ) -> Result<SectionSweep, StripError> {
         let rho = self.hull.rho;
         let g = self.hull.g;
-        let solve_one = |s: &Strip| -> Result<Option<SectionSolution>, StripError> {
-            match &s.solver {
-                None => Ok(None),
-                Some(solver) => {
+        let tables = if self.direct_solves {
+            None
+        } else {
+            Some(self.frequency_tables()?)
+        };
+        let solve_one = |(i, s): (usize, &Strip)| -> Result<(f64, f64, C64), StripError> {
+            let Some(solver) = &s.solver else {
+                return Ok((0.0, 0.0, C64::new(0.0, 0.0)));
+            };
+            let table = tables.and_then(|t| t[i].as_ref());
+            let tabulated = table.and_then(|t| {
+                let (a, b) = t.interpolate(omega_e)?;
+                let d = match k {
+                    Some(k) => t.diffraction_integral(omega_e, k)?,
+                    None => C64::new(0.0, 0.0),
+                };
+                Some((a, b, d))
+            });
+            let (a, b, d) = match tabulated {
+                Some(v) => v,
+                None => {
                     let sol =
                         solver
                             .solve(omega_e, rho, g)
@@ -436,43 +552,44 @@ impl StripModel {
                                 x: s.x + self.origin_x,
                                 source,
                             })?;
-                    for (quantity, value) in [("a33", sol.added_mass), ("b33", sol.damping)] {
-                        if !value.is_finite() {
-                            return Err(StripError::NonFinite {
-                                quantity,
-                                omega: omega_e,
-                                value,
-                            });
+                    let d = match k {
+                        Some(k) => {
+                            sol.contour_integral(|_y, z, _ny, nz| C64::new(nz * (k * z).exp(), 0.0))
                         }
-                    }
-                    Ok(Some(sol))
+                        None => C64::new(0.0, 0.0),
+                    };
+                    (sol.added_mass, sol.damping, d)
+                }
+            };
+            for (quantity, value) in [("a33", a), ("b33", b), ("diffraction integral", d.norm())] {
+                if !value.is_finite() {
+                    return Err(StripError::NonFinite {
+                        quantity,
+                        omega: omega_e,
+                        value,
+                    });
                 }
             }
+            Ok((a, b, d))
         };
-        let solutions: Vec<Option<SectionSolution>> = if parallel {
+        let per_strip: Vec<(f64, f64, C64)> = if parallel {
             self.strips
                 .par_iter()
+                .enumerate()
                 .map(solve_one)
                 .collect::<Result<_, _>>()?
         } else {
             self.strips
                 .iter()
+                .enumerate()
                 .map(solve_one)
                 .collect::<Result<_, _>>()?
         };
-        let a33 = solutions
-            .iter()
-            .map(|s| s.as_ref().map_or(0.0, |s| s.added_mass))
-            .collect();
-        let b33 = solutions
-            .iter()
-            .map(|s| s.as_ref().map_or(0.0, |s| s.damping))
-            .collect();
         Ok(SectionSweep {
             omega_e,
-            a33,
-            b33,
-            solutions,
+            a33: per_strip.iter().map(|v| v.0).collect(),
+            b33: per_strip.iter().map(|v| v.1).collect(),
+            diffraction: per_strip.iter().map(|v| v.2).collect(),
         })
     }
 
@@ -543,7 +660,8 @@ impl StripModel {
     ) -> Result<(Matrix2<f64>, Matrix2<f64>), StripError> {
         check_frequency("omega_e", 0, omega_e)?;
         check_speed(speed)?;
-        let sweep = self.solve_sections(omega_e, true)?;
+        self.prepare_tables()?;
+        let sweep = self.solve_sections(omega_e, None, true)?;
         Ok(self.stf_matrices(&sweep, speed))
     }
 
@@ -574,10 +692,11 @@ impl StripModel {
                 });
             }
         }
+        self.prepare_tables()?;
         let per_frequency: Vec<([f64; 3], [f64; 3])> = omegas
             .par_iter()
             .map(|&w| {
-                let sweep = self.solve_sections(w, false)?;
+                let sweep = self.solve_sections(w, None, false)?;
                 Ok(self.moments(&sweep))
             })
             .collect::<Result<_, StripError>>()?;

@@ -195,9 +195,50 @@ fn add_rule(
     }
 }
 
+/// Frequency-independent geometry of one (field point, source segment) pair of the wave-part
+/// quadrature: the segment (start, unit tangent, length) and where P's free-surface image lies
+/// relative to it. Computed once per mesh.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PairGeometry {
+    /// Segment start [m].
+    a: [f64; 2],
+    /// Unit tangent.
+    t: [f64; 2],
+    /// Length [m].
+    len: f64,
+    /// Arc position of the foot of P's image on the segment [m].
+    sfoot: f64,
+    /// Distance from P's image to the segment [m].
+    r1min: f64,
+    /// Shallowest `z_P + ζ` of the pair [m] (the wave part carries `e^{K V}`).
+    vmax: f64,
+}
+
+impl PairGeometry {
+    /// Geometry of field point `p` and segment `a → b`.
+    pub(crate) fn new(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> PairGeometry {
+        let dy = b[0] - a[0];
+        let dz = b[1] - a[1];
+        let len = dy.hypot(dz);
+        let t = [dy / len, dz / len];
+        // Distance from P's free-surface image to the segment = from P to the image segment.
+        let pi = image(p);
+        let d = [pi[0] - a[0], pi[1] - a[1]];
+        let sfoot = (d[0] * t[0] + d[1] * t[1]).clamp(0.0, len);
+        let foot = [a[0] + t[0] * sfoot, a[1] + t[1] * sfoot];
+        PairGeometry {
+            a,
+            t,
+            len,
+            sfoot,
+            r1min: (pi[0] - foot[0]).hypot(pi[1] - foot[1]),
+            vmax: p[1] + a[1].max(b[1]),
+        }
+    }
+}
+
 /// `(∫_S H ds, ∫_S R_y ds)` over segment a→b (already mirrored by the caller if needed).
-#[allow(clippy::too_many_arguments)]
-#[inline]
+#[cfg(test)]
 pub(crate) fn seg_wave(
     k: f64,
     ln_k: f64,
@@ -207,18 +248,27 @@ pub(crate) fn seg_wave(
     want_ry: bool,
     quad: Quadrature,
 ) -> (C64, C64) {
-    let dy = b[0] - a[0];
-    let dz = b[1] - a[1];
-    let len = dy.hypot(dz);
-    let t = [dy / len, dz / len];
-    // Distance from P's free-surface image to the segment = distance from P to the image segment.
-    let pi = image(p);
-    let d = [pi[0] - a[0], pi[1] - a[1]];
-    let sfoot = (d[0] * t[0] + d[1] * t[1]).clamp(0.0, len);
-    let foot = [a[0] + t[0] * sfoot, a[1] + t[1] * sfoot];
-    let r1min = (pi[0] - foot[0]).hypot(pi[1] - foot[1]);
-    // Shallowest depth parameter of the pair: the oscillating part carries e^{KV}.
-    let vmax = p[1] + a[1].max(b[1]);
+    seg_wave_pair(k, ln_k, p, &PairGeometry::new(p, a, b), want_ry, quad)
+}
+
+/// `(∫_S H ds, ∫_S R_y ds)` for field point `p` over the segment of `geo`.
+#[inline]
+pub(crate) fn seg_wave_pair(
+    k: f64,
+    ln_k: f64,
+    p: [f64; 2],
+    geo: &PairGeometry,
+    want_ry: bool,
+    quad: Quadrature,
+) -> (C64, C64) {
+    let PairGeometry {
+        a,
+        t,
+        len,
+        sfoot,
+        r1min,
+        vmax,
+    } = *geo;
     let wave_alive = k * vmax > -30.0;
     let kl = if wave_alive { k * len } else { 0.0 };
     let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));

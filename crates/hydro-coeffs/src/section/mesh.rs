@@ -2,7 +2,7 @@
 //! influence integrals: the logarithmic parts of the Green function and of its normal derivative,
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
-use super::kernel::{imaged, mirrored, seg_atan, seg_log, Panel};
+use super::kernel::{imaged, mirrored, seg_atan, seg_log, PairGeometry, Panel};
 use super::linalg::lu_solve_real;
 use faer::Mat;
 
@@ -21,6 +21,9 @@ pub(super) struct Mesh {
     pub(super) di: Vec<f64>,
     /// `∫ atan2(y−η, −(z+ζ)) ds` over segment + mirror (for the analytic part of ∂H/∂y).
     pub(super) at: Vec<f64>,
+    /// Row-major `(N+M) × (N+M)`: wave-part quadrature geometry of (midpoint i, segment j) and
+    /// (midpoint i, mirrored segment j).
+    pub(super) pairs: Vec<[PairGeometry; 2]>,
     /// `a33∞/ρ` [m²] for this mesh.
     pub(super) a33_inf_per_rho: f64,
     /// ψ∞ at the hull midpoints [m].
@@ -46,10 +49,15 @@ impl Mesh {
         let mut dr = vec![0.0; n * nc];
         let mut di = vec![0.0; n * nc];
         let mut at = vec![0.0; n * nc];
+        let mut pairs = Vec::with_capacity(nc * nc);
         for i in 0..nc {
             let p = all[i].mid;
             for j in 0..nc {
                 let s = &all[j];
+                pairs.push([
+                    PairGeometry::new(p, s.a, s.b),
+                    PairGeometry::new(p, mirrored(s.a), mirrored(s.b)),
+                ]);
                 let self_term = i == j && i < n;
                 let (l0, g0) = seg_log(p, s.a, s.b, self_term);
                 let (l1, g1) = seg_log(p, mirrored(s.a), mirrored(s.b), false);
@@ -74,6 +82,7 @@ impl Mesh {
             dr,
             di,
             at,
+            pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
         };

@@ -73,8 +73,10 @@ mod linalg;
 mod mesh;
 mod refine;
 mod solve;
+mod table;
 
 pub use e1::exp_e1;
+pub use table::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI};
 
 use crate::C64;
 use kernel::Quadrature;
@@ -85,7 +87,7 @@ use std::sync::{Arc, OnceLock};
 use thiserror::Error;
 
 /// Errors of the sectional solver (typed; the offending index/field/value is carried).
-#[derive(Debug, Error)]
+#[derive(Debug, Clone, Error)]
 pub enum SectionError {
     /// A contour coordinate is NaN or infinite.
     #[error("section contour point {index}: {field} = {value} is not finite")]
@@ -235,6 +237,43 @@ enum Potential {
 }
 
 impl SectionSolution {
+    /// The terms `(z_i, w_i)` of `contour_integral(|_, z, _, nz| nz·e^{kz}) = Σ_i w_i e^{k z_i}`,
+    /// valid for every `k` (both halves and the Richardson combination folded into `w_i`): what
+    /// the frequency table keeps of a solution for the diffraction integral.
+    pub(crate) fn depth_terms(&self) -> (Vec<f64>, Vec<C64>) {
+        fn add(
+            mesh: &Mesh,
+            factor: f64,
+            psi: &dyn Fn(usize) -> C64,
+            z: &mut Vec<f64>,
+            w: &mut Vec<C64>,
+        ) {
+            for (i, p) in mesh.hull.iter().enumerate() {
+                z.push(p.mid[1]);
+                w.push(psi(i) * (2.0 * factor * p.n[1] * p.len));
+            }
+        }
+        let (mut z, mut w) = (Vec::new(), Vec::new());
+        match &self.potential {
+            Potential::Zero => {}
+            Potential::Real { fine, coarse } => {
+                let f = if coarse.is_some() { 2.0 } else { 1.0 };
+                add(&fine.0, f, &|i| C64::new(fine.1[i], 0.0), &mut z, &mut w);
+                if let Some(c) = coarse {
+                    add(&c.0, -1.0, &|i| C64::new(c.1[i], 0.0), &mut z, &mut w);
+                }
+            }
+            Potential::Complex { fine, coarse } => {
+                let f = if coarse.is_some() { 2.0 } else { 1.0 };
+                add(&fine.0, f, &|i| fine.1[i], &mut z, &mut w);
+                if let Some(c) = coarse {
+                    add(&c.0, -1.0, &|i| c.1[i], &mut z, &mut w);
+                }
+            }
+        }
+        (z, w)
+    }
+
     /// `∮_C ψ3 f(y, z, n_y, n_z) ds` over the FULL contour (both halves), where `ψ3` \[m\] is the
     /// unit-heave-velocity potential (`∂ψ3/∂n = n3` on C, velocity potential
     /// `Φ = Re[iω ξ̂3 ψ3 e^{iωt}]`, docs/theory.md §2.4), `(n_y, n_z)` the unit normal INTO THE FLUID, `y`

@@ -2,7 +2,7 @@
 //! by quadrature, logarithmic parts from the mesh), LU solution, the radiated far-field amplitude
 //! and the reciprocal-condition estimate (THEORY §2.2–2.7).
 
-use super::kernel::{mirrored, seg_wave, Panel, Quadrature};
+use super::kernel::{seg_wave_pair, Panel, Quadrature};
 use super::linalg::lu_solve_complex;
 use super::mesh::Mesh;
 use crate::C64;
@@ -32,11 +32,11 @@ impl Mesh {
             let p = pi_panel.mid;
             let hull_row = i < n;
             for j in 0..dim {
-                let s = all(j);
-                let (h0, r0) = seg_wave(k, ln_k, p, s.a, s.b, hull_row, quad);
-                let (h1, r1) = seg_wave(k, ln_k, p, mirrored(s.a), mirrored(s.b), hull_row, quad);
-                let hi = h0 + h1;
                 let idx = i * nc_all + j;
+                let [g0, g1] = &self.pairs[idx];
+                let (h0, r0) = seg_wave_pair(k, ln_k, p, g0, hull_row, quad);
+                let (h1, r1) = seg_wave_pair(k, ln_k, p, g1, hull_row, quad);
+                let hi = h0 + h1;
                 let pot = C64::new(self.lr[idx] + self.li[idx], 0.0) + hi;
                 if hull_row {
                     let nn = pi_panel.n;

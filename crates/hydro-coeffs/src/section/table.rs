@@ -1,0 +1,398 @@
+//! A section's coefficients tabulated once over all frequencies and interpolated with error
+//! control: [`FrequencyTable`].
+//!
+//! # Abscissa
+//! With `ξ = K·b/2 = ω²(b/2)/g` the nodes are placed in
+//! `v = ln ξ − ln(1 + ξ/ξ_c)`, `ξ_c` = [`TAIL_XI`]: `v ≈ ln ξ` at low frequency, where `a33`
+//! grows like `ln ξ` (so it is linear in `v`), and `v ≈ ln ξ_c − ξ_c/ξ` at high frequency, so
+//! that `ω = ∞` is the finite end `v = ln ξ_c` of the table, carrying the exact limits
+//! (`a33∞`, `b33 = 0`, `ψ∞` for the diffraction integral; THEORY §2.4, the `ψ = 0` free-surface
+//! condition). Coefficients smooth in `ln ξ` at low and in `1/ξ` at high frequency are smooth
+//! in `v`.
+//!
+//! # Error control
+//! An initial lattice of spacing ≈ [`LATTICE_STEP`] in `v` from `ξ` = [`MIN_XI`] to `∞` is solved,
+//! then every interval is bisected: the solution at the midpoint is compared with the four-point
+//! Lagrange interpolant of the current nodes (the interpolant used afterwards). The midpoint is
+//! kept as a node in any case; the two halves are bisected again while the error exceeds
+//! `tolerance` × scale, for `a33` (scale: the largest `|a33|` of the section), `b33` (the
+//! larger of the largest `b33` and `ω·max|a33|`, i.e. the error is measured in the sectional
+//! impedance `−ω² a33 + iω b33`) and the diffraction integral `D = ∮ψ3 n3 e^{kz} ds` at `k = K`
+//! and `k = K/4` (the sectional diffraction force `ρ g √(Kk) D` against the section's long-wave
+//! exciting force `ρ g b`, so that the excitation error is relative to the force that sets the
+//! long-wave response). The interval reaching `ω = ∞` is bisected whatever its error until its
+//! midpoint passes `ξ` = [`MAX_XI`]; midpoints above `MAX_XI` are not solved: the last interval
+//! interpolates between the highest solved frequency and the exact `ω = ∞` limit. This bounds the cost and
+//! the memory of a table whatever the wavelengths later asked for: nothing above `MAX_XI` is ever
+//! solved, so the refined meshes stay at a few levels.
+//!
+//! In that last interval `b33` follows a power-law decay from the highest solved node instead
+//! of the interpolant (see [`FrequencyTable::interpolate`]), so that the damping tail is monotone.
+//!
+//! Below `MIN_XI` (waves more than ~10 ship lengths long for ship sections) the table is not used;
+//! callers solve directly (cheap: coarsest mesh level).
+//!
+//! The diffraction integral needs `ψ3` for any wave number `k ≤ K`; each node keeps the terms
+//! `(z_i, w_i)` with `∮ψ3 n3 e^{kz} ds = Σ w_i e^{k z_i}` (one term per hull panel of the
+//! Richardson pair), nodes on the same mesh sharing their `z_i`.
+
+use super::{SectionError, SectionSolver};
+use crate::excitation::froude_krylov_section;
+use crate::C64;
+use serde::{Deserialize, Serialize};
+
+/// `ξ_c` of the abscissa `v = ln ξ − ln(1 + ξ/ξ_c)`, `ξ = K b/2`.
+pub const TAIL_XI: f64 = 4.0;
+/// Lowest tabulated `ξ = K b/2`.
+pub const MIN_XI: f64 = 1e-3;
+/// Highest `ξ = K b/2` at which a table solves its section.
+pub const MAX_XI: f64 = 30.0;
+/// Target spacing of the initial lattice in `v`.
+pub const LATTICE_STEP: f64 = 1.2;
+/// Default relative interpolation tolerance of [`FrequencyTable::build`].
+pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+/// Bisection depth limit per lattice interval (a safeguard; never reached on the shipped hulls).
+const MAX_DEPTH: usize = 8;
+
+/// One section's `a33`, `b33` and diffraction terms at a set of frequencies, interpolated in
+/// between (see the module docs). Serialisable, so a ship model can be cached with it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FrequencyTable {
+    /// `b/2` [m] and `g` [m/s²]: `ξ = ω² (b/2)/g`.
+    half_beam: f64,
+    g: f64,
+    /// Node abscissae `v`, strictly ascending; the last is `ln ξ_c` (ω = ∞).
+    v: Vec<f64>,
+    /// `a33` [kg/m] at the nodes.
+    a33: Vec<f64>,
+    /// `b33` [kg/(m·s)] at the nodes.
+    b33: Vec<f64>,
+    /// Index into `depths` of each node's panel depths.
+    depth_set: Vec<usize>,
+    /// Distinct lists of panel-midpoint depths `z_i` [m].
+    depths: Vec<Vec<f64>>,
+    /// Per node: real and imaginary parts of the weights `w_i` [m²].
+    weight_re: Vec<Vec<f64>>,
+    weight_im: Vec<Vec<f64>>,
+    /// Largest accepted interpolation error estimate, relative to its scale.
+    error_estimate: f64,
+    /// Number of section solves spent on the table.
+    solves: usize,
+}
+
+struct Node {
+    v: f64,
+    a33: f64,
+    b33: f64,
+    z: Vec<f64>,
+    w: Vec<C64>,
+}
+
+fn xi_of_v(v: f64) -> f64 {
+    let e = v.exp();
+    e / (1.0 - e / TAIL_XI)
+}
+
+fn v_of_xi(xi: f64) -> f64 {
+    xi.ln() - (xi / TAIL_XI).ln_1p()
+}
+
+/// Four-point Lagrange weights at `x` for the stencil around the interval containing `x`;
+/// returns the first index of the stencil.
+fn stencil(v: &[f64], x: f64) -> (usize, [f64; 4]) {
+    let n = v.len();
+    debug_assert!(n >= 4);
+    // interval i: v[i] ≤ x ≤ v[i+1]
+    let i = match v.iter().position(|&vi| vi > x) {
+        Some(0) => 0,
+        Some(p) => p - 1,
+        None => n - 2,
+    };
+    let s = i.saturating_sub(1).min(n - 4);
+    let mut l = [1.0; 4];
+    for (a, la) in l.iter_mut().enumerate() {
+        for b in 0..4 {
+            if a != b {
+                *la *= (x - v[s + b]) / (v[s + a] - v[s + b]);
+            }
+        }
+    }
+    (s, l)
+}
+
+/// `b33` at `xi` from nodes `(v, b33)` (the last one ω = ∞): the four-point interpolant over
+/// the solved nodes up to the highest solved one — the ω = ∞ node (b33 = 0, approached as a
+/// power law) would bend it down there — and beyond it the power law `b33 = b_1 (ξ/ξ_1)^{−p}`
+/// through the two highest solved nodes `ξ_0 < ξ_1`, with `p ≥ 1/2` (`b33 ∝ ω^{−1}` at least): a
+/// monotone tail towards `b33(∞) = 0`, as the kernels' high-frequency fit requires. (Ship
+/// sections decay slowly there, `p ≈ 0.8` for the S-175 at ξ = 6–60, measured against direct
+/// solves; an exponential `e^{−2KT}` model was seen to cut the tail too early.)
+fn predict_damping(v: &[f64], b33: &[f64], xi: f64) -> f64 {
+    let n = v.len();
+    let x1 = xi_of_v(v[n - 2]);
+    if xi > x1 {
+        let (x0, b0, b1) = (xi_of_v(v[n - 3]), b33[n - 3], b33[n - 2]);
+        if !xi.is_finite() || b1 <= 0.0 {
+            return 0.0;
+        }
+        let fitted = if b0 > b1 {
+            (b0 / b1).ln() / (x1 / x0).ln()
+        } else {
+            0.0
+        };
+        return b1 * (xi / x1).powf(-fitted.max(0.5));
+    }
+    let (s, l) = stencil(&v[..n - 1], v_of_xi(xi));
+    (0..4).map(|q| l[q] * b33[s + q]).sum::<f64>().max(0.0)
+}
+
+fn exp_sum(z: &[f64], w: &[C64], k: f64) -> C64 {
+    z.iter()
+        .zip(w)
+        .fold(C64::new(0.0, 0.0), |acc, (&z, &w)| acc + w * (k * z).exp())
+}
+
+impl FrequencyTable {
+    /// Tabulate `solver` (a wetted section; `contour` its half contour, for the error scale of
+    /// the diffraction integral) for water density `rho` [kg/m³] and gravity `g` [m/s²] with
+    /// relative interpolation tolerance `tolerance` ([`DEFAULT_TOLERANCE`]). Returns `None` for
+    /// a degenerate (zero) section.
+    ///
+    /// # Errors
+    /// A section solve failure ([`SectionError`]), or [`SectionError::InvalidOption`] for a
+    /// tolerance that is not finite and > 0.
+    pub fn build(
+        solver: &SectionSolver,
+        contour: &[[f64; 2]],
+        rho: f64,
+        g: f64,
+        tolerance: f64,
+    ) -> Result<Option<FrequencyTable>, SectionError> {
+        if !(tolerance.is_finite() && tolerance > 0.0) {
+            return Err(SectionError::InvalidOption {
+                field: "tolerance",
+                value: tolerance,
+                reason: "must be finite and > 0",
+            });
+        }
+        let half_beam = 0.5 * solver.beam();
+        if !(half_beam > 0.0) || solver.draft() <= 0.0 {
+            return Ok(None);
+        }
+        let omega_of_v = |v: f64| (xi_of_v(v) * g / half_beam).sqrt();
+        let v_lo = v_of_xi(MIN_XI);
+        let v_hi = TAIL_XI.ln();
+        let mut solves = 0usize;
+        let mut solve = |v: f64| -> Result<Node, SectionError> {
+            let omega = if v >= v_hi {
+                f64::INFINITY
+            } else {
+                omega_of_v(v)
+            };
+            let s = solver.solve(omega, rho, g)?;
+            if omega.is_finite() {
+                solves += 1;
+            }
+            let (z, w) = s.depth_terms();
+            Ok(Node {
+                v,
+                a33: s.added_mass,
+                b33: s.damping,
+                z,
+                w,
+            })
+        };
+        let intervals = ((v_hi - v_lo) / LATTICE_STEP).ceil() as usize;
+        let h = (v_hi - v_lo) / intervals as f64;
+        let mut nodes: Vec<Node> = Vec::new();
+        for j in 0..=intervals {
+            let v = if j == intervals {
+                v_hi
+            } else {
+                v_lo + h * j as f64
+            };
+            nodes.push(solve(v)?);
+        }
+        let long_wave_force = froude_krylov_section(contour, 0.0).abs();
+        let scale_a = nodes.iter().map(|n| n.a33.abs()).fold(0.0, f64::max);
+        let mut scale_b = nodes.iter().map(|n| n.b33).fold(0.0, f64::max);
+        let mut error_estimate = 0.0f64;
+        // Work list of intervals (left v, right v, depth).
+        let mut work: Vec<(f64, f64, usize)> =
+            nodes.windows(2).map(|w| (w[0].v, w[1].v, 0)).collect();
+        while let Some((a, b, depth)) = work.pop() {
+            let m = 0.5 * (a + b);
+            if xi_of_v(m) > MAX_XI || depth >= MAX_DEPTH {
+                continue;
+            }
+            let vs: Vec<f64> = nodes.iter().map(|n| n.v).collect();
+            let (s, l) = stencil(&vs, m);
+            let new = solve(m)?;
+            let omega = omega_of_v(m);
+            let kk = omega * omega / g;
+            let pa: f64 = (0..4).map(|q| l[q] * nodes[s + q].a33).sum();
+            let pb = predict_damping(
+                &vs,
+                &nodes.iter().map(|n| n.b33).collect::<Vec<_>>(),
+                xi_of_v(m),
+            );
+            scale_b = scale_b.max(new.b33);
+            let ea = ((pa - new.a33) / scale_a).abs();
+            let eb = ((pb - new.b33) / scale_b.max(omega * scale_a)).abs();
+            let mut err = ea.max(eb);
+            for k in [kk, 0.25 * kk] {
+                let pd: C64 = (0..4)
+                    .map(|q| l[q] * exp_sum(&nodes[s + q].z, &nodes[s + q].w, k))
+                    .sum();
+                let d = exp_sum(&new.z, &new.w, k);
+                // The sectional diffraction force is ρ ω_e ω0 D = ρ g √(K k) D; measured against
+                // the section's long-wave exciting force ρ g F(0) = ρ g b.
+                let scale_d = long_wave_force / (kk * k).sqrt();
+                err = err.max((pd - d).norm() / scale_d.max(d.norm()));
+            }
+            let pos = nodes.partition_point(|n| n.v < m);
+            nodes.insert(pos, new);
+            // The interval reaching ω = ∞ is bisected up to MAX_XI whatever its error: above the
+            // highest solved node b33 is extrapolated (see `predict_damping`).
+            if err > tolerance || b >= v_hi {
+                work.push((a, m, depth + 1));
+                work.push((m, b, depth + 1));
+            } else {
+                error_estimate = error_estimate.max(err);
+            }
+        }
+        // Share the depth lists of nodes on the same mesh.
+        let mut depths: Vec<Vec<f64>> = Vec::new();
+        let mut depth_set = Vec::with_capacity(nodes.len());
+        let (mut weight_re, mut weight_im) = (Vec::new(), Vec::new());
+        for n in &nodes {
+            let idx = match depths.iter().position(|d| *d == n.z) {
+                Some(i) => i,
+                None => {
+                    depths.push(n.z.clone());
+                    depths.len() - 1
+                }
+            };
+            depth_set.push(idx);
+            weight_re.push(n.w.iter().map(|w| w.re).collect());
+            weight_im.push(n.w.iter().map(|w| w.im).collect());
+        }
+        Ok(Some(FrequencyTable {
+            half_beam,
+            g,
+            v: nodes.iter().map(|n| n.v).collect(),
+            a33: nodes.iter().map(|n| n.a33).collect(),
+            b33: nodes.iter().map(|n| n.b33).collect(),
+            depth_set,
+            depths,
+            weight_re,
+            weight_im,
+            error_estimate,
+            solves,
+        }))
+    }
+
+    /// Lowest frequency [rad/s] the table covers; below it [`FrequencyTable::interpolate`]
+    /// returns `None`.
+    pub fn min_omega(&self) -> f64 {
+        (xi_of_v(self.v[0]) * self.g / self.half_beam).sqrt()
+    }
+
+    /// The section's waterline half-beam `b/2` [m] (the table's frequency scale).
+    pub fn half_beam(&self) -> f64 {
+        self.half_beam
+    }
+
+    /// The node frequencies [rad/s], ascending, the last one `f64::INFINITY`.
+    pub fn frequencies(&self) -> Vec<f64> {
+        let hi = *self.v.last().unwrap_or(&0.0);
+        self.v
+            .iter()
+            .map(|&v| {
+                if v >= hi {
+                    f64::INFINITY
+                } else {
+                    (xi_of_v(v) * self.g / self.half_beam).sqrt()
+                }
+            })
+            .collect()
+    }
+
+    /// Number of nodes (the `ω = ∞` node included).
+    pub fn len(&self) -> usize {
+        self.v.len()
+    }
+
+    /// Whether the table has no nodes (never, for a built table).
+    pub fn is_empty(&self) -> bool {
+        self.v.is_empty()
+    }
+
+    /// Section solves spent on building the table.
+    pub fn solves(&self) -> usize {
+        self.solves
+    }
+
+    /// Largest relative interpolation error measured at an accepted bisection midpoint.
+    pub fn error_estimate(&self) -> f64 {
+        self.error_estimate
+    }
+
+    /// `(a33 [kg/m], b33 [kg/(m·s)])` at `omega` [rad/s, > 0, may be ∞]; `None` below
+    /// [`FrequencyTable::min_omega`] and for a non-positive or NaN `omega`. Above the highest
+    /// solved frequency `b33` decays as a power law (exponent from the two highest solved nodes,
+    /// at least `ω^{−3}`) to 0 at ω = ∞.
+    pub fn interpolate(&self, omega: f64) -> Option<(f64, f64)> {
+        let (s, l) = self.weights(omega)?;
+        let a = (0..4).map(|q| l[q] * self.a33[s + q]).sum();
+        let xi = omega * omega * self.half_beam / self.g;
+        Some((a, predict_damping(&self.v, &self.b33, xi)))
+    }
+
+    /// The diffraction integral `∮ψ3(ω) n3 e^{kz} ds` over the full contour [m²] at frequency
+    /// `omega` [rad/s] for wave number `k` [rad/m, ≥ 0]; `None` where
+    /// [`FrequencyTable::interpolate`] is.
+    pub fn diffraction_integral(&self, omega: f64, k: f64) -> Option<C64> {
+        let (s, l) = self.weights(omega)?;
+        let mut acc = C64::new(0.0, 0.0);
+        let mut last_set = usize::MAX;
+        let mut e: Vec<f64> = Vec::new();
+        for (q, &lq) in l.iter().enumerate() {
+            let node = s + q;
+            let set = self.depth_set[node];
+            if set != last_set {
+                e.clear();
+                e.extend(self.depths[set].iter().map(|&z| (k * z).exp()));
+                last_set = set;
+            }
+            let (re, im) = (&self.weight_re[node], &self.weight_im[node]);
+            let (mut sr, mut si) = (0.0, 0.0);
+            for i in 0..e.len() {
+                sr += re[i] * e[i];
+                si += im[i] * e[i];
+            }
+            acc += C64::new(sr, si) * lq;
+        }
+        Some(acc)
+    }
+
+    fn weights(&self, omega: f64) -> Option<(usize, [f64; 4])> {
+        if omega.is_nan() || omega <= 0.0 {
+            return None;
+        }
+        let v = if omega.is_infinite() {
+            *self.v.last()?
+        } else {
+            let xi = omega * omega * self.half_beam / self.g;
+            if !xi.is_finite() {
+                *self.v.last()?
+            } else {
+                v_of_xi(xi)
+            }
+        };
+        if v < self.v[0] {
+            return None;
+        }
+        Some(stencil(&self.v, v.min(*self.v.last()?)))
+    }
+}

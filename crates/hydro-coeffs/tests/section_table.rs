@@ -1,0 +1,149 @@
+//! The per-section frequency table (`section::FrequencyTable`) against direct close-fit solves at
+//! frequencies between its nodes, and the strip-level RAOs with the table against the RAOs with a
+//! solve at every frequency (`StripOptions::direct_solves`).
+
+use hydro_coeffs::excitation::froude_krylov_section;
+use hydro_coeffs::hull::Hull;
+use hydro_coeffs::section::{
+    FrequencyTable, SectionSolver, SolverOptions, DEFAULT_TOLERANCE, MAX_XI, MIN_XI,
+};
+use hydro_coeffs::strip::{StripModel, StripOptions};
+use std::path::Path;
+
+const RHO: f64 = 1025.0;
+const G: f64 = 9.81;
+
+fn s175() -> Hull {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../hulls/s175.toml");
+    Hull::from_toml_file(&path).expect("hulls/s175.toml")
+}
+
+/// Errors of the table at frequencies off its nodes, in the scales of its error control
+/// (a33: max|a33|; b33: max(max b33, ω max|a33|); diffraction: the section's long-wave force),
+/// over `xis` (ξ = K b/2).
+fn errors(station: usize, xis: &[f64]) -> (f64, f64, f64, usize) {
+    let hull = s175();
+    let contour = hull.stations[station].wetted_contour(hull.draft);
+    let solver = SectionSolver::new(&contour, &SolverOptions::default()).expect("solver");
+    let table = FrequencyTable::build(&solver, &contour, RHO, G, DEFAULT_TOLERANCE)
+        .expect("table")
+        .expect("wetted");
+    let hb = 0.5 * solver.beam();
+    let nodes = table.frequencies();
+    let scale_a = solver.added_mass_inf(RHO).abs().max(
+        nodes
+            .iter()
+            .filter(|w| w.is_finite())
+            .map(|&w| solver.solve(w, RHO, G).unwrap().added_mass.abs())
+            .fold(0.0, f64::max),
+    );
+    let (mut ea, mut eb, mut ed) = (0.0f64, 0.0f64, 0.0f64);
+    let b_peak = nodes
+        .iter()
+        .filter(|w| w.is_finite())
+        .map(|&w| table.interpolate(w).unwrap().1)
+        .fold(0.0, f64::max);
+    let f0 = froude_krylov_section(&contour, 0.0);
+    for &xi in xis {
+        let w = (xi * G / hb).sqrt();
+        let direct = solver.solve(w, RHO, G).unwrap();
+        let (a, b) = table.interpolate(w).expect("inside the table");
+        ea = ea.max((a - direct.added_mass).abs() / scale_a);
+        eb = eb.max((b - direct.damping).abs() / b_peak.max(w * scale_a));
+        let kk = w * w / G;
+        for k in [kk, 0.5 * kk, 0.1 * kk] {
+            let d = direct.contour_integral(|_, z, _, nz| (nz * (k * z).exp()).into());
+            let t = table.diffraction_integral(w, k).unwrap();
+            ed = ed.max((t - d).norm() * (kk * k).sqrt() / f0);
+        }
+    }
+    (ea, eb, ed, table.solves())
+}
+
+#[test]
+fn table_matches_direct_solves_between_nodes() {
+    // Off-node ξ = K b/2 in the solved range (geometric, not aligned with the lattice), for a
+    // midship and a fine bow section. The error control bisects until the four-point
+    // interpolant predicts each new midpoint within DEFAULT_TOLERANCE = 1e-3 of its scale (the
+    // diffraction integral checked at k = K and K/4). Here the diffraction integral is also
+    // checked at k = K/2 and K/10, which the control does not see, and the estimate at a
+    // midpoint is not a bound everywhere in the interval: hence 3× the tolerance.
+    let xis: Vec<f64> = (0..14)
+        .map(|i| MIN_XI * 1.37 * (MAX_XI / MIN_XI / 1.37).powf(i as f64 / 13.0) * 0.97)
+        .collect();
+    for station in [12, 21] {
+        let (ea, eb, ed, solves) = errors(station, &xis);
+        println!(
+            "S-175 station {station}: table of {solves} solves; max error a33 {ea:.2e}, b33 \
+             {eb:.2e}, diffraction {ed:.2e} (ξ {:.1e}..{:.1})",
+            xis[0],
+            xis[xis.len() - 1]
+        );
+        assert!(ea < 3e-3 && eb < 3e-3 && ed < 3e-3, "station {station}");
+    }
+}
+
+#[test]
+fn table_tail_towards_the_infinite_frequency_limit() {
+    // Above MAX_XI nothing is solved: the last interval interpolates towards the exact ω = ∞
+    // limits (a33∞, b33 = 0, ψ∞). Measured against direct solves at ξ = 20 and 30 (2.5× MAX_XI
+    // at most, to keep the direct solves cheap). The tail is accepted on its parent interval's
+    // test only, so the bound is the looser 1 %; the figures printed are what it really is.
+    let (ea, eb, ed, _) = errors(12, &[1.7 * MAX_XI, 2.5 * MAX_XI]);
+    println!("S-175 station 12 tail: a33 {ea:.2e}, b33 {eb:.2e}, diffraction {ed:.2e}");
+    assert!(ea < 1e-2 && eb < 1e-2 && ed < 1e-2);
+}
+
+#[test]
+fn table_rejects_bad_tolerance_and_skips_dry_sections() {
+    let c = [[0.0, -1.0], [1.0, -1.0], [1.0, 0.0]];
+    let s = SectionSolver::new(&c, &SolverOptions::default()).unwrap();
+    for tol in [0.0, -1.0, f64::NAN] {
+        assert!(FrequencyTable::build(&s, &c, RHO, G, tol).is_err());
+    }
+    let dry = SectionSolver::new(&[], &SolverOptions::default()).unwrap();
+    assert!(FrequencyTable::build(&dry, &[], RHO, G, 1e-3)
+        .unwrap()
+        .is_none());
+    let t = FrequencyTable::build(&s, &c, RHO, G, 1e-3)
+        .unwrap()
+        .unwrap();
+    assert!(t.interpolate(0.5 * t.min_omega()).is_none());
+    assert!(t.interpolate(f64::NAN).is_none());
+    // ω = ∞ gives the exact limit.
+    let (a, b) = t.interpolate(f64::INFINITY).unwrap();
+    assert!((a - s.added_mass_inf(RHO)).abs() < 1e-9 * a.abs() && b == 0.0);
+}
+
+#[test]
+fn rao_with_table_matches_direct_solves() {
+    // S-175 at 20 kn, λ/L 0.4–3: the RAOs from interpolated coefficients and diffraction against
+    // a solve per frequency. 0.5 % of the long-wave RAO (heave 1, pitch ~1): five times the
+    // interpolation tolerance, for the amplification of coefficient errors near the resonance.
+    let hull = s175();
+    let table = StripModel::new(&hull, &StripOptions::default()).unwrap();
+    let direct = StripModel::new(
+        &hull,
+        &StripOptions {
+            direct_solves: true,
+            ..StripOptions::default()
+        },
+    )
+    .unwrap();
+    let omegas: Vec<f64> = (0..12)
+        .map(|i| {
+            let lambda = hull.lpp * (0.4 + 2.6 * i as f64 / 11.0);
+            (2.0 * std::f64::consts::PI * G / lambda).sqrt()
+        })
+        .collect();
+    let u = 20.0 * 0.514444;
+    let rt = table.frequency_response(&omegas, u).unwrap();
+    let rd = direct.frequency_response(&omegas, u).unwrap();
+    let (mut eh, mut ep) = (0.0f64, 0.0f64);
+    for (t, d) in rt.iter().zip(&rd) {
+        eh = eh.max((t.motion[0] - d.motion[0]).norm());
+        ep = ep.max((t.motion[1] - d.motion[1]).norm() / d.wavenumber);
+    }
+    println!("S-175 20 kn: max |Δ heave RAO| {eh:.2e}, max |Δ pitch RAO| {ep:.2e}");
+    assert!(eh < 5e-3 && ep < 5e-3);
+}
