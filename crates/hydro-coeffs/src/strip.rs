@@ -491,7 +491,7 @@ impl StripModel {
                 (Some(solver), Some(t)) => {
                     (t.half_beam() - 0.5 * solver.beam()).abs() <= 1e-12 * solver.beam()
                 }
-                (Some(solver), None) => !(solver.beam() > 0.0 && solver.draft() > 0.0),
+                (Some(solver), None) => solver.beam() <= 0.0 || solver.draft() <= 0.0,
                 (None, Some(_)) => false,
             };
             if !fits {

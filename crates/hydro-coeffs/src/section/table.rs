@@ -176,7 +176,7 @@ impl FrequencyTable {
             });
         }
         let half_beam = 0.5 * solver.beam();
-        if !(half_beam > 0.0) || solver.draft() <= 0.0 {
+        if half_beam.is_nan() || half_beam <= 0.0 || solver.draft() <= 0.0 {
             return Ok(None);
         }
         let omega_of_v = |v: f64| (xi_of_v(v) * g / half_beam).sqrt();
