@@ -133,6 +133,14 @@ pub struct ShipArgs {
     /// Forward speed [knots]; defaults to the hull file's speed. 0 is allowed.
     #[arg(long, value_name = "U", allow_negative_numbers = true)]
     pub speed_knots: Option<f64>,
+    /// Directory of the model cache (default `$SHIPSIM_CACHE_DIR`, else
+    /// `$XDG_CACHE_HOME/shipsim`, else `~/.cache/shipsim`). The cache keeps every section solve
+    /// of a hull, keyed by the hull file's content, the model options and the program version.
+    #[arg(long, value_name = "DIR")]
+    pub cache_dir: Option<PathBuf>,
+    /// Build the model without reading or writing the cache (also `SHIPSIM_NO_CACHE=1`).
+    #[arg(long)]
+    pub no_cache: bool,
 }
 
 /// `shipsim coeffs`.

@@ -4,6 +4,7 @@
 //! `main`, which prints it. Exit codes: 0 success, 2 bad input (malformed file, SPEC or number;
 //! also clap usage errors), 1 runtime failure.
 
+pub mod cache;
 pub mod cli;
 pub mod commands;
 pub mod config;

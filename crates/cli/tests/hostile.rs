@@ -751,6 +751,7 @@ fn interrupted_run_leaves_a_complete_marked_file() {
         std::fs::write(dir.path().join("box.toml"), box_hull()).unwrap();
         let out = format!("{}.mcap", "r".repeat(235));
         let child = std::process::Command::new(env!("CARGO_BIN_EXE_shipsim"))
+            .env("SHIPSIM_CACHE_DIR", common::test_cache_dir())
             .args([
                 "simulate",
                 "--hull",

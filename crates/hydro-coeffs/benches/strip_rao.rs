@@ -1,6 +1,8 @@
 //! Criterion benchmark: all STF coefficients, excitation and RAOs of the S-175 at 100 wave
-//! frequencies (0.3–1.6 rad/s, 20 knots), on one core (a rayon pool of 1 thread) and on all cores;
-//! plus building the model (section geometry and a33∞ of every station).
+//! frequencies (0.3–1.6 rad/s, 20 knots), on one core (a rayon pool of 1 thread) and on all cores:
+//! cold (a new model: section geometry, then every section's frequency table) and warm (tables
+//! built, RAOs interpolated); the same cold RAOs with a solve per frequency and section
+//! (`direct_solves`, the method before the tables), for the ratio.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hydro_coeffs::hull::Hull;
@@ -28,7 +30,32 @@ fn bench(c: &mut Criterion) {
     group.bench_function("model_new_1_thread", |b| {
         b.iter(|| one.install(|| StripModel::new(black_box(&hull), &options).expect("model")))
     });
-    group.bench_function("rao_100_freq_1_thread", |b| {
+    group.bench_function("rao_100_freq_1_thread_cold", |b| {
+        b.iter(|| {
+            one.install(|| {
+                StripModel::new(black_box(&hull), &options)
+                    .expect("model")
+                    .frequency_response(black_box(&omegas), speed)
+                    .expect("rao")
+            })
+        })
+    });
+    let direct = StripOptions {
+        direct_solves: true,
+        ..StripOptions::default()
+    };
+    group.bench_function("rao_100_freq_1_thread_direct_solves", |b| {
+        b.iter(|| {
+            one.install(|| {
+                StripModel::new(black_box(&hull), &direct)
+                    .expect("model")
+                    .frequency_response(black_box(&omegas), speed)
+                    .expect("rao")
+            })
+        })
+    });
+    model.frequency_tables().expect("tables");
+    group.bench_function("rao_100_freq_1_thread_warm", |b| {
         b.iter(|| {
             one.install(|| {
                 model

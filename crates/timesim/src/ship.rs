@@ -121,6 +121,15 @@ impl ShipModel {
         Ok(self.strip.frequency_response(&omegas, speed)?)
     }
 
+    /// As [`ShipModel::new`] from a strip model already built, for example with its section
+    /// frequency tables read back from a cache ([`StripModel::with_frequency_tables`]): the
+    /// radiation moments are then interpolated, nothing is solved.
+    pub fn from_strip(strip: StripModel) -> Result<Self, SimError> {
+        let hull = strip.hull().clone();
+        let moments = strip.radiation_moments(&moment_frequency_grid(hull.lpp, hull.g))?;
+        Self::assemble(&hull, strip, moments)
+    }
+
     /// As [`ShipModel::new`] with precomputed radiation moments (for example read back from a
     /// file), cleaned in the same way.
     pub fn with_moments(

@@ -38,7 +38,7 @@ pub fn run(args: &KernelsArgs) -> CliResult<String> {
         }
         None => default_kernel_dt(hull.lpp),
     };
-    let ship = TimeDomainShip::prepare(&hull, source, speed)?;
+    let ship = TimeDomainShip::prepare(&hull, source, speed, &args.ship)?;
     // The prepared model's moments are cleaned of unphysical negative high-frequency damping
     // (timesim::ship::trim_unreliable_damping) before the transforms.
     let kernels = ship

@@ -1,7 +1,7 @@
 //! Shared set-up of the hull-based commands: load the hull, resolve the speed, build the strip model.
 
 use hydro_coeffs::hull::Hull;
-use hydro_coeffs::strip::{StripModel, StripOptions};
+use hydro_coeffs::strip::StripModel;
 use hydro_coeffs::waves::WaveFrequency;
 
 use crate::cli::ShipArgs;
@@ -25,7 +25,7 @@ impl Ship {
     pub fn load(args: &ShipArgs) -> CliResult<Ship> {
         let (hull, source) = load_hull("hull", &args.hull)?;
         let speed = config::speed(args.speed_knots, hull.speed)?;
-        let strip = StripModel::new(&hull, &StripOptions::default())
+        let strip = crate::cache::cached_strip_model(&hull, &source, args)
             .input_err(|| format!("{}: strip-theory model of the hull", source.label()))?;
         Ok(Ship {
             source,

@@ -30,7 +30,7 @@ impl TimeDomainShip {
     /// Loads the hull (bad input on any file problem) and prepares it.
     pub fn load(args: &ShipArgs) -> CliResult<Self> {
         let (hull, source, speed) = Self::load_hull(args)?;
-        Self::prepare(&hull, source, speed)
+        Self::prepare(&hull, source, speed, args)
     }
 
     /// Loads the hull and resolves the speed (cheap: no model yet), for checks before the work.
@@ -40,10 +40,17 @@ impl TimeDomainShip {
         Ok((hull, source, speed))
     }
 
-    /// Prepares the time-domain model of a loaded hull (the expensive part).
-    pub fn prepare(hull: &Hull, source: HullSource, speed: f64) -> CliResult<Self> {
-        let model = ShipModel::new(hull, &Default::default())
-            .runtime_err(|| format!("{}: preparing the time-domain model", source.label()))?;
+    /// Prepares the time-domain model of a loaded hull (the expensive part; the section solves
+    /// come from the model cache when `args` allow it, see [`crate::cache`]).
+    pub fn prepare(
+        hull: &Hull,
+        source: HullSource,
+        speed: f64,
+        args: &ShipArgs,
+    ) -> CliResult<Self> {
+        let label = || format!("{}: preparing the time-domain model", source.label());
+        let strip = crate::cache::cached_strip_model(hull, &source, args).runtime_err(label)?;
+        let model = ShipModel::from_strip(strip).runtime_err(label)?;
         Ok(TimeDomainShip {
             model,
             speed,
@@ -156,7 +163,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             (plan.steps as f64 * 4e-5).round().max(1.0)
         ));
     }
-    let ship = TimeDomainShip::prepare(&hull, source, speed)?;
+    let ship = TimeDomainShip::prepare(&hull, source, speed, &args.ship)?;
     let sim = settings.simulation(ship.speed, lambda);
     let hull = ship.model.hull();
     let summary = match &args.out {

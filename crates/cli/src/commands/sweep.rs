@@ -44,7 +44,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     for &l in &lambdas {
         settings.check(&hull, speed, l)?;
     }
-    let ship = TimeDomainShip::prepare(&hull, source, speed)?;
+    let ship = TimeDomainShip::prepare(&hull, source, speed, &args.ship)?;
     let template = settings.simulation(ship.speed, 1.0);
     let selected = timesim::sweep::shard_indices(lambdas.len(), shard).len();
     let bar = if crate::ui::quiet() {

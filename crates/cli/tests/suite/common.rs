@@ -45,6 +45,11 @@ impl Run {
     }
 }
 
+/// The model cache of this test process: under the target directory, never the user's cache.
+pub fn test_cache_dir() -> PathBuf {
+    Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("model-cache-{}", std::process::id()))
+}
+
 /// Runs `shipsim` with `args` from the workspace root.
 pub fn shipsim(args: &[&str]) -> Run {
     shipsim_in(&workspace_root(), args)
@@ -54,6 +59,7 @@ pub fn shipsim(args: &[&str]) -> Run {
 pub fn shipsim_in(dir: &Path, args: &[&str]) -> Run {
     let out: Output = Command::new(env!("CARGO_BIN_EXE_shipsim"))
         .args(args)
+        .env("SHIPSIM_CACHE_DIR", test_cache_dir())
         .current_dir(dir)
         .output()
         .expect("start shipsim");

@@ -120,8 +120,8 @@ fn stencil(v: &[f64], x: f64) -> (usize, [f64; 4]) {
     (s, l)
 }
 
-/// `b33` at `xi` from nodes `(v, b33)` (the last one ω = ∞): the four-point interpolant over
-/// the solved nodes up to the highest solved one — the ω = ∞ node (b33 = 0, approached as a
+/// `b33` at `xi` from nodes `(v, b33)` (the last one ω = ∞): the four-point interpolant of
+/// `ln b33` over the solved nodes up to the highest solved one — the ω = ∞ node (b33 = 0, approached as a
 /// power law) would bend it down there — and beyond it the power law `b33 = b_1 (ξ/ξ_1)^{−p}`
 /// through the two highest solved nodes `ξ_0 < ξ_1`, with `p ≥ 1/2` (`b33 ∝ ω^{−1}` at least): a
 /// monotone tail towards `b33(∞) = 0`, as the kernels' high-frequency fit requires. (Ship
@@ -143,7 +143,13 @@ fn predict_damping(v: &[f64], b33: &[f64], xi: f64) -> f64 {
         return b1 * (xi / x1).powf(-fitted.max(0.5));
     }
     let (s, l) = stencil(&v[..n - 1], v_of_xi(xi));
-    (0..4).map(|q| l[q] * b33[s + q]).sum::<f64>().max(0.0)
+    if b33[s..s + 4].iter().all(|&b| b > 0.0) {
+        // In ln b33: positive, and exact for the exponential decay e^{−2KT} of deep sections,
+        // where a linear interpolant would overshoot below zero.
+        (0..4).map(|q| l[q] * b33[s + q].ln()).sum::<f64>().exp()
+    } else {
+        (0..4).map(|q| l[q] * b33[s + q]).sum::<f64>().max(0.0)
+    }
 }
 
 fn exp_sum(z: &[f64], w: &[C64], k: f64) -> C64 {
