@@ -16,22 +16,24 @@ pub const COEFFS_COLUMNS: [&str; 9] = [
 pub fn run(args: &CoeffsArgs) -> CliResult<String> {
     let omegas = config::positive_values("omega", &args.omega, false)?;
     limits::spec_count("omega", omegas.len())?;
-    let ship = Ship::load(&args.ship)?;
-    let b = limits::section_size(ship.hull());
-    let beyond = limits::frequencies_beyond(b, ship.hull().g, &omegas);
-    if let Some(&i) = beyond.first() {
-        return Err(CliError::input(format!(
-            "--omega: ω_e = {} rad/s ({} of {} values) exceeds the section solver's validity \
-             limit {} rad/s for this hull (K·b = ω²·b/g ≤ {} with b = {} m, the larger of \
-             half-beam and draft)",
-            limits::num(omegas[i]),
-            beyond.len(),
-            omegas.len(),
-            limits::num(limits::max_section_omega(b, ship.hull().g)),
-            limits::MAX_KB,
-            limits::num(b)
-        )));
-    }
+    let ship = Ship::load_checked(&args.ship, |hull, _| {
+        let b = limits::section_size(hull);
+        let beyond = limits::frequencies_beyond(b, hull.g, &omegas);
+        if let Some(&i) = beyond.first() {
+            return Err(CliError::input(format!(
+                "--omega: ω_e = {} rad/s ({} of {} values) exceeds the section solver's validity \
+                 limit {} rad/s for this hull (K·b = ω²·b/g ≤ {} with b = {} m, the larger of \
+                 half-beam and draft)",
+                limits::num(omegas[i]),
+                beyond.len(),
+                omegas.len(),
+                limits::num(limits::max_section_omega(b, hull.g)),
+                limits::MAX_KB,
+                limits::num(b)
+            )));
+        }
+        Ok(())
+    })?;
     let mut table = Table::new(&COEFFS_COLUMNS);
     for &w in &omegas {
         let (a, b) = ship

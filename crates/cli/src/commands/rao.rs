@@ -25,8 +25,9 @@ pub fn run(args: &RaoArgs) -> CliResult<String> {
         crate::files::check_output("plot", p, &[&args.ship.hull])?;
         ImageFormat::from_path("plot", p)?;
     }
-    let ship = Ship::load(&args.ship)?;
-    crate::limits::wavelengths("lambda", ship.hull(), ship.speed, &lambdas)?;
+    let ship = Ship::load_checked(&args.ship, |hull, speed| {
+        crate::limits::wavelengths("lambda", hull, speed, &lambdas)
+    })?;
     let omega0: Vec<f64> = lambdas.iter().map(|&l| ship.omega0(l)).collect();
     let responses = ship
         .strip

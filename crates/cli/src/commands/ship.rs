@@ -23,8 +23,18 @@ pub struct Ship {
 impl Ship {
     /// Loads the hull (bad input on any file problem) and builds the strip model.
     pub fn load(args: &ShipArgs) -> CliResult<Ship> {
+        Self::load_checked(args, |_, _| Ok(()))
+    }
+
+    /// As [`Ship::load`], running `check(hull, speed)` before the model is built (so that a
+    /// rejected request costs no section solve).
+    pub fn load_checked(
+        args: &ShipArgs,
+        check: impl FnOnce(&Hull, f64) -> CliResult<()>,
+    ) -> CliResult<Ship> {
         let (hull, source) = load_hull("hull", &args.hull)?;
         let speed = config::speed(args.speed_knots, hull.speed)?;
+        check(&hull, speed)?;
         let strip = crate::cache::cached_strip_model(&hull, &source, args)
             .input_err(|| format!("{}: strip-theory model of the hull", source.label()))?;
         Ok(Ship {

@@ -83,7 +83,7 @@ use kernel::Quadrature;
 use mesh::Mesh;
 use refine::{Level, Wetted, MAX_LEVEL};
 use solve::MeshSolution;
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex};
 use thiserror::Error;
 
 /// Errors of the sectional solver (typed; the offending index/field/value is carried).
@@ -398,13 +398,13 @@ impl SectionSolver {
                     hull_params,
                     lid_params,
                     corner_len,
-                    base: Level {
+                    base: Arc::new(Level {
                         fine: Arc::new(Mesh::new(&[], &[], false)),
                         coarse: None,
-                    },
-                    refined: (0..MAX_LEVEL).map(|_| OnceLock::new()).collect(),
+                    }),
+                    refined: (0..MAX_LEVEL).map(|_| Mutex::new(None)).collect(),
                 };
-                w.base = w.build_level(0, opts.richardson, true);
+                w.base = Arc::new(w.build_level(0, opts.richardson, true));
                 Ok(SectionSolver {
                     kind: Kind::Wetted(Box::new(w)),
                     options: opts,
@@ -414,6 +414,14 @@ impl SectionSolver {
                     area,
                 })
             }
+        }
+    }
+
+    /// Drop the refined high-frequency meshes cached by earlier solves (memory; they are rebuilt
+    /// when needed). Called once a section's frequency table is built.
+    pub(crate) fn release_refined_meshes(&self) {
+        if let Kind::Wetted(w) = &self.kind {
+            w.release_refined();
         }
     }
 

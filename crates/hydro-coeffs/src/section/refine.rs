@@ -3,7 +3,7 @@
 
 use super::geometry;
 use super::mesh::Mesh;
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex};
 
 /// A Richardson pair of meshes (`coarse` = every other node of `fine`), or `fine` alone.
 #[derive(Debug)]
@@ -29,9 +29,9 @@ pub(super) struct Wetted {
     /// Reference corner panel length of the base coarse mesh [m].
     pub(super) corner_len: f64,
     /// Level 0 (no high-frequency refinement), built eagerly.
-    pub(super) base: Level,
+    pub(super) base: Arc<Level>,
     /// Levels 1..=MAX_LEVEL, built on first use.
-    pub(super) refined: Vec<OnceLock<Level>>,
+    pub(super) refined: Vec<Mutex<Option<Arc<Level>>>>,
 }
 
 impl Wetted {
@@ -93,11 +93,21 @@ impl Wetted {
         j
     }
 
-    pub(super) fn level(&self, j: usize, richardson: bool) -> &Level {
+    pub(super) fn level(&self, j: usize, richardson: bool) -> Arc<Level> {
         if j == 0 {
-            &self.base
-        } else {
-            self.refined[j - 1].get_or_init(|| self.build_level(j, richardson, false))
+            return self.base.clone();
+        }
+        let mut slot = self.refined[j - 1]
+            .lock()
+            .unwrap_or_else(|e| e.into_inner());
+        slot.get_or_insert_with(|| Arc::new(self.build_level(j, richardson, false)))
+            .clone()
+    }
+
+    /// Drop the cached refined levels (they are rebuilt on demand).
+    pub(super) fn release_refined(&self) {
+        for slot in &self.refined {
+            *slot.lock().unwrap_or_else(|e| e.into_inner()) = None;
         }
     }
 }

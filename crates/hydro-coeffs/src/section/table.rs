@@ -267,6 +267,7 @@ impl FrequencyTable {
                 error_estimate = error_estimate.max(err);
             }
         }
+        solver.release_refined_meshes();
         // Share the depth lists of nodes on the same mesh.
         let mut depths: Vec<Vec<f64>> = Vec::new();
         let mut depth_set = Vec::with_capacity(nodes.len());
