@@ -5,6 +5,7 @@
 
 mod common;
 
+mod cache;
 mod frequency_domain;
 mod hull;
 mod kernels;

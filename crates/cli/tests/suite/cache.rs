@@ -3,8 +3,7 @@
 //! two concurrent runs on an empty cache both succeed with identical output. Every run uses a
 //! temporary cache directory, never the user's.
 
-mod common;
-use common::*;
+use crate::common::*;
 use std::fs;
 use std::path::{Path, PathBuf};
 use std::process::Command;
