@@ -69,19 +69,25 @@
 mod e1;
 mod geometry;
 mod kernel;
+mod linalg;
+mod mesh;
+mod refine;
+mod solve;
+mod table;
 
 pub use e1::exp_e1;
+pub use table::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI};
 
 use crate::C64;
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::lu::partial_pivoting::{factor as lu_factor, solve as lu_solve};
-use faer::{Conj, Mat, Par};
-use kernel::{imaged, mirrored, seg_atan, seg_log, seg_wave, Panel, Quadrature};
-use std::sync::{Arc, OnceLock};
+use kernel::Quadrature;
+use mesh::Mesh;
+use refine::{Level, Wetted, MAX_LEVEL};
+use solve::MeshSolution;
+use std::sync::{Arc, Mutex};
 use thiserror::Error;
 
 /// Errors of the sectional solver (typed; the offending index/field/value is carried).
-#[derive(Debug, Error)]
+#[derive(Debug, Clone, Error)]
 pub enum SectionError {
     /// A contour coordinate is NaN or infinite.
     #[error("section contour point {index}: {field} = {value} is not finite")]
@@ -161,297 +167,6 @@ impl Default for SolverOptions {
     }
 }
 
-/// Panel geometry and frequency-independent influence parts of one mesh resolution.
-#[derive(Debug)]
-struct Mesh {
-    hull: Vec<Panel>,
-    lid: Vec<Panel>,
-    /// Row-major `(N+M) × (N+M)`: potential log parts `∫ ln r` over segment + mirror.
-    lr: Vec<f64>,
-    /// Same with `ln r1` (image segments).
-    li: Vec<f64>,
-    /// Hull rows `N × (N+M)`: `n_i·∇∫ln r` (self term +π).
-    dr: Vec<f64>,
-    /// `n_i·∇∫ln r1`.
-    di: Vec<f64>,
-    /// `∫ atan2(y−η, −(z+ζ)) ds` over segment + mirror (for the analytic part of ∂H/∂y).
-    at: Vec<f64>,
-    /// `a33∞/ρ` [m²] for this mesh.
-    a33_inf_per_rho: f64,
-    /// ψ∞ at the hull midpoints [m].
-    psi_inf: Vec<f64>,
-}
-
-impl Mesh {
-    fn ncols(&self) -> usize {
-        self.hull.len() + self.lid.len()
-    }
-
-    fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]], infinite: bool) -> Mesh {
-        let hull: Vec<Panel> = nodes.windows(2).map(|w| Panel::new(w[0], w[1])).collect();
-        let lid: Vec<Panel> = lid_nodes
-            .windows(2)
-            .map(|w| Panel::new(w[0], w[1]))
-            .collect();
-        let n = hull.len();
-        let nc = n + lid.len();
-        let all: Vec<Panel> = hull.iter().chain(lid.iter()).copied().collect();
-        let mut lr = vec![0.0; nc * nc];
-        let mut li = vec![0.0; nc * nc];
-        let mut dr = vec![0.0; n * nc];
-        let mut di = vec![0.0; n * nc];
-        let mut at = vec![0.0; n * nc];
-        for i in 0..nc {
-            let p = all[i].mid;
-            for j in 0..nc {
-                let s = &all[j];
-                let self_term = i == j && i < n;
-                let (l0, g0) = seg_log(p, s.a, s.b, self_term);
-                let (l1, g1) = seg_log(p, mirrored(s.a), mirrored(s.b), false);
-                let (m0, h0) = seg_log(p, imaged(s.a), imaged(s.b), false);
-                let (m1, h1) = seg_log(p, imaged(mirrored(s.a)), imaged(mirrored(s.b)), false);
-                lr[i * nc + j] = l0 + l1;
-                li[i * nc + j] = m0 + m1;
-                if i < n {
-                    let nn = all[i].n;
-                    dr[i * nc + j] = nn[0] * (g0[0] + g1[0]) + nn[1] * (g0[1] + g1[1]);
-                    di[i * nc + j] = nn[0] * (h0[0] + h1[0]) + nn[1] * (h0[1] + h1[1]);
-                    at[i * nc + j] =
-                        seg_atan(p, s.a, s.b) + seg_atan(p, mirrored(s.a), mirrored(s.b));
-                }
-            }
-        }
-        let mut mesh = Mesh {
-            hull,
-            lid,
-            lr,
-            li,
-            dr,
-            di,
-            at,
-            a33_inf_per_rho: 0.0,
-            psi_inf: Vec::new(),
-        };
-        if infinite {
-            mesh.solve_infinite();
-        }
-        mesh
-    }
-
-    /// ω = ∞: G∞ = ln r − ln r1, hull panels only, real system.
-    #[allow(clippy::needless_range_loop)]
-    fn solve_infinite(&mut self) {
-        let n = self.hull.len();
-        let nc = self.ncols();
-        let mut a = Mat::<f64>::zeros(n, n);
-        let mut rhs = Mat::<f64>::zeros(n, 1);
-        for i in 0..n {
-            for j in 0..n {
-                a[(i, j)] = self.dr[i * nc + j] - self.di[i * nc + j];
-            }
-            rhs[(i, 0)] = self.hull[i].n[1];
-        }
-        lu_solve_real(&mut a, &mut rhs);
-        let mut psi = vec![0.0; n];
-        let mut acc = 0.0;
-        for i in 0..n {
-            let mut s = 0.0;
-            for j in 0..n {
-                s += (self.lr[i * nc + j] - self.li[i * nc + j]) * rhs[(j, 0)];
-            }
-            psi[i] = s;
-            acc += s * self.hull[i].n[1] * self.hull[i].len;
-        }
-        self.psi_inf = psi;
-        self.a33_inf_per_rho = -2.0 * acc;
-    }
-
-    /// Finite-frequency solve on this mesh. Returns (ψ on hull midpoints, Σψ n3 ℓ (half), C (far
-    /// field), reciprocal condition estimate).
-    fn solve(&self, k: f64, with_lid: bool, quad: Quadrature) -> MeshSolution {
-        let n = self.hull.len();
-        let nc_all = self.ncols();
-        let m = if with_lid { self.lid.len() } else { 0 };
-        let dim = n + m;
-        let ln_k = k.ln();
-        let all = |j: usize| -> &Panel {
-            if j < n {
-                &self.hull[j]
-            } else {
-                &self.lid[j - n]
-            }
-        };
-        let mut a = Mat::<C64>::zeros(dim, dim);
-        // Potential influence at hull midpoints: needed afterwards for ψ.
-        let mut spot = Mat::<C64>::zeros(n, dim);
-        for i in 0..dim {
-            let pi_panel = all(i);
-            let p = pi_panel.mid;
-            let hull_row = i < n;
-            for j in 0..dim {
-                let s = all(j);
-                let (h0, r0) = seg_wave(k, ln_k, p, s.a, s.b, hull_row, quad);
-                let (h1, r1) = seg_wave(k, ln_k, p, mirrored(s.a), mirrored(s.b), hull_row, quad);
-                let hi = h0 + h1;
-                let idx = i * nc_all + j;
-                let pot = C64::new(self.lr[idx] + self.li[idx], 0.0) + hi;
-                if hull_row {
-                    let nn = pi_panel.n;
-                    let ry = r0 + r1;
-                    let d = C64::new(self.dr[idx] + self.di[idx], 0.0)
-                        + (C64::new(2.0 * k * self.at[idx], 0.0) + ry) * nn[0]
-                        + (hi * k + 2.0 * k * self.li[idx]) * nn[1];
-                    a[(i, j)] = d;
-                    spot[(i, j)] = pot;
-                } else {
-                    // Lid row: ∂ψ/∂z = 0 from below at the lid midpoint, which on z = 0 reads
-                    // K·ψ − 2π σ_lid = 0 (G satisfies ∂G/∂z = K G there; the own panel adds the
-                    // −2π jump of the double-strength surface source).
-                    a[(i, j)] = pot * k;
-                    if i == j {
-                        a[(i, j)] -= C64::new(2.0 * std::f64::consts::PI, 0.0);
-                    }
-                }
-            }
-        }
-        let mut rhs = Mat::<C64>::zeros(dim, 1);
-        for i in 0..n {
-            rhs[(i, 0)] = C64::new(self.hull[i].n[1], 0.0);
-        }
-        let frob = a.norm_l2();
-        let rcond = lu_solve_complex(&mut a, &mut rhs, frob);
-        let mut psi = vec![C64::new(0.0, 0.0); n];
-        let mut sum = C64::new(0.0, 0.0);
-        for i in 0..n {
-            let mut s = C64::new(0.0, 0.0);
-            for j in 0..dim {
-                s += spot[(i, j)] * rhs[(j, 0)];
-            }
-            psi[i] = s;
-            sum += s * (self.hull[i].n[1] * self.hull[i].len);
-        }
-        // Far-field amplitude from Green's theorem between ψ and φ0 = e^{Kz + iKy} over the hull
-        // (the lid is outside the fluid and does not enter):
-        // ψ → A e^{Kz − iK|y|}, A = −i ∮_C φ0 [Kψ (n_z + i n_y) − n3] ds, both halves; φ0 is
-        // integrated exactly over each straight panel with ψ constant on it.
-        let mut amp = C64::new(0.0, 0.0);
-        for (i, pnl) in self.hull.iter().enumerate() {
-            let e = seg_exp(k, pnl);
-            let nz_iny = C64::new(pnl.n[1], pnl.n[0]);
-            amp += 2.0 * (psi[i] * k * (nz_iny * e).re - pnl.n[1] * e.re);
-        }
-        let far = C64::new(0.0, -1.0) * amp;
-        MeshSolution {
-            psi,
-            half_sum: sum,
-            far,
-            rcond,
-        }
-    }
-}
-
-/// `∫_S e^{K(ζ + iη)} ds` in closed form.
-fn seg_exp(k: f64, s: &Panel) -> C64 {
-    // exponent a + b·u along the panel, b = K(t_z + i t_y)
-    let a0 = C64::new(k * s.a[1], k * s.a[0]);
-    let b = C64::new(k * s.t[1], k * s.t[0]);
-    let bl = b * s.len;
-    if bl.norm() < 1e-4 {
-        // (e^{bl} − 1)/b ≈ ℓ(1 + bl/2 + (bl)²/6 + (bl)³/24)
-        a0.exp() * s.len * (1.0 + bl / 2.0 + bl * bl / 6.0 + bl * bl * bl / 24.0)
-    } else {
-        a0.exp() * (bl.exp() - 1.0) / b
-    }
-}
-
-struct MeshSolution {
-    psi: Vec<C64>,
-    half_sum: C64,
-    far: C64,
-    rcond: f64,
-}
-
-fn lu_solve_real(a: &mut Mat<f64>, rhs: &mut Mat<f64>) {
-    let n = a.nrows();
-    let mut perm = vec![0usize; n];
-    let mut perm_inv = vec![0usize; n];
-    let req = lu_factor::lu_in_place_scratch::<usize, f64>(n, n, Par::Seq, Default::default()).or(
-        lu_solve::solve_in_place_scratch::<usize, f64>(n, 1, Par::Seq),
-    );
-    let mut buf = MemBuffer::new(req);
-    let stack = MemStack::new(&mut buf);
-    let (_, p) = lu_factor::lu_in_place(
-        a.as_mut(),
-        &mut perm,
-        &mut perm_inv,
-        Par::Seq,
-        stack,
-        Default::default(),
-    );
-    lu_solve::solve_in_place(a.as_ref(), a.as_ref(), p, rhs.as_mut(), Par::Seq, stack);
-}
-
-/// Solve in place; returns an estimate of σ_min/‖A‖_F by three steps of inverse iteration on
-/// `(A^H A)^{-1}`.
-fn lu_solve_complex(a: &mut Mat<C64>, rhs: &mut Mat<C64>, frob: f64) -> f64 {
-    let n = a.nrows();
-    let mut perm = vec![0usize; n];
-    let mut perm_inv = vec![0usize; n];
-    let req = lu_factor::lu_in_place_scratch::<usize, C64>(n, n, Par::Seq, Default::default())
-        .or(lu_solve::solve_in_place_scratch::<usize, C64>(
-            n,
-            1,
-            Par::Seq,
-        ))
-        .or(lu_solve::solve_transpose_in_place_scratch::<usize, C64>(
-            n,
-            1,
-            Par::Seq,
-        ));
-    let mut buf = MemBuffer::new(req);
-    let stack = MemStack::new(&mut buf);
-    let (_, p) = lu_factor::lu_in_place(
-        a.as_mut(),
-        &mut perm,
-        &mut perm_inv,
-        Par::Seq,
-        stack,
-        Default::default(),
-    );
-    lu_solve::solve_in_place(a.as_ref(), a.as_ref(), p, rhs.as_mut(), Par::Seq, stack);
-    // Inverse iteration for the smallest singular value.
-    let mut v = Mat::<C64>::zeros(n, 1);
-    for i in 0..n {
-        // a fixed, non-special start vector
-        v[(i, 0)] = C64::new(1.0 + 0.37 * (i as f64).sin(), 0.21 * (i as f64).cos());
-    }
-    let mut lambda = 0.0;
-    for _ in 0..3 {
-        let nv = v.norm_l2();
-        if !(nv > 0.0 && nv.is_finite()) {
-            return 0.0;
-        }
-        for i in 0..n {
-            v[(i, 0)] /= nv;
-        }
-        lu_solve::solve_transpose_in_place_with_conj(
-            a.as_ref(),
-            a.as_ref(),
-            p,
-            Conj::Yes,
-            v.as_mut(),
-            Par::Seq,
-            stack,
-        );
-        lu_solve::solve_in_place(a.as_ref(), a.as_ref(), p, v.as_mut(), Par::Seq, stack);
-        lambda = v.norm_l2();
-    }
-    if !(lambda > 0.0 && lambda.is_finite()) || frob == 0.0 {
-        return 0.0;
-    }
-    (1.0 / lambda.sqrt()) / frob
-}
-
 /// Threshold of [`SectionSolution::reciprocal_condition`] below which an irregular frequency is
 /// reported when the lid is off (a regular plain system has ~0.05–0.2; at the semicircle's first
 /// irregular frequency it drops to ~1e-3).
@@ -459,103 +174,6 @@ pub const IRREGULAR_FREQUENCY_RCOND: f64 = 5e-3;
 /// Same threshold with the interior lid on: the lid system's estimate falls smoothly with
 /// frequency (≈2e-4 at K·b/2 = 40), so only a much smaller value indicates trouble.
 pub const IRREGULAR_FREQUENCY_RCOND_LID: f64 = 1e-5;
-
-/// A Richardson pair of meshes (`coarse` = every other node of `fine`), or `fine` alone.
-#[derive(Debug)]
-struct Level {
-    fine: Arc<Mesh>,
-    coarse: Option<Arc<Mesh>>,
-}
-
-/// Maximum number of high-frequency refinement levels.
-const MAX_LEVEL: usize = 7;
-/// Required `K·ℓ` of the coarse panels at the waterline corner (hull and lid).
-const KL_CORNER: f64 = 0.25;
-/// Growth rate of the waterline grading: panel length ≤ max(h, β·distance from the corner).
-const GRADING_BETA: f64 = 0.5;
-
-#[derive(Debug)]
-struct Wetted {
-    contour: geometry::CleanContour,
-    arc: Vec<f64>,
-    /// Coarse-mesh node parameters: hull arc lengths and lid y values.
-    hull_params: Vec<f64>,
-    lid_params: Vec<f64>,
-    /// Reference corner panel length of the base coarse mesh [m].
-    corner_len: f64,
-    /// Level 0 (no high-frequency refinement), built eagerly.
-    base: Level,
-    /// Levels 1..=MAX_LEVEL, built on first use.
-    refined: Vec<OnceLock<Level>>,
-}
-
-impl Wetted {
-    fn build_level(&self, level: usize, richardson: bool, infinite: bool) -> Level {
-        let (hp, lp) = if level == 0 {
-            (self.hull_params.clone(), self.lid_params.clone())
-        } else {
-            let h = self.corner_len / (1u64 << level) as f64;
-            // Highest wavenumber this level serves; the lid (where the lid sources radiate with
-            // full amplitude e^{KV} = 1) is resolved everywhere at K·ℓ ≤ 1.
-            let k_max = KL_CORNER / h;
-            let graded =
-                geometry::refine_towards_end(&self.hull_params, h, GRADING_BETA, f64::INFINITY);
-            // Hull panels within 3/K of the free surface (where e^{2KV} > e^{−6}, e.g. the
-            // whole bottom of a very shallow section) are also resolved to K·ℓ ≤ 1.
-            let mut hull = vec![graded[0]];
-            for w in graded.windows(2) {
-                let (a, b) = (w[0], w[1]);
-                let za = self.contour.point_at(&self.arc, a)[1];
-                let zb = self.contour.point_at(&self.arc, b)[1];
-                let mut parts = 1usize;
-                if za.max(zb) > -3.0 / k_max {
-                    while (b - a) / parts as f64 > 1.0 / k_max && parts < 1 << 10 {
-                        parts *= 2;
-                    }
-                }
-                for q in 1..=parts {
-                    hull.push(a + (b - a) * q as f64 / parts as f64);
-                }
-            }
-            (
-                hull,
-                geometry::refine_towards_end(&self.lid_params, h, GRADING_BETA, 1.0 / k_max),
-            )
-        };
-        let to_hull = |v: &[f64]| -> Vec<[f64; 2]> {
-            v.iter()
-                .map(|&x| self.contour.point_at(&self.arc, x))
-                .collect()
-        };
-        let to_lid = |v: &[f64]| -> Vec<[f64; 2]> { v.iter().map(|&y| [y, 0.0]).collect() };
-        let fh = geometry::bisect(&hp);
-        let fl = geometry::bisect(&lp);
-        let fine = Arc::new(Mesh::new(&to_hull(&fh), &to_lid(&fl), infinite));
-        let coarse = if richardson {
-            Some(Arc::new(Mesh::new(&to_hull(&hp), &to_lid(&lp), infinite)))
-        } else {
-            None
-        };
-        Level { fine, coarse }
-    }
-
-    /// Refinement level for wavenumber k.
-    fn level_for(&self, k: f64) -> usize {
-        let mut j = 0;
-        while j < MAX_LEVEL && k * self.corner_len / (1u64 << j) as f64 > KL_CORNER {
-            j += 1;
-        }
-        j
-    }
-
-    fn level(&self, j: usize, richardson: bool) -> &Level {
-        if j == 0 {
-            &self.base
-        } else {
-            self.refined[j - 1].get_or_init(|| self.build_level(j, richardson, false))
-        }
-    }
-}
 
 #[derive(Debug)]
 enum Kind {
@@ -619,6 +237,43 @@ enum Potential {
 }
 
 impl SectionSolution {
+    /// The terms `(z_i, w_i)` of `contour_integral(|_, z, _, nz| nz·e^{kz}) = Σ_i w_i e^{k z_i}`,
+    /// valid for every `k` (both halves and the Richardson combination folded into `w_i`): what
+    /// the frequency table keeps of a solution for the diffraction integral.
+    pub(crate) fn depth_terms(&self) -> (Vec<f64>, Vec<C64>) {
+        fn add(
+            mesh: &Mesh,
+            factor: f64,
+            psi: &dyn Fn(usize) -> C64,
+            z: &mut Vec<f64>,
+            w: &mut Vec<C64>,
+        ) {
+            for (i, p) in mesh.hull.iter().enumerate() {
+                z.push(p.mid[1]);
+                w.push(psi(i) * (2.0 * factor * p.n[1] * p.len));
+            }
+        }
+        let (mut z, mut w) = (Vec::new(), Vec::new());
+        match &self.potential {
+            Potential::Zero => {}
+            Potential::Real { fine, coarse } => {
+                let f = if coarse.is_some() { 2.0 } else { 1.0 };
+                add(&fine.0, f, &|i| C64::new(fine.1[i], 0.0), &mut z, &mut w);
+                if let Some(c) = coarse {
+                    add(&c.0, -1.0, &|i| C64::new(c.1[i], 0.0), &mut z, &mut w);
+                }
+            }
+            Potential::Complex { fine, coarse } => {
+                let f = if coarse.is_some() { 2.0 } else { 1.0 };
+                add(&fine.0, f, &|i| fine.1[i], &mut z, &mut w);
+                if let Some(c) = coarse {
+                    add(&c.0, -1.0, &|i| c.1[i], &mut z, &mut w);
+                }
+            }
+        }
+        (z, w)
+    }
+
     /// `∮_C ψ3 f(y, z, n_y, n_z) ds` over the FULL contour (both halves), where `ψ3` \[m\] is the
     /// unit-heave-velocity potential (`∂ψ3/∂n = n3` on C, velocity potential
     /// `Φ = Re[iω ξ̂3 ψ3 e^{iωt}]`, docs/theory.md §2.4), `(n_y, n_z)` the unit normal INTO THE FLUID, `y`
@@ -743,13 +398,13 @@ impl SectionSolver {
                     hull_params,
                     lid_params,
                     corner_len,
-                    base: Level {
+                    base: Arc::new(Level {
                         fine: Arc::new(Mesh::new(&[], &[], false)),
                         coarse: None,
-                    },
-                    refined: (0..MAX_LEVEL).map(|_| OnceLock::new()).collect(),
+                    }),
+                    refined: (0..MAX_LEVEL).map(|_| Mutex::new(None)).collect(),
                 };
-                w.base = w.build_level(0, opts.richardson, true);
+                w.base = Arc::new(w.build_level(0, opts.richardson, true));
                 Ok(SectionSolver {
                     kind: Kind::Wetted(Box::new(w)),
                     options: opts,
@@ -759,6 +414,14 @@ impl SectionSolver {
                     area,
                 })
             }
+        }
+    }
+
+    /// Drop the refined high-frequency meshes cached by earlier solves (memory; they are rebuilt
+    /// when needed). Called once a section's frequency table is built.
+    pub(crate) fn release_refined_meshes(&self) {
+        if let Kind::Wetted(w) = &self.kind {
+            w.release_refined();
         }
     }
 
