@@ -235,13 +235,14 @@ pub struct SimulateArgs {
     #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
           value_parser = HydrostaticsMode::from_str)]
     pub hydrostatics: HydrostaticsMode,
-    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3): `paper` (Variant P:
-    /// pressure up to the wave profile with the lid term, full Froude–Krylov + diffraction
-    /// excitation) or `buoyancy` (Variant B: buoyancy under the profile, Froude–Krylov reduced by
-    /// its long-wave part); ignored with `--hydrostatics linear`.
-    #[arg(long, value_name = "VARIANT", default_value_t = PressureVariant::Paper,
-          value_parser = PressureVariant::from_str)]
-    pub pressure: PressureVariant,
+    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3–7.4) [default:
+    /// froude-krylov]: `froude-krylov` (Variant F: the Wheeler-stretched incident pressure over
+    /// the wetted hull up to the wave profile, excitation = linear diffraction only), `buoyancy`
+    /// (Variant B: buoyancy under the profile, Froude–Krylov reduced by its long-wave part) or
+    /// `paper` (Variant P: pressure up to the wave profile with the lid term, full Froude–Krylov +
+    /// diffraction excitation). An input error with `--hydrostatics linear`.
+    #[arg(long, value_name = "VARIANT", value_parser = PressureVariant::from_str)]
+    pub pressure: Option<PressureVariant>,
 }
 
 /// `shipsim sweep`.
@@ -261,13 +262,14 @@ pub struct SweepArgs {
     #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
           value_parser = HydrostaticsMode::from_str)]
     pub hydrostatics: HydrostaticsMode,
-    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3): `paper` (Variant P:
-    /// pressure up to the wave profile with the lid term, full Froude–Krylov + diffraction
-    /// excitation) or `buoyancy` (Variant B: buoyancy under the profile, Froude–Krylov reduced by
-    /// its long-wave part); ignored with `--hydrostatics linear`.
-    #[arg(long, value_name = "VARIANT", default_value_t = PressureVariant::Paper,
-          value_parser = PressureVariant::from_str)]
-    pub pressure: PressureVariant,
+    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3–7.4) [default:
+    /// froude-krylov]: `froude-krylov` (Variant F: the Wheeler-stretched incident pressure over
+    /// the wetted hull up to the wave profile, excitation = linear diffraction only), `buoyancy`
+    /// (Variant B: buoyancy under the profile, Froude–Krylov reduced by its long-wave part) or
+    /// `paper` (Variant P: pressure up to the wave profile with the lid term, full Froude–Krylov +
+    /// diffraction excitation). An input error with `--hydrostatics linear`.
+    #[arg(long, value_name = "VARIANT", value_parser = PressureVariant::from_str)]
+    pub pressure: Option<PressureVariant>,
     /// Simulated duration of each run [s]; default 30 encounter periods.
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,

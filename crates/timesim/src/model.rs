@@ -88,6 +88,14 @@ pub trait Restoring: Send + Sync {
     fn linear_restoring(&self) -> Matrix2<f64>;
     /// `"linear"` or `"nonlinear"`.
     fn mode_name(&self) -> &'static str;
+    /// The first-order wave force this restoring contains for wave component `component`, as a
+    /// complex amplitude (heave N, pitch N·m; wave amplitude and phase included): zero for linear
+    /// restoring and Variant P, the long-wave Froude–Krylov part for Variant B, the whole linear
+    /// Froude–Krylov force for Variant F (THEORY §7.3–7.4). The frequency-domain history of a
+    /// regular-wave run adds it to the (reduced) excitation, so that it is the linear solution.
+    fn linear_wave_force(&self, _component: &WaveComponent) -> [C64; 2] {
+        [C64::new(0.0, 0.0); 2]
+    }
 }
 
 /// Linear restoring `F = −C x` (docs/theory.md §3). The reported volume is the linearised still-water

@@ -9,12 +9,13 @@ use hydro_coeffs::response::FrequencyResponse;
 use hydro_coeffs::strip::{RadiationMoments, StripModel, StripOptions};
 use hydro_coeffs::waves::WaveFrequency;
 use nalgebra::Matrix2;
+use num_complex::Complex64 as C64;
 
 use crate::error::SimError;
-use crate::hydrostatics::{PressureVariant, WettedSurface};
+use crate::hydrostatics::{IncidentPressureTables, PressureVariant, WettedSurface};
 use crate::kernels::{KernelOptions, RadiationKernels};
 use crate::model::{Restoring, RestoringSample};
-use crate::wave::WaveField;
+use crate::wave::{Wave, WaveComponent, WaveField};
 
 /// Restoring over the instantaneous wetted surface (docs/theory.md §7), weight included, with the static
 /// imbalance at rest in still water (hull-table precision, docs/theory.md V15) removed so that x = 0 is the
@@ -28,6 +29,8 @@ pub struct WettedRestoring {
     /// `WettedSurface::static_force()` [N, N·m], subtracted from every evaluation.
     pub static_imbalance: [f64; 2],
     linear: Matrix2<f64>,
+    /// Variant F's tables for the run's wave components (`None`: computed on the fly).
+    tables: Option<IncidentPressureTables>,
 }
 
 impl WettedRestoring {
@@ -40,16 +43,32 @@ impl WettedRestoring {
             variant,
             static_imbalance,
             linear,
+            tables: None,
         }
+    }
+
+    /// Build Variant F's incident-pressure tables for the components of `wave` (once per run; a
+    /// no-op for the other variants).
+    pub fn with_wave(mut self, wave: &Wave) -> Result<Self, SimError> {
+        if self.variant == PressureVariant::FroudeKrylov {
+            let ks: Vec<f64> = wave.components().iter().map(|c| c.wavenumber).collect();
+            self.tables = Some(self.surface.incident_pressure_tables(&ks)?);
+        }
+        Ok(self)
     }
 }
 
 impl Restoring for WettedRestoring {
     #[inline]
     fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample {
-        let f = self
-            .surface
-            .restoring_force(heave, pitch, wave, t, self.variant);
+        let f = match &self.tables {
+            Some(tables) => self
+                .surface
+                .restoring_force_tabulated(heave, pitch, wave, t, self.variant, tables),
+            None => self
+                .surface
+                .restoring_force(heave, pitch, wave, t, self.variant),
+        };
         RestoringSample {
             heave: if f.non_finite_sections > 0 {
                 f64::NAN
@@ -67,6 +86,15 @@ impl Restoring for WettedRestoring {
     }
     fn mode_name(&self) -> &'static str {
         "nonlinear"
+    }
+    fn linear_wave_force(&self, c: &WaveComponent) -> [C64; 2] {
+        let per_unit = match self.variant {
+            PressureVariant::Paper => return [C64::new(0.0, 0.0); 2],
+            PressureVariant::Buoyancy => self.surface.long_wave_froude_krylov(c.wavenumber),
+            PressureVariant::FroudeKrylov => self.surface.incident_froude_krylov(c.wavenumber),
+        };
+        let a = C64::from_polar(c.amplitude, c.phase);
+        [a * per_unit[0], a * per_unit[1]]
     }
 }
 

@@ -105,9 +105,13 @@ pub fn simulate(
             w.spectrum.peak_frequency().powi(2) / w.g,
         ),
     };
-    // The discretised model's own periodic solution for the regular wave.
+    // The discretised model's own periodic solution for the regular wave. The restoring's own
+    // first-order wave force (Variants B and F) is added back, so that this is the linear model's
+    // solution whatever the pressure variant (docs/theory.md §7.3–7.4).
     let realised = if comps.len() == 1 && model.excitation.len() == 1 {
-        Some(model.harmonic_response(model.excitation[0].omega_e, model.excitation[0].force)?)
+        let [r3, r5] = model.restoring.linear_wave_force(&comps[0]);
+        let [f3, f5] = model.excitation[0].force;
+        Some(model.harmonic_response(model.excitation[0].omega_e, [f3 + r3, f5 + r5])?)
     } else {
         None
     };
@@ -429,7 +433,7 @@ impl Simulation {
             .map(|(c, r)| {
                 let x = if nonlinear {
                     ship.surface
-                        .excitation_for(self.variant, r.excitation, r.wavenumber)
+                        .excitation_for(self.variant, r.excitation, r.froude_krylov, r.wavenumber)
                 } else {
                     r.excitation
                 };
@@ -437,7 +441,7 @@ impl Simulation {
             })
             .collect();
         let restoring: Box<dyn Restoring> = if nonlinear {
-            Box::new(WettedRestoring::new(ship.surface.clone(), self.variant))
+            Box::new(WettedRestoring::new(ship.surface.clone(), self.variant).with_wave(&wave)?)
         } else {
             Box::new(LinearRestoring {
                 stiffness: ship.strip.restoring(),

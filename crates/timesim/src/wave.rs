@@ -13,6 +13,24 @@ use thiserror::Error;
 pub trait WaveField: Send + Sync {
     /// Elevation ζ \[m\] at longitudinal position `x` [m, relative to O, positive forward] and time `t` \[s\].
     fn elevation(&self, x: f64, t: f64) -> f64;
+
+    /// The field at time `t` [s] as a sum of harmonic components times a common factor,
+    /// `ζ(x, t) = factor · Σ_n c_n.elevation(x, t)`, when it is one. The incident-pressure
+    /// hydrostatics (Variant F, THEORY §7.4) need every component's wavenumber for its pressure
+    /// decay `e^{k_n (z − ζ)}`. `None` (the default) for a field that is not such a sum (still
+    /// water, a custom field): Variant F then applies no dynamic pressure (the long-wave limit).
+    fn harmonic(&self, _t: f64) -> Option<HarmonicSum<'_>> {
+        None
+    }
+}
+
+/// A wave field written as `factor · Σ components` at one instant (see [`WaveField::harmonic`]).
+#[derive(Debug, Clone, Copy)]
+pub struct HarmonicSum<'a> {
+    /// The harmonic components.
+    pub components: &'a [WaveComponent],
+    /// The factor multiplying every component at this instant (a start-up ramp; 1 without one) [–].
+    pub factor: f64,
 }
 
 /// Errors of wave construction; each names the offending field and value.
@@ -201,6 +219,12 @@ impl WaveField for RegularWave {
     #[inline]
     fn elevation(&self, x: f64, t: f64) -> f64 {
         self.component.elevation(x, t)
+    }
+    fn harmonic(&self, _t: f64) -> Option<HarmonicSum<'_>> {
+        Some(HarmonicSum {
+            components: std::slice::from_ref(&self.component),
+            factor: 1.0,
+        })
     }
 }
 
@@ -447,6 +471,12 @@ impl WaveField for IrregularWave {
     fn elevation(&self, x: f64, t: f64) -> f64 {
         self.components.iter().map(|c| c.elevation(x, t)).sum()
     }
+    fn harmonic(&self, _t: f64) -> Option<HarmonicSum<'_>> {
+        Some(HarmonicSum {
+            components: &self.components,
+            factor: 1.0,
+        })
+    }
 }
 
 /// Either kind of incident wave, as a simulation takes it.
@@ -482,6 +512,12 @@ impl WaveField for Wave {
         match self {
             Wave::Regular(w) => w.elevation(x, t),
             Wave::Irregular(w) => w.elevation(x, t),
+        }
+    }
+    fn harmonic(&self, t: f64) -> Option<HarmonicSum<'_>> {
+        match self {
+            Wave::Regular(w) => w.harmonic(t),
+            Wave::Irregular(w) => w.harmonic(t),
         }
     }
 }
@@ -524,6 +560,13 @@ impl WaveField for RampedWave<'_> {
         } else {
             f * self.wave.elevation(x, t)
         }
+    }
+    fn harmonic(&self, t: f64) -> Option<HarmonicSum<'_>> {
+        let f = self.factor(t);
+        self.wave.harmonic(t).map(|h| HarmonicSum {
+            components: h.components,
+            factor: h.factor * f,
+        })
     }
 }
 

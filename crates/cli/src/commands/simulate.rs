@@ -77,14 +77,20 @@ impl RunSettings {
     pub fn from_args(
         wave: &WaveArgs,
         hydrostatics: HydrostaticsMode,
-        variant: PressureVariant,
+        pressure: Option<PressureVariant>,
         duration: Option<f64>,
         dt: Option<f64>,
     ) -> CliResult<Self> {
+        if let (HydrostaticsMode::Linear, Some(p)) = (hydrostatics, pressure) {
+            return Err(CliError::input(format!(
+                "--pressure {p}: the pressure variant only exists with nonlinear hydrostatics \
+                 (drop it or use --hydrostatics nonlinear)"
+            )));
+        }
         Ok(RunSettings {
             height: WaveHeight::from_args(wave.steepness.as_deref(), wave.amplitude)?,
             hydrostatics,
-            variant,
+            variant: pressure.unwrap_or_default(),
             duration: duration
                 .map(|d| config::positive("duration", d))
                 .transpose()?,
@@ -122,6 +128,14 @@ impl RunSettings {
             sim = sim.with_duration(d);
         }
         sim
+    }
+}
+
+/// The pressure variant as recorded in outputs: its name in nonlinear mode, `none` in linear mode.
+pub fn pressure_name(settings: &RunSettings) -> String {
+    match settings.hydrostatics {
+        HydrostaticsMode::Nonlinear => settings.variant.to_string(),
+        HydrostaticsMode::Linear => "none".to_string(),
     }
 }
 

@@ -167,8 +167,8 @@ fn buoyancy_first_order_wave_term_equals_long_wave_froude_krylov() {
         };
         let fk3 = fine_integral(|x| C64::from_polar(fk_sec(x), k * x));
         let fk5 = fine_integral(|x| -C64::from_polar(x * fk_sec(x), k * x));
-        let reduced = ws.excitation_for(PressureVariant::Buoyancy, [fk3, fk5], k);
-        let unchanged = ws.excitation_for(PressureVariant::Paper, [fk3, fk5], k);
+        let reduced = ws.excitation_for(PressureVariant::Buoyancy, [fk3, fk5], [fk3, fk5], k);
+        let unchanged = ws.excitation_for(PressureVariant::Paper, [fk3, fk5], [fk3, fk5], k);
         assert_eq!(unchanged, [fk3, fk5]);
         let total3 = reduced[0] + fd[0];
         let total5 = reduced[1] + fd[1];

@@ -1,0 +1,236 @@
+//! Restoring force of the three pressure variants over the instantaneous wetted surface and the
+//! matching linear excitation (THEORY §7.2–7.4).
+
+use hydro_coeffs::C64;
+
+use super::incident::{decay_integral, decay_integral_untabulated};
+use super::{
+    HydrostaticForce, HydrostaticsError, IncidentPressureTables, PressureVariant, WettedSurface,
+};
+use crate::wave::WaveField;
+
+impl WettedSurface {
+    /// Hydrostatic force and moment on the hull, including the weight, for heave `heave` \[m, up\],
+    /// pitch `pitch` \[rad, bow down\] and the incident wave `wave` at time `t` \[s\] with the
+    /// pressure `variant` (THEORY §7.2–7.4).
+    ///
+    /// Allocation-free. Never returns NaN: sections with a non-finite immersion contribute nothing and
+    /// are counted in [`HydrostaticForce::non_finite_sections`]. For [`PressureVariant::FroudeKrylov`]
+    /// the incident-pressure integrals are computed on the fly (exact, but O(segments) per station
+    /// and component); a run uses [`WettedSurface::restoring_force_tabulated`].
+    pub fn restoring_force(
+        &self,
+        heave: f64,
+        pitch: f64,
+        wave: &dyn WaveField,
+        t: f64,
+        variant: PressureVariant,
+    ) -> HydrostaticForce {
+        self.force(heave, pitch, wave, t, variant, None)
+    }
+
+    /// As [`WettedSurface::restoring_force`], with Variant F's integrals looked up in `tables`
+    /// (built once per run by [`WettedSurface::incident_pressure_tables`] for the wave's
+    /// components). Tables that do not [match](IncidentPressureTables::matches) the wave's
+    /// components are not used (the integrals are then computed on the fly), so the result never
+    /// depends on which tables are passed, only the speed does.
+    pub fn restoring_force_tabulated(
+        &self,
+        heave: f64,
+        pitch: f64,
+        wave: &dyn WaveField,
+        t: f64,
+        variant: PressureVariant,
+        tables: &IncidentPressureTables,
+    ) -> HydrostaticForce {
+        self.force(heave, pitch, wave, t, variant, Some(tables))
+    }
+
+    fn force(
+        &self,
+        heave: f64,
+        pitch: f64,
+        wave: &dyn WaveField,
+        t: f64,
+        variant: PressureVariant,
+        tables: Option<&IncidentPressureTables>,
+    ) -> HydrostaticForce {
+        // Variant F: the components whose dynamic pressure acts, and their tables if they match.
+        let harmonic = match variant {
+            PressureVariant::FroudeKrylov => wave.harmonic(t),
+            _ => None,
+        };
+        let tables = match (&harmonic, tables) {
+            (Some(h), Some(tb)) if tb.matches(h.components) => Some(tb),
+            _ => None,
+        };
+        let mut sum_f = 0.0;
+        let mut sum_xf = 0.0;
+        let mut sum_q = 0.0;
+        let mut volume = 0.0;
+        let mut emerged = 0u32;
+        let mut deck = 0u32;
+        let mut non_finite = 0u32;
+        for (slot, s) in self.sections.iter().enumerate() {
+            let w = heave - s.x * pitch;
+            let zeta = wave.elevation(s.x, t);
+            let z_star = zeta - w;
+            if !z_star.is_finite() {
+                non_finite += 1;
+                continue;
+            }
+            if z_star <= s.z_keel {
+                if s.area0 > 0.0 {
+                    emerged += 1;
+                }
+                continue;
+            }
+            let z = if z_star > s.z_deck {
+                if s.has_area {
+                    deck += 1;
+                }
+                s.z_deck
+            } else {
+                z_star
+            };
+            let j = s.segment_at(z);
+            let (a, q, b) = s.evaluate_in(j, z);
+            let f = match variant {
+                // Paper: f = a_s − ζ b_w with the lid at the (clamped) water level z + w.
+                PressureVariant::Paper => a - (z + w) * b,
+                PressureVariant::Buoyancy => a,
+                // F: f = a_s − Σ k_n ζ_n E_n, the unclamped z* in the decay (THEORY §7.4).
+                PressureVariant::FroudeKrylov => {
+                    let mut dynamic = 0.0;
+                    if let Some(h) = &harmonic {
+                        for (n, c) in h.components.iter().enumerate() {
+                            let zeta_n = h.factor * c.elevation(s.x, t);
+                            let k = c.wavenumber;
+                            let e = match tables {
+                                Some(tb) => decay_integral(s, j, z, z_star, k, tb.scaled(n, slot, j)),
+                                None => decay_integral_untabulated(s, j, z, z_star, k),
+                            };
+                            dynamic += k * zeta_n * e;
+                        }
+                    }
+                    a - dynamic
+                }
+            };
+            sum_f += s.weight * f;
+            sum_xf += s.weight * s.x * f;
+            sum_q += s.weight * q;
+            volume += s.weight * a;
+        }
+        let rg = self.rho * self.g;
+        let mg = self.mass * self.g;
+        let pitch_term = if pitch.is_finite() { pitch } else { 0.0 };
+        // The moment keeps −ρg x5 ∫q_s dx (the hydrostatic part of the longitudinal pressure's
+        // moment, which gives ρg∇z_B in C55) in every variant. Variant F drops its dynamic
+        // counterpart, second order and smaller by kζ, together with the first-order moment of the
+        // longitudinal FK force that §4.1 drops too: keeping either in F alone would break F's
+        // linear limit (THEORY §7.4).
+        HydrostaticForce {
+            heave: rg * sum_f - mg,
+            pitch: -rg * sum_xf - rg * pitch_term * sum_q + mg * (self.x_g + self.z_g * pitch_term),
+            wetted_volume: volume,
+            emerged_sections: emerged,
+            deck_immersed_sections: deck,
+            non_finite_sections: non_finite,
+        }
+    }
+
+    /// As [`WettedSurface::restoring_force`], but a non-finite immersion anywhere is an error.
+    ///
+    /// # Errors
+    /// [`HydrostaticsError::NonFiniteInput`] naming the first offending station, the motion, the
+    /// elevation and the time.
+    pub fn try_restoring_force(
+        &self,
+        heave: f64,
+        pitch: f64,
+        wave: &dyn WaveField,
+        t: f64,
+        variant: PressureVariant,
+    ) -> Result<HydrostaticForce, HydrostaticsError> {
+        let force = self.restoring_force(heave, pitch, wave, t, variant);
+        if force.non_finite_sections > 0 {
+            for s in &self.sections {
+                let elevation = wave.elevation(s.x, t);
+                if !(elevation - (heave - s.x * pitch)).is_finite() {
+                    return Err(HydrostaticsError::NonFiniteInput {
+                        station: s.index,
+                        x: s.x,
+                        heave,
+                        pitch,
+                        elevation,
+                        time: t,
+                    });
+                }
+            }
+        }
+        Ok(force)
+    }
+
+    /// The long-wave ("hydrostatic") part of the linear Froude–Krylov excitation per unit wave
+    /// amplitude, `[ρg ∫ b e^{ikx} dx, −ρg ∫ x b e^{ikx} dx]` \[N/m, N·m/m\], `b` the still-water
+    /// waterline breadth, `x` from O, `k` the wave number \[rad/m\] of `ζ = Re[ζa e^{i(kx + ω_e t)}]`.
+    /// This is what Variant B's buoyancy contains at first order; subtract it from the linear
+    /// Froude–Krylov excitation when running [`PressureVariant::Buoyancy`] (THEORY §7.3).
+    pub fn long_wave_froude_krylov(&self, wavenumber: f64) -> [C64; 2] {
+        let rg = self.rho * self.g;
+        let mut heave = C64::new(0.0, 0.0);
+        let mut pitch = C64::new(0.0, 0.0);
+        for s in &self.sections {
+            let e = C64::from_polar(1.0, wavenumber * s.x) * (s.weight * s.breadth0);
+            heave += e;
+            pitch -= e * s.x;
+        }
+        [heave * rg, pitch * rg]
+    }
+
+    /// The first-order Froude–Krylov force that Variant F's pressure contains, per unit wave
+    /// amplitude: `[ρg ∫ (b − k E_k(0)) e^{ikx} dx, −ρg ∫ x (b − k E_k(0)) e^{ikx} dx]` \[N/m, N·m/m\]
+    /// on these tables and weights (THEORY §7.4, linear limit). By parts it is the contour integral
+    /// `−ρg ∮ e^{kz} n3 ds` of §4.1 on the same polygons, i.e. strip theory's `X^FK`.
+    pub fn incident_froude_krylov(&self, wavenumber: f64) -> [C64; 2] {
+        let rg = self.rho * self.g;
+        let mut heave = C64::new(0.0, 0.0);
+        let mut pitch = C64::new(0.0, 0.0);
+        for s in &self.sections {
+            if s.z_keel >= 0.0 {
+                continue;
+            }
+            let z = 0.0f64.min(s.z_deck);
+            let e = decay_integral_untabulated(s, s.segment_at(z), z, 0.0, wavenumber);
+            let f = C64::from_polar(1.0, wavenumber * s.x) * (s.weight * (s.breadth0 - wavenumber * e));
+            heave += f;
+            pitch -= f * s.x;
+        }
+        [heave * rg, pitch * rg]
+    }
+
+    /// The linear wave excitation \[N/m, N·m/m per unit wave amplitude\] to run with `variant` for
+    /// one wave component of wavenumber `wavenumber` \[rad/m\], from its strip-theory total
+    /// `excitation = X^FK + X^D` and Froude–Krylov part `froude_krylov` (THEORY §7.3–7.4):
+    /// * [`PressureVariant::Paper`]: the full `X^FK + X^D`;
+    /// * [`PressureVariant::Buoyancy`]: reduced by [`WettedSurface::long_wave_froude_krylov`] (the
+    ///   dynamic, Smith-type remainder of Froude–Krylov plus the unchanged diffraction);
+    /// * [`PressureVariant::FroudeKrylov`]: the linear diffraction `X^D` only (the whole incident
+    ///   pressure acts in the restoring force).
+    ///
+    /// For an irregular sea apply it per component.
+    pub fn excitation_for(
+        &self,
+        variant: PressureVariant,
+        excitation: [C64; 2],
+        froude_krylov: [C64; 2],
+        wavenumber: f64,
+    ) -> [C64; 2] {
+        let reduce = |by: [C64; 2]| [excitation[0] - by[0], excitation[1] - by[1]];
+        match variant {
+            PressureVariant::Paper => excitation,
+            PressureVariant::Buoyancy => reduce(self.long_wave_froude_krylov(wavenumber)),
+            PressureVariant::FroudeKrylov => reduce(froude_krylov),
+        }
+    }
+}

@@ -1,0 +1,309 @@
+//! Hydrostatic restoring forces, linear and over the instantaneous wetted surface (THEORY §3, §7, §8).
+//!
+//! OWNER: hydrostatics helper.
+//!
+//! # Model
+//! Every station of the hull is a vertical cross-section. At time `t` a station at `x` (metres
+//! from the reference origin O, positive forward) is displaced vertically by `w = x3 − x·x5`
+//! (heave `x3` positive up, pitch `x5` positive **bow down**) and the incident wave stands at
+//! `ζ(x, t)`. In body coordinates (z up, `z = 0` on the still waterline) the section is immersed to
+//! `z* = ζ − w` (THEORY §7.1). From the station's offsets the immersed area `a_s(z*)`, its first
+//! moment about the still waterline `q_s(z*)` (negative below the waterline) and the waterline
+//! breadth `b_w(z*)` follow.
+//!
+//! Forces (THEORY §7.2–7.4), with `ρ` and `g` of the hull and `m` its mass, per unit length `ρg f`:
+//! * [`PressureVariant::FroudeKrylov`] (Variant F, default): the whole linear incident pressure
+//!   with Wheeler stretching, `p = ρg[Σ_n ζ_n e^{k_n(z_e − ζ)} − z_e]`, over the wetted hull up to
+//!   the wave profile (where it vanishes), `f = a_s − Σ_n k_n ζ_n E_{k_n}(z*)` with
+//!   `E_k(z*) = ∫_keel^{z_c} e^{k(z − z*)} B dz` (module `incident`); the excitation is the linear
+//!   diffraction only ([`WettedSurface::excitation_for`]). For a sum of components
+//!   ([`crate::wave::WaveField::harmonic`]) each acts with its own decay.
+//! * [`PressureVariant::Buoyancy`] (Variant B): buoyancy of the volume under the profile,
+//!   `f = a_s` (no lid term). The linear Froude–Krylov excitation must then be reduced by
+//!   [`WettedSurface::long_wave_froude_krylov`], otherwise the long-wave part is counted twice.
+//! * [`PressureVariant::Paper`] (Variant P, the literal reading of the paper's eqs. P12–P13):
+//!   hydrostatic pressure `−ρ g z_e` over the wetted hull up to the wave profile, closed by the
+//!   lid; `f = a_s − ζ b_w`, with the full linear excitation. It leaves `−ρgζ` on the hull at the
+//!   waterline where the true pressure is zero (THEORY §7.3), so it is not the default.
+//!
+//! `F3 = ρg ∫ f dx − m g`,
+//! `F5 = −ρg ∫ x f dx − ρg x5 ∫ q_s dx + m g (x_G + z_G x5)`,
+//! with `x_G` the LCG relative to O and `z_G` the VCG above the still waterline. The wetted volume
+//! is `∫ a_s dx`.
+//!
+//! # Tables and exactness
+//! The offsets of a station are a polygon `y(z)` (linear between offset points), so `a_s`, `q_s`
+//! and `b_w` are piecewise polynomials. [`WettedSurface::new`] builds, once per station, a uniform
+//! grid of cells from keel to deck; each grid node stores the exact cumulative area and moment
+//! and the index of the offset segment it lies on. At run time the cell follows from index
+//! arithmetic, and the remainder inside the cell is integrated exactly over the (usually one)
+//! offset segment it overlaps. The results are therefore exact for the polygonal offsets (to
+//! round-off), and a call allocates nothing. Variant F's integrals `T_k` are tabulated per wave
+//! component, station and segment foot once per run ([`IncidentPressureTables`]) and completed in
+//! closed form inside the segment.
+//!
+//! # Clipping
+//! * `z*` at or below the keel (emergence): the section contributes nothing (`a_s = q_s = b_w = 0`);
+//!   counted in [`HydrostaticForce::emerged_sections`] if the section is wet at rest.
+//! * `z*` above the deck: the immersion is clamped to the deck (no green water); counted in
+//!   [`HydrostaticForce::deck_immersed_sections`]. In the Paper variant the lid then lies at the
+//!   deck edge (earth height `z_deck + w`), i.e. the pressure acts on the hull only and water over
+//!   the deck presses on nothing; in the Buoyancy variant the buoyancy saturates at the deck; in
+//!   Variant F the deck is wetted by the incident pressure: the integrals stop at the deck but the
+//!   decay keeps the unclamped `z*` (THEORY §7.4). An emerged section carries no force in any
+//!   variant (in F it then also loses its share of the linear Froude–Krylov force).
+//! * a non-finite immersion (NaN wave elevation or motion) makes the section contribute nothing
+//!   and is counted in [`HydrostaticForce::non_finite_sections`]; [`WettedSurface::try_restoring_force`]
+//!   turns it into an error. The returned forces are never NaN.
+//!
+//! # Longitudinal quadrature
+//! Integrals along x use fixed weights per station (see [`LongitudinalRule`]); the linearisation
+//! [`WettedSurface::linear_restoring`] uses the very same weights and tables, so the nonlinear force
+//! linearises to it exactly.
+
+use std::fmt;
+use std::str::FromStr;
+
+use thiserror::Error;
+
+mod forces;
+mod incident;
+mod tables;
+
+pub use incident::IncidentPressureTables;
+pub use tables::{WettedSurface, WettedSurfaceOptions};
+
+/// Errors of building or evaluating the wetted-surface hydrostatics. Each variant names the hull,
+/// the station (index and x from midship) or field and the offending value.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum HydrostaticsError {
+    /// Fewer than two stations carry geometry: nothing can be integrated along x.
+    #[error("hull '{hull}': {count} station(s); the hydrostatics need at least 2")]
+    TooFewStations {
+        /// Hull name.
+        hull: String,
+        /// Number of stations found.
+        count: usize,
+    },
+    /// A scalar hull parameter (lpp, draft, rho, g, mass, lcg, vcg, origin_x) is not finite or out of range.
+    #[error("hull '{hull}': field '{field}' = {value} is invalid ({reason})")]
+    InvalidParameter {
+        /// Hull name.
+        hull: String,
+        /// Field name, e.g. `"rho"` or `"mass.vcg"`.
+        field: &'static str,
+        /// Offending value.
+        value: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// Station positions are not strictly ascending or not finite.
+    #[error("hull '{hull}': station {station} at x = {x} m is not strictly aft-to-fore after x = {previous_x} m")]
+    StationsNotAscending {
+        /// Hull name.
+        hull: String,
+        /// Station index.
+        station: usize,
+        /// Its x \[m from midship\].
+        x: f64,
+        /// The previous station's x \[m from midship\].
+        previous_x: f64,
+    },
+    /// An offset point is not finite or has a negative half-breadth.
+    #[error("hull '{hull}': station {station} (x = {x} m), point {point}: field '{field}' = {value} is invalid ({reason})")]
+    InvalidPoint {
+        /// Hull name.
+        hull: String,
+        /// Station index.
+        station: usize,
+        /// Station x \[m from midship\].
+        x: f64,
+        /// Point index within the station.
+        point: usize,
+        /// `"y"` or `"z"`.
+        field: &'static str,
+        /// Offending value.
+        value: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// The girth goes back down: z must be non-decreasing from keel to deck.
+    #[error("hull '{hull}': station {station} (x = {x} m), point {point}: z = {z} m lies below the previous point's z = {previous_z} m (offsets must run keel → deck)")]
+    GirthNotMonotone {
+        /// Hull name.
+        hull: String,
+        /// Station index.
+        station: usize,
+        /// Station x \[m from midship\].
+        x: f64,
+        /// Point index.
+        point: usize,
+        /// Its z \[m above baseline\].
+        z: f64,
+        /// The previous point's z \[m above baseline\].
+        previous_z: f64,
+    },
+    /// An option is out of range.
+    #[error("wetted-surface option '{field}' = {value} is invalid ({reason})")]
+    InvalidOption {
+        /// Option name.
+        field: &'static str,
+        /// Offending value.
+        value: f64,
+        /// What is wrong with it.
+        reason: &'static str,
+    },
+    /// The motion or the wave elevation handed to the force evaluation was not finite.
+    #[error("non-finite immersion at station {station} (x = {x} m from O): heave = {heave}, pitch = {pitch}, wave elevation = {elevation}, t = {time}")]
+    NonFiniteInput {
+        /// First offending station index.
+        station: usize,
+        /// Its x \[m from O\].
+        x: f64,
+        /// Heave \[m\].
+        heave: f64,
+        /// Pitch \[rad\].
+        pitch: f64,
+        /// Wave elevation there \[m\].
+        elevation: f64,
+        /// Time \[s\].
+        time: f64,
+    },
+}
+
+/// Which restoring model the time-domain simulation uses.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum HydrostaticsMode {
+    /// Linear restoring `−C x` (THEORY §3).
+    Linear,
+    /// Hydrostatics over the instantaneous wetted surface (THEORY §7), the paper's model (default).
+    #[default]
+    Nonlinear,
+}
+
+impl fmt::Display for HydrostaticsMode {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            HydrostaticsMode::Linear => "linear",
+            HydrostaticsMode::Nonlinear => "nonlinear",
+        })
+    }
+}
+
+impl FromStr for HydrostaticsMode {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "linear" => Ok(HydrostaticsMode::Linear),
+            "nonlinear" => Ok(HydrostaticsMode::Nonlinear),
+            other => Err(format!(
+                "hydrostatics mode '{other}' is not one of: linear, nonlinear"
+            )),
+        }
+    }
+}
+
+/// How the incident-wave pressure is split between hydrostatics and excitation (THEORY §7.3).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "kebab-case")]
+pub enum PressureVariant {
+    /// Variant F (default): the linear incident pressure with Wheeler stretching integrated over
+    /// the wetted hull up to the wave profile (THEORY §7.4); the excitation keeps only the linear
+    /// diffraction force.
+    #[default]
+    FroudeKrylov,
+    /// Variant P (the literal reading of the paper's eqs. P12–P13): hydrostatic pressure `−ρ g z_e`
+    /// up to the wave profile with the lid term, `f = a_s − ζ b_w`; carries no first-order wave
+    /// force, so the full linear Froude–Krylov + diffraction excitation is kept.
+    Paper,
+    /// Variant B: buoyancy of the volume under the wave profile, `f = a_s`, no lid term; contains
+    /// the long-wave Froude–Krylov part, so the linear excitation must be reduced by
+    /// [`WettedSurface::long_wave_froude_krylov`].
+    Buoyancy,
+}
+
+impl fmt::Display for PressureVariant {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(match self {
+            PressureVariant::FroudeKrylov => "froude-krylov",
+            PressureVariant::Paper => "paper",
+            PressureVariant::Buoyancy => "buoyancy",
+        })
+    }
+}
+
+impl FromStr for PressureVariant {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "froude-krylov" | "froude_krylov" | "f" => Ok(PressureVariant::FroudeKrylov),
+            "paper" | "p" => Ok(PressureVariant::Paper),
+            "buoyancy" | "b" => Ok(PressureVariant::Buoyancy),
+            other => Err(format!(
+                "pressure variant '{other}' is not one of: froude-krylov, buoyancy, paper"
+            )),
+        }
+    }
+}
+
+/// Quadrature rule along x over the stations (weights computed once).
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
+)]
+#[serde(rename_all = "lowercase")]
+pub enum LongitudinalRule {
+    /// Trapezoidal rule on the (possibly uneven) stations.
+    Trapezoid,
+    /// Composite Simpson rule on uneven spacing (exact for quadratics); with an odd number of
+    /// intervals the last interval gets the three-point correction (exact for quadratics too).
+    /// These are the weights of `hydro_coeffs::hull::simpson_uneven`, the rule of
+    /// `Hull::hydrostatics` and hence of `StripModel::restoring`.
+    #[default]
+    Simpson,
+}
+
+/// Quadrature weights `w_i` such that `∫ f dx ≈ Σ w_i f(x_i)` over the nodes `xs` (strictly ascending).
+///
+/// Returns an empty vector for fewer than two nodes. With two nodes both rules reduce to the trapezoid.
+pub fn quadrature_weights(xs: &[f64], rule: LongitudinalRule) -> Vec<f64> {
+    let n = xs.len();
+    if n < 2 {
+        return Vec::new();
+    }
+    match rule {
+        LongitudinalRule::Trapezoid => {
+            let mut w = vec![0.0; n];
+            for i in 0..n - 1 {
+                let h = xs[i + 1] - xs[i];
+                w[i] += 0.5 * h;
+                w[i + 1] += 0.5 * h;
+            }
+            w
+        }
+        // The hull module's rule, so that C equals `Hull::hydrostatics` to round-off.
+        LongitudinalRule::Simpson => hydro_coeffs::hull::simpson_weights(xs),
+    }
+}
+
+/// Result of one hydrostatic force evaluation. Forces act on the ship, heave positive up, pitch
+/// moment positive bow down, about O; they include the weight.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HydrostaticForce {
+    /// Heave force \[N\], including the weight `−m g`.
+    pub heave: f64,
+    /// Pitch moment about O \[N·m\], positive bow down, including the weight moment `m g (x_G + z_G x5)`.
+    pub pitch: f64,
+    /// Instantaneous immersed volume `∫ a_s dx` \[m³\] (up to the wave profile, clamped at the deck).
+    pub wetted_volume: f64,
+    /// Stations wet at rest whose keel is out of the water in this evaluation.
+    pub emerged_sections: u32,
+    /// Stations (with any area) whose local water level is above the deck (immersion clamped at the deck).
+    pub deck_immersed_sections: u32,
+    /// Stations whose immersion was not finite (NaN/∞ motion or wave elevation); they contributed nothing.
+    pub non_finite_sections: u32,
+}
