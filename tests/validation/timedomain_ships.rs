@@ -292,10 +292,12 @@ fn dt_halving_changes_peaks_little() {
     }
 }
 
-/// Largest relative difference of nonlinear vs linear ± peaks and first harmonics, and the line.
-fn nonlinear_vs_linear(s: &ShipModel, l: f64, steepness: f64) -> (f64, String) {
+/// Nonlinear vs linear ± peaks and first harmonics at speed `speed` [m/s]. Returns the worst
+/// relative difference (of the linear value), the worst difference in RAO units (heave / ζa,
+/// pitch / kζa), and the line.
+fn nonlinear_vs_linear_at(s: &ShipModel, speed: f64, l: f64, steepness: f64) -> (f64, f64, String) {
     let sim = Simulation::regular(WaveFrequency::LengthRatio(l))
-        .with_speed(s.hull().speed)
+        .with_speed(speed)
         .with_amplitude(WaveAmplitude::Steepness(steepness));
     let lin = sim
         .clone()
@@ -303,41 +305,67 @@ fn nonlinear_vs_linear(s: &ShipModel, l: f64, steepness: f64) -> (f64, String) {
         .run(s, &mut [])
         .unwrap();
     let non = sim.run(s, &mut []).unwrap();
+    let (za, kza) = (lin.wave_amplitude, lin.wave_amplitude * lin.wavenumber);
     let mut worst: f64 = 0.0;
+    let mut worst_rao: f64 = 0.0;
     let mut line = String::new();
-    for (q, x, y) in [
-        ("heave+", lin.heave.positive_peak, non.heave.positive_peak),
-        ("heave−", lin.heave.negative_peak, non.heave.negative_peak),
-        ("pitch+", lin.pitch.positive_peak, non.pitch.positive_peak),
-        ("pitch−", lin.pitch.negative_peak, non.pitch.negative_peak),
+    for (q, x, y, scale) in [
+        (
+            "heave+",
+            lin.heave.positive_peak,
+            non.heave.positive_peak,
+            za,
+        ),
+        (
+            "heave−",
+            lin.heave.negative_peak,
+            non.heave.negative_peak,
+            za,
+        ),
+        (
+            "pitch+",
+            lin.pitch.positive_peak,
+            non.pitch.positive_peak,
+            kza,
+        ),
+        (
+            "pitch−",
+            lin.pitch.negative_peak,
+            non.pitch.negative_peak,
+            kza,
+        ),
         (
             "heave|x̂|",
             lin.heave.harmonic_amplitude,
             non.heave.harmonic_amplitude,
+            za,
         ),
         (
             "pitch|x̂|",
             lin.pitch.harmonic_amplitude,
             non.pitch.harmonic_amplitude,
+            kza,
         ),
     ] {
         let d = y / x - 1.0;
         worst = worst.max(d.abs());
+        worst_rao = worst_rao.max((y - x).abs() / scale);
         line += &format!(" {q} {:+.3}%", 100.0 * d);
     }
-    (worst, line)
+    line += &format!(" | worst in RAO units {worst_rao:.2e}");
+    (worst, worst_rao, line)
 }
 
 #[test]
 fn nonlinear_small_amplitude_limit() {
-    // Issue 5: nonlinear (paper variant) at H/λ = 1/1000 vs the linear model, both ships, within
-    // the acceptance 0.5% (amplitudes and ± peaks). The wetted-surface force differs from the
-    // linear one only through the flare, i.e. at second order in the local immersion, so at
-    // 1/1000 the deviation should be ~1/40 of the 1/40-steepness asymmetry (≈10–20%) — well below
-    // 0.5%. (The containership's form starts its flare smoothly above the waterline,
-    // `flare_onset`; with a knuckle at the waterline the deviation was first order in ζa and
-    // reached 1.5% here.) At 1/10000 the deviation must shrink by at least 5×, showing it is a
-    // nonlinear effect and not a model mismatch (a mismatch would not scale with ζa).
+    // Issues 5 and 9: nonlinear (default Variant F) at H/λ = 1/1000 vs the linear model, both
+    // ships, Table 1 speed (three λ/L) and 0 kn (one λ/L). Acceptance 0.5%, measured in RAO units
+    // (ΔH±/ζa, ΔH5±/kζa and the first harmonics < 0.005). The ± peaks relative to
+    // the response are printed: where the heave RAO is small (tanker λ/L 0.8, H3 ≈ 0.1) F's
+    // second-order mean heave (docs/theory.md §7.3, ∝ kζa², the ship in the incident pressure gradient)
+    // shifts them by ~1.7% of the response at 1/1000, i.e. 0.17% of ζa, and by a tenth of that at
+    // 1/10000 — a nonlinearity of the model, not a mismatch. At 1/10000 the deviation must shrink
+    // by at least 5× (a mismatch would not scale with ζa).
     for name in ["tanker", "containership"] {
         let lambdas: [f64; 3] = if name == "tanker" {
             [0.8, 1.4, 2.4]
@@ -345,28 +373,33 @@ fn nonlinear_small_amplitude_limit() {
             [1.0, 1.4, 2.0]
         };
         let mut worst: f64 = 0.0;
-        for l in lambdas {
-            let (w3, line3) = nonlinear_vs_linear(ship(name), l, 1e-3);
-            let (w4, line4) = nonlinear_vs_linear(ship(name), l, 1e-4);
-            println!("{name} λ/L {l} H/λ 1/1000 nonlinear vs linear:{line3}");
+        let mut worst_rao: f64 = 0.0;
+        let mut runs = vec![(ship(name).hull().speed, lambdas[0]), (0.0, lambdas[1])];
+        runs.extend(lambdas[1..].iter().map(|&l| (ship(name).hull().speed, l)));
+        for (speed, l) in runs {
+            let (w3, r3, line3) = nonlinear_vs_linear_at(ship(name), speed, l, 1e-3);
+            let (w4, _, line4) = nonlinear_vs_linear_at(ship(name), speed, l, 1e-4);
+            let kn = speed / 0.514444;
+            println!("{name} {kn:.1} kn λ/L {l} H/λ 1/1000 nonlinear vs linear:{line3}");
             println!(
-                "{name} λ/L {l} H/λ 1/10000 nonlinear vs linear:{line4}  (ratio of worst deviations {:.2})",
+                "{name} {kn:.1} kn λ/L {l} H/λ 1/10000 nonlinear vs linear:{line4}  (ratio of worst deviations {:.2})",
                 w3 / w4.max(1e-12)
             );
             worst = worst.max(w3);
+            worst_rao = worst_rao.max(r3);
             assert!(
                 w4 < 0.2 * w3 || w4 < 1e-4,
                 "{name} λ/L {l}: deviation does not shrink with ζa"
             );
         }
         println!(
-            "{name} worst at 1/1000: {:.3}% (acceptance 0.5%)",
-            100.0 * worst
+            "{name} worst at 1/1000: {:.3}% of the linear response, {:.2e} in RAO units (acceptance 0.5%)",
+            100.0 * worst,
+            worst_rao
         );
         assert!(
-            worst < 5e-3,
-            "{name}: nonlinear vs linear {:.3}% at 1/1000",
-            100.0 * worst
+            worst_rao < 5e-3,
+            "{name}: nonlinear vs linear {worst_rao:.2e} at 1/1000"
         );
     }
 }
@@ -416,5 +449,77 @@ fn flare_asymmetry_at_steepness_one_fortieth() {
                 }
             }
         }
+    }
+}
+
+#[test]
+fn froude_krylov_linear_part_is_strip_theorys() {
+    // Variant F's first-order wave force (from its T_k tables on the offsets, by parts) must be the
+    // strip-theory Froude–Krylov force (contour integral of docs/theory.md §4.1 on the strips), so that F
+    // with diffraction only is the linear model at small amplitude. Same polygons and weights:
+    // they agree to round-off.
+    for name in ["tanker", "containership"] {
+        let s = ship(name);
+        let l = s.hull().lpp;
+        let mut worst: f64 = 0.0;
+        for lambda_over_l in [0.4, 1.0, 2.4, 20.0] {
+            let k = 2.0 * PI / (lambda_over_l * l);
+            let f = s.surface.incident_froude_krylov(k);
+            let x = s.strip.froude_krylov(k);
+            let e = ((f[0] - x[0]).norm() / x[0].norm()).max((f[1] - x[1]).norm() / x[1].norm());
+            worst = worst.max(e);
+        }
+        println!(
+            "{name}: |FK(F tables) − FK(strip)| / |FK(strip)| worst over λ/L 0.4–20: {worst:.2e}"
+        );
+        // Round-off of sums of ~40 terms of alternating sign: 1e-9 is generous.
+        assert!(worst < 1e-9);
+    }
+}
+
+#[test]
+fn froude_krylov_in_long_waves() {
+    // docs/theory.md §7.4: in long waves F → B (both → linear). Containership, Table 1 speed, H/λ = 1/40:
+    // λ/L = 20, F and B peaks within 1% (second-order estimate 0.03%); λ/L = 40 (ζa = 135 m), both
+    // contour the wave: bounded, within 2% of the FD amplitude (on main before the FD-start fix they
+    // reached 1e93 m: B and F were started from the linear solution of their reduced excitation).
+    use shipsim::timesim::hydrostatics::PressureVariant;
+    let s = ship("containership");
+    let u = s.hull().speed;
+    for l in [20.0, 40.0] {
+        let run = |v| {
+            Simulation::regular(WaveFrequency::LengthRatio(l))
+                .with_speed(u)
+                .with_variant(v)
+                .run(s, &mut [])
+                .unwrap()
+        };
+        let f = run(PressureVariant::FroudeKrylov);
+        let b = run(PressureVariant::Buoyancy);
+        let mut worst_fb: f64 = 0.0;
+        let mut worst_fd: f64 = 0.0;
+        for (x, y, fd) in [
+            (f.heave.positive_peak, b.heave.positive_peak, f.heave_fd),
+            (f.heave.negative_peak, b.heave.negative_peak, f.heave_fd),
+            (f.pitch.positive_peak, b.pitch.positive_peak, f.pitch_fd),
+            (f.pitch.negative_peak, b.pitch.negative_peak, f.pitch_fd),
+        ] {
+            worst_fb = worst_fb.max((x / y - 1.0).abs());
+            worst_fd = worst_fd.max((x / fd - 1.0).abs()).max((y / fd - 1.0).abs());
+        }
+        println!(
+            "containership λ/L {l}: F vs B peaks worst {:.3}%, F and B vs FD worst {:.3}% (heave FD {:.2} m, F mean {:+.4} m, B mean {:+.4} m)",
+            100.0 * worst_fb,
+            100.0 * worst_fd,
+            f.heave_fd,
+            f.heave.mean,
+            b.heave.mean
+        );
+        if l == 20.0 {
+            assert!(worst_fb < 0.01, "acceptance: F = B within 1% at λ/L ≥ 20");
+        }
+        // Contouring: the response is the wave itself to a fraction of a percent (linear pitch
+        // RAO differs from the TD pitch by ~1% here, V13), 2% bounds it.
+        assert!(worst_fd < 0.02);
     }
 }

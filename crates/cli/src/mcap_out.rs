@@ -86,6 +86,9 @@ pub struct RunMetadata {
     pub omega_e: f64,
     /// `linear` or `nonlinear`.
     pub hydrostatics: String,
+    /// Pressure variant of the nonlinear hydrostatics (`froude-krylov`, `buoyancy`, `paper`;
+    /// `none` in linear mode).
+    pub pressure: String,
     /// Time step \[s\].
     pub dt: f64,
     /// Simulated duration \[s\].
@@ -114,6 +117,7 @@ impl RunMetadata {
         put("omega0_rad_per_s", self.omega0.to_string());
         put("omega_e_rad_per_s", self.omega_e.to_string());
         put("hydrostatics", self.hydrostatics.clone());
+        put("pressure", self.pressure.clone());
         put("dt_s", self.dt.to_string());
         put("duration_s", self.duration.to_string());
         m
@@ -461,6 +465,7 @@ pub struct McapObserver {
     lambda_over_l: f64,
     g: f64,
     steps_planned: usize,
+    pressure: String,
     recorder: Option<McapRecorder>,
     interrupted: Option<InterruptedFile>,
 }
@@ -498,6 +503,7 @@ impl McapObserver {
             lambda_over_l,
             g,
             steps_planned: 0,
+            pressure: "none".to_string(),
             recorder: None,
             interrupted: None,
         }
@@ -506,6 +512,12 @@ impl McapObserver {
     /// After a failed run: what a signal left, if the run was interrupted by one.
     pub fn interrupted(&self) -> Option<&InterruptedFile> {
         self.interrupted.as_ref()
+    }
+
+    /// Records the pressure variant `name` in the metadata (default `none`, for linear runs).
+    pub fn with_pressure(mut self, name: &str) -> Self {
+        self.pressure = name.to_string();
+        self
     }
 
     /// Completes the file (summary section, sync, rename); returns its path.
@@ -573,6 +585,7 @@ impl timesim::Observer for McapObserver {
             omega0: hydro_coeffs::waves::deep_water_frequency(k, self.g),
             omega_e: info.omega_e,
             hydrostatics: info.hydrostatics.clone(),
+            pressure: self.pressure.clone(),
             dt: info.dt,
             duration: info.duration,
         };
@@ -663,6 +676,7 @@ mod tests {
             omega0: 0.39,
             omega_e: 0.5,
             hydrostatics: "nonlinear".into(),
+            pressure: "froude-krylov".into(),
             dt: 0.1,
             duration: 10.0,
         }

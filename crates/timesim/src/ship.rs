@@ -62,9 +62,10 @@ impl Restoring for WettedRestoring {
     #[inline]
     fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample {
         let f = match &self.tables {
-            Some(tables) => self
-                .surface
-                .restoring_force_tabulated(heave, pitch, wave, t, self.variant, tables),
+            Some(tables) => {
+                self.surface
+                    .restoring_force_tabulated(heave, pitch, wave, t, self.variant, tables)
+            }
             None => self
                 .surface
                 .restoring_force(heave, pitch, wave, t, self.variant),

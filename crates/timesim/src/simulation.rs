@@ -432,8 +432,12 @@ impl Simulation {
             .zip(&responses)
             .map(|(c, r)| {
                 let x = if nonlinear {
-                    ship.surface
-                        .excitation_for(self.variant, r.excitation, r.froude_krylov, r.wavenumber)
+                    ship.surface.excitation_for(
+                        self.variant,
+                        r.excitation,
+                        r.froude_krylov,
+                        r.wavenumber,
+                    )
                 } else {
                     r.excitation
                 };

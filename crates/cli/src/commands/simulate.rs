@@ -178,7 +178,8 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             .run(&ship.model, &mut [])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
-            let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g);
+            let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g)
+                .with_pressure(&pressure_name(&settings));
             signals::install();
             let result = sim.run(&ship.model, &mut [&mut observer]);
             if let Some(i) = observer.interrupted() {
@@ -212,6 +213,15 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             ship.speed,
             &hull.name,
             args.out.as_deref(),
+        )
+        .replacen(
+            &format!("hydrostatics {},", summary.hydrostatics),
+            &format!(
+                "hydrostatics {} (pressure {}),",
+                summary.hydrostatics,
+                pressure_name(&settings)
+            ),
+            1,
         ))
     }
 }

@@ -285,7 +285,7 @@ fn pressure_variants_both_reduce_to_the_linear_model() {
     // ~1/40 of the 1/40-steepness asymmetry, so both must match the frequency-domain amplitude
     // within the 2% band of the linear test above. Were B's long-wave FK not removed, the
     // hydrostatic wave force would be counted twice and heave would be off by tens of percent.
-    for pressure in ["paper", "buoyancy"] {
+    for pressure in ["froude-krylov", "paper", "buoyancy"] {
         let v = summary(&[
             "simulate",
             "--hull",
@@ -326,4 +326,38 @@ fn pressure_variants_both_reduce_to_the_linear_model() {
         "--json",
     ]);
     assert!(v["pressure"].is_null());
+    // The default is Variant F.
+    let v = summary(&[
+        "simulate",
+        "--hull",
+        &data("wigley5.toml"),
+        "--lambda",
+        "1.5",
+        "--duration",
+        "80",
+        "--json",
+    ]);
+    assert_eq!(v["pressure"], "froude-krylov");
+}
+
+#[test]
+fn pressure_with_linear_hydrostatics_is_an_input_error() {
+    // The pressure split does not exist in the linear model: asking for both is bad input (exit 2),
+    // for simulate and sweep alike.
+    for cmd in [
+        vec!["simulate", "--lambda", "1.5"],
+        vec!["sweep", "--lambda", "1.0,1.5"],
+    ] {
+        let hull = data("wigley5.toml");
+        let mut args = cmd.clone();
+        args.extend([
+            "--hull",
+            &hull,
+            "--hydrostatics",
+            "linear",
+            "--pressure",
+            "paper",
+        ]);
+        shipsim(&args).fails_with(2, &["--pressure paper", "nonlinear"]);
+    }
 }

@@ -1,5 +1,5 @@
 //! Restoring force of the three pressure variants over the instantaneous wetted surface and the
-//! matching linear excitation (THEORY §7.2–7.4).
+//! matching linear excitation (docs/theory.md §7.2–7.4).
 
 use hydro_coeffs::C64;
 
@@ -12,7 +12,7 @@ use crate::wave::WaveField;
 impl WettedSurface {
     /// Hydrostatic force and moment on the hull, including the weight, for heave `heave` \[m, up\],
     /// pitch `pitch` \[rad, bow down\] and the incident wave `wave` at time `t` \[s\] with the
-    /// pressure `variant` (THEORY §7.2–7.4).
+    /// pressure `variant` (docs/theory.md §7.2–7.4).
     ///
     /// Allocation-free. Never returns NaN: sections with a non-finite immersion contribute nothing and
     /// are counted in [`HydrostaticForce::non_finite_sections`]. For [`PressureVariant::FroudeKrylov`]
@@ -99,7 +99,7 @@ impl WettedSurface {
                 // Paper: f = a_s − ζ b_w with the lid at the (clamped) water level z + w.
                 PressureVariant::Paper => a - (z + w) * b,
                 PressureVariant::Buoyancy => a,
-                // F: f = a_s − Σ k_n ζ_n E_n, the unclamped z* in the decay (THEORY §7.4).
+                // F: f = a_s − Σ k_n ζ_n E_n, the unclamped z* in the decay (docs/theory.md §7.4).
                 PressureVariant::FroudeKrylov => {
                     let mut dynamic = 0.0;
                     if let Some(h) = &harmonic {
@@ -107,7 +107,9 @@ impl WettedSurface {
                             let zeta_n = h.factor * c.elevation(s.x, t);
                             let k = c.wavenumber;
                             let e = match tables {
-                                Some(tb) => decay_integral(s, j, z, z_star, k, tb.scaled(n, slot, j)),
+                                Some(tb) => {
+                                    decay_integral(s, j, z, z_star, k, tb.scaled(n, slot, j))
+                                }
                                 None => decay_integral_untabulated(s, j, z, z_star, k),
                             };
                             dynamic += k * zeta_n * e;
@@ -128,7 +130,7 @@ impl WettedSurface {
         // moment, which gives ρg∇z_B in C55) in every variant. Variant F drops its dynamic
         // counterpart, second order and smaller by kζ, together with the first-order moment of the
         // longitudinal FK force that §4.1 drops too: keeping either in F alone would break F's
-        // linear limit (THEORY §7.4).
+        // linear limit (docs/theory.md §7.4).
         HydrostaticForce {
             heave: rg * sum_f - mg,
             pitch: -rg * sum_xf - rg * pitch_term * sum_q + mg * (self.x_g + self.z_g * pitch_term),
@@ -175,7 +177,7 @@ impl WettedSurface {
     /// amplitude, `[ρg ∫ b e^{ikx} dx, −ρg ∫ x b e^{ikx} dx]` \[N/m, N·m/m\], `b` the still-water
     /// waterline breadth, `x` from O, `k` the wave number \[rad/m\] of `ζ = Re[ζa e^{i(kx + ω_e t)}]`.
     /// This is what Variant B's buoyancy contains at first order; subtract it from the linear
-    /// Froude–Krylov excitation when running [`PressureVariant::Buoyancy`] (THEORY §7.3).
+    /// Froude–Krylov excitation when running [`PressureVariant::Buoyancy`] (docs/theory.md §7.3).
     pub fn long_wave_froude_krylov(&self, wavenumber: f64) -> [C64; 2] {
         let rg = self.rho * self.g;
         let mut heave = C64::new(0.0, 0.0);
@@ -190,7 +192,7 @@ impl WettedSurface {
 
     /// The first-order Froude–Krylov force that Variant F's pressure contains, per unit wave
     /// amplitude: `[ρg ∫ (b − k E_k(0)) e^{ikx} dx, −ρg ∫ x (b − k E_k(0)) e^{ikx} dx]` \[N/m, N·m/m\]
-    /// on these tables and weights (THEORY §7.4, linear limit). By parts it is the contour integral
+    /// on these tables and weights (docs/theory.md §7.4, linear limit). By parts it is the contour integral
     /// `−ρg ∮ e^{kz} n3 ds` of §4.1 on the same polygons, i.e. strip theory's `X^FK`.
     pub fn incident_froude_krylov(&self, wavenumber: f64) -> [C64; 2] {
         let rg = self.rho * self.g;
@@ -202,7 +204,8 @@ impl WettedSurface {
             }
             let z = 0.0f64.min(s.z_deck);
             let e = decay_integral_untabulated(s, s.segment_at(z), z, 0.0, wavenumber);
-            let f = C64::from_polar(1.0, wavenumber * s.x) * (s.weight * (s.breadth0 - wavenumber * e));
+            let f =
+                C64::from_polar(1.0, wavenumber * s.x) * (s.weight * (s.breadth0 - wavenumber * e));
             heave += f;
             pitch -= f * s.x;
         }
@@ -211,7 +214,7 @@ impl WettedSurface {
 
     /// The linear wave excitation \[N/m, N·m/m per unit wave amplitude\] to run with `variant` for
     /// one wave component of wavenumber `wavenumber` \[rad/m\], from its strip-theory total
-    /// `excitation = X^FK + X^D` and Froude–Krylov part `froude_krylov` (THEORY §7.3–7.4):
+    /// `excitation = X^FK + X^D` and Froude–Krylov part `froude_krylov` (docs/theory.md §7.3–7.4):
     /// * [`PressureVariant::Paper`]: the full `X^FK + X^D`;
     /// * [`PressureVariant::Buoyancy`]: reduced by [`WettedSurface::long_wave_froude_krylov`] (the
     ///   dynamic, Smith-type remainder of Froude–Krylov plus the unchanged diffraction);

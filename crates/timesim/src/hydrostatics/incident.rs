@@ -1,4 +1,4 @@
-//! Variant F's incident-pressure integrals over the polygonal offsets (THEORY §7.4).
+//! Variant F's incident-pressure integrals over the polygonal offsets (docs/theory.md §7.4).
 //!
 //! With the Wheeler-stretched linear incident pressure `p = ρg[Σ_n ζ_n e^{k_n(z_e − ζ)} − z_e]`,
 //! which vanishes on the wave profile, Gauss on the immersed part of a section gives the upward
@@ -10,7 +10,7 @@
 //! `ψ(x) = ∫_0^1 u e^{xu} du`. The tables store, per wave component, station and segment foot `z0`,
 //! the scaled cumulative integral `Ŝ = e^{−k z0} T_k(z0)` (well conditioned: no overflow, no
 //! cancellation); the partial segment up to `z_c` is added in closed form at run time, never
-//! interpolated (THEORY §7.4: interpolating `T_k` errs by `(kΔz)²/8`, amplified for short waves).
+//! interpolated (docs/theory.md §7.4: interpolating `T_k` errs by `(kΔz)²/8`, amplified for short waves).
 
 use super::tables::{SectionTable, Segment};
 use super::{HydrostaticsError, WettedSurface};
@@ -141,7 +141,7 @@ impl IncidentPressureTables {
 
 impl WettedSurface {
     /// Variant F's per-station tables for the wave components of wavenumbers `wavenumbers`
-    /// \[rad/m\] (THEORY §7.4), in the order of the wave field's components. Build them once per
+    /// \[rad/m\] (docs/theory.md §7.4), in the order of the wave field's components. Build them once per
     /// run and pass them to [`WettedSurface::restoring_force_tabulated`].
     ///
     /// # Errors
@@ -180,7 +180,7 @@ impl WettedSurface {
 
     /// `E_k(z*) = ∫_keel^{min(z*, z_deck)} e^{k(z − z*)} B(z) dz` \[m²\] of station `station` (index
     /// into the hull's station list) at immersion `z_star` \[m above the still waterline\] and
-    /// wavenumber `k` \[rad/m\], exact for the polygonal offsets (THEORY §7.4); 0 below the keel.
+    /// wavenumber `k` \[rad/m\], exact for the polygonal offsets (docs/theory.md §7.4); 0 below the keel.
     /// Variant F's upward force per unit length is `ρg [a_s − Σ_n k_n ζ_n E_{k_n}]`. `None` for an
     /// unknown station.
     pub fn decay_integral(&self, station: usize, z_star: f64, k: f64) -> Option<f64> {

@@ -1,17 +1,15 @@
-//! Hydrostatic restoring forces, linear and over the instantaneous wetted surface (THEORY §3, §7, §8).
-//!
-//! OWNER: hydrostatics helper.
+//! Hydrostatic restoring forces, linear and over the instantaneous wetted surface (docs/theory.md §3, §7, §8).
 //!
 //! # Model
 //! Every station of the hull is a vertical cross-section. At time `t` a station at `x` (metres
 //! from the reference origin O, positive forward) is displaced vertically by `w = x3 − x·x5`
 //! (heave `x3` positive up, pitch `x5` positive **bow down**) and the incident wave stands at
 //! `ζ(x, t)`. In body coordinates (z up, `z = 0` on the still waterline) the section is immersed to
-//! `z* = ζ − w` (THEORY §7.1). From the station's offsets the immersed area `a_s(z*)`, its first
+//! `z* = ζ − w` (docs/theory.md §7.1). From the station's offsets the immersed area `a_s(z*)`, its first
 //! moment about the still waterline `q_s(z*)` (negative below the waterline) and the waterline
 //! breadth `b_w(z*)` follow.
 //!
-//! Forces (THEORY §7.2–7.4), with `ρ` and `g` of the hull and `m` its mass, per unit length `ρg f`:
+//! Forces (docs/theory.md §7.2–7.4), with `ρ` and `g` of the hull and `m` its mass, per unit length `ρg f`:
 //! * [`PressureVariant::FroudeKrylov`] (Variant F, default): the whole linear incident pressure
 //!   with Wheeler stretching, `p = ρg[Σ_n ζ_n e^{k_n(z_e − ζ)} − z_e]`, over the wetted hull up to
 //!   the wave profile (where it vanishes), `f = a_s − Σ_n k_n ζ_n E_{k_n}(z*)` with
@@ -24,7 +22,7 @@
 //! * [`PressureVariant::Paper`] (Variant P, the literal reading of the paper's eqs. P12–P13):
 //!   hydrostatic pressure `−ρ g z_e` over the wetted hull up to the wave profile, closed by the
 //!   lid; `f = a_s − ζ b_w`, with the full linear excitation. It leaves `−ρgζ` on the hull at the
-//!   waterline where the true pressure is zero (THEORY §7.3), so it is not the default.
+//!   waterline where the true pressure is zero (docs/theory.md §7.3), so it is not the default.
 //!
 //! `F3 = ρg ∫ f dx − m g`,
 //! `F5 = −ρg ∫ x f dx − ρg x5 ∫ q_s dx + m g (x_G + z_G x5)`,
@@ -50,7 +48,7 @@
 //!   deck edge (earth height `z_deck + w`), i.e. the pressure acts on the hull only and water over
 //!   the deck presses on nothing; in the Buoyancy variant the buoyancy saturates at the deck; in
 //!   Variant F the deck is wetted by the incident pressure: the integrals stop at the deck but the
-//!   decay keeps the unclamped `z*` (THEORY §7.4). An emerged section carries no force in any
+//!   decay keeps the unclamped `z*` (docs/theory.md §7.4). An emerged section carries no force in any
 //!   variant (in F it then also loses its share of the linear Froude–Krylov force).
 //! * a non-finite immersion (NaN wave elevation or motion) makes the section contribute nothing
 //!   and is counted in [`HydrostaticForce::non_finite_sections`]; [`WettedSurface::try_restoring_force`]
@@ -177,9 +175,9 @@ pub enum HydrostaticsError {
 )]
 #[serde(rename_all = "lowercase")]
 pub enum HydrostaticsMode {
-    /// Linear restoring `−C x` (THEORY §3).
+    /// Linear restoring `−C x` (docs/theory.md §3).
     Linear,
-    /// Hydrostatics over the instantaneous wetted surface (THEORY §7), the paper's model (default).
+    /// Hydrostatics over the instantaneous wetted surface (docs/theory.md §7), the paper's model (default).
     #[default]
     Nonlinear,
 }
@@ -206,14 +204,14 @@ impl FromStr for HydrostaticsMode {
     }
 }
 
-/// How the incident-wave pressure is split between hydrostatics and excitation (THEORY §7.3).
+/// How the incident-wave pressure is split between hydrostatics and excitation (docs/theory.md §7.3).
 #[derive(
     Debug, Clone, Copy, PartialEq, Eq, Hash, Default, serde::Serialize, serde::Deserialize,
 )]
 #[serde(rename_all = "kebab-case")]
 pub enum PressureVariant {
     /// Variant F (default): the linear incident pressure with Wheeler stretching integrated over
-    /// the wetted hull up to the wave profile (THEORY §7.4); the excitation keeps only the linear
+    /// the wetted hull up to the wave profile (docs/theory.md §7.4); the excitation keeps only the linear
     /// diffraction force.
     #[default]
     FroudeKrylov,

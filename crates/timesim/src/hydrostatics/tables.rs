@@ -1,5 +1,5 @@
 //! Per-station tables of the wetted-surface hydrostatics: exact area, moment and breadth of the
-//! polygonal offsets, built once, looked up without allocation (THEORY §7.1).
+//! polygonal offsets, built once, looked up without allocation (docs/theory.md §7.1).
 
 use hydro_coeffs::hull::Hull;
 use nalgebra::Matrix2;
@@ -127,7 +127,7 @@ impl SectionTable {
 }
 
 /// Hull hydrostatics over the instantaneous wetted surface: per-station tables built once, force
-/// evaluation allocation-free (THEORY §7).
+/// evaluation allocation-free (docs/theory.md §7).
 #[derive(Debug, Clone)]
 pub struct WettedSurface {
     pub(super) sections: Vec<SectionTable>,
@@ -338,7 +338,7 @@ impl WettedSurface {
     }
 
     /// Force and moment at rest in still water (`x = 0`, `ζ = 0`), weight included:
-    /// `[ρg∇ − m g, −ρg∫x a_s dx + m g x_G]` \[N, N·m\]. Zero when `ρ∇ = m` and LCB = LCG (THEORY V15).
+    /// `[ρg∇ − m g, −ρg∫x a_s dx + m g x_G]` \[N, N·m\]. Zero when `ρ∇ = m` and LCB = LCG (docs/theory.md V15).
     pub fn static_force(&self) -> [f64; 2] {
         let rg = self.rho * self.g;
         let mg = self.mass * self.g;
@@ -351,7 +351,7 @@ impl WettedSurface {
     }
 
     /// The linear restoring matrix `C` about O that [`WettedSurface::restoring_force`] linearises to at
-    /// `x = 0`, `ζ = 0` (THEORY §3, §7.2), same tables and quadrature weights:
+    /// `x = 0`, `ζ = 0` (docs/theory.md §3, §7.2), same tables and quadrature weights:
     /// `C33 = ρg A_wp`, `C35 = C53 = −ρg M_wp`, `C55 = ρg I_wp + ρg ∫q_s dx − m g z_G`
     /// (`∫ q_s dx = ∇ z_B`, so with `m = ρ∇` this is `ρg I_wp + ρg∇(z_B − z_G)`).
     /// Units: N/m, N, N·m/rad. Force is `−C x` with `x = (x3, x5)`.

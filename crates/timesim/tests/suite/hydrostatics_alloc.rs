@@ -52,33 +52,41 @@ fn restoring_force_allocates_nothing_and_is_fast() {
         k: 2.0 * std::f64::consts::PI / 175.0,
         omega_e: 0.6,
     };
-    let n = 200_000;
+    let sea = Components(vec![
+        component(2.0, wave.k, 0.6, 0.0),
+        component(1.0, 2.0 * wave.k, 0.9, 1.0),
+    ]);
+    let tables = ws
+        .incident_pressure_tables(&[sea.0[0].wavenumber, sea.0[1].wavenumber])
+        .unwrap();
+    let n = 150_000;
     let mut acc = 0.0;
     let before = ALLOCATIONS.load(Ordering::SeqCst);
     COUNTING.with(|c| c.set(true));
     let start = Instant::now();
     for i in 0..n {
         let t = i as f64 * 0.01;
-        let variant = if i % 2 == 0 {
-            PressureVariant::Paper
-        } else {
-            PressureVariant::Buoyancy
+        let variant = match i % 3 {
+            0 => PressureVariant::Paper,
+            1 => PressureVariant::Buoyancy,
+            _ => PressureVariant::FroudeKrylov,
         };
         // Motions large enough to emerge the ends and immerse the deck now and then.
-        let f = ws.restoring_force(
-            4.0 * (0.6 * t).sin(),
-            0.06 * (0.6 * t + 1.0).cos(),
-            &wave,
-            t,
-            variant,
-        );
+        let (x3, x5) = (4.0 * (0.6 * t).sin(), 0.06 * (0.6 * t + 1.0).cos());
+        let f = match variant {
+            // Variant F with its per-run tables, in a two-component sea.
+            PressureVariant::FroudeKrylov => {
+                ws.restoring_force_tabulated(x3, x5, &sea, t, variant, &tables)
+            }
+            _ => ws.restoring_force(x3, x5, &wave, t, variant),
+        };
         acc += f.heave + f.pitch + f.wetted_volume + f.emerged_sections as f64;
     }
     let elapsed = start.elapsed();
     COUNTING.with(|c| c.set(false));
     let after = ALLOCATIONS.load(Ordering::SeqCst);
     println!(
-        "restoring_force: {} calls, 41 stations: {:.1} ns per call ({:.2} ns per station); allocations during the loop: {}; checksum {acc:.3e}",
+        "restoring_force (P, B, F with 2 components, in turn): {} calls, 41 stations: {:.1} ns per call ({:.2} ns per station); allocations during the loop: {}; checksum {acc:.3e}",
         n,
         elapsed.as_nanos() as f64 / n as f64,
         elapsed.as_nanos() as f64 / n as f64 / 41.0,

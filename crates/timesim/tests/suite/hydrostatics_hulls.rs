@@ -236,7 +236,7 @@ fn restrained_paper_ships_force_asymmetry_at_steepness_1_40() {
                 omega,
             };
             for variant in [PressureVariant::Paper, PressureVariant::Buoyancy] {
-                let fk = ws.excitation_for(variant, fr.froude_krylov, k);
+                let fk = ws.excitation_for(variant, fr.froude_krylov, fr.froude_krylov, k);
                 let (mut max3, mut min3, mut max5, mut min5) =
                     (f64::MIN, f64::MAX, f64::MIN, f64::MAX);
                 let n = 256;

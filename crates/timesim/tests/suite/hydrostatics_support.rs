@@ -2,7 +2,7 @@
 #![allow(dead_code)]
 
 use hydro_coeffs::hull::{Hull, MassProperties, Station};
-use timesim::wave::WaveField;
+use timesim::wave::{HarmonicSum, WaveComponent, WaveField};
 
 /// Sea-water density [kg/m³] used by the test hulls.
 pub const RHO: f64 = 1025.0;
@@ -181,5 +181,35 @@ pub struct NanWave;
 impl WaveField for NanWave {
     fn elevation(&self, _x: f64, _t: f64) -> f64 {
         f64::NAN
+    }
+}
+
+/// A sum of harmonic components `ζ = Σ a_n cos(k_n x + ω_n t + ε_n)` that exposes them (and so
+/// their wavenumbers) to Variant F through `WaveField::harmonic`.
+pub struct Components(pub Vec<WaveComponent>);
+impl WaveField for Components {
+    fn elevation(&self, x: f64, t: f64) -> f64 {
+        self.0
+            .iter()
+            .map(|c| c.amplitude * (c.wavenumber * x + c.omega_e * t + c.phase).cos())
+            .sum()
+    }
+    fn harmonic(&self, _t: f64) -> Option<HarmonicSum<'_>> {
+        Some(HarmonicSum {
+            components: &self.0,
+            factor: 1.0,
+        })
+    }
+}
+
+/// One component of amplitude `a` [m], wavenumber `k` [rad/m], encounter frequency `omega_e`
+/// [rad/s] and phase `phase` [rad] (deep water: ω0 = √(g k)).
+pub fn component(a: f64, k: f64, omega_e: f64, phase: f64) -> WaveComponent {
+    WaveComponent {
+        amplitude: a,
+        omega0: (G * k).sqrt(),
+        wavenumber: k,
+        omega_e,
+        phase,
     }
 }

@@ -52,8 +52,13 @@ fn small_amplitude_limit_is_linear_with_order_zeta_error() {
     let lambda = L;
     let k = 2.0 * PI / lambda;
     let omega = 0.6;
-    for variant in [PressureVariant::Paper, PressureVariant::Buoyancy] {
+    for variant in [
+        PressureVariant::Paper,
+        PressureVariant::Buoyancy,
+        PressureVariant::FroudeKrylov,
+    ] {
         let lw = ws.long_wave_froude_krylov(k);
+        let fk = ws.incident_froude_krylov(k);
         let mut rels = Vec::new();
         for za in [0.6, 0.06, 0.006, 0.0006] {
             let wave = Regular {
@@ -67,7 +72,13 @@ fn small_amplitude_limit_is_linear_with_order_zeta_error() {
                 // Motions proportional to ζa (a typical RAO: heave 0.8 ζa, pitch 0.6 kζa, phase-shifted).
                 let x3 = 0.8 * za * (omega * t - 0.4).cos();
                 let x5 = 0.6 * k * za * (omega * t + 1.1).cos();
-                let f = ws.restoring_force(x3, x5, &wave, t, variant);
+                let f = match variant {
+                    PressureVariant::FroudeKrylov => {
+                        let f_wave = Components(vec![component(za, k, omega, 0.0)]);
+                        ws.restoring_force(x3, x5, &f_wave, t, variant)
+                    }
+                    _ => ws.restoring_force(x3, x5, &wave, t, variant),
+                };
                 let s0 = ws.static_force();
                 let e = C64::from_polar(za, omega * t);
                 let (wave3, wave5) = match variant {
@@ -75,6 +86,8 @@ fn small_amplitude_limit_is_linear_with_order_zeta_error() {
                     PressureVariant::Paper => (0.0, 0.0),
                     // Variant B carries the long-wave Froude–Krylov part Re[X_lw ζa e^{iωt}].
                     PressureVariant::Buoyancy => ((lw[0] * e).re, (lw[1] * e).re),
+                    // Variant F carries the whole linear Froude–Krylov force (THEORY §7.4).
+                    PressureVariant::FroudeKrylov => ((fk[0] * e).re, (fk[1] * e).re),
                 };
                 let lin3 = -c[(0, 0)] * x3 - c[(0, 1)] * x5 + wave3;
                 let lin5 = -c[(1, 0)] * x3 - c[(1, 1)] * x5 + wave5;
