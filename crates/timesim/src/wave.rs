@@ -14,7 +14,7 @@ pub trait WaveField: Send + Sync {
     /// Elevation ζ \[m\] at longitudinal position `x` [m, relative to O, positive forward] and time `t` \[s\].
     fn elevation(&self, x: f64, t: f64) -> f64;
 
-    /// The field at time `t` [s] as a sum of harmonic components times a common factor,
+    /// The field at time `t` \[s\] as a sum of harmonic components times a common factor,
     /// `ζ(x, t) = factor · Σ_n c_n.elevation(x, t)`, when it is one. The incident-pressure
     /// hydrostatics (Variant F, THEORY §7.4) need every component's wavenumber for its pressure
     /// decay `e^{k_n (z − ζ)}`. `None` (the default) for a field that is not such a sum (still
