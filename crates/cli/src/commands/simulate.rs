@@ -86,14 +86,20 @@ impl RunSettings {
     pub fn from_args(
         wave: &WaveArgs,
         hydrostatics: HydrostaticsMode,
-        variant: PressureVariant,
+        pressure: Option<PressureVariant>,
         duration: Option<f64>,
         dt: Option<f64>,
     ) -> CliResult<Self> {
+        if let (HydrostaticsMode::Linear, Some(p)) = (hydrostatics, pressure) {
+            return Err(CliError::input(format!(
+                "--pressure {p}: the pressure variant only exists with nonlinear hydrostatics \
+                 (drop it or use --hydrostatics nonlinear)"
+            )));
+        }
         Ok(RunSettings {
             height: WaveHeight::from_args(wave.steepness.as_deref(), wave.amplitude)?,
             hydrostatics,
-            variant,
+            variant: pressure.unwrap_or_default(),
             duration: duration
                 .map(|d| config::positive("duration", d))
                 .transpose()?,
@@ -133,6 +139,14 @@ impl RunSettings {
             sim = sim.with_duration(d);
         }
         sim
+    }
+}
+
+/// The pressure variant as recorded in outputs: its name in nonlinear mode, `none` in linear mode.
+pub fn pressure_name(settings: &RunSettings) -> String {
+    match settings.hydrostatics {
+        HydrostaticsMode::Nonlinear => settings.variant.to_string(),
+        HydrostaticsMode::Linear => "none".to_string(),
     }
 }
 
@@ -182,7 +196,8 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             .run(&mut [])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
-            let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g);
+            let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g)
+                .with_pressure(&pressure_name(&settings));
             signals::install();
             let result = prepared.run(&mut [&mut observer]);
             if let Some(i) = observer.interrupted() {
@@ -217,6 +232,15 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             ship.speed,
             &hull.name,
             args.out.as_deref(),
+        )
+        .replacen(
+            &format!("hydrostatics {},", summary.hydrostatics),
+            &format!(
+                "hydrostatics {} (pressure {}),",
+                summary.hydrostatics,
+                pressure_name(&settings)
+            ),
+            1,
         ))
     }
 }
