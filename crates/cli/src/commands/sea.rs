@@ -79,6 +79,7 @@ pub fn spectrum(args: &crate::cli::SeaArgs) -> CliResult<Spectrum> {
 
 /// Runs `shipsim simulate --sea …`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
+    let variant = super::simulate::pressure_variant(args.hydrostatics, args.pressure)?;
     let spectrum = spectrum(&args.sea)?;
     if !(1..=5000).contains(&args.sea.components) {
         return Err(CliError::input(format!(
@@ -120,7 +121,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     let mut sim = Simulation::new(WaveSpec::Irregular { spectrum, options })
         .with_speed(ship.speed)
         .with_hydrostatics(args.hydrostatics)
-        .with_variant(args.pressure)
+        .with_variant(variant)
         .with_duration(duration)
         .with_radiation(args.radiation.model());
     sim.response_table = Some(table.clone());
@@ -175,7 +176,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         },
         "hydrostatics": summary.hydrostatics,
         "pressure": match args.hydrostatics {
-            timesim::hydrostatics::HydrostaticsMode::Nonlinear => serde_json::Value::from(args.pressure.to_string()),
+            timesim::hydrostatics::HydrostaticsMode::Nonlinear => serde_json::Value::from(variant.to_string()),
             _ => serde_json::Value::Null,
         },
         "radiation": radiation_json(&sim.radiation, prepared.state_space.as_ref()),

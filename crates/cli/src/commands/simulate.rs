@@ -81,6 +81,21 @@ pub struct RunSettings {
     pub radiation: RadiationModel,
 }
 
+/// The pressure variant of a run: `--pressure` (default Variant F), refused with
+/// `--hydrostatics linear`, where no pressure split exists (exit 2).
+pub fn pressure_variant(
+    hydrostatics: HydrostaticsMode,
+    pressure: Option<PressureVariant>,
+) -> CliResult<PressureVariant> {
+    if let (HydrostaticsMode::Linear, Some(p)) = (hydrostatics, pressure) {
+        return Err(CliError::input(format!(
+            "--pressure {p}: the pressure variant only exists with nonlinear hydrostatics \
+             (drop it or use --hydrostatics nonlinear)"
+        )));
+    }
+    Ok(pressure.unwrap_or_default())
+}
+
 impl RunSettings {
     /// Validates the raw arguments.
     pub fn from_args(
@@ -90,16 +105,10 @@ impl RunSettings {
         duration: Option<f64>,
         dt: Option<f64>,
     ) -> CliResult<Self> {
-        if let (HydrostaticsMode::Linear, Some(p)) = (hydrostatics, pressure) {
-            return Err(CliError::input(format!(
-                "--pressure {p}: the pressure variant only exists with nonlinear hydrostatics \
-                 (drop it or use --hydrostatics nonlinear)"
-            )));
-        }
         Ok(RunSettings {
             height: WaveHeight::from_args(wave.steepness.as_deref(), wave.amplitude)?,
             hydrostatics,
-            variant: pressure.unwrap_or_default(),
+            variant: pressure_variant(hydrostatics, pressure)?,
             duration: duration
                 .map(|d| config::positive("duration", d))
                 .transpose()?,
