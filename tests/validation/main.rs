@@ -7,6 +7,7 @@
 
 mod strip_common;
 
+mod irregular_seas;
 mod kernels_s175;
 mod kernels_ships;
 mod rao_limits;

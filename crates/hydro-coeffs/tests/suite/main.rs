@@ -15,3 +15,4 @@ mod section_e1;
 mod section_forms;
 mod section_input;
 mod section_semicircle;
+mod section_table;

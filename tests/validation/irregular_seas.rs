@@ -1,6 +1,6 @@
 //! Irregular head seas (docs/theory.md §9) on the paper's two ships at their Table 1 speeds:
 //! JONSWAP Hs = 5 m, Tp = 12 s, γ = 3.3, 200 components, started from rest with the tanh ramp.
-//! `cargo test --release --test irregular_seas -- --nocapture` prints the measured figures.
+//! `cargo test --release --test validation irregular_seas -- --nocapture` prints the measured figures.
 
 use std::path::Path;
 use std::sync::OnceLock;
