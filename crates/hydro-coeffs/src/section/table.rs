@@ -305,7 +305,7 @@ impl FrequencyTable {
         (xi_of_v(self.v[0]) * self.g / self.half_beam).sqrt()
     }
 
-    /// The section's waterline half-beam `b/2` [m] (the table's frequency scale).
+    /// The section's waterline half-beam `b/2` \[m\] (the table's frequency scale).
     pub fn half_beam(&self) -> f64 {
         self.half_beam
     }
@@ -356,7 +356,7 @@ impl FrequencyTable {
         Some((a, predict_damping(&self.v, &self.b33, xi)))
     }
 
-    /// The diffraction integral `∮ψ3(ω) n3 e^{kz} ds` over the full contour [m²] at frequency
+    /// The diffraction integral `∮ψ3(ω) n3 e^{kz} ds` over the full contour \[m²\] at frequency
     /// `omega` [rad/s] for wave number `k` [rad/m, ≥ 0]; `None` where
     /// [`FrequencyTable::interpolate`] is.
     pub fn diffraction_integral(&self, omega: f64, k: f64) -> Option<C64> {
