@@ -2,11 +2,8 @@
 //! JONSWAP Hs = 5 m, Tp = 12 s, γ = 3.3, 200 components, started from rest with the tanh ramp.
 //! `cargo test --release --test validation irregular_seas -- --nocapture` prints the measured figures.
 
-use std::path::Path;
 use std::sync::OnceLock;
 
-use shipsim::hydro_coeffs::hull::Hull;
-use shipsim::hydro_coeffs::strip::StripOptions;
 use shipsim::timesim::hydrostatics::HydrostaticsMode;
 use shipsim::timesim::observe::Observer;
 use shipsim::timesim::response_table::{ResponseTable, DEFAULT_POINTS};
@@ -25,28 +22,7 @@ fn ship(name: &str) -> &'static ShipModel {
     } else {
         &CONTAINER
     };
-    cell.get_or_init(|| {
-        let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("hulls/{name}.toml"));
-        let hull = Hull::from_toml_file(&path).unwrap();
-        let cache = std::env::var("SHIPSIM_MOMENTS_CACHE")
-            .ok()
-            .map(|d| format!("{d}/{name}.json"));
-        match cache.as_ref().and_then(|c| std::fs::read_to_string(c).ok()) {
-            Some(text) => ShipModel::with_moments(
-                &hull,
-                &StripOptions::default(),
-                serde_json::from_str(&text).unwrap(),
-            )
-            .unwrap(),
-            None => {
-                let s = ShipModel::new(&hull, &StripOptions::default()).unwrap();
-                if let Some(c) = &cache {
-                    std::fs::write(c, serde_json::to_string(&s.moments).unwrap()).unwrap();
-                }
-                s
-            }
-        }
-    })
+    cell.get_or_init(|| crate::strip_common::ship_model(name))
 }
 
 const JONSWAP: Spectrum = Spectrum::Jonswap {

@@ -3,11 +3,7 @@
 //! passivity), and the linear responses of the two memory models compared.
 //! `cargo test --release -p shipsim --test validation state_space_ships -- --nocapture`.
 
-use std::path::Path;
-
 use num_complex::Complex64;
-use shipsim::hydro_coeffs::hull::Hull;
-use shipsim::hydro_coeffs::strip::StripOptions;
 use shipsim::timesim::kernels::OMEGA_MAX_NONDIM;
 use shipsim::timesim::model::MemoryKernels;
 use shipsim::timesim::nalgebra::Vector2;
@@ -15,26 +11,7 @@ use shipsim::timesim::state_space::{FitOptions, StateSpaceRadiation};
 use shipsim::timesim::ShipModel;
 
 fn ship(name: &str) -> ShipModel {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("hulls/{name}.toml"));
-    let hull = Hull::from_toml_file(&path).unwrap();
-    let cache = std::env::var("SHIPSIM_MOMENTS_CACHE")
-        .ok()
-        .map(|d| format!("{d}/{name}.json"));
-    match cache.as_ref().and_then(|c| std::fs::read_to_string(c).ok()) {
-        Some(text) => ShipModel::with_moments(
-            &hull,
-            &StripOptions::default(),
-            serde_json::from_str(&text).unwrap(),
-        )
-        .unwrap(),
-        None => {
-            let s = ShipModel::new(&hull, &StripOptions::default()).unwrap();
-            if let Some(c) = &cache {
-                std::fs::write(c, serde_json::to_string(&s.moments).unwrap()).unwrap();
-            }
-            s
-        }
-    }
+    crate::strip_common::ship_model(name)
 }
 
 #[test]

@@ -57,3 +57,30 @@ pub fn num(s: &str) -> f64 {
 pub fn omega0_for(lambda_over_l: f64, lpp: f64, g: f64) -> f64 {
     (2.0 * std::f64::consts::PI * g / (lambda_over_l * lpp)).sqrt()
 }
+
+/// The ship model of `hulls/<name>.toml` with the default strip options. With
+/// `SHIPSIM_MOMENTS_CACHE=DIR` the radiation moments are read from `DIR/<name>.json` when present
+/// and written there otherwise (a developer's shortcut between runs; CI leaves it unset).
+pub fn ship_model(name: &str) -> timesim::ShipModel {
+    use hydro_coeffs::strip::StripOptions;
+    use timesim::ShipModel;
+    let hull = load_hull(name);
+    let cache = std::env::var("SHIPSIM_MOMENTS_CACHE")
+        .ok()
+        .map(|d| format!("{d}/{name}.json"));
+    match cache.as_ref().and_then(|c| std::fs::read_to_string(c).ok()) {
+        Some(text) => ShipModel::with_moments(
+            &hull,
+            &StripOptions::default(),
+            serde_json::from_str(&text).unwrap(),
+        )
+        .unwrap(),
+        None => {
+            let s = ShipModel::new(&hull, &StripOptions::default()).unwrap();
+            if let Some(c) = &cache {
+                std::fs::write(c, serde_json::to_string(&s.moments).unwrap()).unwrap();
+            }
+            s
+        }
+    }
+}

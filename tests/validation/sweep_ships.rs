@@ -5,29 +5,13 @@
 //! `cargo test --release -p shipsim --test validation sweep_ships -- --nocapture`.
 
 use shipsim::timesim::WaveFrequency;
-use std::path::Path;
 use std::time::Instant;
 
-use shipsim::hydro_coeffs::hull::Hull;
-use shipsim::hydro_coeffs::strip::StripOptions;
 use shipsim::timesim::sweep::{merge, sweep_ship, Shard};
 use shipsim::timesim::{ShipModel, Simulation};
 
 fn load(name: &str) -> ShipModel {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!("hulls/{name}.toml"));
-    let hull = Hull::from_toml_file(&path).unwrap();
-    let cache = std::env::var("SHIPSIM_MOMENTS_CACHE")
-        .ok()
-        .map(|d| format!("{d}/{name}.json"));
-    match cache.as_ref().and_then(|c| std::fs::read_to_string(c).ok()) {
-        Some(text) => ShipModel::with_moments(
-            &hull,
-            &StripOptions::default(),
-            serde_json::from_str(&text).unwrap(),
-        )
-        .unwrap(),
-        None => ShipModel::new(&hull, &StripOptions::default()).unwrap(),
-    }
+    crate::strip_common::ship_model(name)
 }
 
 #[test]
