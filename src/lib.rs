@@ -59,49 +59,36 @@
 pub use hydro_coeffs;
 pub use timesim;
 
-use thiserror::Error;
-
-/// Any error of the shipsim libraries, each kept as its own typed error (match on the variant to
-/// get at the offending file, field or value).
-#[derive(Debug, Error)]
-#[non_exhaustive]
-pub enum Error {
-    /// Hull geometry or hull file.
-    #[error(transparent)]
-    Hull(#[from] hydro_coeffs::hull::HullError),
-    /// 2-D sectional solver.
-    #[error(transparent)]
-    Section(#[from] hydro_coeffs::section::SectionError),
-    /// Strip theory and frequency-domain response.
-    #[error(transparent)]
-    Strip(#[from] hydro_coeffs::strip::StripError),
-    /// Any frequency-domain error, layered.
-    #[error(transparent)]
-    Hydro(#[from] hydro_coeffs::HydroError),
-    /// A time-domain run (its cause inside: kernels, hydrostatics, wave, model, observer, …).
-    #[error(transparent)]
-    Simulation(#[from] timesim::SimError),
-    /// The kernel generator.
-    #[error(transparent)]
-    Kernels(#[from] timesim::kernels::KernelError),
-    /// The hydrostatic tables.
-    #[error(transparent)]
-    Hydrostatics(#[from] timesim::hydrostatics::HydrostaticsError),
-    /// Wave construction.
-    #[error(transparent)]
-    Wave(#[from] timesim::wave::WaveError),
-    /// Model assembly.
-    #[error(transparent)]
-    Model(#[from] timesim::model::ModelError),
-    /// An observer failed.
-    #[error(transparent)]
-    Observer(#[from] timesim::ObserverError),
-    /// Steady-state statistics.
-    #[error(transparent)]
-    Statistics(#[from] timesim::StatisticsError),
-    /// A sweep, shard or merge.
-    #[error(transparent)]
-    Sweep(#[from] timesim::SweepError),
+hydro_coeffs::layered_error! {
+    /// Any error of the shipsim libraries, each kept as its own typed error (match on the variant
+    /// to get at the offending file, field or value).
+    #[non_exhaustive]
+    pub enum Error {
+        /// Hull geometry or hull file.
+        Hull(hydro_coeffs::hull::HullError),
+        /// 2-D sectional solver.
+        Section(hydro_coeffs::section::SectionError),
+        /// Strip theory and frequency-domain response.
+        Strip(hydro_coeffs::strip::StripError),
+        /// Any frequency-domain error, layered.
+        Hydro(hydro_coeffs::HydroError),
+        /// A time-domain run (its cause inside: kernels, hydrostatics, wave, model, observer, …).
+        Simulation(timesim::SimError),
+        /// The kernel generator.
+        Kernels(timesim::kernels::KernelError),
+        /// The hydrostatic tables.
+        Hydrostatics(timesim::hydrostatics::HydrostaticsError),
+        /// Wave construction.
+        Wave(timesim::wave::WaveError),
+        /// Model assembly.
+        Model(timesim::model::ModelError),
+        /// An observer failed.
+        Observer(timesim::ObserverError),
+        /// Steady-state statistics.
+        Statistics(timesim::StatisticsError),
+        /// A sweep, shard or merge.
+        Sweep(timesim::SweepError),
+    }
 }
 
 /// The handful of types an embedding program meets (see the crate documentation).

@@ -310,10 +310,13 @@ fn nan_is_reported_not_propagated() {
 }
 
 #[test]
-fn realised_coefficients_agree_with_kernel_rebuild() {
-    // Two independent codings of the same trapezoid sums: the kernel module's
-    // `RadiationKernels::rebuild` and the simulator's `CumminsModel::realised_coefficients`
-    // (which is what the FD-history initialisation solves). They must agree to round-off.
+fn realised_coefficients_agree_with_closed_form_trapezoid_sums() {
+    // The crate has one trapezoid transform (`MemoryKernels::transforms`), reached through the
+    // kernel module's `RadiationKernels::rebuild` and through the simulator's
+    // `CumminsModel::realised_coefficients` (what the FD-history initialisation solves). Both are
+    // checked against the closed form of the same discrete sums: for sampled exponentials the
+    // trapezoid sum is a finite geometric series, `dt [Σ_{j<n} q^j − (1 + q^{n−1})/2]` with
+    // `q = e^{−a dt}`, a = α + iω ∓ iβ (the cosine's two halves) or γ + iω.
     use shipsim::timesim::kernels::RadiationKernels;
     let dt = 0.05;
     let u = 1.0;
@@ -335,14 +338,36 @@ fn realised_coefficients_agree_with_kernel_rebuild() {
             .collect(),
     };
     let m = CumminsModel::from_kernels(mass(), &rk, dt, true, linear(), vec![]).unwrap();
+    let trapezoid = |a: C64| {
+        let q = (-a * dt).exp();
+        let sum = (C64::new(1.0, 0.0) - q.powi(n as i32)) / (C64::new(1.0, 0.0) - q);
+        (sum - (C64::new(1.0, 0.0) + q.powi(n as i32 - 1)) * 0.5) * dt
+    };
     let mut worst: f64 = 0.0;
     for omega in [0.2, 0.7, 1.2, 3.0] {
-        let (a1, b1) = rk.rebuild(omega);
-        let (a2, b2) = m.realised_coefficients(omega);
-        let scale = a1.abs().max().max(b1.abs().max());
-        let d = (a1 - a2).abs().max().max((b1 - b2).abs().max()) / scale;
-        worst = worst.max(d);
+        let iw = C64::new(0.0, omega);
+        let kv_hat = (trapezoid(C64::new(ALPHA, omega - BETA))
+            + trapezoid(C64::new(ALPHA, omega + BETA)))
+            * 0.5;
+        let kd_hat = trapezoid(C64::new(GAMMA, omega));
+        // Z = iωA∞ + B∞ + C^R/(iω) + K̂^v + K̂^d/(iω); B = Re Z, A = Im Z / ω.
+        let z = |r: usize, k: usize| {
+            iw * a_inf()[(r, k)]
+                + b_inf(u)[(r, k)]
+                + c_rad(u)[(r, k)] / iw
+                + kv_hat * k0()[(r, k)]
+                + kd_hat * d0(u)[(r, k)] / iw
+        };
+        let a_exact = Matrix2::from_fn(|r, k| z(r, k).im / omega);
+        let b_exact = Matrix2::from_fn(|r, k| z(r, k).re);
+        let scale = a_exact.abs().max().max(b_exact.abs().max());
+        for (a, b) in [rk.rebuild(omega), m.realised_coefficients(omega)] {
+            let d = (a - a_exact).abs().max().max((b - b_exact).abs().max()) / scale;
+            worst = worst.max(d);
+        }
     }
-    println!("kernels::rebuild vs model::realised_coefficients: max rel. difference {worst:.1e}");
+    println!("rebuild and realised_coefficients vs closed-form trapezoid sums: max rel. error {worst:.1e}");
+    // Round-off of ~900-term sums of O(1) values and of the closed form's 1 − q^n: ~1e-13; 1e-10
+    // leaves margin while any weight or lag error (≥ dt·|K| ≈ 1e-3 relative) fails.
     assert!(worst < 1e-10);
 }

@@ -5,6 +5,19 @@ use hydro_coeffs::strip::RadiationMoments;
 
 use super::KernelError;
 
+/// `Ok` for a finite `value`, else [`KernelError::NonFinite`] naming `field` and `index`.
+fn finite(field: &'static str, index: usize, value: f64) -> Result<(), KernelError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(KernelError::NonFinite {
+            field,
+            index,
+            value,
+        })
+    }
+}
+
 /// Validate moments; returns the nodes (ω = 0 prepended) and node values of B0, B1, B2.
 pub(super) fn checked_nodes(
     m: &RadiationMoments,
@@ -33,13 +46,7 @@ pub(super) fn checked_nodes(
     }
     let mut prev = 0.0;
     for (i, &w) in m.omega.iter().enumerate() {
-        if !w.is_finite() {
-            return Err(KernelError::NonFinite {
-                field: "omega",
-                index: i,
-                value: w,
-            });
-        }
+        finite("omega", i, w)?;
         if w <= prev {
             return Err(KernelError::BadGrid {
                 index: i,
@@ -61,30 +68,12 @@ pub(super) fn checked_nodes(
     ];
     for (i, (b, a)) in m.damping.iter().zip(&m.added_mass).enumerate() {
         for k in 0..3 {
-            if !b[k].is_finite() {
-                return Err(KernelError::NonFinite {
-                    field: B_FIELDS[k],
-                    index: i,
-                    value: b[k],
-                });
-            }
-            if !a[k].is_finite() {
-                return Err(KernelError::NonFinite {
-                    field: A_FIELDS[k],
-                    index: i,
-                    value: a[k],
-                });
-            }
+            finite(B_FIELDS[k], i, b[k])?;
+            finite(A_FIELDS[k], i, a[k])?;
         }
     }
     for (k, &a) in m.added_mass_inf.iter().enumerate() {
-        if !a.is_finite() {
-            return Err(KernelError::NonFinite {
-                field: "added_mass_inf",
-                index: k,
-                value: a,
-            });
-        }
+        finite("added_mass_inf", k, a)?;
     }
     let mut nodes = Vec::with_capacity(n + 1);
     nodes.push(0.0);

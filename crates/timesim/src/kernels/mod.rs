@@ -491,15 +491,26 @@ impl RadiationKernels {
         if !(omega.is_finite() && omega > 0.0) {
             return Err(KernelError::InvalidFrequency(omega));
         }
-        let mut kv = Matrix2::<Complex64>::zeros();
-        let mut kd = Matrix2::<Complex64>::zeros();
         for (j, (v, d)) in self.velocity.iter().zip(&self.displacement).enumerate() {
-            let t = j as f64 * self.dt;
-            let (s, c) = (omega * t).sin_cos();
-            let e = Complex64::new(c, -s) * (self.trapezoid_weight(j) * self.dt);
-            kv += v.map(|x| e * x);
-            kd += d.map(|x| e * x);
+            if let Some(&value) = v.iter().chain(d.iter()).find(|x| !x.is_finite()) {
+                let field = "kernel samples";
+                return Err(KernelError::NonFinite {
+                    field,
+                    index: j,
+                    value,
+                });
+            }
         }
+        // The one trapezoid transform of the crate: the time loop's own weighted kernels. With
+        // finite samples the only failure left is the step itself.
+        let memory = crate::model::MemoryKernels::from_radiation_kernels(self, self.dt);
+        let (kv, kd) = memory
+            .map_err(|_| KernelError::InvalidOption {
+                field: "dt",
+                value: self.dt,
+                reason: "must be positive and finite",
+            })?
+            .transforms(omega);
         let iw = Complex64::new(0.0, omega);
         let c = |m: &Matrix2<f64>| m.map(|x| Complex64::new(x, 0.0));
         Ok(c(&self.added_mass_inf) * iw

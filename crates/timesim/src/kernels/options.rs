@@ -70,64 +70,63 @@ impl KernelOptions {
 
     /// Check every field (finite, positive, consistent); the first violation is returned.
     pub fn validate(&self) -> Result<(), KernelError> {
-        let positive = |field: &'static str, value: f64| {
-            if value.is_finite() && value > 0.0 {
-                Ok(())
-            } else {
-                Err(KernelError::InvalidOption {
-                    field,
-                    value,
-                    reason: "must be positive and finite",
-                })
-            }
+        let invalid =
+            |field: &'static str, value: f64, reason: &'static str| KernelError::InvalidOption {
+                field,
+                value,
+                reason,
+            };
+        let positive = |field: &'static str, value: f64| match value.is_finite() && value > 0.0 {
+            true => Ok(()),
+            false => Err(invalid(field, value, "must be positive and finite")),
         };
         positive("dt", self.dt)?;
         positive("memory_length", self.memory_length)?;
         positive("omega_max", self.omega_max)?;
         positive("d_omega", self.d_omega)?;
         if self.memory_length < self.dt {
-            return Err(KernelError::InvalidOption {
-                field: "memory_length",
-                value: self.memory_length,
-                reason: "must be at least one time step dt",
-            });
+            return Err(invalid(
+                "memory_length",
+                self.memory_length,
+                "must be at least one time step dt",
+            ));
         }
         if self.d_omega * 4.0 > self.omega_max {
-            return Err(KernelError::InvalidOption {
-                field: "d_omega",
-                value: self.d_omega,
-                reason: "must be at most omega_max / 4 (a grid needs several points)",
-            });
+            return Err(invalid(
+                "d_omega",
+                self.d_omega,
+                "must be at most omega_max / 4 (a grid needs several points)",
+            ));
         }
         if !(self.tail_fit_fraction > 0.0 && self.tail_fit_fraction < 1.0) {
-            return Err(KernelError::InvalidOption {
-                field: "tail_fit_fraction",
-                value: self.tail_fit_fraction,
-                reason: "must lie strictly between 0 and 1",
-            });
+            return Err(invalid(
+                "tail_fit_fraction",
+                self.tail_fit_fraction,
+                "must lie strictly between 0 and 1",
+            ));
         }
         if !(self.tail_extent.is_finite() && self.tail_extent > 1.0) {
-            return Err(KernelError::InvalidOption {
-                field: "tail_extent",
-                value: self.tail_extent,
-                reason: "must be finite and greater than 1",
-            });
+            return Err(invalid(
+                "tail_extent",
+                self.tail_extent,
+                "must be finite and greater than 1",
+            ));
         }
         if let Some(t) = self.spike_threshold {
             if !(t.is_finite() && t > 0.0) {
-                return Err(KernelError::InvalidOption {
-                    field: "spike_threshold",
-                    value: t,
-                    reason: "must be positive and finite (or None to disable)",
-                });
+                return Err(invalid(
+                    "spike_threshold",
+                    t,
+                    "must be positive and finite (or None to disable)",
+                ));
             }
         }
         if self.tail_segments < 8 {
-            return Err(KernelError::InvalidOption {
-                field: "tail_segments",
-                value: self.tail_segments as f64,
-                reason: "must be at least 8",
-            });
+            return Err(invalid(
+                "tail_segments",
+                self.tail_segments as f64,
+                "must be at least 8",
+            ));
         }
         Ok(())
     }

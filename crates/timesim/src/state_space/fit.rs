@@ -79,22 +79,19 @@ pub struct RationalFit {
 impl RationalFit {
     /// `K̂_fit(s)`.
     pub fn eval(&self, s: C64) -> C64 {
-        let mut phi = Vec::with_capacity(self.order);
-        basis(&self.poles, s, &mut phi);
-        phi.iter()
-            .zip(&self.kernel_weights)
-            .map(|(p, c)| p * c)
-            .sum()
+        self.combine(&self.kernel_weights, s)
     }
 
     /// `K̂_fit(s)/s` (the transform of ∫₀ᵗ K).
     pub fn eval_integral(&self, s: C64) -> C64 {
+        self.combine(&self.integral_weights, s)
+    }
+
+    /// The pole basis at `s` weighted by `weights`.
+    fn combine(&self, weights: &[f64], s: C64) -> C64 {
         let mut phi = Vec::with_capacity(self.order);
         basis(&self.poles, s, &mut phi);
-        phi.iter()
-            .zip(&self.integral_weights)
-            .map(|(p, c)| p * c)
-            .sum()
+        phi.iter().zip(weights).map(|(p, c)| p * c).sum()
     }
 
     /// Impulse response `K_fit(t)` at `t ≥ 0` \[s\] (sum of the modal exponentials).
