@@ -321,22 +321,23 @@ fn realised_coefficients_agree_with_closed_form_trapezoid_sums() {
     let dt = 0.05;
     let u = 1.0;
     let n = 900;
-    let rk = RadiationKernels {
+    let rk = RadiationKernels::new(
         dt,
-        speed: u,
-        added_mass_inf: a_inf(),
-        damping_inf: b_inf(u),
-        restoring: c_rad(u),
-        velocity: (0..n)
+        u,
+        a_inf(),
+        b_inf(u),
+        c_rad(u),
+        (0..n)
             .map(|j| {
                 let t = j as f64 * dt;
                 k0() * ((-ALPHA * t).exp() * (BETA * t).cos())
             })
             .collect(),
-        displacement: (0..n)
+        (0..n)
             .map(|j| d0(u) * (-GAMMA * j as f64 * dt).exp())
             .collect(),
-    };
+    )
+    .unwrap();
     let m = CumminsModel::from_kernels(mass(), &rk, dt, true, linear(), vec![]).unwrap();
     let trapezoid = |a: C64| {
         let q = (-a * dt).exp();

@@ -131,8 +131,8 @@ pub fn merge_sweep_csv(files: &[(String, String)]) -> Result<String, CsvError> {
 
 /// Row j of the kernel table in [`KERNEL_COLUMNS`] order (None if j is out of range).
 pub fn kernel_row(k: &RadiationKernels, j: usize) -> Option<[f64; 9]> {
-    let v = k.velocity.get(j)?;
-    let d = k.displacement.get(j)?;
+    let v = k.velocity().get(j)?;
+    let d = k.displacement().get(j)?;
     Some([
         j as f64 * k.dt,
         v[(0, 0)],
@@ -209,15 +209,16 @@ mod tests {
         let kv: Vec<Matrix2<f64>> = (0..4)
             .map(|j| Matrix2::new(1.0, 2.0, 3.0, 4.0) * j as f64)
             .collect();
-        let k = RadiationKernels {
-            dt: 0.25,
-            speed: 0.0,
-            added_mass_inf: Matrix2::zeros(),
-            damping_inf: Matrix2::zeros(),
-            restoring: Matrix2::zeros(),
-            displacement: kv.iter().map(|m| -m).collect(),
-            velocity: kv,
-        };
+        let k = RadiationKernels::new(
+            0.25,
+            0.0,
+            Matrix2::zeros(),
+            Matrix2::zeros(),
+            Matrix2::zeros(),
+            kv.clone(),
+            kv.iter().map(|m| -m).collect(),
+        )
+        .unwrap();
         assert_eq!(
             kernel_row(&k, 3).unwrap(),
             [0.75, 3.0, 6.0, 9.0, 12.0, -3.0, -6.0, -9.0, -12.0]

@@ -250,7 +250,7 @@ impl MemoryKernels {
                 dt,
             });
         }
-        Self::from_samples(dt, &k.velocity, &k.displacement)
+        Self::from_samples(dt, k.velocity(), k.displacement())
     }
 
     /// The realised transforms `(Ẑ^v(ω), Ẑ^d(ω))`, `Ẑ = Σ_j Δt w_j K(t_j) e^{−iω t_j}`.

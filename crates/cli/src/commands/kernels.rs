@@ -46,7 +46,7 @@ pub fn run(args: &KernelsArgs) -> CliResult<String> {
         .kernels(ship.speed, dt, None)
         .runtime_err(|| "retardation kernels".to_string())?;
     let mut table = Table::new(&KERNEL_COLUMNS);
-    for j in 0..kernels.velocity.len() {
+    for j in 0..kernels.velocity().len() {
         let row = kernel_row(&kernels, j)
             .ok_or_else(|| CliError::runtime(format!("kernel row {j} missing")))?;
         table.push(row.to_vec())?;

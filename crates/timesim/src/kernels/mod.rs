@@ -212,13 +212,78 @@ pub struct RadiationKernels {
     pub damping_inf: Matrix2<f64>,
     /// Radiation restoring matrix C^R.
     pub restoring: Matrix2<f64>,
-    /// Velocity kernels K^v(t_j).
-    pub velocity: Vec<Matrix2<f64>>,
-    /// Displacement kernels K^d(t_j).
-    pub displacement: Vec<Matrix2<f64>>,
+    /// Velocity kernels K^v(t_j) (private: [`RadiationKernels::len`] and the trapezoid weights
+    /// depend on both sample vectors having one length).
+    velocity: Vec<Matrix2<f64>>,
+    /// Displacement kernels K^d(t_j) (private, as `velocity`).
+    displacement: Vec<Matrix2<f64>>,
 }
 
 impl RadiationKernels {
+    /// Kernels from their parts: step `dt` \[s\] (positive, finite), speed U \[m/s\], A∞, B∞,
+    /// C^R and the samples `K^v(t_j)`, `K^d(t_j)`, j = 0..n (one length n ≥ 1, finite values).
+    pub fn new(
+        dt: f64,
+        speed: f64,
+        added_mass_inf: Matrix2<f64>,
+        damping_inf: Matrix2<f64>,
+        restoring: Matrix2<f64>,
+        velocity: Vec<Matrix2<f64>>,
+        displacement: Vec<Matrix2<f64>>,
+    ) -> Result<Self, KernelError> {
+        if !(dt.is_finite() && dt > 0.0) {
+            let reason = "must be positive and finite";
+            return Err(KernelError::InvalidOption {
+                field: "dt",
+                value: dt,
+                reason,
+            });
+        }
+        if velocity.is_empty() || displacement.len() != velocity.len() {
+            return Err(KernelError::LengthMismatch {
+                field: "displacement",
+                len: displacement.len(),
+                expected: velocity.len().max(1),
+            });
+        }
+        let kernels = RadiationKernels {
+            dt,
+            speed,
+            added_mass_inf,
+            damping_inf,
+            restoring,
+            velocity,
+            displacement,
+        };
+        kernels.check_finite()?;
+        Ok(kernels)
+    }
+
+    /// The first non-finite sample, as an error.
+    fn check_finite(&self) -> Result<(), KernelError> {
+        for (j, (v, d)) in self.velocity.iter().zip(&self.displacement).enumerate() {
+            if let Some(&value) = v.iter().chain(d.iter()).find(|x| !x.is_finite()) {
+                let field = "kernel samples";
+                return Err(KernelError::NonFinite {
+                    field,
+                    index: j,
+                    value,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Velocity kernels K^v(t_j), j = 0..len.
+    pub fn velocity(&self) -> &[Matrix2<f64>] {
+        &self.velocity
+    }
+
+    /// Displacement kernels K^d(t_j), j = 0..len.
+    pub fn displacement(&self) -> &[Matrix2<f64>] {
+        &self.displacement
+    }
+
     /// Build the kernels and constant matrices of docs/theory.md §6.2 from zero-speed moments.
     ///
     /// `m`: moments on a strictly ascending positive grid (at least 4 points, spacing below
@@ -491,16 +556,7 @@ impl RadiationKernels {
         if !(omega.is_finite() && omega > 0.0) {
             return Err(KernelError::InvalidFrequency(omega));
         }
-        for (j, (v, d)) in self.velocity.iter().zip(&self.displacement).enumerate() {
-            if let Some(&value) = v.iter().chain(d.iter()).find(|x| !x.is_finite()) {
-                let field = "kernel samples";
-                return Err(KernelError::NonFinite {
-                    field,
-                    index: j,
-                    value,
-                });
-            }
-        }
+        self.check_finite()?;
         // The one trapezoid transform of the crate: the time loop's own weighted kernels. With
         // finite samples the only failure left is the step itself.
         let memory = crate::model::MemoryKernels::from_radiation_kernels(self, self.dt);

@@ -175,7 +175,7 @@ fn rational_system_kernels_match_closed_form() {
     for j in 0..kern1.len() {
         let t = j as f64 * kern1.dt;
         let exact = 1.0e6 * r.lambda(t);
-        let lam = -kern1.displacement[j][(1, 1)];
+        let lam = -kern1.displacement()[j][(1, 1)];
         max_err = max_err.max((lam - exact).abs());
         max_l = max_l.max(exact.abs());
     }
@@ -320,7 +320,7 @@ fn linear_low_frequency_damping_gives_strip_theory_tails() {
     for j in 0..kern.len() {
         let t = j as f64 * kern.dt;
         ek = ek.max((kern.moment_kernel(0, j).unwrap() - k_exact(t)).abs());
-        el = el.max((-kern.displacement[j][(1, 1)] / (u * u) - l_exact(t)).abs());
+        el = el.max((-kern.displacement()[j][(1, 1)] / (u * u) - l_exact(t)).abs());
         mk = mk.max(k_exact(t).abs());
         ml = ml.max(l_exact(t).abs());
     }
@@ -457,7 +457,7 @@ fn constant_matrices_at_speed() {
     assert_eq!(kern.restoring[(1, 1)], -25.0 * A_INF[0]);
     assert_eq!(kern.added_mass_inf[(0, 1)], -A_INF[1]);
     // K^v symmetric (K35 = K53 = −K1), K^d antisymmetric off the diagonal (±U·K0).
-    let (v, d) = (kern.velocity[3], kern.displacement[3]);
+    let (v, d) = (kern.velocity()[3], kern.displacement()[3]);
     assert_eq!(v[(0, 1)], v[(1, 0)]);
     assert_eq!(d[(0, 1)], -d[(1, 0)]);
 }
