@@ -42,8 +42,8 @@ fn ships_fit_is_stable_passive_and_accurate() {
         let omegas: Vec<f64> = (0..=60)
             .map(|k| wp * (0.5 + 2.5 * k as f64 / 60.0))
             .collect();
-        let fr = s.strip.frequency_response(&omegas, hull.speed).unwrap();
-        let (m, c) = (s.strip.mass_matrix(), s.strip.restoring());
+        let fr = s.strip().frequency_response(&omegas, hull.speed).unwrap();
+        let (m, c) = (s.strip().mass_matrix(), s.strip().restoring());
         let c64 = |x: f64| Complex64::new(x, 0.0);
         let (mut worst, mut peak) = ([0.0f64; 2], [0.0f64; 2]);
         for f in &fr {

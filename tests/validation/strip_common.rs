@@ -78,7 +78,7 @@ pub fn ship_model(name: &str) -> timesim::ShipModel {
         None => {
             let s = ShipModel::new(&hull, &StripOptions::default()).unwrap();
             if let Some(c) = &cache {
-                std::fs::write(c, serde_json::to_string(&s.moments).unwrap()).unwrap();
+                std::fs::write(c, serde_json::to_string(s.moments()).unwrap()).unwrap();
             }
             s
         }

@@ -38,16 +38,16 @@ fn ship(name: &str) -> &'static ShipModel {
             None => {
                 let s = ShipModel::new(&hull, &StripOptions::default()).unwrap();
                 if let Some(c) = &cache {
-                    std::fs::write(c, serde_json::to_string(&s.moments).unwrap()).unwrap();
+                    std::fs::write(c, serde_json::to_string(s.moments()).unwrap()).unwrap();
                 }
                 s
             }
         };
         println!(
             "{name}: ship model ({} frequencies kept, cut at {:?} rad/s, {} noise-level negative damping values zeroed) in {:.1?}",
-            s.moments.omega.len(),
-            s.high_frequency_cut,
-            s.damping_noise_zeroed,
+            s.moments().omega.len(),
+            s.high_frequency_cut(),
+            s.damping_noise_zeroed(),
             t.elapsed()
         );
         s
@@ -105,11 +105,11 @@ fn linear_td_matches_rao() {
 
 /// Natural heave frequency from ωn = √(C33/(m + A33(ωn))), A33 from strip theory at zero speed.
 fn heave_natural_frequency(s: &ShipModel) -> f64 {
-    let c33 = s.strip.restoring()[(0, 0)];
-    let m = s.strip.mass_matrix()[(0, 0)];
+    let c33 = s.strip().restoring()[(0, 0)];
+    let m = s.strip().mass_matrix()[(0, 0)];
     let mut w = (c33 / (2.0 * m)).sqrt();
     for _ in 0..30 {
-        let (a, _) = s.strip.coefficients(w, 0.0).unwrap();
+        let (a, _) = s.strip().coefficients(w, 0.0).unwrap();
         w = (c33 / (m + a[(0, 0)])).sqrt();
     }
     w
@@ -464,8 +464,8 @@ fn froude_krylov_linear_part_is_strip_theorys() {
         let mut worst: f64 = 0.0;
         for lambda_over_l in [0.4, 1.0, 2.4, 20.0] {
             let k = 2.0 * PI / (lambda_over_l * l);
-            let f = s.surface.incident_froude_krylov(k);
-            let x = s.strip.froude_krylov(k);
+            let f = s.surface().incident_froude_krylov(k);
+            let x = s.strip().froude_krylov(k);
             let e = ((f[0] - x[0]).norm() / x[0].norm()).max((f[1] - x[1]).norm() / x[1].norm());
             worst = worst.max(e);
         }

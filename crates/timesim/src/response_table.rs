@@ -54,7 +54,7 @@ impl ResponseTable {
         let omega0: Vec<f64> = (0..points)
             .map(|i| omega_lo + (omega_hi - omega_lo) * i as f64 / (points - 1) as f64)
             .collect();
-        let responses = ship.strip.frequency_response(&omega0, speed)?;
+        let responses = ship.strip().frequency_response(&omega0, speed)?;
         Ok(Arc::new(ResponseTable {
             speed,
             g: ship.hull().g,

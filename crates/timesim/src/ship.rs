@@ -101,17 +101,15 @@ impl Restoring for WettedRestoring {
 
 /// A hull prepared once for any number of runs: strip-theory model, zero-speed radiation moments
 /// on the kernel generator's recommended grid, and the wetted-surface tables.
+///
+/// The parts are private behind getters: the moments and the tables are derived from the strip
+/// model's hull, so replacing one alone would leave the model inconsistent.
 pub struct ShipModel {
-    /// The strip-theory model (its hull, mass and restoring matrices).
-    pub strip: StripModel,
-    /// Zero-speed radiation moments on [`KernelOptions::frequency_grid`].
-    pub moments: RadiationMoments,
-    /// Hydrostatic tables for the nonlinear mode.
-    pub surface: Arc<WettedSurface>,
-    /// Number of round-off-level negative damping values zeroed ([`clean_damping_noise`]).
-    pub damping_noise_zeroed: usize,
-    /// Frequency [rad/s] above which the damping data were dropped ([`trim_unreliable_damping`]).
-    pub high_frequency_cut: Option<f64>,
+    strip: StripModel,
+    moments: RadiationMoments,
+    surface: Arc<WettedSurface>,
+    damping_noise_zeroed: usize,
+    high_frequency_cut: Option<f64>,
 }
 
 impl std::fmt::Debug for ShipModel {
@@ -120,6 +118,34 @@ impl std::fmt::Debug for ShipModel {
             .field("hull", &self.strip.hull().name)
             .field("frequencies", &self.moments.omega.len())
             .finish()
+    }
+}
+
+impl ShipModel {
+    /// The strip-theory model (its hull, mass and restoring matrices).
+    pub fn strip(&self) -> &StripModel {
+        &self.strip
+    }
+
+    /// Zero-speed radiation moments on [`KernelOptions::frequency_grid`].
+    pub fn moments(&self) -> &RadiationMoments {
+        &self.moments
+    }
+
+    /// Hydrostatic tables for the nonlinear mode.
+    pub fn surface(&self) -> &Arc<WettedSurface> {
+        &self.surface
+    }
+
+    /// Number of round-off-level negative damping values zeroed ([`clean_damping_noise`]).
+    pub fn damping_noise_zeroed(&self) -> usize {
+        self.damping_noise_zeroed
+    }
+
+    /// Frequency \[rad/s\] above which the damping data were dropped
+    /// ([`trim_unreliable_damping`]).
+    pub fn high_frequency_cut(&self) -> Option<f64> {
+        self.high_frequency_cut
     }
 }
 

@@ -456,7 +456,7 @@ impl Simulation {
                 };
                 omegas.iter().map(|&w0| table.at(w0)).collect()
             }
-            Wave::Regular(_) => ship.strip.frequency_response(&omegas, speed)?,
+            Wave::Regular(_) => ship.strip().frequency_response(&omegas, speed)?,
         };
         let nonlinear = self.hydrostatics == HydrostaticsMode::Nonlinear;
         let excitation: Vec<ExcitationComponent> = wave
@@ -465,7 +465,7 @@ impl Simulation {
             .zip(&responses)
             .map(|(c, r)| {
                 let x = if nonlinear {
-                    ship.surface.excitation_for(
+                    ship.surface().excitation_for(
                         self.variant,
                         r.excitation,
                         r.froude_krylov,
@@ -478,11 +478,11 @@ impl Simulation {
             })
             .collect();
         let restoring: Box<dyn Restoring> = if nonlinear {
-            Box::new(WettedRestoring::new(ship.surface.clone(), self.variant).with_wave(&wave)?)
+            Box::new(WettedRestoring::new(ship.surface().clone(), self.variant).with_wave(&wave)?)
         } else {
             Box::new(LinearRestoring {
-                stiffness: ship.strip.restoring(),
-                displaced_volume: ship.surface.displaced_volume(),
+                stiffness: ship.strip().restoring(),
+                displaced_volume: ship.surface().displaced_volume(),
                 rho_g: hull.rho * g,
             })
         };
@@ -492,7 +492,7 @@ impl Simulation {
             MemoryKernels::none(dt)
         };
         let mut model = CumminsModel::new(
-            ship.strip.mass_matrix(),
+            ship.strip().mass_matrix(),
             kernels.added_mass_inf,
             kernels.damping_inf,
             kernels.restoring,
