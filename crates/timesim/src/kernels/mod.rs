@@ -247,13 +247,13 @@ impl RadiationKernels {
             });
         }
         let kernels = RadiationKernels {
+            velocity,
+            displacement,
             dt,
             speed,
             added_mass_inf,
             damping_inf,
             restoring,
-            velocity,
-            displacement,
         };
         kernels.check_finite()?;
         Ok(kernels)
@@ -493,7 +493,7 @@ impl RadiationKernels {
             .iter()
             .map(|r| Matrix2::new(0.0, u * r[0], 0.0 - u * r[0], 0.0 - u * u * r[3]))
             .collect();
-        let kernels = RadiationKernels {
+        let kernels = RadiationKernels::new(
             dt,
             speed,
             added_mass_inf,
@@ -501,7 +501,7 @@ impl RadiationKernels {
             restoring,
             velocity,
             displacement,
-        };
+        )?;
         let report = KernelReport {
             tails,
             omega_end,

@@ -153,6 +153,13 @@ impl RationalFit {
 }
 
 /// Weighted linear least squares `min ‖M x − b‖` with column scaling, by SVD.
+/// Complex equation i of a least-squares system as two real rows: `m[2i, col] = Re v`,
+/// `m[2i+1, col] = Im v`.
+fn put_complex(m: &mut DMatrix<f64>, i: usize, col: usize, v: C64) {
+    m[(2 * i, col)] = v.re;
+    m[(2 * i + 1, col)] = v.im;
+}
+
 fn least_squares(m: DMatrix<f64>, b: DVector<f64>) -> Option<DVector<f64>> {
     let mut m = m;
     let scale: Vec<f64> = (0..m.ncols())
@@ -204,14 +211,10 @@ fn relocate(
     for (i, (&si, &fi)) in s.iter().zip(f).enumerate() {
         basis(poles, si, &mut phi);
         for (j, &p) in phi.iter().enumerate() {
-            m[(2 * i, j)] = p.re;
-            m[(2 * i + 1, j)] = p.im;
-            let q = -fi * p;
-            m[(2 * i, n + j)] = q.re;
-            m[(2 * i + 1, n + j)] = q.im;
+            put_complex(&mut m, i, j, p);
+            put_complex(&mut m, i, n + j, -fi * p);
         }
-        rhs[2 * i] = fi.re;
-        rhs[2 * i + 1] = fi.im;
+        (rhs[2 * i], rhs[2 * i + 1]) = (fi.re, fi.im);
     }
     let x = least_squares(m, rhs).ok_or(StateSpaceError::Numerical {
         moment,
@@ -291,12 +294,10 @@ fn residues(
                 continue;
             }
             let v = phi[j] - phi[p] * (g[j] / g[p]);
-            m[(2 * i, col)] = v.re;
-            m[(2 * i + 1, col)] = v.im;
+            put_complex(&mut m, i, col, v);
             col += 1;
         }
-        rhs[2 * i] = fi.re;
-        rhs[2 * i + 1] = fi.im;
+        (rhs[2 * i], rhs[2 * i + 1]) = (fi.re, fi.im);
     }
     let x = least_squares(m, rhs).ok_or(StateSpaceError::Numerical {
         moment,
