@@ -25,11 +25,7 @@ fn ship(name: &str) -> &'static ShipModel {
     cell.get_or_init(|| crate::strip_common::ship_model(name))
 }
 
-const JONSWAP: Spectrum = Spectrum::Jonswap {
-    hs: 5.0,
-    tp: 12.0,
-    gamma: 3.3,
-};
+const JONSWAP: Spectrum = Spectrum::jonswap(5.0, 12.0, 3.3);
 
 fn sea(ship: &ShipModel, seed: u64, hydrostatics: HydrostaticsMode, duration: f64) -> Simulation {
     Simulation::new(WaveSpec::Irregular {
@@ -53,7 +49,8 @@ fn record(ship: &ShipModel, sim: &Simulation) -> (SeaStateRecorder, std::time::D
         prepared.options.ramp_time,
         BowPoint::of_hull(ship.hull()),
         skip,
-    );
+    )
+    .with_records();
     let t = std::time::Instant::now();
     prepared.run(&mut [&mut rec as &mut dyn Observer]).unwrap();
     (rec, t.elapsed())
@@ -248,11 +245,7 @@ fn nonlinear_asymmetry_and_small_amplitude_limit() {
         let run = |mode, hs: f64, duration: f64| {
             let mut sim = sea(s, 1, mode, duration);
             if let WaveSpec::Irregular { spectrum, .. } = &mut sim.wave {
-                *spectrum = Spectrum::Jonswap {
-                    hs,
-                    tp: 12.0,
-                    gamma: 3.3,
-                };
+                *spectrum = Spectrum::jonswap(hs, 12.0, 3.3);
             }
             sim.response_table = Some(tab.clone());
             let (rec, wall) = record(s, &sim);

@@ -23,11 +23,7 @@ use timesim::{
 
 fn sea(ship: &ShipModel, radiation: RadiationModel, duration: f64) -> timesim::PreparedRun {
     Simulation::new(WaveSpec::Irregular {
-        spectrum: Spectrum::Jonswap {
-            hs: 5.0,
-            tp: 12.0,
-            gamma: 3.3,
-        },
+        spectrum: Spectrum::jonswap(5.0, 12.0, 3.3),
         options: IrregularOptions::default(),
     })
     .with_speed(ship.hull().speed)

@@ -25,6 +25,7 @@ pub mod model;
 pub mod observe;
 pub mod response_table;
 pub mod sea_stats;
+pub mod sea_stream;
 pub mod ship;
 pub mod simulation;
 pub mod state_space;

@@ -26,11 +26,11 @@ use std::ops::ControlFlow;
 use hydro_coeffs::hull::Hull;
 use hydro_coeffs::response::FrequencyResponse;
 use num_complex::Complex64 as C64;
-use rustfft::FftPlanner;
 use thiserror::Error;
 
 use crate::observe::{Observer, ObserverError, RunInfo, StepSample};
 use crate::response_table::ResponseTable;
+use crate::sea_stream::{RecordAccumulator, WelchAccumulator};
 use crate::wave::{ramp_factor, Spectrum, Wave, WaveField};
 
 /// Errors of the statistics.
@@ -120,11 +120,22 @@ pub fn record_statistics(x: &[f64], dt: f64) -> Result<RecordStatistics, SeaStat
         .map(|w| ((w[2] - w[0]) / (2.0 * dt)).powi(2))
         .sum::<f64>()
         / (n - 2) as f64;
+    let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let min = x.iter().copied().fold(f64::INFINITY, f64::min);
+    Ok(assemble(x, n, dt, [mean, m0, m2, max, min]))
+}
+
+/// The statistics from the moments `[mean, m0, m2, max, min]` of a record of `n` samples at `dt`
+/// and the cycle extremes of `points`: the record itself, or the record's turning points (the
+/// values where it changes direction, with its first and last sample), which delimit the same
+/// cycles and hold the same crests and troughs ([`crate::sea_stream`]).
+pub(crate) fn assemble(points: &[f64], n: usize, dt: f64, moments: [f64; 5]) -> RecordStatistics {
+    let [mean, m0, m2, max, min] = moments;
     let (mut crests, mut troughs) = (Vec::new(), Vec::new());
     let mut start: Option<usize> = None;
     let (mut hi, mut lo) = (f64::NEG_INFINITY, f64::INFINITY);
-    for i in 1..n {
-        if x[i - 1] < mean && x[i] >= mean {
+    for i in 1..points.len() {
+        if points[i - 1] < mean && points[i] >= mean {
             if start.is_some() {
                 crests.push(hi);
                 troughs.push(-lo);
@@ -132,8 +143,8 @@ pub fn record_statistics(x: &[f64], dt: f64) -> Result<RecordStatistics, SeaStat
             start = Some(i);
             (hi, lo) = (f64::NEG_INFINITY, f64::INFINITY);
         }
-        hi = hi.max(x[i]);
-        lo = lo.min(x[i]);
+        hi = hi.max(points[i]);
+        lo = lo.min(points[i]);
     }
     let cycles = crests.len();
     let third = |v: &mut Vec<f64>| {
@@ -145,9 +156,7 @@ pub fn record_statistics(x: &[f64], dt: f64) -> Result<RecordStatistics, SeaStat
             v[..k].iter().sum::<f64>() / k as f64
         }
     };
-    let max = x.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let min = x.iter().copied().fold(f64::INFINITY, f64::min);
-    Ok(RecordStatistics {
+    RecordStatistics {
         mean,
         std: m0.sqrt(),
         significant_amplitude: 2.0 * m0.sqrt(),
@@ -163,7 +172,7 @@ pub fn record_statistics(x: &[f64], dt: f64) -> Result<RecordStatistics, SeaStat
         cycles,
         m0,
         m2,
-    })
+    }
 }
 
 /// Number of up-crossings of `level` by the record `x` (e.g. relative motion above the freeboard).
@@ -242,43 +251,11 @@ pub fn welch(x: &[f64], dt: f64, segment: usize) -> Result<(Vec<f64>, Vec<f64>),
             needed: segment.max(8),
         });
     }
-    let window: Vec<f64> = (0..segment)
-        .map(|i| 0.5 - 0.5 * (2.0 * PI * i as f64 / segment as f64).cos())
-        .collect();
-    let u: f64 = window.iter().map(|w| w * w).sum::<f64>() / segment as f64;
-    let fft = FftPlanner::new().plan_fft_forward(segment);
-    let half = segment / 2;
-    let mut psd = vec![0.0; half + 1];
-    let mut buf = vec![C64::new(0.0, 0.0); segment];
-    let step = segment / 2;
-    let mut count = 0usize;
-    let mut start = 0;
-    while start + segment <= x.len() {
-        let seg = &x[start..start + segment];
-        let mean = seg.iter().sum::<f64>() / segment as f64;
-        for ((b, v), w) in buf.iter_mut().zip(seg).zip(&window) {
-            *b = C64::new((v - mean) * w, 0.0);
-        }
-        fft.process(&mut buf);
-        for (k, p) in psd.iter_mut().enumerate() {
-            *p += buf[k].norm_sqr();
-        }
-        count += 1;
-        start += step;
+    let mut acc = WelchAccumulator::new(dt, segment)?;
+    for &v in x {
+        acc.push(v);
     }
-    let d_omega = 2.0 * PI / (segment as f64 * dt);
-    // Two-sided |X|²/(N U) per bin of Δf = 1/(NΔt) → one-sided per rad/s: × 2 Δt /(2π) ... with
-    // Σ_k S_k Δω = variance (DC and Nyquist bins counted once).
-    let scale = dt / (segment as f64 * u * count as f64 * PI);
-    for (k, p) in psd.iter_mut().enumerate() {
-        *p *= if k == 0 || k == half {
-            0.5 * scale
-        } else {
-            scale
-        };
-    }
-    let omegas = (0..=half).map(|k| k as f64 * d_omega).collect();
-    Ok((omegas, psd))
+    acc.spectrum()
 }
 
 /// Spectral window of [`welch`]: the expected Welch estimate at bin frequency ω_k of a record with
@@ -343,10 +320,13 @@ impl BowPoint {
     }
 }
 
-/// Records heave, pitch, the relative motion at the bow and the wave elevation at midship and
-/// at the bow after `skip` seconds (the ramp), for [`SeaStateRecorder::statistics`]. Relative
-/// motion `r = ζ(x_b, t) − (x3 − x_b x5)` \[m\], positive when the water rises up the bow.
-/// Reserves its buffers in `begin`, so `observe` does not allocate.
+/// Takes heave, pitch, the relative motion at the bow and the wave elevation at midship and at
+/// the bow after `skip` seconds (the ramp) into streaming statistics ([`crate::sea_stream`]), for
+/// [`SeaStateRecorder::statistics`]; memory stays bounded by the records' turning points whatever
+/// the run's length. Relative motion `r = ζ(x_b, t) − (x3 − x_b x5)` \[m\], positive when the water
+/// rises up the bow. [`SeaStateRecorder::with_records`] also keeps the records themselves,
+/// [`SeaStateRecorder::with_spectra`] their Welch spectra. Reserves its buffers in `begin`, so
+/// `observe` does not allocate (but for turning points beyond the reserve).
 #[derive(Debug, Clone)]
 pub struct SeaStateRecorder {
     wave: Wave,
@@ -354,16 +334,42 @@ pub struct SeaStateRecorder {
     bow: BowPoint,
     skip: f64,
     dt: f64,
-    /// Heave \[m\] after the ramp.
+    keep_records: bool,
+    spectrum_segment: Option<usize>,
+    /// Streaming statistics: heave, pitch, relative bow motion, wave at midship, wave at the bow.
+    streams: Vec<RecordAccumulator>,
+    /// Welch spectra: wave at midship, heave, pitch.
+    spectra: Vec<WelchAccumulator>,
+    last_relative: Option<f64>,
+    deck_immersions: usize,
+    bow_emergences: usize,
+    /// Heave \[m\] after the ramp (only with [`SeaStateRecorder::with_records`]).
     pub heave: Vec<f64>,
-    /// Pitch \[rad\].
+    /// Pitch \[rad\] (only with records).
     pub pitch: Vec<f64>,
-    /// Relative motion at the bow \[m\].
+    /// Relative motion at the bow \[m\] (only with records).
     pub relative_bow: Vec<f64>,
-    /// Incident-wave elevation at midship \[m\].
+    /// Incident-wave elevation at midship \[m\] (only with records).
     pub wave_midship: Vec<f64>,
-    /// Incident-wave elevation at the bow \[m\].
+    /// Incident-wave elevation at the bow \[m\] (only with records).
     pub wave_bow: Vec<f64>,
+}
+
+/// Welch spectra of a sea-state run (after the ramp) over the encounter frequency.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RecordSpectra {
+    /// Encounter frequencies ω_e \[rad/s\] of the bins.
+    pub omega: Vec<f64>,
+    /// Wave elevation at midship \[m²·s/rad\].
+    pub wave_midship: Vec<f64>,
+    /// Heave \[m²·s/rad\].
+    pub heave: Vec<f64>,
+    /// Pitch \[rad²·s/rad\].
+    pub pitch: Vec<f64>,
+    /// Segment length \[samples\] and number of segments averaged.
+    pub segment: usize,
+    /// Segments averaged.
+    pub segments: usize,
 }
 
 impl SeaStateRecorder {
@@ -376,6 +382,13 @@ impl SeaStateRecorder {
             bow,
             skip,
             dt: 0.0,
+            keep_records: false,
+            spectrum_segment: None,
+            streams: Vec::new(),
+            spectra: Vec::new(),
+            last_relative: None,
+            deck_immersions: 0,
+            bow_emergences: 0,
             heave: Vec::new(),
             pitch: Vec::new(),
             relative_bow: Vec::new(),
@@ -384,22 +397,68 @@ impl SeaStateRecorder {
         }
     }
 
-    /// Statistics of the records, with event counts (module docs).
+    /// Also keep the five records (8 bytes per sample and record) in the public fields.
+    pub fn with_records(mut self) -> Self {
+        self.keep_records = true;
+        self
+    }
+
+    /// Also form the Welch spectra of the wave at midship, heave and pitch with segments of
+    /// `segment` (≥ 8) samples ([`welch`]); see [`SeaStateRecorder::spectra`].
+    pub fn with_spectra(mut self, segment: usize) -> Self {
+        self.spectrum_segment = Some(segment);
+        self
+    }
+
+    /// Statistics of the records, with event counts (module docs); an error before `begin` or
+    /// with fewer than 16 samples.
     pub fn statistics(&self) -> Result<SeaStateStatistics, SeaStatsError> {
+        let [heave, pitch, relative_bow, wave_midship, wave_bow] = match self.streams.as_slice() {
+            [a, b, c, d, e] => [a, b, c, d, e].map(RecordAccumulator::statistics),
+            _ => {
+                return Err(SeaStatsError::TooShort {
+                    what: "record statistics",
+                    len: 0,
+                    needed: 16,
+                })
+            }
+        };
         Ok(SeaStateStatistics {
-            duration: self.heave.len() as f64 * self.dt,
-            heave: record_statistics(&self.heave, self.dt)?,
-            pitch: record_statistics(&self.pitch, self.dt)?,
-            relative_bow: record_statistics(&self.relative_bow, self.dt)?,
-            wave_midship: record_statistics(&self.wave_midship, self.dt)?,
-            wave_bow: record_statistics(&self.wave_bow, self.dt)?,
-            deck_immersions: upcrossings(&self.relative_bow, self.bow.freeboard),
-            bow_emergences: upcrossings(
-                &self.relative_bow.iter().map(|r| -r).collect::<Vec<_>>(),
-                self.bow.draught,
-            ),
+            duration: self.samples() as f64 * self.dt,
+            heave: heave?,
+            pitch: pitch?,
+            relative_bow: relative_bow?,
+            wave_midship: wave_midship?,
+            wave_bow: wave_bow?,
+            deck_immersions: self.deck_immersions,
+            bow_emergences: self.bow_emergences,
             bow: self.bow,
         })
+    }
+
+    /// The Welch spectra (with [`SeaStateRecorder::with_spectra`]; `None` without, an error if
+    /// the record is shorter than one segment).
+    pub fn spectra(&self) -> Option<Result<RecordSpectra, SeaStatsError>> {
+        let [w, h, p] = self.spectra.as_slice() else {
+            return None;
+        };
+        let run = || -> Result<RecordSpectra, SeaStatsError> {
+            let (omega, wave_midship) = w.spectrum()?;
+            Ok(RecordSpectra {
+                omega,
+                wave_midship,
+                heave: h.spectrum()?.1,
+                pitch: p.spectrum()?.1,
+                segment: self.spectrum_segment.unwrap_or(0),
+                segments: w.segments(),
+            })
+        };
+        Some(run())
+    }
+
+    /// Samples taken (after the ramp).
+    pub fn samples(&self) -> usize {
+        self.streams.first().map_or(0, RecordAccumulator::len)
     }
 
     /// Time step of the records \[s\] (known after `begin`).
@@ -412,6 +471,24 @@ impl Observer for SeaStateRecorder {
     fn begin(&mut self, info: &RunInfo) -> Result<(), ObserverError> {
         self.dt = info.dt;
         let n = ((info.duration - self.skip) / info.dt).max(0.0) as usize + 1;
+        // A few turning points per cycle of ≥ 2 s at the sampling step (more are taken).
+        let turning = (n as f64 * info.dt.min(1.0) / 0.5) as usize + 64;
+        self.streams = (0..5)
+            .map(|_| RecordAccumulator::new(info.dt, turning))
+            .collect();
+        self.spectra = match self.spectrum_segment {
+            Some(seg) => (0..3)
+                .map(|_| WelchAccumulator::new(info.dt, seg))
+                .collect::<Result<_, _>>()
+                .map_err(|e| ObserverError::custom("sea-state recorder", e))?,
+            None => Vec::new(),
+        };
+        (
+            self.last_relative,
+            self.deck_immersions,
+            self.bow_emergences,
+        ) = (None, 0, 0);
+        let keep = if self.keep_records { n } else { 0 };
         for v in [
             &mut self.heave,
             &mut self.pitch,
@@ -420,7 +497,7 @@ impl Observer for SeaStateRecorder {
             &mut self.wave_bow,
         ] {
             v.clear();
-            v.reserve(n);
+            v.reserve(keep);
         }
         Ok(())
     }
@@ -429,13 +506,34 @@ impl Observer for SeaStateRecorder {
         if s.time > self.skip {
             let f = ramp_factor(self.ramp_time, s.time);
             let zb = f * self.wave.elevation(self.bow.x, s.time);
-            self.heave.push(s.heave);
-            self.pitch.push(s.pitch);
-            self.relative_bow
-                .push(zb - (s.heave - self.bow.x * s.pitch));
-            self.wave_bow.push(zb);
-            self.wave_midship
-                .push(f * self.wave.elevation(self.bow.midship_x, s.time));
+            let zm = f * self.wave.elevation(self.bow.midship_x, s.time);
+            let r = zb - (s.heave - self.bow.x * s.pitch);
+            let values = [s.heave, s.pitch, r, zm, zb];
+            for (acc, v) in self.streams.iter_mut().zip(values) {
+                acc.push(v);
+            }
+            for (acc, v) in self.spectra.iter_mut().zip([zm, s.heave, s.pitch]) {
+                acc.push(v);
+            }
+            // Up-crossings of the freeboard by r and of the draught by −r (as [`upcrossings`]).
+            if let Some(p) = self.last_relative {
+                let (fb, d) = (self.bow.freeboard, self.bow.draught);
+                self.deck_immersions += usize::from(p < fb && r >= fb);
+                self.bow_emergences += usize::from(-p < d && -r >= d);
+            }
+            self.last_relative = Some(r);
+            if self.keep_records {
+                let records = [
+                    &mut self.heave,
+                    &mut self.pitch,
+                    &mut self.relative_bow,
+                    &mut self.wave_midship,
+                    &mut self.wave_bow,
+                ];
+                for (rec, v) in records.into_iter().zip(values) {
+                    rec.push(v);
+                }
+            }
         }
         Ok(ControlFlow::Continue(()))
     }

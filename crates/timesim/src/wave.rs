@@ -228,6 +228,21 @@ impl WaveField for RegularWave {
     }
 }
 
+/// Standard JONSWAP peak width below the peak, σ_a [–].
+pub const JONSWAP_SIGMA_A: f64 = 0.07;
+/// Standard JONSWAP peak width above the peak, σ_b [–].
+pub const JONSWAP_SIGMA_B: f64 = 0.09;
+/// Largest accepted JONSWAP peak width σ_a, σ_b [–] (measured seas: 0.03–0.2).
+pub const JONSWAP_SIGMA_MAX: f64 = 0.5;
+
+fn default_sigma_a() -> f64 {
+    JONSWAP_SIGMA_A
+}
+
+fn default_sigma_b() -> f64 {
+    JONSWAP_SIGMA_B
+}
+
 /// One-sided wave spectra S(ω) [m²·s/rad] over the earth-frame wave frequency ω [rad/s] (docs/theory.md §9).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub enum Spectrum {
@@ -238,7 +253,9 @@ pub enum Spectrum {
         /// Peak period Tp \[s\].
         tp: f64,
     },
-    /// JONSWAP: `A_γ S_PM γ^r`, r = exp(−(ω−ωp)²/(2σ²ωp²)), σ = 0.07 (ω ≤ ωp) / 0.09, A_γ = 1 − 0.287 ln γ.
+    /// JONSWAP: `A_γ S_PM γ^r`, r = exp(−(ω−ωp)²/(2σ²ωp²)), σ = σ_a (ω ≤ ωp) / σ_b (ω > ωp),
+    /// A_γ = 1 − 0.287 ln γ (Goda's normalisation, fitted for σ_a = 0.07, σ_b = 0.09: with other
+    /// widths m0 departs from Hs²/16 by the change of the peak's area).
     Jonswap {
         /// Significant wave height Hs \[m\].
         hs: f64,
@@ -246,6 +263,12 @@ pub enum Spectrum {
         tp: f64,
         /// Peak enhancement γ [–] (3.3 typical).
         gamma: f64,
+        /// Peak width σ_a below the peak, ω ≤ ωp [–] (standard 0.07, [`JONSWAP_SIGMA_A`]).
+        #[serde(default = "default_sigma_a")]
+        sigma_a: f64,
+        /// Peak width σ_b above the peak, ω > ωp [–] (standard 0.09, [`JONSWAP_SIGMA_B`]).
+        #[serde(default = "default_sigma_b")]
+        sigma_b: f64,
     },
     /// ITTC / Bretschneider with mean period T1: `S = 173 Hs² T1⁻⁴ ω⁻⁵ exp(−691 T1⁻⁴ ω⁻⁴)`.
     Ittc {
@@ -263,10 +286,24 @@ impl Spectrum {
                 check("hs", hs, hs >= 0.0, "must be finite and ≥ 0")?;
                 check("tp", tp, tp > 0.0, "must be finite and > 0")?;
             }
-            Spectrum::Jonswap { hs, tp, gamma } => {
+            Spectrum::Jonswap {
+                hs,
+                tp,
+                gamma,
+                sigma_a,
+                sigma_b,
+            } => {
                 check("hs", hs, hs >= 0.0, "must be finite and ≥ 0")?;
                 check("tp", tp, tp > 0.0, "must be finite and > 0")?;
                 check("gamma", gamma, gamma >= 1.0, "must be finite and ≥ 1")?;
+                for (field, v) in [("sigma_a", sigma_a), ("sigma_b", sigma_b)] {
+                    check(
+                        field,
+                        v,
+                        v > 0.0 && v <= JONSWAP_SIGMA_MAX,
+                        "must be finite, > 0 and ≤ 0.5",
+                    )?;
+                }
             }
             Spectrum::Ittc { hs, t1 } => {
                 check("hs", hs, hs >= 0.0, "must be finite and ≥ 0")?;
@@ -274,6 +311,23 @@ impl Spectrum {
             }
         }
         Ok(())
+    }
+
+    /// JONSWAP with the standard peak widths σ_a = 0.07, σ_b = 0.09.
+    pub const fn jonswap(hs: f64, tp: f64, gamma: f64) -> Self {
+        Spectrum::Jonswap {
+            hs,
+            tp,
+            gamma,
+            sigma_a: JONSWAP_SIGMA_A,
+            sigma_b: JONSWAP_SIGMA_B,
+        }
+    }
+
+    /// Checks the parameters (finite, positive; γ ≥ 1; 0 < σ_a, σ_b ≤ 0.5); the error names the
+    /// field and value.
+    pub fn check(&self) -> Result<(), WaveError> {
+        self.validate()
     }
 
     /// Peak (modal) frequency ωp [rad/s].
@@ -304,9 +358,15 @@ impl Spectrum {
         };
         match *self {
             Spectrum::PiersonMoskowitz { hs, tp } => pm(hs, 2.0 * PI / tp),
-            Spectrum::Jonswap { hs, tp, gamma } => {
+            Spectrum::Jonswap {
+                hs,
+                tp,
+                gamma,
+                sigma_a,
+                sigma_b,
+            } => {
                 let wp = 2.0 * PI / tp;
-                let sigma = if omega <= wp { 0.07 } else { 0.09 };
+                let sigma = if omega <= wp { sigma_a } else { sigma_b };
                 let r = (-(omega - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp();
                 (1.0 - 0.287 * gamma.ln()) * pm(hs, wp) * gamma.powf(r)
             }
@@ -615,14 +675,7 @@ mod tests {
         for (spec, tol) in [
             (Spectrum::PiersonMoskowitz { hs: 4.0, tp: 10.0 }, 1e-4),
             (Spectrum::Ittc { hs: 4.0, t1: 7.72 }, 2e-3),
-            (
-                Spectrum::Jonswap {
-                    hs: 4.0,
-                    tp: 10.0,
-                    gamma: 3.3,
-                },
-                0.015,
-            ),
+            (Spectrum::jonswap(4.0, 10.0, 3.3), 0.015),
         ] {
             let n = 200_000;
             let (a, b) = (0.05, 20.0);
@@ -695,5 +748,38 @@ mod tests {
         };
         assert_eq!(r.elevation(0.0, -1.0), 0.0);
         assert!((r.elevation(0.0, 1000.0 * PI / 0.5) - 1.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn jonswap_sigmas_act_on_their_side_of_the_peak() {
+        // σ_a only shapes ω ≤ ωp, σ_b only ω > ωp; at the peak γ^1 whatever σ; the standard pair
+        // reproduces `jonswap`. Exact equalities: the same expression is evaluated.
+        let std = Spectrum::jonswap(5.0, 12.0, 3.3);
+        let wp = std.peak_frequency();
+        let with = |a: f64, b: f64| Spectrum::Jonswap {
+            hs: 5.0,
+            tp: 12.0,
+            gamma: 3.3,
+            sigma_a: a,
+            sigma_b: b,
+        };
+        let wide_a = with(0.14, JONSWAP_SIGMA_B);
+        let wide_b = with(JONSWAP_SIGMA_A, 0.18);
+        assert_eq!(with(0.07, 0.09), std);
+        for f in [0.7, 0.9, 0.97] {
+            assert!(wide_a.density(f * wp) > std.density(f * wp));
+            assert_eq!(wide_b.density(f * wp), std.density(f * wp));
+        }
+        for f in [1.03, 1.1, 1.4] {
+            assert_eq!(wide_a.density(f * wp), std.density(f * wp));
+            assert!(wide_b.density(f * wp) > std.density(f * wp));
+        }
+        assert_eq!(wide_a.density(wp), std.density(wp));
+        for bad in [0.0, -0.1, 0.6, f64::NAN] {
+            let e = with(bad, 0.09).check().unwrap_err().to_string();
+            assert!(e.contains("sigma_a"), "{e}");
+            let e = with(0.07, bad).check().unwrap_err().to_string();
+            assert!(e.contains("sigma_b"), "{e}");
+        }
     }
 }
