@@ -47,9 +47,11 @@ pub enum Command {
     Kernels(KernelsArgs),
     /// One time-domain simulation in regular head waves; prints a steady-state summary.
     Simulate(SimulateArgs),
-    /// Pseudo-transfer functions from time-domain runs over a range of λ/L (parallel).
+    /// Pseudo-transfer functions from time-domain runs over a range of λ/L, or (`--sea …
+    /// --seeds A:B`) sea-state statistics of many seeds; parallel, shardable.
     Sweep(SweepArgs),
-    /// Merge sharded `shipsim sweep --format csv` outputs into the CSV of one unsharded run.
+    /// Merge sharded `shipsim sweep --format csv` outputs (λ sweeps or seed batches) into the CSV
+    /// of one unsharded run.
     Merge(MergeArgs),
 }
 
@@ -276,13 +278,13 @@ pub enum SeaKind {
     Ittc,
 }
 
-/// Irregular-sea selection of `simulate`.
+/// Spectrum of an irregular sea, shared by `simulate --sea` and `sweep --sea`.
 #[derive(Debug, Args)]
-pub struct SeaArgs {
+pub struct SpectrumArgs {
     /// Irregular long-crested head sea with this spectrum (instead of `--lambda`); started from
     /// rest with a tanh ramp of 3 peak encounter periods, statistics after 3 ramp times.
     #[arg(long, value_enum, value_name = "SPECTRUM",
-          conflicts_with_all = ["steepness", "amplitude"])]
+          conflicts_with_all = ["steepness", "amplitude", "lambda"])]
     pub sea: Option<SeaKind>,
     /// Significant wave height Hs [m] (with `--sea`).
     #[arg(
@@ -308,7 +310,7 @@ pub struct SeaArgs {
         allow_negative_numbers = true
     )]
     pub t1: Option<f64>,
-    /// JONSWAP peak enhancement γ (default 3.3).
+    /// JONSWAP peak enhancement γ, 1 ≤ γ ≤ 20 (default 3.3).
     #[arg(
         long,
         value_name = "γ",
@@ -316,12 +318,41 @@ pub struct SeaArgs {
         allow_negative_numbers = true
     )]
     pub gamma: Option<f64>,
+    /// JONSWAP peak width σ_a below the peak (ω ≤ ωp), 0 < σ_a ≤ 0.5 (default 0.07).
+    #[arg(
+        long,
+        value_name = "σ_a",
+        requires = "sea",
+        allow_negative_numbers = true
+    )]
+    pub sigma_a: Option<f64>,
+    /// JONSWAP peak width σ_b above the peak (ω > ωp), 0 < σ_b ≤ 0.5 (default 0.09).
+    #[arg(
+        long,
+        value_name = "σ_b",
+        requires = "sea",
+        allow_negative_numbers = true
+    )]
+    pub sigma_b: Option<f64>,
+    /// Number of wave components (random frequencies within unequal bins over [0.5, 3]·ωp;
+    /// 200 keep the record from repeating within 3 h and resolve the RAOs, docs/theory.md §9).
+    #[arg(long, value_name = "N", default_value_t = 200, requires = "sea")]
+    pub components: usize,
+}
+
+/// Irregular-sea selection of `simulate`.
+#[derive(Debug, Args)]
+pub struct SeaArgs {
+    /// Spectrum and components.
+    #[command(flatten)]
+    pub spectrum: SpectrumArgs,
     /// Seed of the random phases and frequencies (same seed → bit-identical run).
     #[arg(long, value_name = "N", default_value_t = 1, requires = "sea")]
     pub seed: u64,
-    /// Number of wave components (random frequencies within unequal bins over [0.5, 3]·ωp).
-    #[arg(long, value_name = "N", default_value_t = 200, requires = "sea")]
-    pub components: usize,
+    /// Draw the Welch spectra of the record (wave at midship, heave, pitch, after the ramp)
+    /// against RAO²·S over the encounter frequency (PNG or SVG by extension).
+    #[arg(long, value_name = "FILE", requires = "sea")]
+    pub plot_spectra: Option<PathBuf>,
 }
 
 /// Memory model of the radiation force.
@@ -351,12 +382,24 @@ pub struct SweepArgs {
     /// Hull and speed.
     #[command(flatten)]
     pub ship: ShipArgs,
-    /// Wave lengths λ/Lpp: `A:B:N` or a list.
-    #[arg(long, value_name = "SPEC", allow_hyphen_values = true)]
-    pub lambda: String,
+    /// Wave lengths λ/Lpp: `A:B:N` or a list (or give `--sea` and `--seeds`).
+    #[arg(
+        long,
+        value_name = "SPEC",
+        allow_hyphen_values = true,
+        required_unless_present = "sea"
+    )]
+    pub lambda: Option<String>,
     /// Wave height.
     #[command(flatten)]
     pub wave: WaveArgs,
+    /// Irregular sea of a seed batch (`--sea … --seeds SPEC`: one row of statistics per seed).
+    #[command(flatten)]
+    pub sea: SpectrumArgs,
+    /// Seeds of a sea-state batch: `A:B` (all integers from A to B), a list `1,4,9`, or both
+    /// `1:10,20`; each seed once.
+    #[arg(long, value_name = "SPEC", requires = "sea")]
+    pub seeds: Option<String>,
     /// Hydrostatics model: `linear` (restoring C·x) or `nonlinear` (hydrostatic pressure over
     /// the instantaneous wetted surface, the paper's model).
     #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
@@ -373,7 +416,7 @@ pub struct SweepArgs {
     /// Memory model of the radiation force (docs/theory.md §6.3).
     #[arg(long, value_enum, default_value_t = RadiationArg::Convolution)]
     pub radiation: RadiationArg,
-    /// Simulated duration of each run [s]; default 30 encounter periods.
+    /// Simulated duration of each run [s]; default 30 encounter periods (regular) or 3 h (sea).
     #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub duration: Option<f64>,
     /// Time step of each run [s]; default from the encounter period.
@@ -388,8 +431,8 @@ pub struct SweepArgs {
     /// Worker threads (default: all cores). Output does not depend on it.
     #[arg(long, value_name = "N")]
     pub jobs: Option<usize>,
-    /// Run only the cases i (0-based, in SPEC order) with i mod N = K, 0 ≤ K < N; join the shard
-    /// outputs with `shipsim merge`.
+    /// Run only the cases i (0-based, in SPEC order: λ/L or seeds) with i mod N = K, 0 ≤ K < N;
+    /// join the shard outputs with `shipsim merge`.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<String>,
 }

@@ -7,16 +7,24 @@
 //! so a half-written file is never presented as complete.
 //!
 //! Layout:
-//! * a metadata record `shipsim` (hull, speed, wave, hydrostatics mode, dt, program version);
+//! * a metadata record `shipsim` (hull, speed, wave, hydrostatics mode, dt, program version): for
+//!   a regular wave λ/L, λ, ζa, ω0, ω_e; for a sea state (`wave = irregular head sea`) the sea's
+//!   parameters instead (`spectrum`, `hs_m`, `tp_s` or `t1_s`, `gamma`, `sigma_a`, `sigma_b`,
+//!   `components`, `seed`) and the peak's ω0, ω_e;
 //! * the hull file as an attachment (`application/toml`);
 //! * channels, all `json` messages with JSON-Schema (`jsonschema`) schemas so Foxglove plots them:
 //!   - `/heave` `{ "heave": m }` — heave x3, positive up;
 //!   - `/pitch` `{ "pitch": rad }` — pitch x5, positive bow down;
 //!   - `/wetted_volume` `{ "wetted_volume": m³ }` — instantaneous immersed volume;
 //!   - `/state` — all of the above plus velocities, wave elevation at O and time;
+//!   - `/wave_elevation_midship` `{ "wave_elevation_midship": m }` and `/wave_elevation_bow`
+//!     `{ "wave_elevation_bow": m }` — the incident-wave elevation (ramped as in the run) at
+//!     midship and at the forward perpendicular, when the run gives its wave
+//!     ([`McapObserver::with_wave_probes`]: every `simulate` run does);
 //! * `log_time` = `publish_time` = simulated time in nanoseconds.
 //!
-//! Each step costs four small JSON messages formatted into a reused buffer (no allocation per step).
+//! Each step costs four (six with the wave probes) small JSON messages formatted into a reused
+//! buffer (no allocation per step).
 
 use std::collections::BTreeMap;
 use std::fs::File;
@@ -93,6 +101,11 @@ pub struct RunMetadata {
     pub dt: f64,
     /// Simulated duration \[s\].
     pub duration: f64,
+    /// Sea-state parameters `(key, value)`; empty for a regular wave. When given, the metadata
+    /// holds them instead of λ/L, λ and ζa.
+    pub sea: Vec<(String, String)>,
+    /// x of the wave probes (midship, bow) from O \[m\]: adds the two wave-elevation channels.
+    pub probes: Option<[f64; 2]>,
 }
 
 impl RunMetadata {
@@ -110,12 +123,25 @@ impl RunMetadata {
             "speed_knots",
             (self.speed / crate::config::KNOT).to_string(),
         );
-        put("wave", "regular head wave".into());
-        put("lambda_over_l", self.lambda_over_l.to_string());
-        put("wavelength_m", self.wavelength.to_string());
-        put("wave_amplitude_m", self.wave_amplitude.to_string());
-        put("omega0_rad_per_s", self.omega0.to_string());
-        put("omega_e_rad_per_s", self.omega_e.to_string());
+        if self.sea.is_empty() {
+            put("wave", "regular head wave".into());
+            put("lambda_over_l", self.lambda_over_l.to_string());
+            put("wavelength_m", self.wavelength.to_string());
+            put("wave_amplitude_m", self.wave_amplitude.to_string());
+            put("omega0_rad_per_s", self.omega0.to_string());
+            put("omega_e_rad_per_s", self.omega_e.to_string());
+        } else {
+            put("wave", "irregular head sea".into());
+            for (k, v) in &self.sea {
+                put(k, v.clone());
+            }
+            put("peak_omega0_rad_per_s", self.omega0.to_string());
+            put("peak_omega_e_rad_per_s", self.omega_e.to_string());
+        }
+        if let Some([xm, xb]) = self.probes {
+            put("wave_probe_midship_x_m", xm.to_string());
+            put("wave_probe_bow_x_m", xb.to_string());
+        }
         put("hydrostatics", self.hydrostatics.clone());
         put("pressure", self.pressure.clone());
         put("dt_s", self.dt.to_string());
@@ -152,10 +178,21 @@ pub struct Sample {
     pub wetted_volume: f64,
     /// Incident-wave elevation at O \[m\].
     pub wave_elevation: f64,
+    /// Incident-wave elevation at midship \[m\] (recorded with the wave probes).
+    pub wave_midship: f64,
+    /// Incident-wave elevation at the bow \[m\] (recorded with the wave probes).
+    pub wave_bow: f64,
 }
 
-/// Topic names, in channel order.
-pub const TOPICS: [&str; 4] = ["/heave", "/pitch", "/wetted_volume", "/state"];
+/// Topic names, in channel order (the last two with the wave probes only).
+pub const TOPICS: [&str; 6] = [
+    "/heave",
+    "/pitch",
+    "/wetted_volume",
+    "/state",
+    "/wave_elevation_midship",
+    "/wave_elevation_bow",
+];
 
 fn scalar_schema(title: &str, field: &str, unit: &str, description: &str) -> String {
     serde_json::json!({
@@ -196,7 +233,7 @@ pub struct McapRecorder {
     writer: Option<Writer<BufWriter<File>>>,
     temp: Option<tempfile::TempPath>,
     path: PathBuf,
-    channels: [u16; 4],
+    channels: Vec<u16>,
     sequence: u32,
     last_time: f64,
     buffer: Vec<u8>,
@@ -237,7 +274,7 @@ impl McapRecorder {
             writer: None,
             temp: Some(temp_path),
             path: path.to_path_buf(),
-            channels: [0; 4],
+            channels: Vec::with_capacity(TOPICS.len()),
             sequence: 0,
             last_time: 0.0,
             buffer: Vec::with_capacity(512),
@@ -284,21 +321,37 @@ impl McapRecorder {
                 "instantaneous immersed volume",
             ),
             state_schema(),
+            scalar_schema(
+                "shipsim.WaveElevationMidship",
+                "wave_elevation_midship",
+                "m",
+                "incident wave elevation at midship",
+            ),
+            scalar_schema(
+                "shipsim.WaveElevationBow",
+                "wave_elevation_bow",
+                "m",
+                "incident wave elevation at the forward perpendicular",
+            ),
         ];
         let schema_names = [
             "shipsim.Heave",
             "shipsim.Pitch",
             "shipsim.WettedVolume",
             "shipsim.State",
+            "shipsim.WaveElevationMidship",
+            "shipsim.WaveElevationBow",
         ];
         let no_meta = BTreeMap::new();
-        for (i, (schema, schema_name)) in schemas.iter().zip(schema_names).enumerate() {
+        let count = if metadata.probes.is_some() { 6 } else { 4 };
+        for (i, (schema, schema_name)) in schemas.iter().zip(schema_names).enumerate().take(count) {
             let schema_id = writer
                 .add_schema(schema_name, "jsonschema", schema.as_bytes())
                 .map_err(mcap_err)?;
-            recorder.channels[i] = writer
+            let channel = writer
                 .add_channel(schema_id, TOPICS[i], "json", &no_meta)
                 .map_err(mcap_err)?;
+            recorder.channels.push(channel);
         }
         recorder.writer = Some(writer);
         Ok(recorder)
@@ -324,8 +377,11 @@ impl McapRecorder {
             ("pitch_velocity", s.pitch_velocity),
             ("wetted_volume", s.wetted_volume),
             ("wave_elevation", s.wave_elevation),
+            ("wave_elevation_midship", s.wave_midship),
+            ("wave_elevation_bow", s.wave_bow),
         ];
-        for (field, value) in fields {
+        let used = if self.channels.len() > 4 { 9 } else { 7 };
+        for (field, value) in fields.into_iter().take(used) {
             if !value.is_finite() {
                 return Err(McapOutError::NonFinite {
                     time: s.time,
@@ -356,6 +412,12 @@ impl McapRecorder {
                 0 => write!(self.buffer, "{{\"heave\":{}}}", s.heave),
                 1 => write!(self.buffer, "{{\"pitch\":{}}}", s.pitch),
                 2 => write!(self.buffer, "{{\"wetted_volume\":{}}}", s.wetted_volume),
+                4 => write!(
+                    self.buffer,
+                    "{{\"wave_elevation_midship\":{}}}",
+                    s.wave_midship
+                ),
+                5 => write!(self.buffer, "{{\"wave_elevation_bow\":{}}}", s.wave_bow),
                 _ => write!(
                     self.buffer,
                     "{{\"time\":{},\"heave\":{},\"pitch\":{},\"heave_velocity\":{},\
@@ -466,8 +528,17 @@ pub struct McapObserver {
     g: f64,
     steps_planned: usize,
     pressure: String,
+    sea: Vec<(String, String)>,
+    probes: Option<WaveProbes>,
     recorder: Option<McapRecorder>,
     interrupted: Option<InterruptedFile>,
+}
+
+/// The run's incident wave and where its elevation is recorded.
+struct WaveProbes {
+    wave: timesim::Wave,
+    ramp_time: f64,
+    x: [f64; 2],
 }
 
 /// What an interrupted run left: the completed file and how far it got.
@@ -504,6 +575,8 @@ impl McapObserver {
             g,
             steps_planned: 0,
             pressure: "none".to_string(),
+            sea: Vec::new(),
+            probes: None,
             recorder: None,
             interrupted: None,
         }
@@ -517,6 +590,31 @@ impl McapObserver {
     /// Records the pressure variant `name` in the metadata (default `none`, for linear runs).
     pub fn with_pressure(mut self, name: &str) -> Self {
         self.pressure = name.to_string();
+        self
+    }
+
+    /// Describes a sea-state run: its parameters `(key, value)` go into the metadata instead of
+    /// λ/L, λ and ζa.
+    pub fn with_sea(mut self, sea: Vec<(String, String)>) -> Self {
+        self.sea = sea;
+        self
+    }
+
+    /// Records the elevation of `wave` (the run's wave, ramped by `tanh(t/ramp_time)` as in the
+    /// run; no ramp for `ramp_time` ≤ 0) at midship and at the bow, x = `midship_x`, `bow_x` \[m\]
+    /// from O, on the channels `/wave_elevation_midship` and `/wave_elevation_bow`.
+    pub fn with_wave_probes(
+        mut self,
+        wave: timesim::Wave,
+        ramp_time: f64,
+        midship_x: f64,
+        bow_x: f64,
+    ) -> Self {
+        self.probes = Some(WaveProbes {
+            wave,
+            ramp_time,
+            x: [midship_x, bow_x],
+        });
         self
     }
 
@@ -588,6 +686,8 @@ impl timesim::Observer for McapObserver {
             pressure: self.pressure.clone(),
             dt: info.dt,
             duration: info.duration,
+            sea: self.sea.clone(),
+            probes: self.probes.as_ref().map(|p| p.x),
         };
         let recorder = McapRecorder::create(
             &self.path,
@@ -607,8 +707,18 @@ impl timesim::Observer for McapObserver {
         if let Some(signal) = crate::signals::received() {
             return Err(self.complete_interrupted(signal));
         }
+        let [wave_midship, wave_bow] = match &self.probes {
+            Some(p) => {
+                use timesim::WaveField as _;
+                let f = timesim::wave::ramp_factor(p.ramp_time, s.time);
+                p.x.map(|x| f * p.wave.elevation(x, s.time))
+            }
+            None => [0.0; 2],
+        };
         let sample = Sample {
             time: s.time,
+            wave_midship,
+            wave_bow,
             heave: s.heave,
             pitch: s.pitch,
             heave_velocity: s.heave_velocity,
@@ -679,6 +789,8 @@ mod tests {
             pressure: "froude-krylov".into(),
             dt: 0.1,
             duration: 10.0,
+            sea: Vec::new(),
+            probes: None,
         }
     }
 
@@ -693,6 +805,8 @@ mod tests {
             pitch_velocity: 0.005 * (0.5 * t).cos(),
             wetted_volume: 42_000.0 + (0.5 * t).cos(),
             wave_elevation: 5.0 * (0.5 * t).cos(),
+            wave_midship: 0.0,
+            wave_bow: 0.0,
         }
     }
 

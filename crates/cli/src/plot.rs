@@ -345,6 +345,40 @@ impl Figure for Panels {
     }
 }
 
+/// The sea-state spectra figure (`simulate --sea … --plot-spectra`): one panel per signal
+/// `(title, y label with units, Welch spectrum of the record, frequency-domain RAO²·S)`, both as
+/// `(ω_e [rad/s], S)` points over the encounter frequency.
+pub fn spectra_figure(
+    caption: &str,
+    panels: Vec<(&str, &str, Vec<(f64, f64)>, Vec<(f64, f64)>)>,
+) -> Panels {
+    Panels {
+        caption: caption.to_string(),
+        panels: panels
+            .into_iter()
+            .map(|(title, y_label, welch, fd)| Panel {
+                title: title.to_string(),
+                x_label: "encounter frequency ω_e [rad/s]".to_string(),
+                y_label: y_label.to_string(),
+                curves: vec![
+                    Curve {
+                        label: "record (Welch, Hann, 50% overlap)".into(),
+                        points: welch,
+                        color: colors::POSITIVE,
+                        marker: Marker::None,
+                    },
+                    Curve {
+                        label: "RAO²·S (frequency domain)".into(),
+                        points: fd,
+                        color: colors::LINEAR,
+                        marker: Marker::None,
+                    },
+                ],
+            })
+            .collect(),
+    }
+}
+
 /// Colours used by the line figures.
 pub mod colors {
     use plotters::style::RGBColor;

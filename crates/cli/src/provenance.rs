@@ -109,8 +109,9 @@ pub struct SweepFile {
     pub lines: Vec<usize>,
 }
 
-/// Parses a sweep CSV with its provenance lines (`name` names it in errors).
-pub fn parse(text: &str, name: &str) -> CliResult<SweepFile> {
+/// Splits a CSV with provenance into its `#` lines, the number of those lines and the rest of
+/// the text (`name` names the file in errors).
+pub fn split<'a>(text: &'a str, name: &str) -> CliResult<(Provenance, usize, &'a str)> {
     let bad = |line: usize, why: String| CliError::input(format!("{name}:{line}: {why}"));
     let mut provenance = Provenance::default();
     let mut body_start = 0;
@@ -133,7 +134,16 @@ pub fn parse(text: &str, name: &str) -> CliResult<SweepFile> {
             break;
         }
     }
-    let body = text.get(offset.min(text.len())..).unwrap_or("");
+    Ok((
+        provenance,
+        body_start,
+        text.get(offset.min(text.len())..).unwrap_or(""),
+    ))
+}
+
+/// Parses a sweep CSV with its provenance lines (`name` names it in errors).
+pub fn parse(text: &str, name: &str) -> CliResult<SweepFile> {
+    let (provenance, body_start, body) = split(text, name)?;
     let points = crate::csv::parse_sweep_csv(body, name).map_err(|e| {
         // Line numbers of the table part are shifted by the comment lines.
         let msg = match e {
@@ -172,65 +182,82 @@ pub fn merge(files: &[SweepFile]) -> CliResult<String> {
             )));
         }
     }
-    // Everything but the shard keys must agree.
-    for f in &files[1..] {
-        let keys: BTreeMap<&str, &str> = f
-            .provenance
-            .entries
-            .iter()
-            .map(|(k, v)| (k.as_str(), v.as_str()))
-            .collect();
-        let first_keys: BTreeMap<&str, &str> = first
-            .provenance
-            .entries
-            .iter()
-            .map(|(k, v)| (k.as_str(), v.as_str()))
-            .collect();
+    let named: Vec<(&str, &Provenance)> = files
+        .iter()
+        .map(|f| (f.name.as_str(), &f.provenance))
+        .collect();
+    agree(&named)?;
+    let spec_text = first.provenance.get("lambda_spec").unwrap_or("");
+    let lambdas = crate::spec::parse_values(spec_text)
+        .map_err(|e| CliError::input(format!("{}: provenance `lambda_spec`: {e}", first.name)))?;
+    for (f, shard) in files.iter().zip(shards(&named)?) {
+        check_shard(f, shard, &lambdas)?;
+    }
+    let parts: Vec<(String, Vec<SweepPoint>)> = files
+        .iter()
+        .map(|f| (f.name.clone(), f.points.clone()))
+        .collect();
+    let merged =
+        timesim::sweep::merge(&parts).map_err(|e| CliError::input(format!("merge: {e}")))?;
+    let mut provenance = first.provenance.clone();
+    provenance.set("shard", "0/1");
+    provenance.set("shard_cases", merged.len());
+    Ok(sweep_file(&provenance, &merged))
+}
+
+/// Everything but the shard keys must agree between the `(name, provenance)` of the parts.
+pub fn agree(files: &[(&str, &Provenance)]) -> CliResult<()> {
+    let Some(&(first_name, first)) = files.first() else {
+        return Ok(());
+    };
+    let map = |p: &Provenance| -> BTreeMap<String, String> { p.entries.iter().cloned().collect() };
+    let first_keys = map(first);
+    for &(name, p) in &files[1..] {
+        let keys = map(p);
         for k in keys.keys().chain(first_keys.keys()) {
-            if SHARD_KEYS.contains(k) {
+            if SHARD_KEYS.contains(&k.as_str()) {
                 continue;
             }
             let (a, b) = (first_keys.get(k), keys.get(k));
             if a != b {
                 return Err(CliError::input(format!(
-                    "{}: provenance `{k}` = {} differs from {}'s {}: these are not shards of one \
-                     sweep",
-                    f.name,
+                    "{name}: provenance `{k}` = {} differs from {first_name}'s {}: these are not \
+                     shards of one sweep",
                     b.map_or("(absent)".to_string(), |v| format!("`{v}`")),
-                    first.name,
                     a.map_or("(absent)".to_string(), |v| format!("`{v}`")),
                 )));
             }
         }
     }
-    let spec_text = first.provenance.get("lambda_spec").unwrap_or("");
-    let lambdas = crate::spec::parse_values(spec_text)
-        .map_err(|e| CliError::input(format!("{}: provenance `lambda_spec`: {e}", first.name)))?;
-    // Shards: same N, each K once.
+    Ok(())
+}
+
+/// The `shard` of each part: all of one N, each K once, none missing.
+pub fn shards(files: &[(&str, &Provenance)]) -> CliResult<Vec<Shard>> {
     let mut seen: BTreeMap<usize, &str> = BTreeMap::new();
     let mut count = None;
-    for f in files {
-        let text = f.provenance.get("shard").unwrap_or("");
-        let shard: Shard = text.parse().map_err(|e| {
-            CliError::input(format!("{}: provenance `shard` = `{text}`: {e}", f.name))
-        })?;
+    let mut out = Vec::with_capacity(files.len());
+    for &(name, p) in files {
+        let text = p.get("shard").unwrap_or("");
+        let shard: Shard = text
+            .parse()
+            .map_err(|e| CliError::input(format!("{name}: provenance `shard` = `{text}`: {e}")))?;
         match count {
             None => count = Some(shard.count),
             Some(n) if n != shard.count => {
                 return Err(CliError::input(format!(
-                    "{}: shard {text} is one of {} shards, {} is one of {n}",
-                    f.name, shard.count, first.name
+                    "{name}: shard {text} is one of {} shards, {} is one of {n}",
+                    shard.count, files[0].0
                 )))
             }
             _ => {}
         }
-        if let Some(other) = seen.insert(shard.index, &f.name) {
+        if let Some(other) = seen.insert(shard.index, name) {
             return Err(CliError::input(format!(
-                "{}: shard {text} is given twice (also {other})",
-                f.name
+                "{name}: shard {text} is given twice (also {other})"
             )));
         }
-        check_shard(f, shard, &lambdas)?;
+        out.push(shard);
     }
     let n = count.unwrap_or(1);
     let missing: Vec<String> = (0..n)
@@ -243,16 +270,7 @@ pub fn merge(files: &[SweepFile]) -> CliResult<String> {
             missing.join(", ")
         )));
     }
-    let parts: Vec<(String, Vec<SweepPoint>)> = files
-        .iter()
-        .map(|f| (f.name.clone(), f.points.clone()))
-        .collect();
-    let merged =
-        timesim::sweep::merge(&parts).map_err(|e| CliError::input(format!("merge: {e}")))?;
-    let mut provenance = first.provenance.clone();
-    provenance.set("shard", "0/1");
-    provenance.set("shard_cases", merged.len());
-    Ok(sweep_file(&provenance, &merged))
+    Ok(out)
 }
 
 /// A shard holds exactly its λ/L values, each finite and of the right sign.

@@ -8,12 +8,22 @@ use crate::error::CliResult;
 
 /// Runs `shipsim merge`; returns the merged CSV text. Unreadable or malformed files are bad input.
 pub fn run(files: &[impl AsRef<Path>]) -> CliResult<String> {
-    let mut parts = Vec::with_capacity(files.len());
+    let mut texts = Vec::with_capacity(files.len());
     for file in files {
         let file = file.as_ref();
         let text = crate::input::read_text("merge input", file)?;
-        let name = crate::input::echo(&file.display().to_string());
-        parts.push(crate::provenance::parse(&text, &name)?);
+        texts.push((crate::input::echo(&file.display().to_string()), text));
+    }
+    // Seed batches of `sweep --sea` have their own table (commands::sea_sweep).
+    if texts
+        .iter()
+        .any(|(_, t)| crate::commands::sea_sweep::is_sea_sweep(t))
+    {
+        return crate::commands::sea_sweep::merge(&texts);
+    }
+    let mut parts = Vec::with_capacity(texts.len());
+    for (name, text) in &texts {
+        parts.push(crate::provenance::parse(text, name)?);
     }
     crate::provenance::merge(&parts)
 }

@@ -6,6 +6,7 @@ pub mod kernels;
 pub mod merge;
 pub mod rao;
 pub mod sea;
+pub mod sea_sweep;
 pub mod section;
 pub mod ship;
 pub mod simulate;

@@ -2,13 +2,19 @@
 //! with sea-state statistics of heave, pitch and the relative motion at the bow beside their
 //! frequency-domain predictions (RAO and encounter spectrum).
 
+use std::sync::Arc;
+
+use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
 use timesim::response_table::{ResponseTable, DEFAULT_POINTS};
 use timesim::sea_stats::{
-    predict, BowPoint, SeaStatePrediction, SeaStateRecorder, SeaStateStatistics,
+    predict, BowPoint, RecordSpectra, SeaStatePrediction, SeaStateRecorder, SeaStateStatistics,
 };
-use timesim::{IrregularOptions, Observer, Simulation, Spectrum, WaveSpec};
+use timesim::wave::{JONSWAP_SIGMA_A, JONSWAP_SIGMA_B, JONSWAP_SIGMA_MAX};
+use timesim::{
+    IrregularOptions, Observer, PreparedRun, RadiationModel, Simulation, Spectrum, WaveSpec,
+};
 
-use crate::cli::{SeaKind, SimulateArgs};
+use crate::cli::{SeaKind, SimulateArgs, SpectrumArgs};
 use crate::commands::simulate::{radiation_json, TimeDomainShip};
 use crate::config;
 use crate::error::{Classify, CliError, CliResult};
@@ -17,7 +23,7 @@ use crate::output::json_text;
 use crate::{files, signals};
 
 /// The spectrum from the raw arguments (exit 2 naming the option on a bad or missing value).
-pub fn spectrum(args: &crate::cli::SeaArgs) -> CliResult<Spectrum> {
+pub fn spectrum(args: &SpectrumArgs) -> CliResult<Spectrum> {
     let kind = args
         .sea
         .ok_or_else(|| CliError::input("--sea: a spectrum is required".to_string()))?;
@@ -26,11 +32,7 @@ pub fn spectrum(args: &crate::cli::SeaArgs) -> CliResult<Spectrum> {
             Some(v) => config::positive(flag, v),
             None => Err(CliError::input(format!(
                 "--{flag}: required with --sea {}",
-                match kind {
-                    SeaKind::Jonswap => "jonswap",
-                    SeaKind::Pm => "pm",
-                    SeaKind::Ittc => "ittc",
-                }
+                kind_name(kind)
             ))),
         }
     };
@@ -38,11 +40,21 @@ pub fn spectrum(args: &crate::cli::SeaArgs) -> CliResult<Spectrum> {
     let refuse = |flag: &str, v: Option<f64>| -> CliResult<()> {
         match v {
             Some(_) => Err(CliError::input(format!(
-                "--{flag}: not a parameter of this spectrum"
+                "--{flag}: not a parameter of --sea {}",
+                kind_name(kind)
             ))),
             None => Ok(()),
         }
     };
+    if kind != SeaKind::Jonswap {
+        for (flag, v) in [
+            ("gamma", args.gamma),
+            ("sigma-a", args.sigma_a),
+            ("sigma-b", args.sigma_b),
+        ] {
+            refuse(flag, v)?;
+        }
+    }
     Ok(match kind {
         SeaKind::Jonswap => {
             refuse("t1", args.t1)?;
@@ -52,15 +64,26 @@ pub fn spectrum(args: &crate::cli::SeaArgs) -> CliResult<Spectrum> {
                     "--gamma: {gamma} is outside 1 ≤ γ ≤ 20"
                 )));
             }
+            let sigma = |flag: &str, v: Option<f64>, default: f64| -> CliResult<f64> {
+                let v = v.unwrap_or(default);
+                if v.is_finite() && v > 0.0 && v <= JONSWAP_SIGMA_MAX {
+                    Ok(v)
+                } else {
+                    Err(CliError::input(format!(
+                        "--{flag}: {v} is outside 0 < σ ≤ {JONSWAP_SIGMA_MAX}"
+                    )))
+                }
+            };
             Spectrum::Jonswap {
                 hs,
                 tp: need("tp", args.tp)?,
                 gamma,
+                sigma_a: sigma("sigma-a", args.sigma_a, JONSWAP_SIGMA_A)?,
+                sigma_b: sigma("sigma-b", args.sigma_b, JONSWAP_SIGMA_B)?,
             }
         }
         SeaKind::Pm => {
             refuse("t1", args.t1)?;
-            refuse("gamma", args.gamma)?;
             Spectrum::PiersonMoskowitz {
                 hs,
                 tp: need("tp", args.tp)?,
@@ -68,7 +91,6 @@ pub fn spectrum(args: &crate::cli::SeaArgs) -> CliResult<Spectrum> {
         }
         SeaKind::Ittc => {
             refuse("tp", args.tp)?;
-            refuse("gamma", args.gamma)?;
             Spectrum::Ittc {
                 hs,
                 t1: need("t1", args.t1)?,
@@ -77,77 +99,257 @@ pub fn spectrum(args: &crate::cli::SeaArgs) -> CliResult<Spectrum> {
     })
 }
 
+/// The `--sea` value of a spectrum kind.
+pub fn kind_name(kind: SeaKind) -> &'static str {
+    match kind {
+        SeaKind::Jonswap => "jonswap",
+        SeaKind::Pm => "pm",
+        SeaKind::Ittc => "ittc",
+    }
+}
+
+/// A validated sea-state run, all but the seed (shared by `simulate --sea` and `sweep --sea`).
+#[derive(Debug, Clone)]
+pub struct SeaSetup {
+    /// The spectrum.
+    pub spectrum: Spectrum,
+    /// Number of wave components.
+    pub components: usize,
+    /// Simulated duration [s].
+    pub duration: f64,
+    /// Time step override [s].
+    pub dt: Option<f64>,
+    /// Hydrostatics model.
+    pub hydrostatics: HydrostaticsMode,
+    /// Pressure variant.
+    pub variant: PressureVariant,
+    /// Radiation model.
+    pub radiation: RadiationModel,
+}
+
+impl SeaSetup {
+    /// Validates the options (exit 2 naming the flag and value).
+    pub fn from_args(
+        spectrum_args: &SpectrumArgs,
+        hydrostatics: HydrostaticsMode,
+        pressure: Option<PressureVariant>,
+        radiation: RadiationModel,
+        duration: Option<f64>,
+        dt: Option<f64>,
+    ) -> CliResult<Self> {
+        let variant = super::simulate::pressure_variant(hydrostatics, pressure)?;
+        let spectrum = spectrum(spectrum_args)?;
+        let components = spectrum_args.components;
+        if !(1..=5000).contains(&components) {
+            return Err(CliError::input(format!(
+                "--components: {components} is outside 1..=5000"
+            )));
+        }
+        let duration = duration
+            .map(|d| config::positive("duration", d))
+            .transpose()?
+            .unwrap_or(3.0 * 3600.0);
+        if duration > 48.0 * 3600.0 {
+            return Err(CliError::input(format!(
+                "--duration: {duration} s is longer than the limit of 48 h"
+            )));
+        }
+        let dt = dt.map(|d| config::positive("dt", d)).transpose()?;
+        Ok(SeaSetup {
+            spectrum,
+            components,
+            duration,
+            dt,
+            hydrostatics,
+            variant,
+            radiation,
+        })
+    }
+
+    /// The realisation options of `seed`.
+    pub fn options(&self, seed: u64) -> IrregularOptions {
+        IrregularOptions {
+            components: self.components,
+            seed,
+            ..IrregularOptions::default()
+        }
+    }
+
+    /// The frequency-domain responses over the realisation's band (shared by all seeds).
+    pub fn table(&self, ship: &TimeDomainShip) -> CliResult<Arc<ResponseTable>> {
+        let options = self.options(0);
+        let wp = self.spectrum.peak_frequency();
+        ResponseTable::new(
+            &ship.model,
+            ship.speed,
+            options.omega_min_factor * wp,
+            options.omega_max_factor * wp,
+            DEFAULT_POINTS,
+        )
+        .runtime_err(|| "frequency-domain responses of the sea state".to_string())
+    }
+
+    /// The prepared run of `seed` and the time the statistics start [s] (3 ramp times); an input
+    /// error if too little of the run is left after it.
+    pub fn prepare(
+        &self,
+        ship: &TimeDomainShip,
+        table: &Arc<ResponseTable>,
+        seed: u64,
+    ) -> CliResult<(PreparedRun, f64)> {
+        let mut sim = Simulation::new(WaveSpec::Irregular {
+            spectrum: self.spectrum,
+            options: self.options(seed),
+        })
+        .with_speed(ship.speed)
+        .with_hydrostatics(self.hydrostatics)
+        .with_variant(self.variant)
+        .with_duration(self.duration)
+        .with_radiation(self.radiation);
+        sim.response_table = Some(table.clone());
+        if let Some(dt) = self.dt {
+            sim = sim.with_dt(dt);
+        }
+        let prepared = sim
+            .prepare(&ship.model)
+            .runtime_err(|| "preparing the simulation".to_string())?;
+        let skip = 3.0 * prepared.options.ramp_time;
+        let least = skip + 60.0 * 2.0 * std::f64::consts::PI / self.spectrum.peak_frequency();
+        if least > self.duration {
+            return Err(CliError::input(format!(
+                "--duration: {} s leaves too little after the ramp ({skip:.0} s discarded); \
+                 give at least {least:.0} s",
+                self.duration
+            )));
+        }
+        Ok((prepared, skip))
+    }
+
+    /// The pressure variant's name in outputs (`none` in linear mode).
+    pub fn pressure_name(&self) -> String {
+        match self.hydrostatics {
+            HydrostaticsMode::Nonlinear => self.variant.to_string(),
+            HydrostaticsMode::Linear => "none".to_string(),
+        }
+    }
+
+    /// The sea as `(key, value)` pairs (MCAP metadata, batch provenance).
+    pub fn describe(&self) -> Vec<(String, String)> {
+        let mut v: Vec<(String, String)> = Vec::new();
+        let mut put = |k: &str, x: String| v.push((k.to_string(), x));
+        match self.spectrum {
+            Spectrum::Jonswap {
+                hs,
+                tp,
+                gamma,
+                sigma_a,
+                sigma_b,
+            } => {
+                put("spectrum", "jonswap".into());
+                put("hs_m", hs.to_string());
+                put("tp_s", tp.to_string());
+                put("gamma", gamma.to_string());
+                put("sigma_a", sigma_a.to_string());
+                put("sigma_b", sigma_b.to_string());
+            }
+            Spectrum::PiersonMoskowitz { hs, tp } => {
+                put("spectrum", "pm".into());
+                put("hs_m", hs.to_string());
+                put("tp_s", tp.to_string());
+            }
+            Spectrum::Ittc { hs, t1 } => {
+                put("spectrum", "ittc".into());
+                put("hs_m", hs.to_string());
+                put("t1_s", t1.to_string());
+            }
+        }
+        put("components", self.components.to_string());
+        v
+    }
+}
+
+/// The statistics of one seed's run (after the ramp) and the run's summary.
+pub struct SeedResult {
+    /// Record statistics.
+    pub statistics: SeaStateStatistics,
+    /// The run's summary (step, counts).
+    pub summary: timesim::Summary,
+}
+
+/// Runs `seed` of `setup` without output files: the statistics of the record.
+pub fn run_seed(
+    setup: &SeaSetup,
+    ship: &TimeDomainShip,
+    table: &Arc<ResponseTable>,
+    seed: u64,
+) -> CliResult<SeedResult> {
+    let (prepared, skip) = setup.prepare(ship, table, seed)?;
+    let bow = BowPoint::of_hull(ship.model.hull());
+    let mut recorder =
+        SeaStateRecorder::new(prepared.wave.clone(), prepared.options.ramp_time, bow, skip);
+    let summary = prepared
+        .run(&mut [&mut recorder as &mut dyn Observer])
+        .runtime_err(|| format!("seed {seed}: simulation"))?;
+    let statistics = recorder
+        .statistics()
+        .runtime_err(|| format!("seed {seed}: sea-state statistics"))?;
+    Ok(SeedResult {
+        statistics,
+        summary,
+    })
+}
+
+/// Segment of the Welch spectra drawn by `--plot-spectra` for a record of `samples`: the largest
+/// power of two ≤ samples/8 (≥ 8 segments with the overlap: ~15 averages), within 256..=16384.
+fn spectrum_segment(samples: usize) -> usize {
+    let mut seg = 256;
+    while seg * 2 <= samples / 8 && seg < 16_384 {
+        seg *= 2;
+    }
+    seg
+}
+
 /// Runs `shipsim simulate --sea …`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
-    let variant = super::simulate::pressure_variant(args.hydrostatics, args.pressure)?;
-    let spectrum = spectrum(&args.sea)?;
-    if !(1..=5000).contains(&args.sea.components) {
-        return Err(CliError::input(format!(
-            "--components: {} is outside 1..=5000",
-            args.sea.components
-        )));
-    }
-    let duration = args
-        .duration
-        .map(|d| config::positive("duration", d))
-        .transpose()?
-        .unwrap_or(3.0 * 3600.0);
-    if duration > 48.0 * 3600.0 {
-        return Err(CliError::input(format!(
-            "--duration: {duration} s is longer than the limit of 48 h"
-        )));
-    }
-    let dt = args.dt.map(|d| config::positive("dt", d)).transpose()?;
+    let setup = SeaSetup::from_args(
+        &args.sea.spectrum,
+        args.hydrostatics,
+        args.pressure,
+        args.radiation.model(),
+        args.duration,
+        args.dt,
+    )?;
     if let Some(out) = &args.out {
         files::check_output("out", out, &[&args.ship.hull])?;
     }
+    if let Some(p) = &args.sea.plot_spectra {
+        files::check_output("plot-spectra", p, &[&args.ship.hull])?;
+        crate::plot::ImageFormat::from_path("plot-spectra", p)?;
+    }
     let ship = TimeDomainShip::load(&args.ship)?;
-    let model = &ship.model;
-    let hull = model.hull();
-    let options = IrregularOptions {
-        components: args.sea.components,
-        seed: args.sea.seed,
-        ..IrregularOptions::default()
-    };
-    let wp = spectrum.peak_frequency();
-    let table = ResponseTable::new(
-        model,
-        ship.speed,
-        options.omega_min_factor * wp,
-        options.omega_max_factor * wp,
-        DEFAULT_POINTS,
-    )
-    .runtime_err(|| "frequency-domain responses of the sea state".to_string())?;
-    let mut sim = Simulation::new(WaveSpec::Irregular { spectrum, options })
-        .with_speed(ship.speed)
-        .with_hydrostatics(args.hydrostatics)
-        .with_variant(variant)
-        .with_duration(duration)
-        .with_radiation(args.radiation.model());
-    sim.response_table = Some(table.clone());
-    if let Some(dt) = dt {
-        sim = sim.with_dt(dt);
-    }
-    let prepared = sim
-        .prepare(model)
-        .runtime_err(|| "preparing the simulation".to_string())?;
+    let hull = ship.model.hull();
+    let seed = args.sea.seed;
+    let options = setup.options(seed);
+    let table = setup.table(&ship)?;
+    let (prepared, skip) = setup.prepare(&ship, &table, seed)?;
     let ramp = prepared.options.ramp_time;
-    let skip = 3.0 * ramp;
-    if skip + 60.0 * 2.0 * std::f64::consts::PI / wp > duration {
-        return Err(CliError::input(format!(
-            "--duration: {duration} s leaves too little after the ramp ({skip:.0} s discarded); \
-             give at least {:.0} s",
-            skip + 60.0 * 2.0 * std::f64::consts::PI / wp
-        )));
-    }
     let bow = BowPoint::of_hull(hull);
     let mut recorder = SeaStateRecorder::new(prepared.wave.clone(), ramp, bow, skip);
+    let samples = ((setup.duration - skip) / prepared.options.dt) as usize;
+    if args.sea.plot_spectra.is_some() {
+        recorder = recorder.with_spectra(spectrum_segment(samples));
+    }
     let summary = match &args.out {
         None => prepared
             .run(&mut [&mut recorder as &mut dyn Observer])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
-            let mut observer = McapObserver::new(out, &hull.name, &ship.source, f64::NAN, hull.g);
+            let mut sea = setup.describe();
+            sea.push(("seed".to_string(), seed.to_string()));
+            let mut observer = McapObserver::new(out, &hull.name, &ship.source, f64::NAN, hull.g)
+                .with_pressure(&setup.pressure_name())
+                .with_sea(sea)
+                .with_wave_probes(prepared.wave.clone(), ramp, bow.midship_x, bow.x);
             signals::install();
             let result = prepared.run(&mut [&mut recorder as &mut dyn Observer, &mut observer]);
             if let Some(i) = observer.interrupted() {
@@ -163,7 +365,9 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     let stats = recorder
         .statistics()
         .runtime_err(|| "sea-state statistics".to_string())?;
+    let spectrum = setup.spectrum;
     let prediction = predict(&table, bow, &spectrum, 2000, stats.duration);
+    let wp = spectrum.peak_frequency();
     let value = serde_json::json!({
         "hull": hull.name,
         "speed": ship.speed,
@@ -176,10 +380,10 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         },
         "hydrostatics": summary.hydrostatics,
         "pressure": match args.hydrostatics {
-            timesim::hydrostatics::HydrostaticsMode::Nonlinear => serde_json::Value::from(variant.to_string()),
+            HydrostaticsMode::Nonlinear => serde_json::Value::from(setup.variant.to_string()),
             _ => serde_json::Value::Null,
         },
-        "radiation": radiation_json(&sim.radiation, prepared.state_space.as_ref()),
+        "radiation": radiation_json(&setup.radiation, prepared.state_space.as_ref()),
         "dt": summary.dt,
         "steps": summary.steps,
         "duration": summary.duration,
@@ -190,11 +394,12 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         "emergence_events": summary.emergence_events,
         "deck_immersion_events": summary.deck_immersion_events,
         "mcap": args.out.as_ref().map(|p| p.display().to_string()),
+        "plot_spectra": args.sea.plot_spectra.as_ref().map(|p| p.display().to_string()),
     });
-    if args.json {
-        Ok(json_text(&value))
+    let text = if args.json {
+        json_text(&value)
     } else {
-        Ok(text(
+        text(
             &hull.name,
             ship.speed,
             &spectrum,
@@ -202,8 +407,79 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             &stats,
             &prediction,
             &summary,
-        ))
+        )
+    };
+    if let (Some(path), Some(spectra)) = (&args.sea.plot_spectra, recorder.spectra()) {
+        // A plot that fails after the run must not lose the computed summary.
+        let spectra = spectra
+            .runtime_err(|| "--plot-spectra: Welch spectra of the record".to_string())
+            .map_err(|e| e.with_output(text.clone()))?;
+        let fig = spectra_figure(&hull.name, &spectrum, ship.speed, hull.g, &table, &spectra);
+        crate::plot::save(&fig, "plot-spectra", path).map_err(|e| e.with_output(text.clone()))?;
     }
+    Ok(text)
+}
+
+/// The figure of `--plot-spectra`: Welch spectra of the record beside the frequency-domain
+/// spectra `|H|²S(ω0)/(dω_e/dω0)` over the encounter frequency ω_e (dω_e/dω0 = 1 + 2ω0U/g).
+fn spectra_figure(
+    hull_name: &str,
+    spectrum: &Spectrum,
+    speed: f64,
+    g: f64,
+    table: &ResponseTable,
+    spectra: &RecordSpectra,
+) -> crate::plot::Panels {
+    let n = 800;
+    let (lo, hi) = (table.omega0[0], table.omega0[table.omega0.len() - 1]);
+    let fd = |h: &dyn Fn(&hydro_coeffs::response::FrequencyResponse) -> f64| -> Vec<(f64, f64)> {
+        (0..n)
+            .map(|i| {
+                let w0 = lo + (hi - lo) * i as f64 / (n - 1) as f64;
+                let r = table.at(w0);
+                (
+                    r.omega_e,
+                    h(&r) * spectrum.density(w0) / (1.0 + 2.0 * w0 * speed / g),
+                )
+            })
+            .collect()
+    };
+    let we_max = table.at(hi).omega_e;
+    let welch = |s: &[f64]| -> Vec<(f64, f64)> {
+        spectra
+            .omega
+            .iter()
+            .zip(s)
+            .filter(|(w, _)| **w <= we_max)
+            .map(|(w, v)| (*w, *v))
+            .collect()
+    };
+    crate::plot::spectra_figure(
+        &format!(
+            "{hull_name}: record spectra (Welch, {} segments of {} samples) and RAO²·S",
+            spectra.segments, spectra.segment
+        ),
+        vec![
+            (
+                "Wave elevation at midship",
+                "S_ζ(ω_e) [m²·s/rad]",
+                welch(&spectra.wave_midship),
+                fd(&|_| 1.0),
+            ),
+            (
+                "Heave",
+                "S_x3(ω_e) [m²·s/rad]",
+                welch(&spectra.heave),
+                fd(&|r| r.motion[0].norm_sqr()),
+            ),
+            (
+                "Pitch",
+                "S_x5(ω_e) [rad²·s/rad]",
+                welch(&spectra.pitch),
+                fd(&|r| r.motion[1].norm_sqr()),
+            ),
+        ],
+    )
 }
 
 fn text(

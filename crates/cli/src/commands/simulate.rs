@@ -161,7 +161,7 @@ pub fn pressure_name(settings: &RunSettings) -> String {
 
 /// Runs `shipsim simulate`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
-    if args.sea.sea.is_some() {
+    if args.sea.spectrum.sea.is_some() {
         return crate::commands::sea::run(args);
     }
     let lambda = config::positive("lambda", args.lambda.unwrap_or(f64::NAN))?;
@@ -205,8 +205,15 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             .run(&mut [])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
+            let bow = timesim::sea_stats::BowPoint::of_hull(hull);
             let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g)
-                .with_pressure(&pressure_name(&settings));
+                .with_pressure(&pressure_name(&settings))
+                .with_wave_probes(
+                    prepared.wave.clone(),
+                    prepared.options.ramp_time,
+                    bow.midship_x,
+                    bow.x,
+                );
             signals::install();
             let result = prepared.run(&mut [&mut observer]);
             if let Some(i) = observer.interrupted() {

@@ -15,7 +15,11 @@ use timesim::sweep::SweepPoint;
 
 /// Runs `shipsim sweep`; returns the CSV or JSON text (and writes the plot if asked).
 pub fn run(args: &SweepArgs) -> CliResult<String> {
-    let lambdas = config::positive_values("lambda", &args.lambda, false)?;
+    if args.sea.sea.is_some() {
+        return crate::commands::sea_sweep::run(args);
+    }
+    let lambda_spec = args.lambda.as_deref().unwrap_or_default();
+    let lambdas = config::positive_values("lambda", lambda_spec, false)?;
     let mut settings = RunSettings::from_args(
         &args.wave,
         args.hydrostatics,
@@ -117,7 +121,10 @@ fn sweep_provenance(
     let or_default = |v: Option<f64>| v.map_or("default".to_string(), |x| x.to_string());
     p.push("dt_s", or_default(settings.dt));
     p.push("duration_s", or_default(settings.duration));
-    p.push("lambda_spec", args.lambda.trim());
+    p.push(
+        "lambda_spec",
+        args.lambda.as_deref().unwrap_or_default().trim(),
+    );
     p.push("cases", cases);
     let (k, n) = shard.map_or((0, 1), |s| (s.index, s.count));
     p.push("shard", format!("{k}/{n}"));
