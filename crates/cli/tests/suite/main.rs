@@ -10,6 +10,7 @@ mod frequency_domain;
 mod hull;
 mod kernels;
 mod merge;
+mod sea;
 mod section;
 mod simulate;
 mod sweep;
