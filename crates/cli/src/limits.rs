@@ -85,6 +85,19 @@ pub fn segments(n: usize) -> CliResult<usize> {
     Ok(n)
 }
 
+/// `sweep --shard K/N` and `--jobs N` (the λ sweep and the seed batch).
+pub fn shard_and_jobs(
+    shard: Option<&str>,
+    jobs_arg: Option<usize>,
+) -> CliResult<(Option<timesim::Shard>, Option<usize>)> {
+    use crate::error::Classify as _;
+    let shard = shard
+        .map(|s| s.parse::<timesim::Shard>())
+        .transpose()
+        .input_err(|| "--shard".to_string())?;
+    Ok((shard, jobs(jobs_arg)?))
+}
+
 /// `sweep --jobs N`: 1 ≤ N ≤ [`MAX_JOBS`].
 pub fn jobs(n: Option<usize>) -> CliResult<Option<usize>> {
     match n {

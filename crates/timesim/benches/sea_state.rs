@@ -1,13 +1,23 @@
 //! Irregular-sea throughput with each radiation model (issue 10): the containership
 //! (hulls/containership.toml, the heavier of the two ships) at its Table 1 speed in JONSWAP
-//! Hs = 5 m, Tp = 12 s, 200 components, default Δt, nonlinear hydrostatics (pressure variant P,
-//! the default) — simulated seconds per wall-clock second on one thread.
+//! Hs = 5 m, Tp = 12 s, 200 components (the default: random frequencies in unequal bins keep the
+//! record from repeating within 3 h and resolve the RAO peaks, docs/theory.md §9), default Δt,
+//! nonlinear hydrostatics with the default pressure variant F — simulated seconds per wall-clock
+//! second on one thread.
 //!
-//! Before the criterion groups, one full 3 h run with each radiation model is timed once and its
-//! ratio printed (the figures quoted in the closing note). Criterion then times 10 simulated
-//! minutes of the nonlinear run per model, and the radiation part alone: a linear regular-wave run
-//! (one component, cheap excitation and restoring) with the memory off, with the convolution and
-//! with the state-space model; the radiation part is the difference to the run without memory.
+//! CI-sized by default: criterion times 120 simulated seconds of the nonlinear run per radiation
+//! model (the step cost does not depend on the run's length: the memory and the wave are the
+//! same at every step), and before it one such run per model is timed once and its
+//! simulated/wall ratio printed. `SHIPSIM_BENCH_FULL=1` times one full 3 h run per model instead
+//! (the figure of the closing note; minutes per model).
+//!
+//! The radiation force alone, in isolation (`radiation_force_per_step`): per time step, the
+//! convolution pushes the state into the history ring and forms the memory sum over the sampled
+//! kernels (the sum as `integrate` forms it: four kernels × four signals over the kernel length),
+//! and the state-space model takes its four RK4 stages ([`timesim::state_space::StateSpaceStepper`],
+//! the code the integrator runs). A second group (`radiation_part_linear_1800s`) measures the same
+//! part inside whole runs: a linear regular-wave run with the memory off, with the convolution and
+//! with the state-space model, the radiation part being the difference to the run without memory.
 //! Peak memory of a streaming run is measured by the CLI (`/usr/bin/time -v shipsim simulate
 //! --sea … --out run.mcap`), not here.
 
@@ -16,9 +26,12 @@ use std::time::Instant;
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use timesim::hydrostatics::HydrostaticsMode;
+use timesim::integrate::History;
+use timesim::nalgebra::Vector2;
+use timesim::state_space::StateSpaceStepper;
 use timesim::{
-    FitOptions, IrregularOptions, RadiationModel, ShipModel, Simulation, Spectrum, WaveFrequency,
-    WaveSpec,
+    FitOptions, IrregularOptions, MemoryKernels, RadiationModel, ShipModel, Simulation, Spectrum,
+    WaveFrequency, WaveSpec,
 };
 
 fn sea(ship: &ShipModel, radiation: RadiationModel, duration: f64) -> timesim::PreparedRun {
@@ -32,6 +45,19 @@ fn sea(ship: &ShipModel, radiation: RadiationModel, duration: f64) -> timesim::P
     .with_radiation(radiation)
     .prepare(ship)
     .unwrap()
+}
+
+/// The memory sum over the sampled kernels for the current history (as the integrator forms it).
+fn memory_sum(m: &MemoryKernels, h: &History) -> Vector2<f64> {
+    let n = m.len;
+    let (x3, x5, v3, v5) = (h.window(0), h.window(1), h.window(2), h.window(3));
+    let (pv, pd) = (&m.past_velocity, &m.past_displacement);
+    let (mut s3, mut s5) = (0.0, 0.0);
+    for i in 0..n {
+        s3 += pv[0][i] * v3[i] + pv[1][i] * v5[i] + pd[0][i] * x3[i] + pd[1][i] * x5[i];
+        s5 += pv[2][i] * v3[i] + pv[3][i] * v5[i] + pd[2][i] * x3[i] + pd[3][i] * x5[i];
+    }
+    Vector2::new(s3, s5)
 }
 
 fn bench(c: &mut Criterion) {
@@ -51,28 +77,76 @@ fn bench(c: &mut Criterion) {
             RadiationModel::StateSpace(FitOptions::default()),
         ),
     ];
+    let full = std::env::var_os("SHIPSIM_BENCH_FULL").is_some_and(|v| v == "1");
+    let once = if full { 3.0 * 3600.0 } else { 120.0 };
     for (name, r) in models {
-        let run = sea(&ship, r, 3.0 * 3600.0);
+        let run = sea(&ship, r, once);
         let t = Instant::now();
         pool.install(|| black_box(run.run(&mut []).unwrap()));
         let wall = t.elapsed().as_secs_f64();
         eprintln!(
-            "containership JONSWAP Hs 5 Tp 12, 200 components, nonlinear, 3 h at dt {:.4} s ({} steps), {name}: {wall:.2} s wall → {:.0}× real time",
+            "containership JONSWAP Hs 5 Tp 12, 200 components, nonlinear F, {once} s at dt {:.4} s ({} steps), {name}: {wall:.2} s wall → {:.0}× real time (load {})",
             run.options.dt,
             run.options.steps,
-            10_800.0 / wall
+            once / wall,
+            std::fs::read_to_string("/proc/loadavg").unwrap_or_default().trim()
         );
     }
-    let mut g = c.benchmark_group("sea_state_nonlinear_600s");
+    let mut g = c.benchmark_group("sea_state_nonlinear_120s");
     g.sample_size(10);
     for (name, r) in models {
-        let run = sea(&ship, r, 600.0);
+        let run = sea(&ship, r, 120.0);
         g.bench_function(name, |b| {
             b.iter(|| pool.install(|| black_box(run.run(&mut []).unwrap().steps)))
         });
     }
     g.finish();
-    // Radiation part: linear regular wave, 1800 s, memory off / convolution / state space.
+    // The radiation force alone, one time step each, on the sea state's model and step.
+    let conv = sea(&ship, RadiationModel::Convolution, 120.0);
+    let ss = sea(
+        &ship,
+        RadiationModel::StateSpace(FitOptions::default()),
+        120.0,
+    );
+    let memory = &conv.model.memory;
+    let fit = ss.model.state_space.as_ref().unwrap();
+    let dt = ss.options.dt;
+    eprintln!(
+        "radiation per step: convolution over {} kernel samples (dt {:.4} s) vs state space of {} states",
+        memory.len,
+        conv.options.dt,
+        fit.state_len()
+    );
+    let mut g = c.benchmark_group("radiation_force_per_step");
+    let mut history = History::new(memory.len);
+    let mut k = 0u64;
+    g.bench_function("convolution", |b| {
+        b.iter(|| {
+            k += 1;
+            let t = k as f64 * 1e-3;
+            history.push([t.sin(), 0.01 * t.cos(), t.cos(), -0.01 * t.sin()]);
+            black_box(memory_sum(memory, &history))
+        })
+    });
+    let mut stepper = StateSpaceStepper::new(fit, None);
+    g.bench_function("state_space", |b| {
+        b.iter(|| {
+            k += 1;
+            let t = k as f64 * 1e-3;
+            let (x, v) = (
+                Vector2::new(t.sin(), 0.01 * t.cos()),
+                Vector2::new(t.cos(), -0.01 * t.sin()),
+            );
+            let mut f = Vector2::zeros();
+            for i in 0..4 {
+                f += stepper.stage(fit, i, &x, &v, dt);
+            }
+            black_box(f)
+        })
+    });
+    g.finish();
+    // Radiation part inside whole runs: linear regular wave, 1800 s, memory off / convolution /
+    // state space.
     let mut g = c.benchmark_group("radiation_part_linear_1800s");
     g.sample_size(10);
     let base = Simulation::regular(WaveFrequency::LengthRatio(1.2))

@@ -286,17 +286,12 @@ impl Spectrum {
                 check("hs", hs, hs >= 0.0, "must be finite and ≥ 0")?;
                 check("tp", tp, tp > 0.0, "must be finite and > 0")?;
             }
-            Spectrum::Jonswap {
-                hs,
-                tp,
-                gamma,
-                sigma_a,
-                sigma_b,
-            } => {
+            Spectrum::Jonswap { hs, tp, gamma, .. } => {
                 check("hs", hs, hs >= 0.0, "must be finite and ≥ 0")?;
                 check("tp", tp, tp > 0.0, "must be finite and > 0")?;
                 check("gamma", gamma, gamma >= 1.0, "must be finite and ≥ 1")?;
-                for (field, v) in [("sigma_a", sigma_a), ("sigma_b", sigma_b)] {
+                let (a, b) = self.jonswap_widths().unwrap_or_default();
+                for (field, v) in [("sigma_a", a), ("sigma_b", b)] {
                     check(
                         field,
                         v,
@@ -321,6 +316,16 @@ impl Spectrum {
             gamma,
             sigma_a: JONSWAP_SIGMA_A,
             sigma_b: JONSWAP_SIGMA_B,
+        }
+    }
+
+    /// The JONSWAP peak widths (σ_a, σ_b) [–]; `None` for the other spectra.
+    pub fn jonswap_widths(&self) -> Option<(f64, f64)> {
+        match *self {
+            Spectrum::Jonswap {
+                sigma_a, sigma_b, ..
+            } => Some((sigma_a, sigma_b)),
+            _ => None,
         }
     }
 
@@ -358,13 +363,8 @@ impl Spectrum {
         };
         match *self {
             Spectrum::PiersonMoskowitz { hs, tp } => pm(hs, 2.0 * PI / tp),
-            Spectrum::Jonswap {
-                hs,
-                tp,
-                gamma,
-                sigma_a,
-                sigma_b,
-            } => {
+            Spectrum::Jonswap { hs, tp, gamma, .. } => {
+                let (sigma_a, sigma_b) = self.jonswap_widths().unwrap_or_default();
                 let wp = 2.0 * PI / tp;
                 let sigma = if omega <= wp { sigma_a } else { sigma_b };
                 let r = (-(omega - wp).powi(2) / (2.0 * sigma * sigma * wp * wp)).exp();

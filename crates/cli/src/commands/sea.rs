@@ -238,19 +238,14 @@ impl SeaSetup {
         let mut v: Vec<(String, String)> = Vec::new();
         let mut put = |k: &str, x: String| v.push((k.to_string(), x));
         match self.spectrum {
-            Spectrum::Jonswap {
-                hs,
-                tp,
-                gamma,
-                sigma_a,
-                sigma_b,
-            } => {
+            Spectrum::Jonswap { hs, tp, gamma, .. } => {
+                let (a, b) = self.spectrum.jonswap_widths().unwrap_or_default();
                 put("spectrum", "jonswap".into());
                 put("hs_m", hs.to_string());
                 put("tp_s", tp.to_string());
                 put("gamma", gamma.to_string());
-                put("sigma_a", sigma_a.to_string());
-                put("sigma_b", sigma_b.to_string());
+                put("sigma_a", a.to_string());
+                put("sigma_b", b.to_string());
             }
             Spectrum::PiersonMoskowitz { hs, tp } => {
                 put("spectrum", "pm".into());

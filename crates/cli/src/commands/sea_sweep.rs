@@ -19,7 +19,7 @@ use timesim::sea_stats::{predict, BowPoint, RecordStatistics};
 use crate::cli::SweepArgs;
 use crate::commands::sea::{run_seed, SeaSetup, SeedResult};
 use crate::commands::simulate::TimeDomainShip;
-use crate::error::{Classify, CliError, CliResult};
+use crate::error::{CliError, CliResult};
 use crate::output::{Format, Table};
 use crate::provenance::{fnv1a64, Provenance};
 
@@ -163,26 +163,14 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
              `simulate --sea … --plot-spectra FILE`)",
         ));
     }
-    let setup = SeaSetup::from_args(
-        &args.sea,
-        args.hydrostatics,
-        args.pressure,
-        args.radiation.model(),
-        args.duration,
-        args.dt,
-    )?;
+    let (h, p, d, t) = (args.hydrostatics, args.pressure, args.duration, args.dt);
+    let setup = SeaSetup::from_args(&args.sea, h, p, args.radiation.model(), d, t)?;
     let spec = args
         .seeds
         .as_deref()
         .ok_or_else(|| CliError::input("--seeds: required with --sea in `sweep` (e.g. 1:20)"))?;
     let seeds = parse_seeds(spec)?;
-    let shard = args
-        .shard
-        .as_deref()
-        .map(|s| s.parse::<timesim::Shard>())
-        .transpose()
-        .input_err(|| "--shard".to_string())?;
-    let jobs = crate::limits::jobs(args.jobs)?;
+    let (shard, jobs) = crate::limits::shard_and_jobs(args.shard.as_deref(), args.jobs)?;
     let ship = TimeDomainShip::load(&args.ship)?;
     let table = setup.table(&ship)?;
     // Input errors (duration too short for the ramp) before any run.

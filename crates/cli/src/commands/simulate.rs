@@ -62,8 +62,10 @@ impl TimeDomainShip {
 /// Runs longer than this many steps get an estimate of time and file size on standard error.
 pub const BIG_RUN_STEPS: u64 = 200_000;
 
-/// MCAP bytes per step (four zstd-compressed JSON messages), measured: 160 MB for 1.06·10⁶ steps.
-pub const MCAP_BYTES_PER_STEP: f64 = 151.0;
+/// MCAP bytes per step (six zstd-compressed JSON messages with the two wave channels), measured:
+/// 151 B with four channels in a regular wave, 252 B with six in a JONSWAP sea (the irregular
+/// elevations compress less); the estimate of a long run's file.
+pub const MCAP_BYTES_PER_STEP: f64 = 200.0;
 
 /// Validated settings shared by `simulate` and `sweep`.
 pub struct RunSettings {

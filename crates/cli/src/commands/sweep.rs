@@ -33,13 +33,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
             "--amplitude 0: a sweep divides the peaks by the wave amplitude, which must be > 0",
         ));
     }
-    let shard = args
-        .shard
-        .as_deref()
-        .map(|s| s.parse::<timesim::Shard>())
-        .transpose()
-        .input_err(|| "--shard".to_string())?;
-    let jobs = crate::limits::jobs(args.jobs)?;
+    let (shard, jobs) = crate::limits::shard_and_jobs(args.shard.as_deref(), args.jobs)?;
     if let Some(p) = &args.plot {
         crate::files::check_output("plot", p, &[&args.ship.hull])?;
         ImageFormat::from_path("plot", p)?;
