@@ -270,7 +270,7 @@ pub struct SimulateArgs {
 /// Spectrum of an irregular sea (docs/theory.md §9).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum SeaKind {
-    /// JONSWAP (Hs, Tp, γ; σ = 0.07 / 0.09).
+    /// JONSWAP (Hs, Tp, γ, σ_a, σ_b; defaults 3.3, 0.07, 0.09).
     Jonswap,
     /// Pierson–Moskowitz (Hs, Tp).
     Pm,
