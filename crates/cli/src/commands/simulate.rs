@@ -62,8 +62,10 @@ impl TimeDomainShip {
 /// Runs longer than this many steps get an estimate of time and file size on standard error.
 pub const BIG_RUN_STEPS: u64 = 200_000;
 
-/// MCAP bytes per step (four zstd-compressed JSON messages), measured: 160 MB for 1.06·10⁶ steps.
-pub const MCAP_BYTES_PER_STEP: f64 = 151.0;
+/// MCAP bytes per step (six zstd-compressed JSON messages with the two wave channels), measured:
+/// 151 B with four channels in a regular wave, 252 B with six in a JONSWAP sea (the irregular
+/// elevations compress less); the estimate of a long run's file.
+pub const MCAP_BYTES_PER_STEP: f64 = 200.0;
 
 /// Validated settings shared by `simulate` and `sweep`.
 pub struct RunSettings {
@@ -161,7 +163,7 @@ pub fn pressure_name(settings: &RunSettings) -> String {
 
 /// Runs `shipsim simulate`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
-    if args.sea.sea.is_some() {
+    if args.sea.spectrum.sea.is_some() {
         return crate::commands::sea::run(args);
     }
     let lambda = config::positive("lambda", args.lambda.unwrap_or(f64::NAN))?;
@@ -205,8 +207,15 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             .run(&mut [])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
+            let bow = timesim::sea_stats::BowPoint::of_hull(hull);
             let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g)
-                .with_pressure(&pressure_name(&settings));
+                .with_pressure(&pressure_name(&settings))
+                .with_wave_probes(
+                    prepared.wave.clone(),
+                    prepared.options.ramp_time,
+                    bow.midship_x,
+                    bow.x,
+                );
             signals::install();
             let result = prepared.run(&mut [&mut observer]);
             if let Some(i) = observer.interrupted() {
