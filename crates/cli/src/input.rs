@@ -24,7 +24,7 @@ pub const MAX_INPUT_BYTES: u64 = 16 * 1024 * 1024;
 pub const MAX_ECHO_CHARS: usize = 120;
 
 /// The shipped hulls: (name, file name, TOML text), compiled in from `hulls/`.
-pub const SHIPPED: [(&str, &str, &str); 5] = [
+pub const SHIPPED: [(&str, &str, &str); 6] = [
     (
         "tanker",
         "tanker.toml",
@@ -34,6 +34,11 @@ pub const SHIPPED: [(&str, &str, &str); 5] = [
         "containership",
         "containership.toml",
         include_str!("../../../hulls/containership.toml"),
+    ),
+    (
+        "containership-real",
+        "containership-real.toml",
+        include_str!("../../../hulls/containership-real.toml"),
     ),
     (
         "s175",

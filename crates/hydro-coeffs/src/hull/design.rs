@@ -74,7 +74,7 @@ impl WigleyParameters {
     }
 }
 
-fn design_err(field: &str, value: f64, reason: &str) -> HullError {
+pub(super) fn design_err(field: &str, value: f64, reason: &str) -> HullError {
     HullError::Design {
         file: "<design>".into(),
         field: field.into(),
@@ -138,7 +138,7 @@ pub fn wigley(p: &WigleyParameters) -> Result<Hull, HullError> {
 
 /// Build a hull with mass = ρ∇ at the design draft and LCG = `lcg` or the LCB, then validate it.
 #[allow(clippy::too_many_arguments)]
-fn finish_hull(
+pub(super) fn finish_hull(
     name: &str,
     lpp: f64,
     draft: f64,
@@ -414,26 +414,12 @@ pub struct FormParameters {
 impl FormParameters {
     /// Parse form parameters from TOML text; `file` names the source in errors.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, HullError> {
-        toml::from_str(text).map_err(|e| {
-            let (line, column) = e
-                .span()
-                .map_or((0, 0), |s| super::file::line_col(text, s.start));
-            HullError::Toml {
-                file: file.to_string(),
-                line,
-                column,
-                message: e.message().trim().to_string(),
-            }
-        })
+        super::file::parse_toml(text, file)
     }
 
     /// Read form parameters from a TOML file.
     pub fn from_toml_file(path: &std::path::Path) -> Result<Self, HullError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| HullError::Io {
-            file: file.clone(),
-            source,
-        })?;
+        let (text, file) = super::file::read_text(path)?;
         Self::from_toml_str(&text, &file)
     }
 
@@ -677,12 +663,12 @@ fn build_stations(fp: &FormParameters, pf: f64, pa: f64) -> Vec<Station> {
 }
 
 /// Generate a hull from form parameters (see [`FormParameters`] for the construction): Lpp, B, T
-/// exact by construction; ∇ and LCB matched to 1e-9 relative by a damped 2-D Newton iteration
+/// exact by construction; ∇ and LCB matched to 1e-10 relative by a damped 2-D Newton iteration
 /// on the area-curve exponents; mass = ρ∇ of the result, LCG = `lcg` or the LCB.
 pub fn design(fp: &FormParameters) -> Result<Hull, HullError> {
     fp.check()?;
-    let hydro = |pf: f64, pa: f64| -> Result<(f64, f64), HullError> {
-        let hull = finish_hull(
+    let build = |u: [f64; 2], lcg: Option<f64>| {
+        finish_hull(
             &fp.name,
             fp.lpp,
             fp.draft,
@@ -690,71 +676,111 @@ pub fn design(fp: &FormParameters) -> Result<Hull, HullError> {
             fp.g,
             fp.vcg,
             fp.kyy,
-            Some(0.0),
+            lcg,
             fp.speed_knots,
-            build_stations(fp, pf, pa),
-        )?;
-        let h = hull.hydrostatics();
-        Ok((h.volume, h.lcb))
+            build_stations(fp, u[0].exp(), u[1].exp()),
+        )
     };
     let cp = fp.volume / (fp.midship_coefficient * fp.lpp * fp.beam * fp.draft);
     let q = ((cp - fp.parallel_midbody) / (1.0 - fp.parallel_midbody)).clamp(0.3, 0.98);
     // Continuous estimate p/(p+1) = q for both ends; iterate in u = ln p.
-    let mut u = [(q / (1.0 - q)).ln(); 2];
-    let scale_l = fp.lpp;
-    for _ in 0..60 {
-        let (v, x) = hydro(u[0].exp(), u[1].exp())?;
-        let r = [(v - fp.volume) / fp.volume, (x - fp.lcb) / scale_l];
-        if r[0].abs() < 1e-10 && r[1].abs() < 1e-10 {
-            let hull = finish_hull(
-                &fp.name,
-                fp.lpp,
-                fp.draft,
-                fp.rho,
-                fp.g,
-                fp.vcg,
-                fp.kyy,
-                fp.lcg,
-                fp.speed_knots,
-                build_stations(fp, u[0].exp(), u[1].exp()),
-            )?;
-            return Ok(hull);
-        }
-        let h = 1e-6;
-        let mut jac = [[0.0; 2]; 2];
-        for k in 0..2 {
-            let mut up = u;
-            up[k] += h;
-            let (vp, xp) = hydro(up[0].exp(), up[1].exp())?;
-            jac[0][k] = ((vp - fp.volume) / fp.volume - r[0]) / h;
-            jac[1][k] = ((xp - fp.lcb) / scale_l - r[1]) / h;
-        }
-        let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
-        if !det.is_finite() || det.abs() < 1e-300 {
-            break;
-        }
-        let mut du = [
-            -(jac[1][1] * r[0] - jac[0][1] * r[1]) / det,
-            -(-jac[1][0] * r[0] + jac[0][0] * r[1]) / det,
-        ];
-        let m = du[0].abs().max(du[1].abs());
-        if m > 0.5 {
-            du = [du[0] * 0.5 / m, du[1] * 0.5 / m];
-        }
-        u = [
-            (u[0] + du[0]).clamp(-3.0, 4.0),
-            (u[1] + du[1]).clamp(-3.0, 4.0),
-        ];
-    }
-    Err(design_err(
-        "volume",
-        fp.volume,
-        &format!(
-            "area-curve exponents did not converge to volume {} m3 and lcb {} m (last p_f = {:.4}, p_a = {:.4})",
+    let start = [(q / (1.0 - q)).ln(); 2];
+    let target = Target {
+        volume: fp.volume,
+        lcb: fp.lcb,
+        length: fp.lpp,
+    };
+    let solve = Newton2 {
+        step: 1e-6,
+        max_step: 0.5,
+        bounds: (-3.0, 4.0),
+    };
+    match solve.run(start, |u| target.residual(&build(u, Some(0.0))?))? {
+        Ok(u) => build(u, fp.lcg),
+        Err(u) => Err(design_err(
+            "volume",
             fp.volume,
-            fp.lcb,
-            u[0].exp(),
-            u[1].exp()
-        ),
-    ))
+            &format!(
+                "area-curve exponents did not converge to volume {} m3 and lcb {} m (last p_f = {:.4}, p_a = {:.4})",
+                fp.volume,
+                fp.lcb,
+                u[0].exp(),
+                u[1].exp()
+            ),
+        )),
+    }
+}
+
+/// Target displaced volume and LCB of a generated or transformed hull.
+pub(super) struct Target {
+    /// ∇ \[m³\].
+    pub volume: f64,
+    /// LCB [m from midship, + forward].
+    pub lcb: f64,
+    /// Length scale of the LCB residual (Lpp) \[m\].
+    pub length: f64,
+}
+
+impl Target {
+    /// Residuals ((∇ − ∇₀)/∇₀, (LCB − LCB₀)/L) of `hull` at its design draft.
+    pub fn residual(&self, hull: &Hull) -> Result<[f64; 2], HullError> {
+        let h = hull.hydrostatics();
+        Ok([
+            (h.volume - self.volume) / self.volume,
+            (h.lcb - self.lcb) / self.length,
+        ])
+    }
+}
+
+/// Damped 2-D Newton iteration with a forward-difference Jacobian (residuals to 1e-10).
+pub(super) struct Newton2 {
+    /// Forward-difference step of the unknowns.
+    pub step: f64,
+    /// Largest change of an unknown per iteration (the step is scaled down to it).
+    pub max_step: f64,
+    /// Bounds of both unknowns.
+    pub bounds: (f64, f64),
+}
+
+impl Newton2 {
+    /// Solves `residual(u) = 0` from `start`: `Ok(Ok(u))` converged (both residuals below 1e-10),
+    /// `Ok(Err(u))` no convergence in 60 iterations or a singular Jacobian (the last iterate).
+    #[allow(clippy::type_complexity)]
+    pub fn run(
+        &self,
+        start: [f64; 2],
+        mut residual: impl FnMut([f64; 2]) -> Result<[f64; 2], HullError>,
+    ) -> Result<Result<[f64; 2], [f64; 2]>, HullError> {
+        let mut u = start;
+        for _ in 0..60 {
+            let r = residual(u)?;
+            if r[0].abs() < 1e-10 && r[1].abs() < 1e-10 {
+                return Ok(Ok(u));
+            }
+            let h = self.step;
+            let mut jac = [[0.0; 2]; 2];
+            for k in 0..2 {
+                let mut up = u;
+                up[k] += h;
+                let rp = residual(up)?;
+                jac[0][k] = (rp[0] - r[0]) / h;
+                jac[1][k] = (rp[1] - r[1]) / h;
+            }
+            let det = jac[0][0] * jac[1][1] - jac[0][1] * jac[1][0];
+            if !det.is_finite() || det.abs() < 1e-300 {
+                break;
+            }
+            let mut du = [
+                -(jac[1][1] * r[0] - jac[0][1] * r[1]) / det,
+                -(-jac[1][0] * r[0] + jac[0][0] * r[1]) / det,
+            ];
+            let m = du[0].abs().max(du[1].abs());
+            if m > self.max_step {
+                du = [du[0] * self.max_step / m, du[1] * self.max_step / m];
+            }
+            let (lo, hi) = self.bounds;
+            u = [(u[0] + du[0]).clamp(lo, hi), (u[1] + du[1]).clamp(lo, hi)];
+        }
+        Ok(Err(u))
+    }
 }

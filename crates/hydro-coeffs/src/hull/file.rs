@@ -50,6 +50,32 @@ pub(crate) fn line_col(text: &str, pos: usize) -> (usize, usize) {
     (line, col)
 }
 
+/// The text of `path` and its display name (for error messages); I/O failures name the file.
+pub(super) fn read_text(path: &Path) -> Result<(String, String), HullError> {
+    let file = path.display().to_string();
+    match std::fs::read_to_string(path) {
+        Ok(text) => Ok((text, file)),
+        Err(source) => Err(HullError::Io { file, source }),
+    }
+}
+
+/// Deserialises a parameter file (TOML) into `T`; syntax, type and unknown-field errors become
+/// [`HullError::Toml`] with the line and column of the offending span.
+pub(super) fn parse_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+) -> Result<T, HullError> {
+    toml::from_str(text).map_err(|e| {
+        let (line, column) = e.span().map_or((0, 0), |s| line_col(text, s.start));
+        HullError::Toml {
+            file: file.to_string(),
+            line,
+            column,
+            message: e.message().trim().to_string(),
+        }
+    })
+}
+
 fn require<T>(v: Option<T>, file: &str, field: &str) -> Result<T, HullError> {
     v.ok_or_else(|| HullError::MissingField {
         file: file.to_string(),
@@ -108,11 +134,7 @@ fn toml_string_literal(s: &str) -> String {
 impl Hull {
     /// Load and validate a hull TOML file (format: `docs/hull-format.md`).
     pub fn from_toml_file(path: &Path) -> Result<Hull, HullError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|source| HullError::Io {
-            file: file.clone(),
-            source,
-        })?;
+        let (text, file) = read_text(path)?;
         Hull::from_toml_str(&text, &file)
     }
 

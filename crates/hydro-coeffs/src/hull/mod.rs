@@ -10,13 +10,16 @@
 //! * [`hydrostatics`]: [`Hydrostatics`] at any draft and trim, the equilibrium solver and the
 //!   quadrature rules used along the hull;
 //! * [`design`]: the Wigley formula hulls and the form generator ([`design::FormParameters`] →
-//!   [`Hull`]) for the paper's tanker and containership.
+//!   [`Hull`]) for the paper's tanker and containership;
+//! * [`transform`]: real lines (the S-175's) scaled and their area curve shifted to new main
+//!   particulars ([`transform::TransformParameters`] → [`Hull`]).
 //!
 
 pub mod design;
 mod file;
 pub mod hydrostatics;
 mod offsets;
+pub mod transform;
 
 use std::fmt;
 
