@@ -10,6 +10,7 @@ mod strip_common;
 mod irregular_seas;
 mod kernels_s175;
 mod kernels_ships;
+mod paper_claims;
 mod rao_limits;
 mod rao_s175_veres;
 mod rao_wigley_journee;

@@ -51,6 +51,22 @@ pub enum Command {
     Sweep(SweepArgs),
     /// Merge sharded `shipsim sweep --format csv` outputs into the CSV of one unsharded run.
     Merge(MergeArgs),
+    /// Draw heave and pitch time histories of a recorded run (`simulate --out RUN.mcap`).
+    Plot(PlotArgs),
+}
+
+/// `shipsim plot`.
+#[derive(Debug, Args)]
+pub struct PlotArgs {
+    /// MCAP file written by `shipsim simulate --out`.
+    #[arg(value_name = "RUN.mcap")]
+    pub mcap: PathBuf,
+    /// Output image; the extension (.png or .svg) selects the format.
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Plot only the last S seconds of the run (default: all of it).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub window: Option<f64>,
 }
 
 /// `shipsim section`.
@@ -88,6 +104,9 @@ pub enum HullCommand {
     Plot(HullPlotArgs),
     /// Generate a hull file from form parameters (tanker / containership generator).
     Design(HullDesignArgs),
+    /// Transform a hull's real lines to new main particulars (scale to L, B, T; shift the
+    /// sectional-area curve to ∇ and LCB; docs/hull-format.md).
+    Transform(HullTransformArgs),
 }
 
 /// `shipsim hull info`.
@@ -116,6 +135,20 @@ pub struct HullPlotArgs {
 #[derive(Debug, Args)]
 pub struct HullDesignArgs {
     /// Form-parameter TOML file.
+    #[arg(long, value_name = "FILE")]
+    pub params: PathBuf,
+    /// Hull TOML file to write.
+    #[arg(long, value_name = "HULL.toml")]
+    pub out: PathBuf,
+}
+
+/// `shipsim hull transform`.
+#[derive(Debug, Args)]
+pub struct HullTransformArgs {
+    /// Source hull TOML file with real lines (or a built-in hull name, e.g. `s175`).
+    #[arg(long, value_name = "FILE")]
+    pub from: PathBuf,
+    /// Transformation-parameter TOML file (target L, B, T, depth, ∇, LCB, mass properties).
     #[arg(long, value_name = "FILE")]
     pub params: PathBuf,
     /// Hull TOML file to write.
@@ -160,6 +193,10 @@ pub struct CoeffsArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
+    /// Also draw the non-dimensional damping B33/(M√(g/L)), B55/(M L²√(g/L)), B35, B53/(M L√(g/L))
+    /// against ω_e (the paper's Figs 2–3; PNG or SVG by extension).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
 }
 
 /// `shipsim rao`.
@@ -196,6 +233,10 @@ pub struct KernelsArgs {
     /// Output format (JSON also carries A∞, B∞ and C^R).
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
+    /// Also draw the retardation functions K33/(M g/L), K55/(M g L), K35, K53/(M g) over the
+    /// first 40 s (the paper's Figs 4–5; PNG or SVG by extension).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
 }
 
 /// Wave height selection shared by `simulate` and `sweep`.
@@ -263,6 +304,20 @@ pub struct SimulateArgs {
     /// diffraction excitation). An input error with `--hydrostatics linear`.
     #[arg(long, value_name = "VARIANT", value_parser = PressureVariant::from_str)]
     pub pressure: Option<PressureVariant>,
+    /// Draw heave and pitch time histories (PNG or SVG by extension). Regular waves with
+    /// nonlinear hydrostatics: the linear run with the same settings is computed too and overlaid
+    /// (the paper's Figs 6–13); irregular seas: the run with the wave elevation at O.
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
+    /// Length of the plotted stretch [s]: regular waves the last S seconds (default: the whole
+    /// run), irregular seas S seconds from the end of the discarded ramp (default 300).
+    #[arg(
+        long,
+        value_name = "S",
+        requires = "plot",
+        allow_negative_numbers = true
+    )]
+    pub plot_window: Option<f64>,
 }
 
 /// Spectrum of an irregular sea (docs/theory.md §9).

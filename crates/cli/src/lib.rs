@@ -10,6 +10,7 @@ pub mod commands;
 pub mod config;
 pub mod csv;
 pub mod error;
+pub mod figures;
 pub mod files;
 pub mod hull_bounds;
 pub mod input;
@@ -46,5 +47,6 @@ pub fn run(cli: Cli) -> CliResult<String> {
         Command::Kernels(a) => commands::kernels::run(&a),
         Command::Simulate(a) => commands::simulate::run(&a),
         Command::Sweep(a) => commands::sweep::run(&a),
+        Command::Plot(a) => commands::plot_mcap::run(&a),
     }
 }

@@ -257,92 +257,162 @@ impl Figure for Panels {
         let root = root.titled(&self.caption, ("sans-serif", 22)).map_err(s)?;
         let areas = root.split_evenly((1, self.panels.len().max(1)));
         for (panel, area) in self.panels.iter().zip(areas.iter()) {
-            let (x0, x1) = padded(
-                panel
-                    .curves
-                    .iter()
-                    .flat_map(|c| c.points.iter().map(|p| p.0)),
-            );
-            let (_, y1) = padded(
-                panel
-                    .curves
-                    .iter()
-                    .flat_map(|c| c.points.iter().map(|p| p.1)),
-            );
-            let y0 = 0.0f64.min(
-                panel
-                    .curves
-                    .iter()
-                    .flat_map(|c| c.points.iter().map(|p| p.1))
-                    .fold(0.0, f64::min),
-            );
-            let mut chart = ChartBuilder::on(area)
-                .caption(&panel.title, ("sans-serif", 18))
-                .margin(12)
-                .x_label_area_size(40)
-                .y_label_area_size(55)
-                .build_cartesian_2d(x0..x1, y0..y1.max(y0 + 1e-9))
-                .map_err(s)?;
-            chart
-                .configure_mesh()
-                .x_desc(&panel.x_label)
-                .y_desc(&panel.y_label)
-                .draw()
-                .map_err(s)?;
-            for curve in &panel.curves {
-                let color = curve.color;
-                chart
-                    .draw_series(LineSeries::new(
-                        curve.points.iter().copied(),
-                        color.stroke_width(2),
-                    ))
-                    .map_err(s)?
-                    .label(&curve.label)
-                    .legend(move |(x, y)| {
-                        PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2))
-                    });
-                match curve.marker {
-                    Marker::None => {}
-                    Marker::Up => {
-                        chart
-                            .draw_series(
-                                curve
-                                    .points
-                                    .iter()
-                                    .map(|p| TriangleMarker::new(*p, 5, color.filled())),
-                            )
-                            .map_err(s)?;
-                    }
-                    Marker::Down => {
-                        chart
-                            .draw_series(curve.points.iter().map(|p| {
-                                EmptyElement::at(*p)
-                                    + Polygon::new(vec![(-5, -4), (5, -4), (0, 5)], color.filled())
-                            }))
-                            .map_err(s)?;
-                    }
-                    Marker::Circle => {
-                        chart
-                            .draw_series(
-                                curve
-                                    .points
-                                    .iter()
-                                    .map(|p| Circle::new(*p, 3, color.filled())),
-                            )
-                            .map_err(s)?;
-                    }
-                }
-            }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .position(SeriesLabelPosition::LowerRight)
-                .draw()
-                .map_err(s)?;
+            draw_panel(area, panel, SeriesLabelPosition::LowerRight, true)?;
         }
         Ok(())
     }
+}
+
+/// Panels stacked top to bottom, each `width × height` pixels (time histories, Figs 6–13;
+/// damping and kernel curves, Figs 2–5), y axes not forced through zero.
+pub struct Stacked {
+    /// Figure caption (ship, speed, wave, variant).
+    pub caption: String,
+    /// Panels, top to bottom.
+    pub panels: Vec<Panel>,
+    /// Size of one panel in pixels.
+    pub panel_size: (u32, u32),
+}
+
+impl Figure for Stacked {
+    fn size(&self) -> (u32, u32) {
+        let (w, h) = self.panel_size;
+        (w, h * self.panels.len().max(1) as u32 + 40)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
+        root.fill(&WHITE).map_err(s)?;
+        let root = root.titled(&self.caption, ("sans-serif", 18)).map_err(s)?;
+        let areas = root.split_evenly((self.panels.len().max(1), 1));
+        for (panel, area) in self.panels.iter().zip(areas.iter()) {
+            draw_panel(area, panel, SeriesLabelPosition::UpperRight, false)?;
+        }
+        Ok(())
+    }
+}
+
+/// Curves in drawing order: marked curves (nonlinear peaks) first, then the unmarked lines
+/// (linear / frequency domain) on top, so the reference line stays visible over the markers.
+fn drawing_order(curves: &[Curve]) -> impl Iterator<Item = &Curve> {
+    let marked = curves.iter().filter(|c| c.marker != Marker::None);
+    marked.chain(curves.iter().filter(|c| c.marker == Marker::None))
+}
+
+/// The legend glyph of a curve: its line with its marker (▲, ▼ or ◆) outlined in the middle,
+/// one path in backend pixels from the legend position `(x, y)`.
+fn legend_glyph(marker: Marker, color: RGBColor, (x, y): (i32, i32)) -> PathElement<(i32, i32)> {
+    let c = x + 12;
+    let mut path = vec![(x, y)];
+    match marker {
+        Marker::None => {}
+        Marker::Up | Marker::Down => {
+            let d = if marker == Marker::Up { 1 } else { -1 };
+            path.extend([
+                (c - 6, y),
+                (c - 6, y + 4 * d),
+                (c, y - 6 * d),
+                (c + 6, y + 4 * d),
+                (c - 6, y + 4 * d),
+                (c + 6, y + 4 * d),
+                (c + 6, y),
+            ]);
+        }
+        Marker::Circle => path.extend([
+            (c - 5, y),
+            (c, y - 5),
+            (c + 5, y),
+            (c, y + 5),
+            (c - 5, y),
+            (c + 5, y),
+        ]),
+    }
+    path.push((x + 24, y));
+    PathElement::new(path, color.stroke_width(2))
+}
+
+/// Draws one line panel on `area`: axes with readable labels, the curves (reference lines over
+/// the markers), a legend with the markers. `through_zero`: the y range includes 0.
+fn draw_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    panel: &Panel,
+    legend: SeriesLabelPosition,
+    through_zero: bool,
+) -> Result<(), String> {
+    let all = || panel.curves.iter().flat_map(|c| c.points.iter());
+    let (x0, x1) = padded(all().map(|p| p.0));
+    let (mut y0, mut y1) = padded(all().map(|p| p.1));
+    if through_zero {
+        y0 = 0.0f64.min(all().map(|p| p.1).fold(0.0, f64::min));
+    } else {
+        // Room for the legend above the curves.
+        y1 += 0.25 * (y1 - y0);
+    }
+    let mut chart = ChartBuilder::on(area)
+        .caption(&panel.title, ("sans-serif", 19))
+        .margin(12)
+        .x_label_area_size(48)
+        .y_label_area_size(70)
+        .build_cartesian_2d(x0..x1, y0..y1.max(y0 + 1e-9))
+        .map_err(s)?;
+    chart
+        .configure_mesh()
+        .x_desc(&panel.x_label)
+        .y_desc(&panel.y_label)
+        .label_style(("sans-serif", 15))
+        .axis_desc_style(("sans-serif", 17))
+        .draw()
+        .map_err(s)?;
+    for curve in drawing_order(&panel.curves) {
+        let (color, marker) = (curve.color, curve.marker);
+        chart
+            .draw_series(LineSeries::new(
+                curve.points.iter().copied(),
+                color.stroke_width(2),
+            ))
+            .map_err(s)?
+            .label(&curve.label)
+            .legend(move |p| legend_glyph(marker, color, p));
+        match curve.marker {
+            Marker::None => {}
+            Marker::Up => {
+                chart
+                    .draw_series(
+                        curve
+                            .points
+                            .iter()
+                            .map(|p| TriangleMarker::new(*p, 5, color.filled())),
+                    )
+                    .map_err(s)?;
+            }
+            Marker::Down => {
+                chart
+                    .draw_series(curve.points.iter().map(|p| {
+                        EmptyElement::at(*p)
+                            + Polygon::new(vec![(-5, -4), (5, -4), (0, 5)], color.filled())
+                    }))
+                    .map_err(s)?;
+            }
+            Marker::Circle => {
+                chart
+                    .draw_series(
+                        curve
+                            .points
+                            .iter()
+                            .map(|p| Circle::new(*p, 3, color.filled())),
+                    )
+                    .map_err(s)?;
+            }
+        }
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", 15))
+        .position(legend)
+        .draw()
+        .map_err(s)?;
+    Ok(())
 }
 
 /// Colours used by the line figures.
@@ -354,6 +424,12 @@ pub mod colors {
     pub const POSITIVE: RGBColor = RGBColor(30, 60, 200);
     /// Negative peaks.
     pub const NEGATIVE: RGBColor = RGBColor(200, 40, 40);
+    /// Nonlinear time histories.
+    pub const NONLINEAR: RGBColor = RGBColor(30, 60, 200);
+    /// Wave elevation and other references.
+    pub const REFERENCE: RGBColor = RGBColor(120, 120, 120);
+    /// Coupling terms and second curves of a panel.
+    pub const SECOND: RGBColor = RGBColor(0, 140, 60);
 }
 
 #[cfg(test)]

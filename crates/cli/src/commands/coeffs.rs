@@ -14,6 +14,10 @@ pub const COEFFS_COLUMNS: [&str; 9] = [
 
 /// Runs `shipsim coeffs`; returns the table text.
 pub fn run(args: &CoeffsArgs) -> CliResult<String> {
+    if let Some(p) = &args.plot {
+        crate::files::check_output("plot", p, &[&args.ship.hull])?;
+        crate::plot::ImageFormat::from_path("plot", p)?;
+    }
     let omegas = config::positive_values("omega", &args.omega, false)?;
     limits::spec_count("omega", omegas.len())?;
     let ship = Ship::load_checked(&args.ship, |hull, _| {
@@ -35,6 +39,7 @@ pub fn run(args: &CoeffsArgs) -> CliResult<String> {
         Ok(())
     })?;
     let mut table = Table::new(&COEFFS_COLUMNS);
+    let mut damping = Vec::with_capacity(omegas.len());
     for &w in &omegas {
         let (a, b) = ship
             .strip
@@ -51,6 +56,15 @@ pub fn run(args: &CoeffsArgs) -> CliResult<String> {
             b[(1, 0)],
             b[(1, 1)],
         ])?;
+        damping.push((w, [[b[(0, 0)], b[(0, 1)]], [b[(1, 0)], b[(1, 1)]]]));
     }
-    Ok(table.render(args.format))
+    let text = table.render(args.format);
+    if let Some(p) = &args.plot {
+        let hull = ship.hull();
+        let title = crate::figures::ship_title(&hull.name, ship.speed);
+        let fig =
+            crate::figures::damping_figure(&title, hull.mass.mass, hull.lpp, hull.g, &damping);
+        crate::plot::save(&fig, "plot", p).map_err(|e| e.with_output(text.clone()))?;
+    }
+    Ok(text)
 }

@@ -1,9 +1,10 @@
 //! `shipsim hull info | plot | design`.
 
 use hydro_coeffs::hull::design::FormParameters;
+use hydro_coeffs::hull::transform::TransformParameters;
 use hydro_coeffs::hull::{Hull, HullError};
 
-use crate::cli::{HullCommand, HullDesignArgs, HullInfoArgs, HullPlotArgs};
+use crate::cli::{HullCommand, HullDesignArgs, HullInfoArgs, HullPlotArgs, HullTransformArgs};
 use crate::error::{Classify, CliError, CliResult};
 use crate::input::{self, HullSource};
 use crate::output::json_text;
@@ -92,6 +93,7 @@ pub fn run(command: &HullCommand) -> CliResult<String> {
         HullCommand::Info(a) => info(a),
         HullCommand::Plot(a) => plot_body(a),
         HullCommand::Design(a) => design(a),
+        HullCommand::Transform(a) => transform(a),
     }
 }
 
@@ -156,27 +158,34 @@ fn plot_body(args: &HullPlotArgs) -> CliResult<String> {
     Ok(String::new())
 }
 
-fn design(args: &HullDesignArgs) -> CliResult<String> {
-    crate::files::check_output("out", &args.out, &[&args.params])?;
-    let params = {
-        let text = input::read_text("--params", &args.params)?;
-        let label = input::echo(&args.params.display().to_string());
-        FormParameters::from_toml_str(&text, &label).map_err(|e| {
-            CliError::input(format!(
-                "form parameters: {}",
-                input::echo_message(&e.to_string())
-            ))
-        })?
-    };
-    let hull = hydro_coeffs::hull::design::design(&params)
-        .input_err(|| format!("{}: hull design", args.params.display()))?;
-    std::fs::write(&args.out, hull.to_toml_string())
-        .runtime_err(|| format!("{}: cannot write hull file", args.out.display()))?;
+/// Reads a generator's parameter file with `parse` (errors: bad input naming the file).
+fn read_params<T>(
+    path: &std::path::Path,
+    parse: impl Fn(&str, &str) -> Result<T, HullError>,
+) -> CliResult<T> {
+    let text = input::read_text("--params", path)?;
+    let label = input::echo(&path.display().to_string());
+    parse(&text, &label).map_err(|e| {
+        CliError::input(format!(
+            "generator parameters: {}",
+            input::echo_message(&e.to_string())
+        ))
+    })
+}
+
+/// Writes a generated hull to `out` and returns the one-line report of its particulars.
+fn write_generated(
+    params: &std::path::Path,
+    out: &std::path::Path,
+    hull: &Hull,
+) -> CliResult<String> {
+    std::fs::write(out, hull.to_toml_string())
+        .runtime_err(|| format!("{}: cannot write hull file", out.display()))?;
     let h = hull.hydrostatics();
     Ok(format!(
         "{}: wrote {} ({} stations): Lpp {} m, B {:.3} m, T {} m, volume {:.1} m³, Cb {:.4}, LCB {:.3} m\n",
-        args.params.display(),
-        args.out.display(),
+        params.display(),
+        out.display(),
         hull.stations.len(),
         h.lpp,
         h.beam,
@@ -185,4 +194,27 @@ fn design(args: &HullDesignArgs) -> CliResult<String> {
         h.cb,
         h.lcb
     ))
+}
+
+fn design(args: &HullDesignArgs) -> CliResult<String> {
+    crate::files::check_output("out", &args.out, &[&args.params])?;
+    let params = read_params(&args.params, FormParameters::from_toml_str)?;
+    let hull = hydro_coeffs::hull::design::design(&params)
+        .input_err(|| format!("{}: hull design", args.params.display()))?;
+    write_generated(&args.params, &args.out, &hull)
+}
+
+fn transform(args: &HullTransformArgs) -> CliResult<String> {
+    crate::files::check_output("out", &args.out, &[&args.params, &args.from])?;
+    let params = read_params(&args.params, TransformParameters::from_toml_str)?;
+    let (source, _) = load_hull("from", &args.from)?;
+    let hull = hydro_coeffs::hull::transform::transform(&source, &params)
+        .input_err(|| format!("{}: hull transform", args.params.display()))?;
+    let mut report = write_generated(&args.params, &args.out, &hull)?;
+    if let Some([cf, ca]) = hydro_coeffs::hull::transform::shift_coefficients(&source, &hull) {
+        report.push_str(&format!(
+            "area-curve shift: c_f = {cf:.5}, c_a = {ca:.5} (u' = u ± c·|u|(1 − |u|))\n"
+        ));
+    }
+    Ok(report)
 }

@@ -16,6 +16,10 @@ pub fn default_kernel_dt(lpp: f64) -> f64 {
 
 /// Runs `shipsim kernels`; returns the table text (CSV) or the JSON object.
 pub fn run(args: &KernelsArgs) -> CliResult<String> {
+    if let Some(p) = &args.plot {
+        crate::files::check_output("plot", p, &[&args.ship.hull])?;
+        crate::plot::ImageFormat::from_path("plot", p)?;
+    }
     let (hull, source, speed) = TimeDomainShip::load_hull(&args.ship)?;
     let dt = match args.dt {
         Some(dt) => {
@@ -45,6 +49,11 @@ pub fn run(args: &KernelsArgs) -> CliResult<String> {
         .model
         .kernels(ship.speed, dt, None)
         .runtime_err(|| "retardation kernels".to_string())?;
+    if let Some(p) = &args.plot {
+        let title = crate::figures::ship_title(&hull.name, ship.speed);
+        let fig = crate::figures::kernel_figure(&title, hull.mass.mass, hull.lpp, hull.g, &kernels);
+        crate::plot::save(&fig, "plot", p)?;
+    }
     let mut table = Table::new(&KERNEL_COLUMNS);
     for j in 0..kernels.velocity.len() {
         let row = kernel_row(&kernels, j)

@@ -4,6 +4,7 @@ pub mod coeffs;
 pub mod hull;
 pub mod kernels;
 pub mod merge;
+pub mod plot_mcap;
 pub mod rao;
 pub mod sea;
 pub mod section;

@@ -142,14 +142,20 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     }
     let bow = BowPoint::of_hull(hull);
     let mut recorder = SeaStateRecorder::new(prepared.wave.clone(), ramp, bow, skip);
+    crate::commands::simulate::check_plot_args(args)?;
+    let mut history = crate::figures::PlotRecorder::new(args.plot.is_some());
     let summary = match &args.out {
         None => prepared
-            .run(&mut [&mut recorder as &mut dyn Observer])
+            .run(&mut [&mut recorder as &mut dyn Observer, &mut history])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
             let mut observer = McapObserver::new(out, &hull.name, &ship.source, f64::NAN, hull.g);
             signals::install();
-            let result = prepared.run(&mut [&mut recorder as &mut dyn Observer, &mut observer]);
+            let result = prepared.run(&mut [
+                &mut recorder as &mut dyn Observer,
+                &mut observer,
+                &mut history,
+            ]);
             if let Some(i) = observer.interrupted() {
                 return Err(crate::commands::simulate::interrupted_error(i, out));
             }
@@ -163,6 +169,21 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     let stats = recorder
         .statistics()
         .runtime_err(|| "sea-state statistics".to_string())?;
+    if let Some(p) = &args.plot {
+        let window = args.plot_window.unwrap_or(300.0);
+        let caption = format!(
+            "{}, {spectrum:?}, {} hydrostatics (pressure {variant})",
+            crate::figures::ship_title(&hull.name, ship.speed),
+            summary.hydrostatics
+        );
+        let runs = [crate::figures::History {
+            label: "heave / pitch".into(),
+            color: crate::plot::colors::NONLINEAR,
+            samples: history.samples(),
+        }];
+        let fig = crate::figures::time_history_figure(&caption, &runs, (skip, skip + window), true);
+        crate::plot::save(&fig, "plot", p)?;
+    }
     let prediction = predict(&table, bow, &spectrum, 2000, stats.duration);
     let value = serde_json::json!({
         "hull": hull.name,

@@ -11,9 +11,11 @@ use crate::cli::{ShipArgs, SimulateArgs, WaveArgs};
 use crate::commands::hull::load_hull;
 use crate::config::{self, WaveHeight};
 use crate::error::{Classify, CliError, CliResult};
+use crate::figures::{ship_title, time_history_figure, wave_title, History, PlotRecorder};
 use crate::input::HullSource;
 use crate::mcap_out::{InterruptedFile, McapObserver};
 use crate::output::json_text;
+use crate::plot::colors;
 use crate::{files, limits, signals};
 
 /// A hull prepared for time-domain runs (strip model, radiation moments, wetted-surface tables).
@@ -176,6 +178,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     if let Some(out) = &args.out {
         files::check_output("out", out, &[&args.ship.hull])?;
     }
+    check_plot_args(args)?;
     let (hull, source, speed) = TimeDomainShip::load_hull(&args.ship)?;
     let plan = settings.check(&hull, speed, lambda)?;
     if plan.steps > BIG_RUN_STEPS {
@@ -200,15 +203,16 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     let prepared = sim
         .prepare(&ship.model)
         .runtime_err(|| "preparing the simulation".to_string())?;
+    let mut recorder = PlotRecorder::new(args.plot.is_some());
     let summary = match &args.out {
         None => prepared
-            .run(&mut [])
+            .run(&mut [&mut recorder])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
             let mut observer = McapObserver::new(out, &hull.name, &ship.source, lambda, hull.g)
                 .with_pressure(&pressure_name(&settings));
             signals::install();
-            let result = prepared.run(&mut [&mut observer]);
+            let result = prepared.run(&mut [&mut observer, &mut recorder]);
             if let Some(i) = observer.interrupted() {
                 return Err(interrupted_error(i, out));
             }
@@ -219,6 +223,9 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             summary
         }
     };
+    if let Some(p) = &args.plot {
+        plot_regular(args, &settings, &ship, lambda, &recorder, p)?;
+    }
     let mut value = summary_json(
         &summary,
         lambda,
@@ -252,6 +259,70 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             1,
         ))
     }
+}
+
+/// `--plot` / `--plot-window` checked before any work (bad input: exit 2).
+pub fn check_plot_args(args: &SimulateArgs) -> CliResult<()> {
+    if let Some(p) = &args.plot {
+        files::check_output("plot", p, &[&args.ship.hull])?;
+        crate::plot::ImageFormat::from_path("plot", p)?;
+    }
+    if let Some(w) = args.plot_window {
+        config::positive("plot-window", w)?;
+    }
+    Ok(())
+}
+
+/// Draws the time histories of a regular-wave run (`recorder`), with the linear run of the same
+/// settings overlaid when the run was nonlinear (the paper's Figs 6–13).
+fn plot_regular(
+    args: &SimulateArgs,
+    settings: &RunSettings,
+    ship: &TimeDomainShip,
+    lambda: f64,
+    recorder: &PlotRecorder,
+    path: &Path,
+) -> CliResult<()> {
+    let mut linear = PlotRecorder::new(settings.hydrostatics == HydrostaticsMode::Nonlinear);
+    if linear.0.is_some() {
+        settings
+            .simulation(ship.speed, lambda)
+            .with_hydrostatics(HydrostaticsMode::Linear)
+            .prepare(&ship.model)
+            .runtime_err(|| "preparing the linear run of the plot".to_string())?
+            .run(&mut [&mut linear])
+            .runtime_err(|| "linear run of the plot".to_string())?;
+    }
+    let mut runs = Vec::new();
+    if settings.hydrostatics == HydrostaticsMode::Nonlinear {
+        runs.push(History {
+            label: format!("nonlinear hydrostatics (variant {})", settings.variant),
+            color: colors::NONLINEAR,
+            samples: recorder.samples(),
+        });
+    }
+    runs.push(History {
+        label: "linear hydrostatics (= frequency domain after the transient)".into(),
+        color: colors::LINEAR,
+        samples: if linear.0.is_some() {
+            linear.samples()
+        } else {
+            recorder.samples()
+        },
+    });
+    let end = recorder.samples().last().map_or(0.0, |s| s.time);
+    let start = args.plot_window.map_or(0.0, |w| (end - w).max(0.0));
+    let variant = match settings.hydrostatics {
+        HydrostaticsMode::Nonlinear => format!("pressure {}", settings.variant),
+        HydrostaticsMode::Linear => "linear hydrostatics".into(),
+    };
+    let caption = format!(
+        "{}, {}, {variant}",
+        ship_title(&ship.model.hull().name, ship.speed),
+        wave_title(lambda, settings.height)
+    );
+    let fig = time_history_figure(&caption, &runs, (start, end), false);
+    crate::plot::save(&fig, "plot", path)
 }
 
 /// The radiation model and, for the state-space model, its fit (orders, errors, stability,

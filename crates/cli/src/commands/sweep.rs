@@ -77,11 +77,14 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
         Format::Json => table.render(Format::Json),
     };
     if let Some(p) = &args.plot {
-        let fig = sweep_figure(
-            &ship.model.hull().name,
-            &args.hydrostatics.to_string(),
-            &points,
+        // Title: ship, speed, wave steepness and pressure variant (issue 9, item 5).
+        let title = format!(
+            "{}, {}, pressure {}",
+            crate::figures::ship_title(&ship.model.hull().name, ship.speed),
+            crate::figures::height_title(settings.height),
+            crate::commands::simulate::pressure_name(&settings)
         );
+        let fig = sweep_figure(&title, &args.hydrostatics.to_string(), &points);
         // A plot that fails after the runs must not lose the computed table.
         plot::save(&fig, "plot", p).map_err(|e| e.with_output(text.clone()))?;
     }
