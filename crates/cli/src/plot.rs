@@ -249,12 +249,12 @@ pub struct Panels {
 
 impl Figure for Panels {
     fn size(&self) -> (u32, u32) {
-        (560 * self.panels.len().max(1) as u32, 520)
+        (700 * self.panels.len().max(1) as u32, 540)
     }
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         root.fill(&WHITE).map_err(s)?;
-        let root = root.titled(&self.caption, ("sans-serif", 22)).map_err(s)?;
+        let root = root.titled(&self.caption, ("sans-serif", 18)).map_err(s)?;
         let areas = root.split_evenly((1, self.panels.len().max(1)));
         for (panel, area) in self.panels.iter().zip(areas.iter()) {
             draw_panel(area, panel, SeriesLabelPosition::LowerRight, true)?;
@@ -282,7 +282,14 @@ impl Figure for Stacked {
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         root.fill(&WHITE).map_err(s)?;
-        let root = root.titled(&self.caption, ("sans-serif", 18)).map_err(s)?;
+        // 18 px, smaller for a long caption so it fits the width (DejaVu Sans ≈ 0.55 em a glyph).
+        let chars = self.caption.chars().count().max(1) as f64;
+        let font = (18.0f64)
+            .min(self.panel_size.0 as f64 / (0.56 * chars))
+            .max(11.0);
+        let root = root
+            .titled(&self.caption, ("sans-serif", font))
+            .map_err(s)?;
         let areas = root.split_evenly((self.panels.len().max(1), 1));
         for (panel, area) in self.panels.iter().zip(areas.iter()) {
             draw_panel(area, panel, SeriesLabelPosition::UpperRight, false)?;

@@ -171,13 +171,20 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         .runtime_err(|| "sea-state statistics".to_string())?;
     if let Some(p) = &args.plot {
         let window = args.plot_window.unwrap_or(300.0);
+        let sea = match spectrum {
+            Spectrum::Jonswap { hs, tp, gamma } => {
+                format!("JONSWAP Hs {hs} m, Tp {tp} s, γ {gamma}")
+            }
+            Spectrum::PiersonMoskowitz { hs, tp } => format!("PM Hs {hs} m, Tp {tp} s"),
+            Spectrum::Ittc { hs, t1 } => format!("ITTC Hs {hs} m, T1 {t1} s"),
+        };
         let caption = format!(
-            "{}, {spectrum:?}, {} hydrostatics (pressure {variant})",
+            "{}, {sea}, {} hydrostatics (pressure {variant})",
             crate::figures::ship_title(&hull.name, ship.speed),
             summary.hydrostatics
         );
         let runs = [crate::figures::History {
-            label: "heave / pitch".into(),
+            label: format!("{} hydrostatics", summary.hydrostatics),
             color: crate::plot::colors::NONLINEAR,
             samples: history.samples(),
         }];

@@ -6,6 +6,7 @@
 mod common;
 
 mod cache;
+mod figures;
 mod frequency_domain;
 mod hull;
 mod kernels;
