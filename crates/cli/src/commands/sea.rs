@@ -334,9 +334,11 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     if args.sea.plot_spectra.is_some() {
         recorder = recorder.with_spectra(spectrum_segment(samples));
     }
+    crate::commands::simulate::check_plot_args(args)?;
+    let mut history = crate::figures::PlotRecorder::new(args.plot.is_some());
     let summary = match &args.out {
         None => prepared
-            .run(&mut [&mut recorder as &mut dyn Observer])
+            .run(&mut [&mut recorder as &mut dyn Observer, &mut history])
             .runtime_err(|| "simulation".to_string())?,
         Some(out) => {
             let mut sea = setup.describe();
@@ -346,7 +348,11 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
                 .with_sea(sea)
                 .with_wave_probes(prepared.wave.clone(), ramp, bow.midship_x, bow.x);
             signals::install();
-            let result = prepared.run(&mut [&mut recorder as &mut dyn Observer, &mut observer]);
+            let result = prepared.run(&mut [
+                &mut recorder as &mut dyn Observer,
+                &mut observer,
+                &mut history,
+            ]);
             if let Some(i) = observer.interrupted() {
                 return Err(crate::commands::simulate::interrupted_error(i, out));
             }
@@ -361,6 +367,29 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         .statistics()
         .runtime_err(|| "sea-state statistics".to_string())?;
     let spectrum = setup.spectrum;
+    if let Some(p) = &args.plot {
+        let window = args.plot_window.unwrap_or(300.0);
+        let sea = match spectrum {
+            Spectrum::Jonswap { hs, tp, gamma, .. } => {
+                format!("JONSWAP Hs {hs} m, Tp {tp} s, γ {gamma}")
+            }
+            Spectrum::PiersonMoskowitz { hs, tp } => format!("PM Hs {hs} m, Tp {tp} s"),
+            Spectrum::Ittc { hs, t1 } => format!("ITTC Hs {hs} m, T1 {t1} s"),
+        };
+        let caption = format!(
+            "{}, {sea}, {} hydrostatics (pressure {})",
+            crate::figures::ship_title(&hull.name, ship.speed),
+            summary.hydrostatics,
+            setup.pressure_name()
+        );
+        let runs = [crate::figures::History {
+            label: format!("{} hydrostatics", summary.hydrostatics),
+            color: crate::plot::colors::NONLINEAR,
+            samples: history.samples(),
+        }];
+        let fig = crate::figures::time_history_figure(&caption, &runs, (skip, skip + window), true);
+        crate::plot::save(&fig, "plot", p)?;
+    }
     let prediction = predict(&table, bow, &spectrum, 2000, stats.duration);
     let wp = spectrum.peak_frequency();
     let value = serde_json::json!({
