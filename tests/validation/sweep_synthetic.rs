@@ -49,6 +49,10 @@ fn case(_i: usize, lambda_over_l: f64) -> Result<SweepPoint, SimError> {
         pitch_neg: s.pitch.negative_peak / kza,
         heave_rao: s.heave_fd / za,
         pitch_rao: s.pitch_fd / kza,
+        heave_mean: s.heave.mean / za,
+        pitch_mean: s.pitch.mean / kza,
+        emergence_events: s.emergence_events,
+        deck_immersion_events: s.deck_immersion_events,
     })
 }
 

@@ -26,6 +26,10 @@ pub struct Cli {
     /// No progress bars or warnings on standard error (errors are still reported).
     #[arg(long, short = 'q', global = true)]
     pub quiet: bool,
+    /// Expert override: run a hull the loading check refuses (GM_L ≤ 0, mass above what the
+    /// closed volume can carry, or G outside the hull); see docs/cli.md, "Loading check".
+    #[arg(long, global = true)]
+    pub allow_unstable_hull: bool,
     /// The command to run.
     #[command(subcommand)]
     pub command: Command,

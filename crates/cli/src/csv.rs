@@ -9,8 +9,10 @@ use timesim::kernels::RadiationKernels;
 use timesim::sweep::{merge, SweepError, SweepPoint};
 
 /// Columns of a sweep table, exactly: heave ± peaks over ζa [m/m], pitch ± peaks over kζa [–]
-/// (peaks as positive magnitudes), beside the linear strip-theory RAOs.
-pub const SWEEP_COLUMNS: [&str; 7] = [
+/// (peaks as positive magnitudes), beside the linear strip-theory RAOs; then the mean heave over
+/// ζa and mean pitch over kζa (signed) and the run's keel-emergence and deck-immersion event
+/// counts (non-zero: the restoring was clipped, docs/cli.md "Validity").
+pub const SWEEP_COLUMNS: [&str; 11] = [
     "lambda_over_l",
     "heave_pos",
     "heave_neg",
@@ -18,7 +20,14 @@ pub const SWEEP_COLUMNS: [&str; 7] = [
     "pitch_neg",
     "heave_rao",
     "pitch_rao",
+    "heave_mean",
+    "pitch_mean",
+    "emergence_events",
+    "deck_immersion_events",
 ];
+
+/// Index in [`SWEEP_COLUMNS`] of the first event-count column (integer-valued from here on).
+const FIRST_COUNT_COLUMN: usize = 9;
 
 /// Columns of `shipsim kernels`: time \[s\], velocity kernels K^v, then displacement kernels K^d.
 pub const KERNEL_COLUMNS: [&str; 9] = [
@@ -44,7 +53,7 @@ pub enum CsvError {
 }
 
 /// A sweep point's values in [`SWEEP_COLUMNS`] order.
-pub fn sweep_values(p: &SweepPoint) -> [f64; 7] {
+pub fn sweep_values(p: &SweepPoint) -> [f64; 11] {
     [
         p.lambda_over_l,
         p.heave_pos,
@@ -53,6 +62,10 @@ pub fn sweep_values(p: &SweepPoint) -> [f64; 7] {
         p.pitch_neg,
         p.heave_rao,
         p.pitch_rao,
+        p.heave_mean,
+        p.pitch_mean,
+        p.emergence_events as f64,
+        p.deck_immersion_events as f64,
     ]
 }
 
@@ -98,7 +111,7 @@ pub fn parse_sweep_csv(text: &str, file: &str) -> Result<Vec<SweepPoint>, CsvErr
                 format!("{} fields, expected {}", fields.len(), SWEEP_COLUMNS.len()),
             ));
         }
-        let mut v = [0.0; 7];
+        let mut v = [0.0; 11];
         for (k, f) in fields.iter().enumerate() {
             v[k] = f.trim().parse::<f64>().map_err(|_| {
                 malformed(
@@ -106,6 +119,12 @@ pub fn parse_sweep_csv(text: &str, file: &str) -> Result<Vec<SweepPoint>, CsvErr
                     format!("field `{}` = `{f}` is not a number", SWEEP_COLUMNS[k]),
                 )
             })?;
+            if k >= FIRST_COUNT_COLUMN && !(v[k] >= 0.0 && v[k].fract() == 0.0 && v[k] < 1e15) {
+                return Err(malformed(
+                    i + 1,
+                    format!("field `{}` = `{f}` is not a count", SWEEP_COLUMNS[k]),
+                ));
+            }
         }
         out.push(SweepPoint {
             lambda_over_l: v[0],
@@ -115,6 +134,10 @@ pub fn parse_sweep_csv(text: &str, file: &str) -> Result<Vec<SweepPoint>, CsvErr
             pitch_neg: v[4],
             heave_rao: v[5],
             pitch_rao: v[6],
+            heave_mean: v[7],
+            pitch_mean: v[8],
+            emergence_events: v[9] as usize,
+            deck_immersion_events: v[10] as usize,
         });
     }
     Ok(out)
@@ -166,12 +189,17 @@ mod tests {
                     pitch_neg: 0.1,
                     heave_rao: 1e-17,
                     pitch_rao: 12345.678,
+                    heave_mean: -l / 7.0,
+                    pitch_mean: 1e-300,
+                    emergence_events: i,
+                    deck_immersion_events: 31 * i,
                 }
             })
             .collect();
         let csv = sweep_csv(&pts);
         assert!(csv.starts_with(
-            "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao\n"
+            "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao,\
+             heave_mean,pitch_mean,emergence_events,deck_immersion_events\n"
         ));
         assert_eq!(parse_sweep_csv(&csv, "a").unwrap(), pts);
         let shards: Vec<(String, String)> = (0..2)
@@ -192,13 +220,22 @@ mod tests {
         println!("{e}");
         assert!(e.to_string().starts_with("f:1: header `x,y`"));
         let e = parse_sweep_csv(
-            &format!("{}\n1,2,x,4,5,6,7\n", SWEEP_COLUMNS.join(",")),
+            &format!("{}\n1,2,x,4,5,6,7,8,9,10,11\n", SWEEP_COLUMNS.join(",")),
             "g",
         )
         .unwrap_err();
         assert_eq!(
             e.to_string(),
             "g:2: field `heave_neg` = `x` is not a number"
+        );
+        let e = parse_sweep_csv(
+            &format!("{}\n1,2,3,4,5,6,7,8,9,1.5,0\n", SWEEP_COLUMNS.join(",")),
+            "h",
+        )
+        .unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "h:2: field `emergence_events` = `1.5` is not a count"
         );
     }
 

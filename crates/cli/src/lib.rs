@@ -37,6 +37,7 @@ pub const VERSION: &str = concat!(
 /// Runs one parsed command line; returns the text for standard output.
 pub fn run(cli: Cli) -> CliResult<String> {
     ui::set_quiet(cli.quiet);
+    commands::hull::set_allow_unstable(cli.allow_unstable_hull);
     match cli.command {
         Command::Merge(args) => commands::merge::run(&args.files),
         Command::Section(a) => commands::section::run(&a),

@@ -225,6 +225,8 @@ pub enum Marker {
     Down,
     /// Line with circles.
     Circle,
+    /// Open rings around the points, no line (marks points, e.g. clipped sweep runs).
+    Ring,
 }
 
 /// One panel: title, axis labels and curves.
@@ -293,7 +295,12 @@ impl Figure for Panels {
                 let color = curve.color;
                 chart
                     .draw_series(LineSeries::new(
-                        curve.points.iter().copied(),
+                        // A ring curve has no line; its empty series still carries the legend.
+                        curve
+                            .points
+                            .iter()
+                            .copied()
+                            .filter(|_| curve.marker != Marker::Ring),
                         color.stroke_width(2),
                     ))
                     .map_err(s)?
@@ -319,6 +326,16 @@ impl Figure for Panels {
                                 EmptyElement::at(*p)
                                     + Polygon::new(vec![(-5, -4), (5, -4), (0, 5)], color.filled())
                             }))
+                            .map_err(s)?;
+                    }
+                    Marker::Ring => {
+                        chart
+                            .draw_series(
+                                curve
+                                    .points
+                                    .iter()
+                                    .map(|p| Circle::new(*p, 8, color.stroke_width(2))),
+                            )
                             .map_err(s)?;
                     }
                     Marker::Circle => {
@@ -354,6 +371,8 @@ pub mod colors {
     pub const POSITIVE: RGBColor = RGBColor(30, 60, 200);
     /// Negative peaks.
     pub const NEGATIVE: RGBColor = RGBColor(200, 40, 40);
+    /// Marks of clipped runs (emergence or deck immersion).
+    pub const CLIPPED: RGBColor = RGBColor(230, 140, 0);
 }
 
 #[cfg(test)]

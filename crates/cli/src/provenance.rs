@@ -262,6 +262,8 @@ fn check_shard(f: &SweepFile, shard: Shard, lambdas: &[f64]) -> CliResult<()> {
             let ok = v.is_finite()
                 && if name == "lambda_over_l" {
                     *v > 0.0
+                } else if name.ends_with("_mean") {
+                    true
                 } else {
                     *v >= 0.0
                 };

@@ -67,6 +67,22 @@ fn hull_case(what: &'static str, from: &str, to: &str, needles: &[&'static str])
     c
 }
 
+/// A run (`simulate`) on `h.toml` = `text` with `from` replaced by `to`, refused by the loading
+/// check before any work (exit 2).
+fn loading_case(
+    what: &'static str,
+    text: &str,
+    from: &str,
+    to: &str,
+    needles: &[&'static str],
+) -> Case {
+    assert!(text.contains(from), "{what}: `{from}` not in the hull");
+    let mut c = case(what, "simulate --hull h.toml --lambda 1", 2, needles);
+    c.files
+        .push(("h.toml".into(), text.replacen(from, to, 1).into_bytes()));
+    c
+}
+
 /// A case whose offsets file `o.csv` has the given content.
 fn offsets_case(what: &'static str, content: &str, needles: &[&'static str]) -> Case {
     let mut c = case(what, "section --offsets o.csv --omega 1", 2, needles);
@@ -92,7 +108,38 @@ fn corpus() -> Vec<Case> {
         .collect();
     let many_stations = box_hull().split("[[station]]").next().unwrap().to_string() + &stations;
     let bad_merge = "lambda_over_l,heave\n1,2\n";
+    let tanker = std::fs::read_to_string(hull("tanker.toml")).unwrap();
+    let refused = ["refused by the loading check", "--allow-unstable-hull"];
     vec![
+        // --- hulls the model cannot float: refused at load, with the figures ---
+        loading_case(
+            "tanker with KG 50 m",
+            &tanker,
+            "vcg = 8.956",
+            "vcg = 50.0",
+            &[refused[0], refused[1], "h.toml", "mass.vcg", "50", "GM_L"],
+        ),
+        loading_case(
+            "overweight barge",
+            &box_hull(),
+            "mass = 10250000.0",
+            "mass = 30000000.0",
+            // ρ · 100 m · 20 m · 10 m = 2.05e7 kg can be carried.
+            &[
+                refused[0],
+                "mass.mass",
+                "3.000000e7",
+                "2.050000e7",
+                "heavier than",
+            ],
+        ),
+        loading_case(
+            "LCG outside the hull",
+            &box_hull(),
+            "lcg = 0.0",
+            "lcg = 60.0",
+            &[refused[0], "mass.lcg", "60 m", "-50 … 50 m"],
+        ),
         // --- bounded work: sizes and runs that would never end ---
         case(
             "duration 1e12",

@@ -50,6 +50,26 @@ pub enum SimError {
         /// Its value.
         value: f64,
     },
+    /// The motion left a physical bound of the growth guard (`validity`, docs/theory.md §8.1): the
+    /// run is stopped, its numbers would mean nothing.
+    #[error(
+        "run diverged at t = {time:.2} s (step {step}): |{quantity}| = {:.4} {unit} exceeds the \
+         growth-guard bound {bound:.4} {unit} (docs/theory.md §8.1)", value.abs()
+    )]
+    Diverged {
+        /// Step number (1-based).
+        step: usize,
+        /// Time \[s\].
+        time: f64,
+        /// `"heave"` or `"pitch"`.
+        quantity: &'static str,
+        /// Its value (signed) [m or rad].
+        value: f64,
+        /// The bound it exceeded [m or rad].
+        bound: f64,
+        /// Unit of value and bound.
+        unit: &'static str,
+    },
     /// A run option is invalid.
     #[error("option `{field}` = {value}: {reason}")]
     InvalidOption {

@@ -30,6 +30,7 @@ pub mod simulation;
 pub mod state_space;
 pub mod stats;
 pub mod sweep;
+pub mod validity;
 pub mod wave;
 
 pub use error::SimError;
@@ -41,6 +42,7 @@ pub use simulation::{default_time_step, simulate, PreparedRun, RunOptions, Simul
 pub use state_space::{FitOptions, FitReport, RadiationModel, StateSpaceRadiation};
 pub use stats::{MotionStatistics, PeakStatistics, StatisticsError};
 pub use sweep::{merge, run_cases, sweep_ship, Shard, SweepError, SweepPoint};
+pub use validity::MotionBounds;
 pub use wave::{
     IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveField,
     WaveFrequency,

@@ -15,6 +15,7 @@ use std::ops::ControlFlow;
 use thiserror::Error;
 
 use crate::stats::MotionStatistics;
+use crate::validity::EndMotion;
 
 /// Error raised by an observer (for example an I/O failure of a file writer); it aborts the run.
 #[derive(Debug, Error)]
@@ -166,6 +167,32 @@ pub struct Summary {
     /// that took all its steps. A stopped run forms no peak statistics (they stay zero).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub stopped_at_step: Option<usize>,
+    /// Relative motion at the foremost station against its draft and freeboard (`None` for a
+    /// run without the validity pass, [`crate::validity`]).
+    pub bow: Option<EndMotion>,
+    /// Relative motion at the aftmost station.
+    pub stern: Option<EndMotion>,
+}
+
+impl Summary {
+    /// Fraction of the steps with at least one emerged section \[–\].
+    pub fn emergence_fraction(&self) -> f64 {
+        self.emergence_steps as f64 / self.steps.max(1) as f64
+    }
+    /// Fraction of the steps with at least one deck-immersed section \[–\].
+    pub fn deck_immersion_fraction(&self) -> f64 {
+        self.deck_immersion_steps as f64 / self.steps.max(1) as f64
+    }
+    /// Whether the model's assumptions broke in this run: sections emerged or decks went under,
+    /// or the bow/stern relative motion went beyond the local draft or freeboard.
+    pub fn assumptions_broken(&self) -> bool {
+        self.emergence_events > 0
+            || self.deck_immersion_events > 0
+            || [self.bow, self.stern]
+                .iter()
+                .flatten()
+                .any(|e| e.beyond_limits())
+    }
 }
 
 /// Receives a run as it happens.

@@ -24,9 +24,10 @@ use crate::response_table::{ResponseTable, DEFAULT_POINTS};
 use crate::ship::{ShipModel, WettedRestoring};
 use crate::state_space::{FitReport, RadiationModel, StateSpaceRadiation};
 use crate::stats::{MotionStatistics, PeakStatistics};
+use crate::validity::RunGuard;
 use crate::wave::{
-    IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude, WaveError,
-    WaveFrequency,
+    ramp_factor, IrregularOptions, IrregularWave, RegularWave, Spectrum, Wave, WaveAmplitude,
+    WaveError, WaveFrequency,
 };
 
 /// Default time step \[s\] for encounter period `encounter_period` \[s\] and ship length `lpp` \[m\]
@@ -56,6 +57,10 @@ pub struct RunOptions {
     pub min_analysed_periods: usize,
     /// Frequency-domain reference amplitudes (strip theory) to put beside the peaks.
     pub reference: Option<[C64; 2]>,
+    /// Growth guard and bow/stern relative-motion record: the run stops with
+    /// [`SimError::Diverged`] when heave or pitch leaves its bounds (`None`: no guard, no record;
+    /// [`Simulation::prepare`] always sets it, docs/theory.md §8.1).
+    pub guard: Option<RunGuard>,
 }
 
 impl RunOptions {
@@ -70,6 +75,7 @@ impl RunOptions {
             discard_periods: 5,
             min_analysed_periods: 5,
             reference: None,
+            guard: None,
         }
     }
 }
@@ -161,8 +167,12 @@ pub fn simulate(
     let (mut em_steps, mut em_events, mut dk_steps, mut dk_events) = (0, 0, 0, 0);
     let (mut em_prev, mut dk_prev) = (false, false);
     let mut stopped_at_step = None;
+    let mut guard = options.guard;
     for _ in 0..options.steps {
         let s = integ.step()?;
+        if let Some(g) = &mut guard {
+            g.step(&s, wave, ramp_factor(options.ramp_time, s.time))?;
+        }
         let (em, dk) = (s.emerged_sections > 0, s.deck_immersed_sections > 0);
         em_steps += em as usize;
         dk_steps += dk as usize;
@@ -216,6 +226,8 @@ pub fn simulate(
         deck_immersion_steps: dk_steps,
         deck_immersion_events: dk_events,
         stopped_at_step,
+        bow: guard.map(|g| g.bow),
+        stern: guard.map(|g| g.stern),
     };
     for o in observers.iter_mut() {
         o.end(&summary)?;
@@ -529,6 +541,14 @@ impl Simulation {
             _ => (None, None),
         };
         options.reference = reference;
+        options.guard = Some(RunGuard::for_hull(
+            hull,
+            match &wave {
+                Wave::Regular(w) => w.amplitude(),
+                Wave::Irregular(w) => 0.5 * w.spectrum.significant_height(),
+            },
+            reference.map(|[h, p]| [h.norm(), p.norm()]),
+        ));
         Ok(PreparedRun {
             model,
             wave,

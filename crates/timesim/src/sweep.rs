@@ -120,6 +120,21 @@ pub struct SweepPoint {
     pub heave_rao: f64,
     /// Linear pitch RAO |ξ5|/(kζa) [–].
     pub pitch_rao: f64,
+    /// Mean heave over the analysed periods / ζa [–] (signed, + up).
+    pub heave_mean: f64,
+    /// Mean pitch over the analysed periods / (kζa) [–] (signed, + bow down).
+    pub pitch_mean: f64,
+    /// Keel emergence events of the run (0: no section left the water).
+    pub emergence_events: usize,
+    /// Deck immersion events of the run (0: no deck went under).
+    pub deck_immersion_events: usize,
+}
+
+impl SweepPoint {
+    /// Whether the run clipped its restoring (a section emerged or a deck went under).
+    pub fn clipped(&self) -> bool {
+        self.emergence_events > 0 || self.deck_immersion_events > 0
+    }
 }
 
 /// Indices of the cases a shard runs (all cases without a shard).
@@ -213,6 +228,10 @@ pub fn sweep_ship(
             pitch_neg: s.pitch.negative_peak / kza,
             heave_rao: s.heave_fd / za,
             pitch_rao: s.pitch_fd / kza,
+            heave_mean: s.heave.mean / za,
+            pitch_mean: s.pitch.mean / kza,
+            emergence_events: s.emergence_events,
+            deck_immersion_events: s.deck_immersion_events,
         })
     };
     run_cases(lambdas, shard, jobs, case, progress)

@@ -1,5 +1,7 @@
 //! `shipsim hull info | plot | design`.
 
+use std::sync::atomic::{AtomicBool, Ordering};
+
 use hydro_coeffs::hull::design::FormParameters;
 use hydro_coeffs::hull::{Hull, HullError};
 
@@ -16,6 +18,40 @@ pub const MAX_NAME_CHARS: usize = 200;
 /// failure is bad input (exit code 2) naming file, station and field. A TOML syntax or type error
 /// also quotes the offending line (cut to a safe length), so the field is named.
 pub fn load_hull(option: &str, path: &std::path::Path) -> CliResult<(Hull, HullSource)> {
+    let (hull, source) = load_hull_geometry(option, path)?;
+    let problems = hull.loading_problems();
+    if !problems.is_empty() {
+        let text = problems
+            .iter()
+            .map(|p| p.to_string())
+            .collect::<Vec<_>>()
+            .join("; ");
+        if !ALLOW_UNSTABLE.load(Ordering::Relaxed) {
+            return Err(CliError::input(format!(
+                "{}: refused by the loading check: {text} (docs/cli.md, \"Loading check\"; an \
+                 expert can run it anyway with --allow-unstable-hull)",
+                source.label()
+            )));
+        }
+        crate::ui::warn(format!(
+            "{}: --allow-unstable-hull: running a hull the loading check refuses: {text}",
+            source.label()
+        ));
+    }
+    Ok((hull, source))
+}
+
+/// `--allow-unstable-hull`: the loading check of [`load_hull`] warns instead of refusing.
+static ALLOW_UNSTABLE: AtomicBool = AtomicBool::new(false);
+
+/// Sets the `--allow-unstable-hull` override for the rest of the process.
+pub fn set_allow_unstable(allow: bool) {
+    ALLOW_UNSTABLE.store(allow, Ordering::Relaxed);
+}
+
+/// Reads and parses a hull without the loading check (for `hull info` and `hull plot`, which
+/// inspect a hull rather than run it).
+pub fn load_hull_geometry(option: &str, path: &std::path::Path) -> CliResult<(Hull, HullSource)> {
     let source = input::hull_source(option, path)?;
     let hull = parse_hull(&source)?;
     Ok((hull, source))
@@ -115,7 +151,13 @@ fn list() -> CliResult<String> {
 }
 
 fn info(args: &HullInfoArgs) -> CliResult<String> {
-    let (hull, source) = load_hull("hull", &args.hull)?;
+    let (hull, source) = load_hull_geometry("hull", &args.hull)?;
+    for p in hull.loading_problems() {
+        crate::ui::warn(format!(
+            "{}: the loading check refuses this hull for runs: {p}",
+            source.label()
+        ));
+    }
     let hydro = hull.hydrostatics();
     let value = serde_json::to_value(&hydro)
         .map_err(|e| CliError::runtime(format!("hydrostatics to JSON: {e}")))?;
@@ -151,7 +193,7 @@ fn info(args: &HullInfoArgs) -> CliResult<String> {
 fn plot_body(args: &HullPlotArgs) -> CliResult<String> {
     crate::files::check_output("out", &args.out, &[&args.hull])?;
     ImageFormat::from_path("out", &args.out)?;
-    let (hull, _) = load_hull("hull", &args.hull)?;
+    let (hull, _) = load_hull_geometry("hull", &args.hull)?;
     plot::save(&BodyPlan { hull: &hull }, "out", &args.out)?;
     Ok(String::new())
 }

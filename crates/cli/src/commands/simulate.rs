@@ -219,6 +219,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             summary
         }
     };
+    warn_broken_assumptions(&summary);
     let mut value = summary_json(
         &summary,
         lambda,
@@ -252,6 +253,41 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             1,
         ))
     }
+}
+
+/// One line on the relative motion at an end station: largest emergence against the local draft,
+/// largest immersion against the local freeboard.
+fn end_motion_text(name: &str, e: &timesim::validity::EndMotion) -> String {
+    format!(
+        "{name} (x = {:.2} m from O): largest relative emergence {:.3} m against draft {:.3} m, \
+         largest relative immersion {:.3} m against freeboard {:.3} m",
+        e.x, e.max_emergence, e.draft, e.max_immersion, e.freeboard
+    )
+}
+
+/// Warns on standard error (not in the summary; silenced by `--quiet`) when the run broke the
+/// model's assumptions: sections emerged or decks went under, or the bow/stern relative motion
+/// went beyond the local draft or freeboard (docs/cli.md, "Validity").
+pub fn warn_broken_assumptions(s: &Summary) {
+    if !s.assumptions_broken() {
+        return;
+    }
+    let mut why = format!(
+        "{} keel emergence events ({:.1}% of the time), {} deck immersion events ({:.1}% of the time)",
+        s.emergence_events,
+        100.0 * s.emergence_fraction(),
+        s.deck_immersion_events,
+        100.0 * s.deck_immersion_fraction()
+    );
+    for (name, end) in [("bow", s.bow), ("stern", s.stern)] {
+        if let Some(e) = end.filter(|e| e.beyond_limits()) {
+            why.push_str(&format!("; {}", end_motion_text(name, &e)));
+        }
+    }
+    crate::ui::warn(format!(
+        "the model's assumptions are broken in this run (ends out of the water or decks under; \
+         the restoring is clipped there): {why}"
+    ));
 }
 
 /// The radiation model and, for the state-space model, its fit (orders, errors, stability,
@@ -318,6 +354,9 @@ pub fn summary_json(
         "periods_discarded": s.periods_discarded,
         "emergence_events": s.emergence_events,
         "deck_immersion_events": s.deck_immersion_events,
+        "emergence_fraction": s.emergence_fraction(),
+        "deck_immersion_fraction": s.deck_immersion_fraction(),
+        "assumptions_broken": s.assumptions_broken(),
     });
     if let Some(p) = out {
         v["mcap"] = serde_json::Value::String(p.display().to_string());
@@ -394,9 +433,17 @@ fn summary_text(
         ));
     }
     t.push_str(&format!(
-        "keel emergence events: {}, deck immersion events: {}\n",
-        s.emergence_events, s.deck_immersion_events
+        "keel emergence events: {} ({:.1}% of the time), deck immersion events: {} ({:.1}% of the time)\n",
+        s.emergence_events,
+        100.0 * s.emergence_fraction(),
+        s.deck_immersion_events,
+        100.0 * s.deck_immersion_fraction()
     ));
+    for (name, end) in [("bow", s.bow), ("stern", s.stern)] {
+        if let Some(e) = end {
+            t.push_str(&format!("{}\n", end_motion_text(name, &e)));
+        }
+    }
     if let Some(p) = out {
         t.push_str(&format!("time series written to {}\n", p.display()));
     }

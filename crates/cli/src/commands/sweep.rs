@@ -126,34 +126,48 @@ fn sweep_provenance(
 }
 
 /// The paper's Fig. 14–15 layout: heave (left) and pitch (right) against λ/L, linear RAO line,
-/// nonlinear positive peaks (▲) and negative peaks (▼).
+/// nonlinear positive peaks (▲) and negative peaks (▼); a circle around the + peak of every point
+/// whose run clipped its restoring (keel emergence or deck immersion, docs/cli.md "Validity").
 pub fn sweep_figure(hull_name: &str, hydrostatics: &str, rows: &[SweepPoint]) -> Panels {
     let pick = |f: fn(&SweepPoint) -> f64| rows.iter().map(|r| (r.lambda_over_l, f(r))).collect();
-    let panel = |title: &str, y: &str, lin: Vec<(f64, f64)>, pos, neg| Panel {
-        title: title.to_string(),
-        x_label: "λ/L".to_string(),
-        y_label: y.to_string(),
-        curves: vec![
-            Curve {
-                label: "linear (frequency domain)".into(),
-                points: lin,
-                color: colors::LINEAR,
-                marker: Marker::None,
-            },
-            Curve {
-                label: format!("{hydrostatics} + peaks"),
-                points: pos,
-                color: colors::POSITIVE,
-                marker: Marker::Up,
-            },
-            Curve {
-                label: format!("{hydrostatics} − peaks"),
-                points: neg,
-                color: colors::NEGATIVE,
-                marker: Marker::Down,
-            },
-        ],
+    let clipped = |f: fn(&SweepPoint) -> f64| -> Vec<(f64, f64)> {
+        rows.iter()
+            .filter(|r| r.clipped())
+            .map(|r| (r.lambda_over_l, f(r)))
+            .collect()
     };
+    let panel =
+        |title: &str, y: &str, lin: Vec<(f64, f64)>, pos, neg, clip: Vec<(f64, f64)>| Panel {
+            title: title.to_string(),
+            x_label: "λ/L".to_string(),
+            y_label: y.to_string(),
+            curves: vec![
+                Curve {
+                    label: "linear (frequency domain)".into(),
+                    points: lin,
+                    color: colors::LINEAR,
+                    marker: Marker::None,
+                },
+                Curve {
+                    label: format!("{hydrostatics} + peaks"),
+                    points: pos,
+                    color: colors::POSITIVE,
+                    marker: Marker::Up,
+                },
+                Curve {
+                    label: format!("{hydrostatics} − peaks"),
+                    points: neg,
+                    color: colors::NEGATIVE,
+                    marker: Marker::Down,
+                },
+                Curve {
+                    label: "○ clipped: keel emerged or deck under".into(),
+                    points: clip,
+                    color: colors::CLIPPED,
+                    marker: Marker::Ring,
+                },
+            ],
+        };
     Panels {
         caption: format!("{hull_name}: pseudo-transfer functions in head waves"),
         panels: vec![
@@ -163,6 +177,7 @@ pub fn sweep_figure(hull_name: &str, hydrostatics: &str, rows: &[SweepPoint]) ->
                 pick(|r| r.heave_rao),
                 pick(|r| r.heave_pos),
                 pick(|r| r.heave_neg),
+                clipped(|r| r.heave_pos),
             ),
             panel(
                 "Pitch",
@@ -170,6 +185,7 @@ pub fn sweep_figure(hull_name: &str, hydrostatics: &str, rows: &[SweepPoint]) ->
                 pick(|r| r.pitch_rao),
                 pick(|r| r.pitch_pos),
                 pick(|r| r.pitch_neg),
+                clipped(|r| r.pitch_pos),
             ),
         ],
     }

@@ -3,7 +3,8 @@
 
 use crate::common::*;
 
-const HEADER: &str = "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao";
+const HEADER: &str = "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao,\
+                      heave_mean,pitch_mean,emergence_events,deck_immersion_events";
 
 /// Provenance lines of shard `shard` of a sweep over `spec` with `cases` cases.
 fn provenance(
@@ -24,7 +25,11 @@ fn provenance(
 
 /// Shards K/3 of the sweep `0.5,1,1.5` (cases 0, 1, 2 → one per shard).
 fn shards(dir: &std::path::Path) -> Vec<std::path::PathBuf> {
-    let rows = ["0.5,1,1,1,1,1,1", "1,2,2,2,2,2,2.25", "1.5,3,3,3,3,3,3"];
+    let rows = [
+        "0.5,1,1,1,1,1,1,-0.5,0.25,3,0",
+        "1,2,2,2,2,2,2.25,-0.5,0.25,3,0",
+        "1.5,3,3,3,3,3,3,-0.5,0.25,3,0",
+    ];
     (0..3)
         .map(|k| {
             let p = dir.join(format!("s{k}.csv"));
@@ -54,7 +59,7 @@ fn merge_sorts_rows_and_carries_the_unsharded_provenance() {
     assert_eq!(
         run.stdout,
         format!(
-            "{}{HEADER}\n0.5,1,1,1,1,1,1\n1,2,2,2,2,2,2.25\n1.5,3,3,3,3,3,3\n",
+            "{}{HEADER}\n0.5,1,1,1,1,1,1,-0.5,0.25,3,0\n1,2,2,2,2,2,2.25,-0.5,0.25,3,0\n1.5,3,3,3,3,3,3,-0.5,0.25,3,0\n",
             provenance("0.5,1,1.5", 3, "0/1", 3, "00ff", "0.025")
         )
     );
@@ -75,7 +80,7 @@ fn merge_refuses_incomplete_repeated_or_foreign_shards() {
     let other_hull = write(
         "h.csv",
         format!(
-            "{}{HEADER}\n1.5,3,3,3,3,3,3\n",
+            "{}{HEADER}\n1.5,3,3,3,3,3,3,-0.5,0.25,3,0\n",
             provenance("0.5,1,1.5", 3, "2/3", 1, "abcd", "0.025")
         ),
     );
@@ -84,7 +89,7 @@ fn merge_refuses_incomplete_repeated_or_foreign_shards() {
     let other_steep = write(
         "w.csv",
         format!(
-            "{}{HEADER}\n1.5,3,3,3,3,3,3\n",
+            "{}{HEADER}\n1.5,3,3,3,3,3,3,-0.5,0.25,3,0\n",
             provenance("0.5,1,1.5", 3, "2/3", 1, "00ff", "0.02")
         ),
     );
@@ -93,7 +98,7 @@ fn merge_refuses_incomplete_repeated_or_foreign_shards() {
     let repeated = write(
         "r.csv",
         format!(
-            "{}{HEADER}\n1.5,3,3,3,3,3,3\n1.5,3,3,3,3,3,3\n",
+            "{}{HEADER}\n1.5,3,3,3,3,3,3,-0.5,0.25,3,0\n1.5,3,3,3,3,3,3,-0.5,0.25,3,0\n",
             provenance("0.5,1,1.5", 3, "2/3", 1, "00ff", "0.025")
         ),
     );
@@ -109,14 +114,14 @@ fn merge_refuses_incomplete_repeated_or_foreign_shards() {
     let foreign = write(
         "f.csv",
         format!(
-            "{}{HEADER}\n1,2,2,2,2,2,2.25\n",
+            "{}{HEADER}\n1,2,2,2,2,2,2.25,-0.5,0.25,3,0\n",
             provenance("0.5,1,1.5", 3, "2/3", 1, "00ff", "0.025")
         ),
     );
     merge(&[&s[0], &s[1], &foreign])
         .fails_with(2, &["f.csv:17", "λ/L = 1", "not a case of shard 2/3"]);
     // No provenance at all.
-    let bare = write("b.csv", format!("{HEADER}\n1,2,2,2,2,2,2\n"));
+    let bare = write("b.csv", format!("{HEADER}\n1,2,2,2,2,2,2,-0.5,0.25,3,0\n"));
     merge(&[&bare]).fails_with(2, &["b.csv", "no sweep provenance"]);
 }
 
@@ -124,10 +129,10 @@ fn merge_refuses_incomplete_repeated_or_foreign_shards() {
 fn merge_refuses_invalid_values() {
     let dir = tempfile::tempdir().unwrap();
     for (name, row, needle) in [
-        ("nan.csv", "1,NaN,2,2,2,2,2", "heave_pos"),
-        ("inf.csv", "1,2,inf,2,2,2,2", "heave_neg"),
-        ("neg.csv", "-1,2,2,2,2,2,2", "lambda_over_l"),
-        ("negpeak.csv", "1,2,2,-2,2,2,2", "pitch_pos"),
+        ("nan.csv", "1,NaN,2,2,2,2,2,-0.5,0.25,3,0", "heave_pos"),
+        ("inf.csv", "1,2,inf,2,2,2,2,-0.5,0.25,3,0", "heave_neg"),
+        ("neg.csv", "-1,2,2,2,2,2,2,-0.5,0.25,3,0", "lambda_over_l"),
+        ("negpeak.csv", "1,2,2,-2,2,2,2,-0.5,0.25,3,0", "pitch_pos"),
     ] {
         let p = dir.path().join(name);
         std::fs::write(
@@ -152,7 +157,7 @@ fn merge_rejects_bad_header_and_rows() {
     let bad_row = dir.path().join("r.csv");
     std::fs::write(
         &bad_row,
-        format!("{p}{HEADER}\n1,2,2,2,2,2,2\n1.2,2,x,2,2,2,2\n"),
+        format!("{p}{HEADER}\n1,2,2,2,2,2,2,-0.5,0.25,3,0\n1.2,2,x,2,2,2,2,-0.5,0.25,3,0\n"),
     )
     .unwrap();
     shipsim(&["merge", bad_row.to_str().unwrap()]).fails_with(2, &["r.csv:18", "heave_neg", "`x`"]);

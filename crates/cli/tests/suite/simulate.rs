@@ -361,3 +361,101 @@ fn pressure_with_linear_hydrostatics_is_an_input_error() {
         shipsim(&args).fails_with(2, &["--pressure paper", "nonlinear"]);
     }
 }
+
+/// Issue 9 item 4: the S-175 at 40 kn diverges (its time-domain model has a negative quasi-static
+/// pitch stiffness above ≈ 28.5 kn, docs/theory.md §7.5). The run must stop with exit 1 naming
+/// the time, the quantity and the bound, print no summary, and leave no MCAP file.
+#[test]
+fn diverging_run_stops_naming_the_bound_and_leaves_no_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s175.mcap");
+    let s175 = hull("s175.toml");
+    let run = shipsim(&[
+        "simulate",
+        "--hull",
+        &s175,
+        "--lambda",
+        "1.2",
+        "--speed-knots",
+        "40",
+        "--out",
+        out.to_str().unwrap(),
+    ])
+    .fails_with(
+        1,
+        &[
+            "run diverged at t = ",
+            "|pitch| = ",
+            "growth-guard bound",
+            "rad",
+        ],
+    );
+    assert!(run.stdout.is_empty(), "no summary: {}", run.stdout);
+    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert!(left.is_empty(), "files left behind: {left:?}");
+}
+
+/// Issue 9 item 3: a run whose ends leave the water and whose deck goes under says so — counts,
+/// time fractions and bow/stern relative motion in the summary, a warning on standard error
+/// (not with --quiet, never on standard output).
+#[test]
+fn broken_assumptions_are_reported_and_warned() {
+    let s175 = hull("s175.toml");
+    let args = [
+        "simulate",
+        "--hull",
+        s175.as_str(),
+        "--lambda",
+        "1.2",
+        "--pressure",
+        "paper",
+        "--json",
+    ];
+    let run = shipsim(&args).ok();
+    assert!(
+        run.stderr
+            .contains("warning: the model's assumptions are broken"),
+        "{}",
+        run.stderr
+    );
+    let v: serde_json::Value = serde_json::from_str(&run.stdout).unwrap();
+    let events = v["emergence_events"].as_u64().unwrap();
+    let fraction = v["emergence_fraction"].as_f64().unwrap();
+    println!(
+        "emergence events {events}, fraction {fraction}, bow {}",
+        v["summary"]["bow"]
+    );
+    assert!(events > 0 && fraction > 0.0 && fraction < 1.0);
+    assert!(v["deck_immersion_events"].as_u64().unwrap() > 0);
+    assert_eq!(v["assumptions_broken"], serde_json::Value::Bool(true));
+    // The S-175 file's bow station: draft 9.5 − 0.13 m, freeboard 11 − 9.5 m (hulls/s175.toml).
+    let bow = &v["summary"]["bow"];
+    assert!((bow["draft"].as_f64().unwrap() - 9.37).abs() < 1e-12);
+    assert!((bow["freeboard"].as_f64().unwrap() - 1.5).abs() < 1e-12);
+    assert!(
+        bow["max_immersion"].as_f64().unwrap() > 1.5,
+        "deck went under at the bow"
+    );
+    let quiet = shipsim(&[&args[..], &["--quiet"]].concat()).ok();
+    assert!(!quiet.stderr.contains("warning"), "{}", quiet.stderr);
+    let text = shipsim(&args[..7]).ok();
+    assert!(text.stdout.contains("% of the time") && text.stdout.contains("bow (x = "));
+    assert!(!text.stdout.contains("warning"));
+}
+
+/// Issue 9 item 4: the expert override runs a refused hull, with a warning naming the problem.
+#[test]
+fn allow_unstable_hull_overrides_the_loading_check() {
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(data("box.toml")).unwrap();
+    let h = dir.path().join("h.toml");
+    std::fs::write(&h, text.replacen("lcg = 0.0", "lcg = 60.0", 1)).unwrap();
+    let args = ["coeffs", "--hull", h.to_str().unwrap(), "--omega", "0.5"];
+    shipsim(&args).fails_with(2, &["mass.lcg", "--allow-unstable-hull"]);
+    let run = shipsim(&[&args[..], &["--allow-unstable-hull"]].concat()).ok();
+    assert!(
+        run.stderr.contains("--allow-unstable-hull: running a hull"),
+        "{}",
+        run.stderr
+    );
+}

@@ -2,7 +2,7 @@
 
 use crate::common::*;
 
-const COLUMNS: [&str; 7] = [
+const COLUMNS: [&str; 11] = [
     "lambda_over_l",
     "heave_pos",
     "heave_neg",
@@ -10,6 +10,10 @@ const COLUMNS: [&str; 7] = [
     "pitch_neg",
     "heave_rao",
     "pitch_rao",
+    "heave_mean",
+    "pitch_mean",
+    "emergence_events",
+    "deck_immersion_events",
 ];
 
 fn sweep(extra: &[&str]) -> String {

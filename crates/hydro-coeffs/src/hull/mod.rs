@@ -16,6 +16,7 @@
 pub mod design;
 mod file;
 pub mod hydrostatics;
+pub mod loading;
 mod offsets;
 
 use std::fmt;
@@ -25,6 +26,7 @@ use thiserror::Error;
 pub use hydrostatics::{
     simpson_uneven, simpson_weights, Equilibrium, Hydrostatics, SectionProperties,
 };
+pub use loading::LoadingProblem;
 pub use offsets::{parse_offsets_csv, read_offsets_csv};
 
 /// Metres per second in one knot (exact, 1852 m / 3600 s).
