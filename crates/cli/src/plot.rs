@@ -225,6 +225,8 @@ pub enum Marker {
     Down,
     /// Line with circles.
     Circle,
+    /// Open rings around the points, no line (marks points, e.g. clipped sweep runs).
+    Ring,
 }
 
 /// One panel: title, axis labels and curves.
@@ -366,6 +368,24 @@ fn legend_glyph(marker: Marker, color: RGBColor, (x, y): (i32, i32)) -> PathElem
             (c - 5, y),
             (c + 5, y),
         ]),
+        // A ring alone (no line): an open octagon around the glyph's centre.
+        Marker::Ring => {
+            path = [
+                (-7, 0),
+                (-5, -5),
+                (0, -7),
+                (5, -5),
+                (7, 0),
+                (5, 5),
+                (0, 7),
+                (-5, 5),
+                (-7, 0),
+            ]
+            .iter()
+            .map(|&(dx, dy)| (c + dx, y + dy))
+            .collect();
+            return PathElement::new(path, color.stroke_width(2));
+        }
     }
     path.push((x + 24, y));
     PathElement::new(path, color.stroke_width(2))
@@ -407,7 +427,12 @@ fn draw_panel<DB: DrawingBackend>(
         let (color, marker) = (curve.color, curve.marker);
         chart
             .draw_series(LineSeries::new(
-                curve.points.iter().copied(),
+                // A ring curve has no line; its empty series still carries the legend.
+                curve
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|_| marker != Marker::Ring),
                 color.stroke_width(2),
             ))
             .map_err(s)?
@@ -433,14 +458,14 @@ fn draw_panel<DB: DrawingBackend>(
                     }))
                     .map_err(s)?;
             }
-            Marker::Circle => {
+            Marker::Circle | Marker::Ring => {
+                let style = match marker {
+                    Marker::Ring => color.stroke_width(2),
+                    _ => color.filled(),
+                };
+                let radius = if marker == Marker::Ring { 8 } else { 3 };
                 chart
-                    .draw_series(
-                        curve
-                            .points
-                            .iter()
-                            .map(|p| Circle::new(*p, 3, color.filled())),
-                    )
+                    .draw_series(curve.points.iter().map(|p| Circle::new(*p, radius, style)))
                     .map_err(s)?;
             }
         }
@@ -471,6 +496,8 @@ pub mod colors {
     pub const REFERENCE: RGBColor = RGBColor(120, 120, 120);
     /// Coupling terms and second curves of a panel.
     pub const SECOND: RGBColor = RGBColor(0, 140, 60);
+    /// Marks of clipped runs (emergence or deck immersion).
+    pub const CLIPPED: RGBColor = RGBColor(230, 140, 0);
 }
 
 #[cfg(test)]
