@@ -28,7 +28,7 @@ const SERIES_RADIUS: f64 = 2.0;
 
 /// Principal branch, with `Im Z = 0` treated as `+0` (the upper side of the cut).
 #[inline]
-fn upper(z: C64) -> C64 {
+pub(super) fn upper(z: C64) -> C64 {
     if z.im > 0.0 {
         z
     } else {
@@ -116,27 +116,10 @@ fn f_asymptotic(z: C64) -> C64 {
     sum
 }
 
-/// Taylor step: given `f0 = f(Z0)`, return `f(Z0 + d)` using `terms` terms.
+/// Taylor sum `Σ_{m=0}^{terms} c_m d^m·weight(m)` with `c_m = f^(m)(Z0)/m!`, from `f0 = f(Z0)` and
+/// `w = −1/Z0`: `c_m = (c_{m−1} + (−1/Z0)^m)/m` (the ODE `f′ = f − 1/Z`).
 #[inline]
-fn taylor_f(f0: C64, w: C64, d: C64, terms: usize) -> C64 {
-    // c_n = (c_{n−1} + p_n)/n with p_n = (−1/Z0)^n, w = −1/Z0.
-    let mut c = f0;
-    let mut p = C64::new(1.0, 0.0);
-    let mut dn = C64::new(1.0, 0.0);
-    let mut sum = f0;
-    for n in 1..=terms {
-        let nf = n as f64;
-        p *= w;
-        c = (c + p) / nf;
-        dn *= d;
-        sum += c * dn;
-    }
-    sum
-}
-
-/// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m≥0} c_m d^m/(m+1)`, with `c_m = f^(m)(Z0)/m!`.
-#[inline]
-fn taylor_g(g0: C64, f0: C64, w: C64, d: C64, terms: usize) -> C64 {
+fn taylor_sum(f0: C64, w: C64, d: C64, terms: usize, weight: impl Fn(f64) -> f64) -> C64 {
     let mut c = f0;
     let mut p = C64::new(1.0, 0.0);
     let mut dn = C64::new(1.0, 0.0);
@@ -146,9 +129,21 @@ fn taylor_g(g0: C64, f0: C64, w: C64, d: C64, terms: usize) -> C64 {
         p *= w;
         c = (c + p) / mf;
         dn *= d;
-        sum += c * dn / (mf + 1.0);
+        sum += c * dn * weight(mf);
     }
-    g0 + d * sum
+    sum
+}
+
+/// Taylor step: given `f0 = f(Z0)`, return `f(Z0 + d)` using `terms` terms.
+#[inline]
+fn taylor_f(f0: C64, w: C64, d: C64, terms: usize) -> C64 {
+    taylor_sum(f0, w, d, terms, |_| 1.0)
+}
+
+/// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m≥0} c_m d^m/(m+1)`, with `c_m = f^(m)(Z0)/m!`.
+#[inline]
+fn taylor_g(g0: C64, f0: C64, w: C64, d: C64, terms: usize) -> C64 {
+    g0 + d * taylor_sum(f0, w, d, terms, |m| 1.0 / (m + 1.0))
 }
 
 struct Table {
@@ -281,19 +276,34 @@ pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
     g_and_exp(z).0
 }
 
-/// `(g(Z), e^Z)`: the kernel needs both, and the series computes `e^Z` anyway.
+/// `(g(Z), e^Z)`: the kernel needs both, and the series computes `e^Z` anyway. Green-function
+/// accuracy (~1e-10 relative), for point quadrature.
 #[inline]
 pub(crate) fn g_and_exp(z: C64) -> (C64, C64) {
+    g_and_exp_with(z, false)
+}
+
+/// [`g_and_exp`] to ~1e-13 relative (longer series and Taylor sums): for the closed-form segment
+/// integrals, which take differences of `g` at the two ends of a segment.
+#[inline]
+pub(crate) fn g_and_exp_precise(z: C64) -> (C64, C64) {
+    g_and_exp_with(z, true)
+}
+
+#[inline]
+fn g_and_exp_with(z: C64, precise: bool) -> (C64, C64) {
     let z = upper(z);
     let r2 = z.norm_sqr();
     if r2 < SERIES_RADIUS * SERIES_RADIUS {
-        return g_series_exp(z, 1e-21);
+        return g_series_exp(z, if precise { 1e-32 } else { 1e-21 });
     }
     let g = match locate(z) {
         Some((k, d)) => {
             let t = table();
             let r = r2.sqrt();
-            let terms = if r < 3.0 {
+            let terms = if precise {
+                terms_for(r)
+            } else if r < 3.0 {
                 9
             } else if r < 6.0 {
                 7

@@ -8,7 +8,7 @@
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
 
-use super::e1::g_and_exp;
+use super::e1::{g_and_exp, g_and_exp_precise, upper};
 use crate::C64;
 use std::f64::consts::PI;
 
@@ -116,16 +116,6 @@ pub(crate) fn seg_atan(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// Gauss–Legendre nodes/weights on [−1, 1].
 const GL1: [(f64, f64); 1] = [(0.0, 2.0)];
-const GL2: [(f64, f64); 2] = [
-    (-0.577_350_269_189_625_8, 1.0),
-    (0.577_350_269_189_625_8, 1.0),
-];
-const GL4: [(f64, f64); 4] = [
-    (-0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
-    (-0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
-    (0.339_981_043_584_856_3, 0.652_145_154_862_546_1),
-    (0.861_136_311_594_052_6, 0.347_854_845_137_453_9),
-];
 #[allow(clippy::excessive_precision)]
 const GL8: [(f64, f64); 8] = [
     (-0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
@@ -164,9 +154,10 @@ fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C6
 /// Quadrature effort level (the default, or a high-accuracy reference used in tests).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Quadrature {
-    /// Production rule: few points on far pairs, graded composite rule on near pairs.
+    /// Production: the wave part in closed form ([`seg_wave_closed`]), one point on far pairs of
+    /// short panels ([`seg_wave_midpoint`]).
     Standard,
-    /// 8-point rule on 8 sub-intervals everywhere plus graded near pairs (tests only).
+    /// Graded 8-point Gauss everywhere ([`seg_wave_reference`]; for verification).
     Reference,
 }
 
@@ -237,6 +228,22 @@ impl PairGeometry {
     }
 }
 
+impl PairGeometry {
+    /// [`seg_wave_closed`] over this pair's segment, node values `na` (start) and `nb` (end).
+    #[inline]
+    pub(crate) fn closed(
+        &self,
+        k: f64,
+        ln_k: f64,
+        p: [f64; 2],
+        na: &NodeValue,
+        nb: &NodeValue,
+        want_ry: bool,
+    ) -> (C64, C64) {
+        seg_wave_closed(k, ln_k, p, self.a, self.t, self.len, na, nb, want_ry)
+    }
+}
+
 /// `(∫_S H ds, ∫_S R_y ds)` over segment a→b (already mirrored by the caller if needed).
 #[cfg(test)]
 pub(crate) fn seg_wave(
@@ -246,90 +253,152 @@ pub(crate) fn seg_wave(
     a: [f64; 2],
     b: [f64; 2],
     want_ry: bool,
-    quad: Quadrature,
 ) -> (C64, C64) {
-    seg_wave_pair(k, ln_k, p, &PairGeometry::new(p, a, b), want_ry, quad)
+    seg_wave_reference(k, ln_k, p, &PairGeometry::new(p, a, b), want_ry)
 }
 
-/// `(∫_S H ds, ∫_S R_y ds)` for field point `p` over the segment of `geo`.
-#[inline]
-pub(crate) fn seg_wave_pair(
+/// `(∫_S H ds, ∫_S R_y ds)` for field point `p` over the segment of `geo` by the reference rule:
+/// 8-point Gauss on sub-intervals graded towards the foot of P's image on both sides. Slow; for
+/// verifying the production integrals.
+pub(crate) fn seg_wave_reference(
     k: f64,
     ln_k: f64,
     p: [f64; 2],
     geo: &PairGeometry,
     want_ry: bool,
-    quad: Quadrature,
 ) -> (C64, C64) {
     let PairGeometry {
-        a,
-        t,
-        len,
-        sfoot,
-        r1min,
-        vmax,
+        a, t, len, sfoot, ..
     } = *geo;
-    let wave_alive = k * vmax > -30.0;
-    let kl = if wave_alive { k * len } else { 0.0 };
     let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
-    let near = r1min < 1.5 * len;
-    if near || quad == Quadrature::Reference {
-        // Graded composite rule towards the foot point on both sides.
-        let per = if quad == Quadrature::Reference || kl > 2.0 {
-            &GL8[..]
-        } else {
-            &GL4[..]
-        };
-        // Graded towards the foot; a finer grading only when P's image nearly touches S.
-        let fractions: &[f64] = if quad == Quadrature::Reference || r1min < 0.05 * len {
-            &[0.0, 0.0625, 0.1875, 0.4375, 1.0]
-        } else {
-            &[0.0, 0.25, 1.0]
-        };
-        for (lo, hi) in [(sfoot, 0.0), (sfoot, len)] {
-            let span = hi - lo;
-            if span.abs() < 1e-15 * len {
-                continue;
-            }
-            for w in fractions.windows(2) {
-                let s0 = lo + span * w[0];
-                let s1 = lo + span * w[1];
-                add_rule(
-                    per,
-                    s0.min(s1),
-                    s0.max(s1),
-                    k,
-                    ln_k,
-                    p,
-                    a,
-                    t,
-                    want_ry,
-                    &mut acc,
-                );
-            }
+    for (lo, hi) in [(sfoot, 0.0), (sfoot, len)] {
+        let span = hi - lo;
+        if span.abs() < 1e-15 * len {
+            continue;
         }
-        return acc;
+        for w in [0.0, 0.0625, 0.1875, 0.4375, 1.0].windows(2) {
+            let s0 = lo + span * w[0];
+            let s1 = lo + span * w[1];
+            add_rule(
+                &GL8,
+                s0.min(s1),
+                s0.max(s1),
+                k,
+                ln_k,
+                p,
+                a,
+                t,
+                want_ry,
+                &mut acc,
+            );
+        }
     }
-    // Oscillation e^{−iKX} over the panel (phase K·ℓ) and proximity of P's image set the rule:
-    // GL1 errs by ~(Kℓ)²/24 and (ℓ/r1)²/24, GL2 by ~(Kℓ)⁴/4320.
-    let rule: &[(f64, f64)] = if kl > 3.0 {
-        &GL8
-    } else if kl > 0.8 || r1min < 3.0 * len {
-        &GL4
-    } else if kl > 0.1 || r1min < 8.0 * len {
-        &GL2
+    acc
+}
+
+/// `(∫_S H ds, ∫_S R_y ds)` by the one-point (midpoint) rule when it is accurate enough: P's image
+/// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
+/// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
+/// `None` otherwise: use [`seg_wave_closed`].
+#[inline]
+pub(crate) fn seg_wave_midpoint(
+    k: f64,
+    ln_k: f64,
+    p: [f64; 2],
+    geo: &PairGeometry,
+    want_ry: bool,
+) -> Option<(C64, C64)> {
+    let kl = if k * geo.vmax > -30.0 {
+        k * geo.len
     } else {
-        &GL1
+        0.0
     };
-    let nsub = if kl > 6.0 {
-        (kl / 3.0).ceil() as usize
+    if kl > 0.1 || geo.r1min < 8.0 * geo.len {
+        return None;
+    }
+    let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+    add_rule(
+        &GL1, 0.0, geo.len, k, ln_k, p, geo.a, geo.t, want_ry, &mut acc,
+    );
+    Some(acc)
+}
+
+/// The antiderivative of the wave part at one node Q for field point P, with
+/// `Z = K(z_P + z_Q + i|y_P − y_Q|)`: `G(Z) = g(Z) + Z ln Z − Z` (so `dG/dZ = g`, since
+/// `g′ = e^Z E1 = g − ln Z`), `e^Z`, and `y_P − y_Q` (the side of P). Along a straight segment `Z`
+/// is linear in arc length on each side of `y_Q = y_P`, so `∫ g ds` and `∫ e^Z ds` are differences
+/// of these values: the wave part is integrated exactly, and adjacent segments share their nodes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NodeValue {
+    g: C64,
+    e: C64,
+    yy: f64,
+}
+
+impl NodeValue {
+    /// Values for field point `p` and node `q` at wavenumber `k`.
+    #[inline]
+    pub(crate) fn new(k: f64, p: [f64; 2], q: [f64; 2]) -> NodeValue {
+        let yy = p[0] - q[0];
+        node_value_at(k, p[1] + q[1], yy)
+    }
+}
+
+#[inline]
+fn node_value_at(k: f64, v: f64, yy: f64) -> NodeValue {
+    let z = C64::new(k * v, k * yy.abs());
+    let (g, e) = g_and_exp_precise(z);
+    let zl = if z.norm_sqr() > 0.0 {
+        z * upper(z).ln() - z
     } else {
-        1
+        C64::new(0.0, 0.0)
     };
-    for q in 0..nsub {
-        let s0 = len * q as f64 / nsub as f64;
-        let s1 = len * (q + 1) as f64 / nsub as f64;
-        add_rule(rule, s0, s1, k, ln_k, p, a, t, want_ry, &mut acc);
+    NodeValue { g: g + zl, e, yy }
+}
+
+/// `(∫_S H ds, ∫_S R_y ds)` over the segment from `a` (unit tangent `t`, length `len`, node values
+/// `na` at `a` and `nb` at the end) in closed form: on a piece of constant side
+/// `σ = sign(y_P − y_Q)`, `dZ/ds = K(t_z − iσ t_y)`, `∫ g ds = ΔG/Z′`, `∫ e^Z ds = Δe^Z/Z′`; the
+/// segment is split where it crosses `y_Q = y_P`. Exact up to rounding (relative ~1e-12 for
+/// `K·ℓ ≥ 1e-3`), including the near and self pairs where P's image touches the segment.
+#[allow(clippy::too_many_arguments)]
+#[inline]
+pub(crate) fn seg_wave_closed(
+    k: f64,
+    ln_k: f64,
+    p: [f64; 2],
+    a: [f64; 2],
+    t: [f64; 2],
+    len: f64,
+    na: &NodeValue,
+    nb: &NodeValue,
+    want_ry: bool,
+) -> (C64, C64) {
+    let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+    let mut piece = |n0: &NodeValue, n1: &NodeValue, l: f64| {
+        if l <= 0.0 {
+            return;
+        }
+        let sigma = if n0.yy + n1.yy >= 0.0 { 1.0 } else { -1.0 };
+        let inv = C64::new(k * t[1], -sigma * k * t[0]).inv();
+        let ig = (n1.g - n0.g) * inv;
+        let ie = (n1.e - n0.e) * inv;
+        acc.0 += C64::new(-2.0 * (ig.re - ln_k * l - PI * ie.im), 2.0 * PI * ie.re);
+        if want_ry {
+            acc.1 += C64::new(
+                sigma * 2.0 * k * (ig.im + PI * (ie.re - l)),
+                -sigma * 2.0 * PI * k * ie.im,
+            );
+        }
+    };
+    if na.yy * nb.yy < 0.0 && t[0] != 0.0 {
+        // y_P − y_Q(s) = na.yy − t_y s vanishes at s*.
+        let s = (na.yy / t[0]).clamp(0.0, len);
+        let mid = node_value_at(k, p[1] + a[1] + t[1] * s, 0.0);
+        piece(na, &mid, s);
+        piece(&mid, nb, len - s);
+    } else {
+        piece(na, nb, len);
     }
     acc
 }
@@ -351,18 +420,58 @@ mod tests {
     fn pot(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> C64 {
         let (l0, _) = seg_log(p, a, b, false);
         let (l1, _) = seg_log(p, image(a), image(b), false);
-        let (h, _) = seg_wave(k, k.ln(), p, a, b, false, Quadrature::Reference);
+        let (h, _) = seg_wave(k, k.ln(), p, a, b, false);
         C64::new(l0 + l1, 0.0) + h
     }
     fn grad(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [C64; 2] {
         let (_, g0) = seg_log(p, a, b, false);
         let (l1, g1) = seg_log(p, image(a), image(b), false);
-        let (h, ry) = seg_wave(k, k.ln(), p, a, b, true, Quadrature::Reference);
+        let (h, ry) = seg_wave(k, k.ln(), p, a, b, true);
         let at = seg_atan(p, a, b);
         [
             C64::new(g0[0] + g1[0] + 2.0 * k * at, 0.0) + ry,
             C64::new(g0[1] + g1[1] + 2.0 * k * l1, 0.0) + h * k,
         ]
+    }
+
+    #[test]
+    fn closed_form_matches_reference_quadrature() {
+        // Far, near, crossing (y_Q = y_P inside), self (P the midpoint), lid-lid (P's image on the
+        // segment) and deep pairs, low to high K. The reference is graded 8-point Gauss on 8
+        // sub-intervals of 32 pieces (~1e-9 on these smooth-but-for-log integrands); 1e-7 leaves room for it.
+        let cases = [
+            ([0.3, -0.5], [0.6, -0.2], [1.0, -0.7]),
+            ([0.3, -0.5], [0.6, -0.2], [0.45, -0.35]),
+            ([0.3, -0.5], [0.6, -0.2], [0.5, -0.9]),
+            ([0.3, -0.5], [0.6, -0.2], [-0.5, -1.5]),
+            ([0.3, -0.5], [0.3, -0.1], [0.3, -0.3]),
+            ([0.3, 0.0], [0.6, 0.0], [0.45, 0.0]),
+            ([0.3, 0.0], [0.6, 0.0], [0.7, 0.0]),
+            ([0.3, 0.0], [0.6, 0.0], [0.62, -0.01]),
+            ([0.0, -2.0], [0.5, -2.0], [0.25, -2.0]),
+        ];
+        for k in [1e-3, 0.05, 0.8, 4.0, 20.0, 90.0] {
+            let ln_k = f64::ln(k);
+            for (a, b, p) in cases {
+                let geo = PairGeometry::new(p, a, b);
+                // Reference on 32 pieces, so that each piece has K·ℓ < 1 even at K = 90.
+                let (mut hr, mut rr) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+                let at = |u: f64| [a[0] + (b[0] - a[0]) * u, a[1] + (b[1] - a[1]) * u];
+                for q in 0..32 {
+                    let g = PairGeometry::new(p, at(q as f64 / 32.0), at((q + 1) as f64 / 32.0));
+                    let (h, r) = seg_wave_reference(k, ln_k, p, &g, true);
+                    hr += h;
+                    rr += r;
+                }
+                let (na, nb) = (NodeValue::new(k, p, a), NodeValue::new(k, p, b));
+                let (hc, rc) = geo.closed(k, ln_k, p, &na, &nb, true);
+                let len = geo.len;
+                let eh = (hc - hr).norm() / (hr.norm() + len);
+                let er = (rc - rr).norm() / (rr.norm() + k * len);
+                println!("k={k} p={p:?}: H {hc} vs {hr} ({eh:.1e}), Ry {rc} vs {rr} ({er:.1e})");
+                assert!(eh < 1e-7 && er < 1e-7, "k={k} {a:?}->{b:?} p={p:?}");
+            }
+        }
     }
 
     #[test]

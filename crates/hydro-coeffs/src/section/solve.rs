@@ -2,7 +2,9 @@
 //! by quadrature, logarithmic parts from the mesh), LU solution, the radiated far-field amplitude
 //! and the reciprocal-condition estimate (THEORY §2.2–2.7).
 
-use super::kernel::{seg_wave_pair, Panel, Quadrature};
+use super::kernel::{
+    mirrored, seg_wave_midpoint, seg_wave_reference, NodeValue, Panel, Quadrature,
+};
 use super::linalg::lu_solve_complex;
 use super::mesh::Mesh;
 use crate::C64;
@@ -27,15 +29,44 @@ impl Mesh {
         let mut a = Mat::<C64>::zeros(dim, dim);
         // Potential influence at hull midpoints: needed afterwards for ψ.
         let mut spot = Mat::<C64>::zeros(n, dim);
+        // Mesh nodes: hull 0..=n, then the lid's; segment j runs from node start(j) to start(j)+1.
+        let mut nodes: Vec<[f64; 2]> = Vec::with_capacity(dim + 2);
+        for chain in [&self.hull[..], &self.lid[..m]] {
+            if let Some(last) = chain.last() {
+                nodes.extend(chain.iter().map(|p| p.a));
+                nodes.push(last.b);
+            }
+        }
+        let start = |j: usize| if j < n { j } else { j + 1 };
+        // Per row: node values of the closed-form wave integrals (direct, mirrored), on first use.
+        let mut cache: Vec<[Option<NodeValue>; 2]> = vec![[None, None]; nodes.len()];
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
             let hull_row = i < n;
+            cache.iter_mut().for_each(|c| *c = [None, None]);
+            let mut node = |q: usize, side: usize| -> NodeValue {
+                *cache[q][side].get_or_insert_with(|| {
+                    let x = nodes[q];
+                    NodeValue::new(k, p, if side == 0 { x } else { mirrored(x) })
+                })
+            };
             for j in 0..dim {
                 let idx = i * nc_all + j;
-                let [g0, g1] = &self.pairs[idx];
-                let (h0, r0) = seg_wave_pair(k, ln_k, p, g0, hull_row, quad);
-                let (h1, r1) = seg_wave_pair(k, ln_k, p, g1, hull_row, quad);
+                let geos = &self.pairs[idx];
+                let mut wave = |side: usize| -> (C64, C64) {
+                    let geo = &geos[side];
+                    match quad {
+                        Quadrature::Reference => seg_wave_reference(k, ln_k, p, geo, hull_row),
+                        Quadrature::Standard => seg_wave_midpoint(k, ln_k, p, geo, hull_row)
+                            .unwrap_or_else(|| {
+                                let (na, nb) = (node(start(j), side), node(start(j) + 1, side));
+                                geo.closed(k, ln_k, p, &na, &nb, hull_row)
+                            }),
+                    }
+                };
+                let (h0, r0) = wave(0);
+                let (h1, r1) = wave(1);
                 let hi = h0 + h1;
                 let pot = C64::new(self.lr[idx] + self.li[idx], 0.0) + hi;
                 if hull_row {
