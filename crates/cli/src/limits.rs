@@ -173,6 +173,59 @@ pub fn wavelengths(option: &str, hull: &Hull, speed: f64, lambdas: &[f64]) -> Cl
     Ok(())
 }
 
+/// Highest `ξ = ω²(B/2)/g` (B the waterline beam of the widest section) at which every section of
+/// a hull is still solved rather than taken from the high-frequency asymptotic branch of its
+/// frequency table ([`hydro_coeffs::section::MAX_XI`]; docs/theory.md §2.8).
+pub const ASYMPTOTIC_XI: f64 = hydro_coeffs::section::MAX_XI;
+
+/// Encounter frequency [rad/s] above which the widest section of `hull` is in the asymptotic
+/// branch: ω = √([`ASYMPTOTIC_XI`]·g/(B/2)).
+pub fn asymptotic_omega(hull: &Hull) -> f64 {
+    (ASYMPTOTIC_XI * hull.g / (0.5 * hull.hydrostatics().beam)).sqrt()
+}
+
+/// `--{option}` λ/L values of the frequency-domain commands (`rao`): each ≤
+/// [`MAX_LAMBDA_OVER_L`]; any short wave is accepted (bounded time and memory: nothing is solved
+/// above [`ASYMPTOTIC_XI`]), and the waves whose encounter frequency lies beyond
+/// [`asymptotic_omega`] are named in a warning on standard error.
+pub fn frequency_domain_wavelengths(
+    option: &str,
+    hull: &Hull,
+    speed: f64,
+    lambdas: &[f64],
+) -> CliResult<()> {
+    spec_count(option, lambdas.len())?;
+    if let Some(&l) = lambdas.iter().find(|&&l| l > MAX_LAMBDA_OVER_L) {
+        return Err(CliError::input(format!(
+            "--{option}: λ/L = {} exceeds the limit {MAX_LAMBDA_OVER_L}",
+            num(l)
+        )));
+    }
+    let omega_a = asymptotic_omega(hull);
+    let beyond: Vec<f64> = lambdas
+        .iter()
+        .copied()
+        .filter(|&l| WaveCase::new(hull, speed, l).omega_e > omega_a)
+        .collect();
+    asymptotic_warning(option, "λ/L", &beyond, lambdas.len(), omega_a);
+    Ok(())
+}
+
+/// The warning for values of `--{option}` served by the high-frequency asymptotic branch.
+pub fn asymptotic_warning(option: &str, what: &str, beyond: &[f64], of: usize, omega_a: f64) {
+    if beyond.is_empty() {
+        return;
+    }
+    let list: Vec<String> = beyond.iter().take(5).map(|v| num(*v)).collect();
+    crate::ui::warn(format!(
+        "--{option}: {} of {of} values ({what} {}{}) meet the hull at encounter frequencies above          {} rad/s (ξ = ω_e²·(B/2)/g > {ASYMPTOTIC_XI} for the widest section): their sectional          coefficients come from the high-frequency asymptotic branch (a33 → a33∞, b33 and the          diffraction decaying; docs/theory.md §2.8), where the motions are close to zero",
+        beyond.len(),
+        list.join(", "),
+        if beyond.len() > 5 { ", …" } else { "" },
+        num(omega_a)
+    ));
+}
+
 /// Shortest λ/L whose encounter frequency is `omega_e_max` (solves ω0 + ω0²U/g = ω_e).
 fn shortest_lambda(hull: &Hull, speed: f64, omega_e_max: f64) -> f64 {
     let g = hull.g;

@@ -148,17 +148,25 @@ fn corpus() -> Vec<Case> {
             2,
             &["--lambda", "validity limit"],
         ),
+        // Issue 12: the frequency domain serves any short wave (bounded time and memory) from the
+        // high-frequency asymptotic branch, and says so on standard error.
         case(
-            "rao lambda 1e-9",
+            "rao lambda 1e-9 (asymptotic branch)",
             "rao --hull box.toml --lambda 1e-9",
-            2,
-            &["--lambda", "shortest valid"],
+            0,
+            &["--lambda", "1.000e-9", "asymptotic branch"],
         ),
         case(
-            "rao s175 lambda 0.02 (built-in hull)",
+            "rao s175 lambda 0.02 (built-in hull, asymptotic branch)",
             "rao --hull s175.toml --lambda 0.02",
+            0,
+            &["--lambda", "0.02", "asymptotic branch"],
+        ),
+        case(
+            "rao lambda 1000 (beyond the λ/L limit)",
+            "rao --hull box.toml --lambda 1000",
             2,
-            &["--lambda", "0.02", "validity limit"],
+            &["--lambda", "1000", "limit 100"],
         ),
         case(
             "section omega 1e5",
@@ -191,10 +199,10 @@ fn corpus() -> Vec<Case> {
             &["--omega", "5000 values"],
         ),
         case(
-            "coeffs omega beyond validity",
+            "coeffs omega 100 (asymptotic branch)",
             "coeffs --hull box.toml --omega 0.5,100",
-            2,
-            &["--omega", "100 rad/s", "validity limit"],
+            0,
+            &["--omega", "ω_e 100", "asymptotic branch"],
         ),
         case(
             "sweep too many cases",

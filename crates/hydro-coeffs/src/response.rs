@@ -136,18 +136,11 @@ impl StripModel {
             diffraction: self.diffraction(&sweep, omega0, speed),
         };
         let excitation = exc.total();
-        for (quantity, value) in [
-            ("heave excitation", excitation[0].norm()),
-            ("pitch excitation", excitation[1].norm()),
-        ] {
-            if !value.is_finite() {
-                return Err(StripError::NonFinite {
-                    quantity,
-                    omega: omega0,
-                    value,
-                });
-            }
-        }
+        check_finite(
+            ["heave excitation", "pitch excitation"],
+            &excitation,
+            omega0,
+        )?;
         let mass = self.mass_matrix();
         let restoring = self.restoring();
         let motion = solve_motion(
@@ -168,18 +161,7 @@ impl StripModel {
             ))
             .norm(),
         })?;
-        for (quantity, value) in [
-            ("heave motion", motion[0].norm()),
-            ("pitch motion", motion[1].norm()),
-        ] {
-            if !value.is_finite() {
-                return Err(StripError::NonFinite {
-                    quantity,
-                    omega: omega0,
-                    value,
-                });
-            }
-        }
+        check_finite(["heave motion", "pitch motion"], &motion, omega0)?;
         Ok(FrequencyResponse {
             omega0,
             omega_e,
@@ -218,4 +200,23 @@ impl StripModel {
             .map(|&w| self.response_at(w, speed, false))
             .collect()
     }
+}
+
+/// [`StripError::NonFinite`] for the first of the two complex amplitudes `v` (named `quantities`)
+/// that is not finite, at wave frequency `omega0` [rad/s].
+fn check_finite(
+    quantities: [&'static str; 2],
+    v: &[C64; 2],
+    omega0: f64,
+) -> Result<(), StripError> {
+    for (quantity, value) in quantities.into_iter().zip([v[0].norm(), v[1].norm()]) {
+        if !value.is_finite() {
+            return Err(StripError::NonFinite {
+                quantity,
+                omega: omega0,
+                value,
+            });
+        }
+    }
+    Ok(())
 }

@@ -3,7 +3,7 @@
 use crate::cli::CoeffsArgs;
 use crate::commands::ship::Ship;
 use crate::config;
-use crate::error::{Classify, CliError, CliResult};
+use crate::error::{Classify, CliResult};
 use crate::limits;
 use crate::output::Table;
 
@@ -17,21 +17,9 @@ pub fn run(args: &CoeffsArgs) -> CliResult<String> {
     let omegas = config::positive_values("omega", &args.omega, false)?;
     limits::spec_count("omega", omegas.len())?;
     let ship = Ship::load_checked(&args.ship, |hull, _| {
-        let b = limits::section_size(hull);
-        let beyond = limits::frequencies_beyond(b, hull.g, &omegas);
-        if let Some(&i) = beyond.first() {
-            return Err(CliError::input(format!(
-                "--omega: ω_e = {} rad/s ({} of {} values) exceeds the section solver's validity \
-                 limit {} rad/s for this hull (K·b = ω²·b/g ≤ {} with b = {} m, the larger of \
-                 half-beam and draft)",
-                limits::num(omegas[i]),
-                beyond.len(),
-                omegas.len(),
-                limits::num(limits::max_section_omega(b, hull.g)),
-                limits::MAX_KB,
-                limits::num(b)
-            )));
-        }
+        let omega_a = limits::asymptotic_omega(hull);
+        let beyond: Vec<f64> = omegas.iter().copied().filter(|&w| w > omega_a).collect();
+        limits::asymptotic_warning("omega", "ω_e", &beyond, omegas.len(), omega_a);
         Ok(())
     })?;
     let mut table = Table::new(&COEFFS_COLUMNS);

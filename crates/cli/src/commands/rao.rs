@@ -26,7 +26,7 @@ pub fn run(args: &RaoArgs) -> CliResult<String> {
         ImageFormat::from_path("plot", p)?;
     }
     let ship = Ship::load_checked(&args.ship, |hull, speed| {
-        crate::limits::wavelengths("lambda", hull, speed, &lambdas)
+        crate::limits::frequency_domain_wavelengths("lambda", hull, speed, &lambdas)
     })?;
     let omega0: Vec<f64> = lambdas.iter().map(|&l| ship.omega0(l)).collect();
     let responses = ship

@@ -154,7 +154,7 @@ fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C6
 /// Quadrature effort level (the default, or a high-accuracy reference used in tests).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Quadrature {
-    /// Production: the wave part in closed form ([`seg_wave_closed`]), one point on far pairs of
+    /// Production: the wave part in closed form ([`PairGeometry::closed`]), one point on far pairs of
     /// short panels ([`seg_wave_midpoint`]).
     Standard,
     /// Graded 8-point Gauss everywhere ([`seg_wave_reference`]; for verification).
@@ -228,35 +228,6 @@ impl PairGeometry {
     }
 }
 
-impl PairGeometry {
-    /// [`seg_wave_closed`] over this pair's segment, node values `na` (start) and `nb` (end).
-    #[inline]
-    pub(crate) fn closed(
-        &self,
-        k: f64,
-        ln_k: f64,
-        p: [f64; 2],
-        na: &NodeValue,
-        nb: &NodeValue,
-        want_ry: bool,
-    ) -> (C64, C64) {
-        seg_wave_closed(k, ln_k, p, self.a, self.t, self.len, na, nb, want_ry)
-    }
-}
-
-/// `(∫_S H ds, ∫_S R_y ds)` over segment a→b (already mirrored by the caller if needed).
-#[cfg(test)]
-pub(crate) fn seg_wave(
-    k: f64,
-    ln_k: f64,
-    p: [f64; 2],
-    a: [f64; 2],
-    b: [f64; 2],
-    want_ry: bool,
-) -> (C64, C64) {
-    seg_wave_reference(k, ln_k, p, &PairGeometry::new(p, a, b), want_ry)
-}
-
 /// `(∫_S H ds, ∫_S R_y ds)` for field point `p` over the segment of `geo` by the reference rule:
 /// 8-point Gauss on sub-intervals graded towards the foot of P's image on both sides. Slow; for
 /// verifying the production integrals.
@@ -299,7 +270,7 @@ pub(crate) fn seg_wave_reference(
 /// `(∫_S H ds, ∫_S R_y ds)` by the one-point (midpoint) rule when it is accurate enough: P's image
 /// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
 /// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
-/// `None` otherwise: use [`seg_wave_closed`].
+/// `None` otherwise: use [`PairGeometry::closed`].
 #[inline]
 pub(crate) fn seg_wave_midpoint(
     k: f64,
@@ -356,51 +327,51 @@ fn node_value_at(k: f64, v: f64, yy: f64) -> NodeValue {
     NodeValue { g: g + zl, e, yy }
 }
 
-/// `(∫_S H ds, ∫_S R_y ds)` over the segment from `a` (unit tangent `t`, length `len`, node values
-/// `na` at `a` and `nb` at the end) in closed form: on a piece of constant side
-/// `σ = sign(y_P − y_Q)`, `dZ/ds = K(t_z − iσ t_y)`, `∫ g ds = ΔG/Z′`, `∫ e^Z ds = Δe^Z/Z′`; the
-/// segment is split where it crosses `y_Q = y_P`. Exact up to rounding (relative ~1e-12 for
-/// `K·ℓ ≥ 1e-3`), including the near and self pairs where P's image touches the segment.
-#[allow(clippy::too_many_arguments)]
-#[inline]
-pub(crate) fn seg_wave_closed(
-    k: f64,
-    ln_k: f64,
-    p: [f64; 2],
-    a: [f64; 2],
-    t: [f64; 2],
-    len: f64,
-    na: &NodeValue,
-    nb: &NodeValue,
-    want_ry: bool,
-) -> (C64, C64) {
-    let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
-    let mut piece = |n0: &NodeValue, n1: &NodeValue, l: f64| {
-        if l <= 0.0 {
-            return;
+impl PairGeometry {
+    /// `(∫_S H ds, ∫_S R_y ds)` over this pair's segment in closed form, node values `na` at its
+    /// start and `nb` at its end: on a piece of constant side `σ = sign(y_P − y_Q)`,
+    /// `dZ/ds = K(t_z − iσ t_y)`, `∫ g ds = ΔG/Z′`, `∫ e^Z ds = Δe^Z/Z′`; the segment is split where
+    /// it crosses `y_Q = y_P`. Exact up to rounding (relative ~1e-12 for `K·ℓ ≥ 1e-3`), including
+    /// the near and self pairs where P's image touches the segment.
+    #[inline]
+    pub(crate) fn closed(
+        &self,
+        k: f64,
+        ln_k: f64,
+        p: [f64; 2],
+        na: &NodeValue,
+        nb: &NodeValue,
+        want_ry: bool,
+    ) -> (C64, C64) {
+        let (a, t, len) = (self.a, self.t, self.len);
+        let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
+        let mut piece = |n0: &NodeValue, n1: &NodeValue, l: f64| {
+            if l <= 0.0 {
+                return;
+            }
+            let sigma = if n0.yy + n1.yy >= 0.0 { 1.0 } else { -1.0 };
+            let inv = C64::new(k * t[1], -sigma * k * t[0]).inv();
+            let ig = (n1.g - n0.g) * inv;
+            let ie = (n1.e - n0.e) * inv;
+            acc.0 += C64::new(-2.0 * (ig.re - ln_k * l - PI * ie.im), 2.0 * PI * ie.re);
+            if want_ry {
+                acc.1 += C64::new(
+                    sigma * 2.0 * k * (ig.im + PI * (ie.re - l)),
+                    -sigma * 2.0 * PI * k * ie.im,
+                );
+            }
+        };
+        if na.yy * nb.yy < 0.0 && t[0] != 0.0 {
+            // y_P − y_Q(s) = na.yy − t_y s vanishes at s*.
+            let s = (na.yy / t[0]).clamp(0.0, len);
+            let mid = node_value_at(k, p[1] + a[1] + t[1] * s, 0.0);
+            piece(na, &mid, s);
+            piece(&mid, nb, len - s);
+        } else {
+            piece(na, nb, len);
         }
-        let sigma = if n0.yy + n1.yy >= 0.0 { 1.0 } else { -1.0 };
-        let inv = C64::new(k * t[1], -sigma * k * t[0]).inv();
-        let ig = (n1.g - n0.g) * inv;
-        let ie = (n1.e - n0.e) * inv;
-        acc.0 += C64::new(-2.0 * (ig.re - ln_k * l - PI * ie.im), 2.0 * PI * ie.re);
-        if want_ry {
-            acc.1 += C64::new(
-                sigma * 2.0 * k * (ig.im + PI * (ie.re - l)),
-                -sigma * 2.0 * PI * k * ie.im,
-            );
-        }
-    };
-    if na.yy * nb.yy < 0.0 && t[0] != 0.0 {
-        // y_P − y_Q(s) = na.yy − t_y s vanishes at s*.
-        let s = (na.yy / t[0]).clamp(0.0, len);
-        let mid = node_value_at(k, p[1] + a[1] + t[1] * s, 0.0);
-        piece(na, &mid, s);
-        piece(&mid, nb, len - s);
-    } else {
-        piece(na, nb, len);
+        acc
     }
-    acc
 }
 
 /// Mirror helpers for the assembly.
@@ -420,13 +391,13 @@ mod tests {
     fn pot(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> C64 {
         let (l0, _) = seg_log(p, a, b, false);
         let (l1, _) = seg_log(p, image(a), image(b), false);
-        let (h, _) = seg_wave(k, k.ln(), p, a, b, false);
+        let (h, _) = seg_wave_reference(k, k.ln(), p, &PairGeometry::new(p, a, b), false);
         C64::new(l0 + l1, 0.0) + h
     }
     fn grad(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [C64; 2] {
         let (_, g0) = seg_log(p, a, b, false);
         let (l1, g1) = seg_log(p, image(a), image(b), false);
-        let (h, ry) = seg_wave(k, k.ln(), p, a, b, true);
+        let (h, ry) = seg_wave_reference(k, k.ln(), p, &PairGeometry::new(p, a, b), true);
         let at = seg_atan(p, a, b);
         [
             C64::new(g0[0] + g1[0] + 2.0 * k * at, 0.0) + ry,
