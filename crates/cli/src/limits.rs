@@ -218,7 +218,10 @@ pub fn asymptotic_warning(option: &str, what: &str, beyond: &[f64], of: usize, o
     }
     let list: Vec<String> = beyond.iter().take(5).map(|v| num(*v)).collect();
     crate::ui::warn(format!(
-        "--{option}: {} of {of} values ({what} {}{}) meet the hull at encounter frequencies above          {} rad/s (ξ = ω_e²·(B/2)/g > {ASYMPTOTIC_XI} for the widest section): their sectional          coefficients come from the high-frequency asymptotic branch (a33 → a33∞, b33 and the          diffraction decaying; docs/theory.md §2.8), where the motions are close to zero",
+        "--{option}: {} of {of} values ({what} {}{}) meet the hull at encounter frequencies above \
+         {} rad/s (ξ = ω_e²·(B/2)/g > {ASYMPTOTIC_XI} for the widest section): their sectional \
+         coefficients come from the high-frequency asymptotic branch (a33 → a33∞, b33 and the \
+         diffraction decaying; docs/theory.md §2.8), where the motions are close to zero",
         beyond.len(),
         list.join(", "),
         if beyond.len() > 5 { ", …" } else { "" },
