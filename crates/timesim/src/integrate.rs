@@ -20,8 +20,9 @@ use num_complex::Complex64 as C64;
 use crate::error::SimError;
 use crate::model::{CumminsModel, ModelError, RestoringSample};
 use crate::observe::StepSample;
+use crate::phasor::{PhasorClock, WavePhase};
 use crate::state_space::StateSpaceStepper;
-use crate::wave::{ramp_factor, RampedWave, WaveField};
+use crate::wave::{ramp_factor, RampedWave, WaveComponent, WaveField};
 
 /// How the motion before t = 0 is set.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -54,12 +55,12 @@ pub enum InitialCondition {
     },
 }
 
-/// Pre-allocated mirrored ring buffer of the last `len` states (x3, x5, v3, v5).
+/// Pre-allocated mirrored ring buffer of the last `len` states `[x3, x5, v3, v5]`.
 #[derive(Debug, Clone)]
 pub struct History {
     len: usize,
     pos: usize,
-    buf: [Vec<f64>; 4],
+    buf: Vec<[f64; 4]>,
 }
 
 impl History {
@@ -68,12 +69,7 @@ impl History {
         History {
             len,
             pos: 0,
-            buf: [
-                vec![0.0; 2 * len],
-                vec![0.0; 2 * len],
-                vec![0.0; 2 * len],
-                vec![0.0; 2 * len],
-            ],
+            buf: vec![[0.0; 4]; 2 * len],
         }
     }
 
@@ -84,38 +80,61 @@ impl History {
             return;
         }
         self.pos = (self.pos + 1) % self.len;
-        for (b, v) in self.buf.iter_mut().zip(s) {
-            b[self.pos] = v;
-            b[self.pos + self.len] = v;
-        }
+        self.buf[self.pos] = s;
+        self.buf[self.pos + self.len] = s;
     }
 
-    /// Window of component `c` (0: x3, 1: x5, 2: v3, 3: v5), oldest first, newest last.
+    /// The last `len` samples `[x3, x5, v3, v5]`, oldest first, newest last.
     #[inline]
-    pub fn window(&self, c: usize) -> &[f64] {
-        &self.buf[c][self.pos + 1..self.pos + 1 + self.len]
+    pub fn window(&self) -> &[[f64; 4]] {
+        &self.buf[self.pos + 1..self.pos + 1 + self.len]
     }
 }
 
-/// Past part of the convolution `H` for the current history (allocation-free).
-#[inline]
-fn convolve(model: &CumminsModel, h: &History) -> Vector2<f64> {
+/// Lags summed per pass of the convolution: independent partial sums, so the loop is not bound
+/// by the latency of one running sum and each lag's two outputs form one SIMD pair.
+const LANES: usize = 4;
+
+/// The memory kernels interleaved per lag for the step loop: `[K^v_33, K^v_53, K^v_35, K^v_55,
+/// K^d_33, K^d_53, K^d_35, K^d_55]` (trapezoid-weighted, oldest lag first, as
+/// [`crate::model::MemoryKernels`]); built once per run.
+fn interleaved_kernels(model: &CumminsModel) -> Vec<[f64; 8]> {
     let m = &model.memory;
-    let n = m.len;
-    if n == 0 {
-        return Vector2::zeros();
-    }
-    let (x3, x5, v3, v5) = (h.window(0), h.window(1), h.window(2), h.window(3));
     let (pv, pd) = (&m.past_velocity, &m.past_displacement);
-    let (a33, a35, a53, a55) = (&pv[0][..n], &pv[1][..n], &pv[2][..n], &pv[3][..n]);
-    let (d33, d35, d53, d55) = (&pd[0][..n], &pd[1][..n], &pd[2][..n], &pd[3][..n]);
-    let (x3, x5, v3, v5) = (&x3[..n], &x5[..n], &v3[..n], &v5[..n]);
-    let (mut s3, mut s5) = (0.0, 0.0);
-    for i in 0..n {
-        s3 += a33[i] * v3[i] + a35[i] * v5[i] + d33[i] * x3[i] + d35[i] * x5[i];
-        s5 += a53[i] * v3[i] + a55[i] * v5[i] + d53[i] * x3[i] + d55[i] * x5[i];
+    (0..m.len)
+        .map(|i| {
+            [
+                pv[0][i], pv[2][i], pv[1][i], pv[3][i], pd[0][i], pd[2][i], pd[1][i], pd[3][i],
+            ]
+        })
+        .collect()
+}
+
+/// Past part of the convolution `H` for the current history (allocation-free).
+///
+/// The lags are summed in `LANES` interleaved partial sums per output, combined at the end in a
+/// fixed order: deterministic, and different from one running sum by float rounding only.
+#[inline]
+fn convolve(kernels: &[[f64; 8]], h: &History) -> Vector2<f64> {
+    let window = h.window();
+    let mut acc = [[0.0f64; 2]; LANES];
+    let lag = |acc: &mut [f64; 2], k: &[f64; 8], x: &[f64; 4]| {
+        for r in 0..2 {
+            acc[r] += k[r] * x[2] + k[2 + r] * x[3] + k[4 + r] * x[0] + k[6 + r] * x[1];
+        }
+    };
+    let (kc, xc) = (kernels.chunks_exact(LANES), window.chunks_exact(LANES));
+    let (kr, xr) = (kc.remainder(), xc.remainder());
+    for (k, x) in kc.zip(xc) {
+        for l in 0..LANES {
+            lag(&mut acc[l], &k[l], &x[l]);
+        }
     }
-    Vector2::new(s3, s5)
+    for (k, x) in kr.iter().zip(xr) {
+        lag(&mut acc[0], k, x);
+    }
+    let total = |r: usize| (acc[0][r] + acc[1][r]) + (acc[2][r] + acc[3][r]);
+    Vector2::new(total(0), total(1))
 }
 
 /// Memory force of the state-space radiation states (zero without state-space radiation).
@@ -136,6 +155,8 @@ pub struct Integrator<'a> {
     x: Vector2<f64>,
     v: Vector2<f64>,
     history: History,
+    /// The memory kernels interleaved per lag ([`interleaved_kernels`]).
+    kernels: Vec<[f64; 8]>,
     h_prev: Vector2<f64>,
     h_cur: Vector2<f64>,
     h_next: Vector2<f64>,
@@ -144,6 +165,37 @@ pub struct Integrator<'a> {
     rest_cur: RestoringSample,
     /// Radiation states when the model uses state-space radiation instead of the convolution.
     radiation: Option<StateSpaceStepper>,
+    /// `e^{iω_e t}` of the excitation components at the stage times (module [`crate::phasor`]).
+    excitation_clock: PhasorClock,
+    /// The same for the wave's harmonic components, if the field is such a sum.
+    wave_clock: Option<WaveClock<'a>>,
+}
+
+/// The wave's harmonic components (as the field reports them at t = 0), their rotors at the stage
+/// times and their complex amplitudes `a_n e^{iε_n}` at O.
+struct WaveClock<'a> {
+    components: &'a [WaveComponent],
+    clock: PhasorClock,
+    at_origin: Vec<C64>,
+}
+
+/// Which of a step's distinct stage times.
+#[derive(Clone, Copy)]
+enum Stage {
+    /// t_k.
+    Start,
+    /// t_k + Δt/2.
+    Mid,
+    /// t_k + Δt.
+    End,
+}
+
+fn rotors(clock: &PhasorClock, stage: Stage) -> &[C64] {
+    match stage {
+        Stage::Start => clock.now(),
+        Stage::Mid => clock.mid(),
+        Stage::End => clock.end(),
+    }
 }
 
 impl<'a> Integrator<'a> {
@@ -196,18 +248,19 @@ impl<'a> Integrator<'a> {
             }
         };
         let len = model.memory.len;
+        let kernels = interleaved_kernels(model);
         let mut history = History::new(len);
         // Fill samples t_{−len−1} … t_{−2}; then H_{−1}; push t_{−1}: H_0; push t_0: H_1.
         let first = -(len as isize) - 1;
         for j in first..=-2 {
             history.push(state_at(j as f64 * dt));
         }
-        let h_prev = convolve(model, &history);
+        let h_prev = convolve(&kernels, &history);
         history.push(state_at(-dt));
-        let h_cur = convolve(model, &history);
+        let h_cur = convolve(&kernels, &history);
         let s0 = state_at(0.0);
         history.push(s0);
-        let h_next = convolve(model, &history);
+        let h_next = convolve(&kernels, &history);
         let radiation = model.state_space.as_ref().map(|ss| {
             let motion = match initial {
                 InitialCondition::Rest | InitialCondition::FrequencyDomain => None,
@@ -221,6 +274,16 @@ impl<'a> Integrator<'a> {
             StateSpaceStepper::new(ss, motion)
         });
         let h_cur = h_cur + radiation_output(model, radiation.as_ref());
+        let excitation_clock = PhasorClock::new(model.excitation.iter().map(|e| e.omega_e), dt);
+        let wave_clock = wave.harmonic(0.0).map(|h| WaveClock {
+            components: h.components,
+            clock: PhasorClock::new(h.components.iter().map(|c| c.omega_e), dt),
+            at_origin: h
+                .components
+                .iter()
+                .map(|c| C64::from_polar(c.amplitude, c.phase))
+                .collect(),
+        });
         let mut it = Integrator {
             model,
             wave: RampedWave { wave, ramp_time },
@@ -229,46 +292,84 @@ impl<'a> Integrator<'a> {
             x: Vector2::new(s0[0], s0[1]),
             v: Vector2::new(s0[2], s0[3]),
             history,
+            kernels,
             h_prev,
             h_cur,
             h_next,
             a_cur: Vector2::zeros(),
             rest_cur: RestoringSample::default(),
             radiation,
+            excitation_clock,
+            wave_clock,
         };
-        let f0 = it.excitation(0.0);
-        let (a, r) = it.derivative(0.0, &it.x.clone(), &it.v.clone(), &it.h_cur.clone(), &f0);
+        let f0 = it.excitation(0.0, Stage::Start);
+        let (x0, v0, h0) = (it.x, it.v, it.h_cur);
+        let (a, r) = it.derivative(0.0, Stage::Start, &x0, &v0, &h0, &f0);
         it.h_cur -= radiation_output(model, it.radiation.as_ref());
         it.a_cur = a;
         it.rest_cur = r;
         Ok(it)
     }
 
-    /// Ramped excitation force at time `t` (computed once per distinct stage time: stages 2 and
-    /// 3 share t + Δt/2, stage 4 and the next step's first stage share t + Δt).
+    /// Ramped excitation force at stage time `t` (computed once per distinct stage time: stages
+    /// 2 and 3 share t + Δt/2, stage 4 and the next step's first stage share t + Δt).
     #[inline]
-    fn excitation(&self, t: f64) -> Vector2<f64> {
+    fn excitation(&self, t: f64, stage: Stage) -> Vector2<f64> {
         let ramp = ramp_factor(self.wave.ramp_time, t);
         if ramp == 0.0 {
             Vector2::zeros()
         } else {
-            self.model.excitation_force(t) * ramp
+            self.model
+                .excitation_force_phased(rotors(&self.excitation_clock, stage))
+                * ramp
         }
     }
 
-    /// Acceleration at time `t` for stage state (x, v), past-memory part `h` and excitation
+    /// The wave at stage time `t` as rotating phasors (`None` if the field is not a harmonic sum
+    /// or reports other components than at t = 0).
+    #[inline]
+    fn wave_phase(&self, t: f64, stage: Stage) -> Option<WavePhase<'_>> {
+        let wc = self.wave_clock.as_ref()?;
+        let h = self.wave.harmonic(t)?;
+        std::ptr::eq(h.components, wc.components).then(|| WavePhase {
+            components: h.components,
+            rotors: rotors(&wc.clock, stage),
+            factor: h.factor,
+        })
+    }
+
+    /// Wave elevation at O at stage time `t` \[m\].
+    fn elevation_at_origin(&self, t: f64, stage: Stage) -> f64 {
+        match (self.wave_phase(t, stage), self.wave_clock.as_ref()) {
+            (Some(p), Some(wc)) => {
+                p.factor
+                    * wc.at_origin
+                        .iter()
+                        .zip(p.rotors)
+                        .map(|(a, r)| a.re * r.re - a.im * r.im)
+                        .sum::<f64>()
+            }
+            _ => self.wave.elevation(0.0, t),
+        }
+    }
+
+    /// Acceleration at stage time `t` for stage state (x, v), past-memory part `h` and excitation
     /// `f_exc` (from [`Self::excitation`] at `t`).
     #[inline]
     fn derivative(
         &self,
         t: f64,
+        stage: Stage,
         x: &Vector2<f64>,
         v: &Vector2<f64>,
         h: &Vector2<f64>,
         f_exc: &Vector2<f64>,
     ) -> (Vector2<f64>, RestoringSample) {
         let m = self.model;
-        let r = m.restoring.restoring(x[0], x[1], &self.wave, t);
+        let r = match self.wave_phase(t, stage) {
+            Some(p) => m.restoring.restoring_phased(x[0], x[1], &self.wave, t, &p),
+            None => m.restoring.restoring(x[0], x[1], &self.wave, t),
+        };
         let mu = h + m.memory.velocity_end * v + m.memory.displacement_end * x;
         let a = m.acceleration(x, v, f_exc, &Vector2::new(r.heave, r.pitch), &mu);
         (a, r)
@@ -306,16 +407,19 @@ impl<'a> Integrator<'a> {
                 _ => Vector2::zeros(),
             };
         let m2 = stage(0, &x, &v);
-        let (f_mid, f_end) = (self.excitation(t + 0.5 * dt), self.excitation(t + dt));
-        let (a2, _) = self.derivative(t + 0.5 * dt, &x2, &v2, &(h_mid + m2), &f_mid);
+        let (f_mid, f_end) = (
+            self.excitation(t + 0.5 * dt, Stage::Mid),
+            self.excitation(t + dt, Stage::End),
+        );
+        let (a2, _) = self.derivative(t + 0.5 * dt, Stage::Mid, &x2, &v2, &(h_mid + m2), &f_mid);
         let x3 = x + v2 * (0.5 * dt);
         let v3 = v + a2 * (0.5 * dt);
         let m3 = stage(1, &x2, &v2);
-        let (a3, _) = self.derivative(t + 0.5 * dt, &x3, &v3, &(h_mid + m3), &f_mid);
+        let (a3, _) = self.derivative(t + 0.5 * dt, Stage::Mid, &x3, &v3, &(h_mid + m3), &f_mid);
         let x4 = x + v3 * dt;
         let v4 = v + a3 * dt;
         let m4 = stage(2, &x3, &v3);
-        let (a4, _) = self.derivative(t + dt, &x4, &v4, &(self.h_next + m4), &f_end);
+        let (a4, _) = self.derivative(t + dt, Stage::End, &x4, &v4, &(self.h_next + m4), &f_end);
         let m_new = stage(3, &x4, &v4);
         self.radiation = radiation;
         let xn = x + (v1 + v2 * 2.0 + v3 * 2.0 + v4) * (dt / 6.0);
@@ -337,7 +441,7 @@ impl<'a> Integrator<'a> {
         self.history.push([xn[0], xn[1], vn[0], vn[1]]);
         self.h_prev = self.h_cur;
         self.h_cur = self.h_next;
-        self.h_next = convolve(self.model, &self.history);
+        self.h_next = convolve(&self.kernels, &self.history);
         if let Some((_, value)) = self.radiation.as_ref().and_then(|r| r.non_finite()) {
             return Err(SimError::NonFinite {
                 step: self.step,
@@ -346,7 +450,7 @@ impl<'a> Integrator<'a> {
                 value,
             });
         }
-        let (a, r) = self.derivative(time, &xn, &vn, &(self.h_cur + m_new), &f_end);
+        let (a, r) = self.derivative(time, Stage::End, &xn, &vn, &(self.h_cur + m_new), &f_end);
         check_finite(
             self.step,
             time,
@@ -360,6 +464,11 @@ impl<'a> Integrator<'a> {
         )?;
         self.a_cur = a;
         self.rest_cur = r;
+        let wave_elevation_at_origin = self.elevation_at_origin(time, Stage::End);
+        self.excitation_clock.advance();
+        if let Some(wc) = self.wave_clock.as_mut() {
+            wc.clock.advance();
+        }
         Ok(StepSample {
             step: self.step,
             time,
@@ -368,7 +477,7 @@ impl<'a> Integrator<'a> {
             heave_velocity: vn[0],
             pitch_velocity: vn[1],
             wetted_volume: r.wetted_volume,
-            wave_elevation_at_origin: self.wave.elevation(0.0, time),
+            wave_elevation_at_origin,
             restoring_heave: r.heave,
             restoring_pitch: r.pitch,
             emerged_sections: r.emerged_sections,
@@ -401,6 +510,7 @@ mod tests {
         for i in 1..=5 {
             h.push([i as f64, 0.0, 0.0, 0.0]);
         }
-        assert_eq!(h.window(0), &[3.0, 4.0, 5.0]);
+        let x3: Vec<f64> = h.window().iter().map(|s| s[0]).collect();
+        assert_eq!(x3, [3.0, 4.0, 5.0]);
     }
 }

@@ -23,6 +23,7 @@ pub mod integrate;
 pub mod kernels;
 pub mod model;
 pub mod observe;
+pub mod phasor;
 pub mod response_table;
 pub mod sea_stats;
 pub mod ship;

@@ -21,6 +21,7 @@ use num_complex::Complex64 as C64;
 use thiserror::Error;
 
 use crate::kernels::RadiationKernels;
+use crate::phasor::WavePhase;
 use crate::state_space::StateSpaceRadiation;
 use crate::wave::{WaveComponent, WaveField};
 
@@ -85,6 +86,19 @@ pub struct RestoringSample {
 pub trait Restoring: Send + Sync {
     /// Force at heave `heave` \[m\], pitch `pitch` \[rad\] and time `t` \[s\] in the wave `wave`.
     fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample;
+    /// As [`Restoring::restoring`], with the incident wave at `t` also given as rotating phasors
+    /// (`phase`, [`crate::phasor`]), which a restoring model may use instead of evaluating `wave`
+    /// (equal to rounding). The default ignores them.
+    fn restoring_phased(
+        &self,
+        heave: f64,
+        pitch: f64,
+        wave: &dyn WaveField,
+        t: f64,
+        _phase: &WavePhase<'_>,
+    ) -> RestoringSample {
+        self.restoring(heave, pitch, wave, t)
+    }
     /// Its linearisation C about x = 0 in still water (`F ≈ −C x`).
     fn linear_restoring(&self) -> Matrix2<f64>;
     /// `"linear"` or `"nonlinear"`.
@@ -443,11 +457,28 @@ impl CumminsModel {
     /// Linear excitation force at time `t` \[s\] (heave N, pitch N·m), not ramped.
     #[inline]
     pub fn excitation_force(&self, t: f64) -> Vector2<f64> {
+        self.excitation_sum(|e| {
+            let (s, c) = (e.omega_e * t).sin_cos();
+            C64::new(c, s)
+        })
+    }
+
+    /// As [`CumminsModel::excitation_force`] from `rotors[n] = e^{iω_{e,n} t}` of the excitation
+    /// components (in order; [`crate::phasor::PhasorClock`]), without trigonometry.
+    #[inline]
+    pub fn excitation_force_phased(&self, rotors: &[C64]) -> Vector2<f64> {
+        let mut r = rotors.iter();
+        self.excitation_sum(|_| r.next().copied().unwrap_or_default())
+    }
+
+    /// `Σ_n Re[F̂_n rotor_n]` with `rotor(component)` = `e^{iω_{e,n} t}`.
+    #[inline]
+    fn excitation_sum(&self, mut rotor: impl FnMut(&ExcitationComponent) -> C64) -> Vector2<f64> {
         let mut f = Vector2::zeros();
         for e in &self.excitation {
-            let (s, c) = (e.omega_e * t).sin_cos();
-            f[0] += e.force[0].re * c - e.force[0].im * s;
-            f[1] += e.force[1].re * c - e.force[1].im * s;
+            let p = rotor(e);
+            f[0] += e.force[0].re * p.re - e.force[0].im * p.im;
+            f[1] += e.force[1].re * p.re - e.force[1].im * p.im;
         }
         f
     }

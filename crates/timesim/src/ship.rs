@@ -12,9 +12,12 @@ use nalgebra::Matrix2;
 use num_complex::Complex64 as C64;
 
 use crate::error::SimError;
-use crate::hydrostatics::{IncidentPressureTables, PressureVariant, WettedSurface};
+use crate::hydrostatics::{
+    HydrostaticForce, IncidentPressureTables, PressureVariant, StationPhases, WettedSurface,
+};
 use crate::kernels::{KernelOptions, RadiationKernels};
 use crate::model::{Restoring, RestoringSample};
+use crate::phasor::WavePhase;
 use crate::wave::{Wave, WaveComponent, WaveField};
 
 /// Restoring over the instantaneous wetted surface (docs/theory.md §7), weight included, with the static
@@ -31,6 +34,8 @@ pub struct WettedRestoring {
     linear: Matrix2<f64>,
     /// Variant F's tables for the run's wave components (`None`: computed on the fly).
     tables: Option<IncidentPressureTables>,
+    /// The stations' spatial phases of the run's wave components (elevation by rotation).
+    phases: Option<StationPhases>,
 }
 
 impl WettedRestoring {
@@ -44,17 +49,38 @@ impl WettedRestoring {
             static_imbalance,
             linear,
             tables: None,
+            phases: None,
         }
     }
 
-    /// Build Variant F's incident-pressure tables for the components of `wave` (once per run; a
-    /// no-op for the other variants).
+    /// Build the stations' spatial phases of the components of `wave` and, for Variant F, its
+    /// incident-pressure tables (once per run).
     pub fn with_wave(mut self, wave: &Wave) -> Result<Self, SimError> {
+        self.phases = Some(self.surface.station_phases(wave.components()));
         if self.variant == PressureVariant::FroudeKrylov {
             let ks: Vec<f64> = wave.components().iter().map(|c| c.wavenumber).collect();
             self.tables = Some(self.surface.incident_pressure_tables(&ks)?);
         }
         Ok(self)
+    }
+}
+
+impl WettedRestoring {
+    /// The sample of a force evaluation, static imbalance removed (NaN heave if a section's
+    /// immersion was not finite, so that the integrator stops with a typed error).
+    #[inline]
+    fn sample(&self, f: HydrostaticForce) -> RestoringSample {
+        RestoringSample {
+            heave: if f.non_finite_sections > 0 {
+                f64::NAN
+            } else {
+                f.heave - self.static_imbalance[0]
+            },
+            pitch: f.pitch - self.static_imbalance[1],
+            wetted_volume: f.wetted_volume,
+            emerged_sections: f.emerged_sections,
+            deck_immersed_sections: f.deck_immersed_sections,
+        }
     }
 }
 
@@ -70,16 +96,29 @@ impl Restoring for WettedRestoring {
                 .surface
                 .restoring_force(heave, pitch, wave, t, self.variant),
         };
-        RestoringSample {
-            heave: if f.non_finite_sections > 0 {
-                f64::NAN
-            } else {
-                f.heave - self.static_imbalance[0]
-            },
-            pitch: f.pitch - self.static_imbalance[1],
-            wetted_volume: f.wetted_volume,
-            emerged_sections: f.emerged_sections,
-            deck_immersed_sections: f.deck_immersed_sections,
+        self.sample(f)
+    }
+    #[inline]
+    fn restoring_phased(
+        &self,
+        heave: f64,
+        pitch: f64,
+        wave: &dyn WaveField,
+        t: f64,
+        phase: &WavePhase<'_>,
+    ) -> RestoringSample {
+        match &self.phases {
+            Some(phases) => self.sample(self.surface.restoring_force_phased(
+                heave,
+                pitch,
+                wave,
+                t,
+                self.variant,
+                self.tables.as_ref(),
+                phases,
+                phase,
+            )),
+            None => self.restoring(heave, pitch, wave, t),
         }
     }
     fn linear_restoring(&self) -> Matrix2<f64> {

@@ -4,10 +4,14 @@
 use hydro_coeffs::C64;
 
 use super::incident::{decay_integral, decay_integral_untabulated};
+use super::phases::elevation;
+use super::tables::SectionTable;
 use super::{
-    HydrostaticForce, HydrostaticsError, IncidentPressureTables, PressureVariant, WettedSurface,
+    HydrostaticForce, HydrostaticsError, IncidentPressureTables, PressureVariant, StationPhases,
+    WettedSurface,
 };
-use crate::wave::WaveField;
+use crate::phasor::WavePhase;
+use crate::wave::{WaveComponent, WaveField};
 
 impl WettedSurface {
     /// Hydrostatic force and moment on the hull, including the weight, for heave `heave` \[m, up\],
@@ -55,15 +59,78 @@ impl WettedSurface {
         variant: PressureVariant,
         tables: Option<&IncidentPressureTables>,
     ) -> HydrostaticForce {
-        // Variant F: the components whose dynamic pressure acts, and their tables if they match.
+        // Variant F: the components whose dynamic pressure acts.
         let harmonic = match variant {
             PressureVariant::FroudeKrylov => wave.harmonic(t),
             _ => None,
         };
-        let tables = match (&harmonic, tables) {
-            (Some(h), Some(tb)) if tb.matches(h.components) => Some(tb),
-            _ => None,
+        let (components, factor) = harmonic.map_or((&[][..], 0.0), |h| (h.components, h.factor));
+        self.force_with(
+            heave,
+            pitch,
+            variant,
+            components,
+            tables,
+            |_, s| wave.elevation(s.x, t),
+            |n, _, s| factor * components[n].elevation(s.x, t),
+        )
+    }
+
+    /// As [`WettedSurface::restoring_force_tabulated`], with the incident wave given as rotating
+    /// phasors (`phase`, [`crate::phasor`]) and the stations' spatial phases `phases` (built for
+    /// `phase.components` by [`WettedSurface::station_phases`]): no trigonometry per station.
+    /// Equal to the direct evaluation to rounding (the phasors' drift bound is in
+    /// [`crate::phasor`]). Phases that do not [match](StationPhases::matches) the components
+    /// are not used (the field `wave` is evaluated at `t` instead).
+    #[allow(clippy::too_many_arguments)]
+    pub fn restoring_force_phased(
+        &self,
+        heave: f64,
+        pitch: f64,
+        wave: &dyn WaveField,
+        t: f64,
+        variant: PressureVariant,
+        tables: Option<&IncidentPressureTables>,
+        phases: &StationPhases,
+        phase: &WavePhase<'_>,
+    ) -> HydrostaticForce {
+        if !phases.matches(phase.components) {
+            return self.force(heave, pitch, wave, t, variant, tables);
+        }
+        let (rotors, factor) = (phase.rotors, phase.factor);
+        let components = match variant {
+            PressureVariant::FroudeKrylov => phase.components,
+            _ => &[],
         };
+        self.force_with(
+            heave,
+            pitch,
+            variant,
+            components,
+            tables,
+            |slot, _| factor * elevation(phases.station(slot), rotors),
+            |n, slot, _| {
+                let (q, r) = (phases.station(slot)[n], rotors[n]);
+                factor * (q.re * r.re - q.im * r.im)
+            },
+        )
+    }
+
+    /// The force sums over the stations for the elevation `zeta(slot, station)` and, in Variant F,
+    /// the elevations `zeta_n(n, slot, station)` of `components` (empty: no dynamic pressure).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn force_with(
+        &self,
+        heave: f64,
+        pitch: f64,
+        variant: PressureVariant,
+        components: &[WaveComponent],
+        tables: Option<&IncidentPressureTables>,
+        zeta: impl Fn(usize, &SectionTable) -> f64,
+        zeta_n: impl Fn(usize, usize, &SectionTable) -> f64,
+    ) -> HydrostaticForce {
+        let tables = tables.filter(|tb| tb.matches(components));
         let mut sum_f = 0.0;
         let mut sum_xf = 0.0;
         let mut sum_q = 0.0;
@@ -73,8 +140,7 @@ impl WettedSurface {
         let mut non_finite = 0u32;
         for (slot, s) in self.sections.iter().enumerate() {
             let w = heave - s.x * pitch;
-            let zeta = wave.elevation(s.x, t);
-            let z_star = zeta - w;
+            let z_star = zeta(slot, s) - w;
             if !z_star.is_finite() {
                 non_finite += 1;
                 continue;
@@ -102,18 +168,13 @@ impl WettedSurface {
                 // F: f = a_s − Σ k_n ζ_n E_n, the unclamped z* in the decay (docs/theory.md §7.4).
                 PressureVariant::FroudeKrylov => {
                     let mut dynamic = 0.0;
-                    if let Some(h) = &harmonic {
-                        for (n, c) in h.components.iter().enumerate() {
-                            let zeta_n = h.factor * c.elevation(s.x, t);
-                            let k = c.wavenumber;
-                            let e = match tables {
-                                Some(tb) => {
-                                    decay_integral(s, j, z, z_star, k, tb.scaled(n, slot, j))
-                                }
-                                None => decay_integral_untabulated(s, j, z, z_star, k),
-                            };
-                            dynamic += k * zeta_n * e;
-                        }
+                    for (n, c) in components.iter().enumerate() {
+                        let k = c.wavenumber;
+                        let e = match tables {
+                            Some(tb) => decay_integral(s, j, z, z_star, k, tb.scaled(n, slot, j)),
+                            None => decay_integral_untabulated(s, j, z, z_star, k),
+                        };
+                        dynamic += k * zeta_n(n, slot, s) * e;
                     }
                     a - dynamic
                 }

@@ -6,8 +6,9 @@
 //! `f = ρg a_s(z_c) − ρg Σ_n k_n ζ_n E_n`, `E_n = e^{−k_n z*} T_{k_n}(z_c)`,
 //! `T_k(z) = ∫_keel^z e^{k z'} B(z') dz'`, with `z*` the (unclamped) immersion and `z_c = min(z*, z_deck)`.
 //! On a straight offset segment `B = 2(y0 + s(z − z0))`, so `T_k` is exact in closed form:
-//! `∫_{z0}^{z0+d} e^{k(z − z0)} B dz = 2 y0 d φ1(kd) + 2 s d² ψ(kd)` with `φ1(x) = (eˣ − 1)/x` and
-//! `ψ(x) = ∫_0^1 u e^{xu} du`. The tables store, per wave component, station and segment foot `z0`,
+//! `∫_{z0}^{z0+d} e^{−k(z0 + d − z)} B dz = 2 y_t d φ(kd) − 2 s d² χ(kd)` with `y_t = y0 + s d`,
+//! `φ(x) = (1 − e^{−x})/x` and `χ(x) = ∫_0^1 w e^{−xw} dw` (Taylor series below x = 0.5, so a
+//! lookup costs at most one `exp` and usually none). The tables store, per wave component, station and segment foot `z0`,
 //! the scaled cumulative integral `Ŝ = e^{−k z0} T_k(z0)` (well conditioned: no overflow, no
 //! cancellation); the partial segment up to `z_c` is added in closed form at run time, never
 //! interpolated (docs/theory.md §7.4: interpolating `T_k` errs by `(kΔz)²/8`, amplified for short waves).
@@ -16,51 +17,62 @@ use super::tables::{SectionTable, Segment};
 use super::{HydrostaticsError, WettedSurface};
 use crate::wave::WaveComponent;
 
-/// `φ1(x) = (eˣ − 1)/x` for `x ≥ 0` (1 at 0), without cancellation.
-#[inline]
-fn phi1(x: f64) -> f64 {
-    if x == 0.0 {
-        1.0
-    } else {
-        x.exp_m1() / x
-    }
-}
+/// Taylor coefficients of `φ(x) = (1 − e^{−x})/x = Σ (−x)ⁿ/(n + 1)!` and
+/// `χ(x) = (1 − e^{−x}(1 + x))/x² = Σ (−x)ⁿ/(n!(n + 2))`, n = 0‥15: below [`SERIES_LIMIT`] the
+/// last term kept is < 0.5¹⁵/15! ≈ 2e-17 of the sum, so the truncated series is exact to rounding.
+const PHI_SERIES: [f64; 16] = series(1);
+const CHI_SERIES: [f64; 16] = series(2);
+/// Below this `x = k·d` the decay factors use the series (the closed forms would cancel).
+const SERIES_LIMIT: f64 = 0.5;
 
-/// `ψ(x) = ∫_0^1 u e^{xu} du = (eˣ(x − 1) + 1)/x²` for `x ≥ 0` (½ at 0); the Taylor series
-/// `Σ xⁿ/(n!(n + 2))` below 0.5, where the closed form would cancel.
-#[inline]
-fn psi(x: f64) -> f64 {
-    if x < 0.5 {
-        let (mut term, mut sum) = (1.0, 0.5);
-        for n in 1..24 {
-            term *= x / n as f64;
-            let add = term / (n + 2) as f64;
-            sum += add;
-            if add < 1e-17 * sum {
-                break;
-            }
+/// The coefficients `(−1)ⁿ/(n!(n + m))` of `∫_0^1 w^{m−1} e^{−xw} dw`, n = 0‥15 (compile time).
+const fn series(m: usize) -> [f64; 16] {
+    let mut c = [0.0; 16];
+    let mut fact = 1.0; // n!
+    let mut n = 0;
+    while n < 16 {
+        if n > 0 {
+            fact *= n as f64;
         }
-        sum
-    } else {
-        (x.exp() * (x - 1.0) + 1.0) / (x * x)
+        let sign = if n % 2 == 0 { 1.0 } else { -1.0 };
+        c[n] = sign / (fact * (n + m) as f64);
+        n += 1;
     }
+    c
 }
 
-/// `∫_{z0}^{z0+d} e^{k(z − z0)} B(z) dz` over segment `seg` (exact, `0 ≤ d ≤ z1 − z0`).
+/// Horner evaluation of the series `c` at `x`.
 #[inline]
-fn segment_integral(seg: &Segment, k: f64, d: f64) -> f64 {
+fn horner(c: &[f64; 16], x: f64) -> f64 {
+    c.iter().rev().fold(0.0, |acc, &cn| acc * x + cn)
+}
+
+/// `∫_{z0}^{z0+d} e^{−k(z0 + d − z)} B(z) dz` over segment `seg` and `e^{−kd}`, exact
+/// (`0 ≤ d ≤ z1 − z0`, `k ≥ 0`): with `v = z0 + d − z`, `B = 2(y_t − s v)`, `y_t = y(z0 + d)`, it is
+/// `2 y_t d φ(kd) − 2 s d² χ(kd)` (`φ`, `χ` of [`PHI_SERIES`], [`CHI_SERIES`]). At most one `exp`,
+/// none below [`SERIES_LIMIT`] (there `e^{−x} = 1 − xφ(x)`).
+#[inline]
+fn segment_decay(seg: &Segment, k: f64, d: f64) -> (f64, f64) {
     let x = k * d;
-    2.0 * d * (seg.y0 * phi1(x) + seg.slope * d * psi(x))
+    let (u, phi, chi) = if x < SERIES_LIMIT {
+        let phi = horner(&PHI_SERIES, x);
+        (1.0 - x * phi, phi, horner(&CHI_SERIES, x))
+    } else {
+        let u = (-x).exp();
+        (u, (1.0 - u) / x, (1.0 - u * (1.0 + x)) / (x * x))
+    };
+    let y_top = seg.y0 + seg.slope * d;
+    (2.0 * d * (y_top * phi - seg.slope * d * chi), u)
 }
 
 /// `Ŝ_j = e^{−k z0_j} T_k(z0_j)` for every segment foot of `section`, by the exact recurrence
-/// `Ŝ_{j+1} = e^{−k d_j} (Ŝ_j + ∫_{seg j})`; calls `out(j, Ŝ_j)` in order.
+/// `Ŝ_{j+1} = e^{−k d_j} Ŝ_j + ∫_{seg j} e^{−k(z1 − z)} B dz`; calls `out(j, Ŝ_j)` in order.
 fn scaled_feet(section: &SectionTable, k: f64, mut out: impl FnMut(usize, f64)) {
     let mut s_hat = 0.0;
     for (j, seg) in section.segments.iter().enumerate() {
         out(j, s_hat);
-        let d = seg.z1 - seg.z0;
-        s_hat = (-k * d).exp() * (s_hat + segment_integral(seg, k, d));
+        let (integral, u) = segment_decay(seg, k, seg.z1 - seg.z0);
+        s_hat = u * s_hat + integral;
     }
 }
 
@@ -75,7 +87,9 @@ fn scaled_foot(section: &SectionTable, k: f64, j: usize) -> f64 {
     value
 }
 
-/// `E_k = e^{−k z*} T_k(z_c)` from the foot value `s_hat` of segment `j` that holds `z_c`.
+/// `E_k = e^{−k z*} T_k(z_c)` from the foot value `s_hat` of segment `j` that holds `z_c`:
+/// `e^{k(z_c − z*)} [e^{−kd} Ŝ + ∫_{z0}^{z_c} e^{−k(z_c − z)} B dz]`, `d = z_c − z0`; the first
+/// factor is 1 unless the immersion is clamped at the deck (`z* > z_c`).
 #[inline]
 pub(super) fn decay_integral(
     section: &SectionTable,
@@ -87,7 +101,13 @@ pub(super) fn decay_integral(
 ) -> f64 {
     let seg = &section.segments[j];
     let d = (z_c - seg.z0).clamp(0.0, seg.z1 - seg.z0);
-    (k * (seg.z0 - z_star)).exp() * (s_hat + segment_integral(seg, k, d))
+    let (integral, u) = segment_decay(seg, k, d);
+    let above = if z_star > z_c {
+        (k * (z_c - z_star)).exp()
+    } else {
+        1.0
+    };
+    above * (u * s_hat + integral)
 }
 
 /// As [`decay_integral`], with the foot value computed on the fly.

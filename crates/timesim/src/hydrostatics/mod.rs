@@ -66,9 +66,11 @@ use thiserror::Error;
 
 mod forces;
 mod incident;
+mod phases;
 mod tables;
 
 pub use incident::IncidentPressureTables;
+pub use phases::StationPhases;
 pub use tables::{WettedSurface, WettedSurfaceOptions};
 
 /// Errors of building or evaluating the wetted-surface hydrostatics. Each variant names the hull,

@@ -1,0 +1,162 @@
+//! The trigonometry of the incident wave and the excitation by rotation (docs/theory.md §8).
+//!
+//! Every wave or excitation component `n` enters the step loop through `e^{iω_n t}` at the three
+//! distinct RK4 stage times `t_k`, `t_k + Δt/2`, `t_k + Δt`. Instead of a `sin_cos` per component,
+//! stage and station, a [`PhasorClock`] keeps `P_n(t_k) = e^{iω_n t_k}` and multiplies it by the
+//! precomputed half-step rotor `R_n = e^{iω_n Δt/2}` twice per step; the stations' spatial phases
+//! `a_n e^{i(k_n x_s + ε_n)}` are tabulated once per run (`hydrostatics::StationPhases`), so a
+//! station's elevation is `Re[Σ_n q_{n,s} P_n(t)]`.
+//!
+//! Drift bound: a product of two unit complex numbers rounded to f64 errs by at most 4ε
+//! (ε = 2⁻⁵³) in modulus and phase, and `R_n` itself by ε, so after `m` rotations
+//! `|P̃_n − P_n| ≤ 5mε`. The clock re-evaluates `P_n` directly (`sin_cos` of ω_n·t at the very
+//! times the integrator uses) every [`RENORMALISE_EVERY`] steps, so `m ≤ 2·RENORMALISE_EVERY`
+//! and the error stays below `10 · 256 · 1.1e-16 ≈ 2.8e-13`, less than the rounding of the argument
+//! `ω_n t` of a direct `cos` after ~500 s (|ω t| > 2⁹ ⇒ ulp ≥ 1.1e-13). Deterministic: the
+//! same run gives bit-identical phasors.
+
+use num_complex::Complex64 as C64;
+
+use crate::wave::WaveComponent;
+
+/// Steps between direct re-evaluations of the phasors (the drift bound of the module docs).
+pub const RENORMALISE_EVERY: usize = 256;
+
+/// The incident wave at one stage time as rotating phasors: `ζ(x, t) = factor · Σ_n Re[a_n
+/// e^{i(k_n x + ε_n)} rotors_n]` with `rotors_n = e^{iω_{e,n} t}`.
+#[derive(Debug, Clone, Copy)]
+pub struct WavePhase<'a> {
+    /// The wave's components (amplitude, wavenumber, encounter frequency, phase).
+    pub components: &'a [WaveComponent],
+    /// `e^{iω_{e,n} t}` of each component at the stage time.
+    pub rotors: &'a [C64],
+    /// The common factor (start-up ramp) at the stage time [–].
+    pub factor: f64,
+}
+
+/// `e^{iω_n t}` of a set of frequencies at the stage times of a fixed-step integrator (module docs).
+#[derive(Debug, Clone)]
+pub struct PhasorClock {
+    omega: Vec<f64>,
+    half: Vec<C64>,
+    now: Vec<C64>,
+    mid: Vec<C64>,
+    end: Vec<C64>,
+    dt: f64,
+    step: usize,
+}
+
+#[inline]
+fn exact(omega: f64, t: f64) -> C64 {
+    let (s, c) = (omega * t).sin_cos();
+    C64::new(c, s)
+}
+
+impl PhasorClock {
+    /// A clock for frequencies `omega` [rad/s] and step `dt` \[s\] at step 0 (t = 0); the stage
+    /// phasors of the first step are ready.
+    pub fn new(omega: impl IntoIterator<Item = f64>, dt: f64) -> Self {
+        let omega: Vec<f64> = omega.into_iter().collect();
+        let half = omega.iter().map(|&w| exact(w, 0.5 * dt)).collect();
+        let n = omega.len();
+        let mut clock = PhasorClock {
+            omega,
+            half,
+            now: vec![C64::new(1.0, 0.0); n],
+            mid: vec![C64::new(0.0, 0.0); n],
+            end: vec![C64::new(0.0, 0.0); n],
+            dt,
+            step: 0,
+        };
+        clock.stages();
+        clock
+    }
+
+    /// Number of frequencies.
+    pub fn len(&self) -> usize {
+        self.omega.len()
+    }
+
+    /// Whether the clock has no frequencies.
+    pub fn is_empty(&self) -> bool {
+        self.omega.is_empty()
+    }
+
+    /// `e^{iω t_k}` at the current step's start `t_k = k·Δt`.
+    #[inline]
+    pub fn now(&self) -> &[C64] {
+        &self.now
+    }
+
+    /// `e^{iω (t_k + Δt/2)}`.
+    #[inline]
+    pub fn mid(&self) -> &[C64] {
+        &self.mid
+    }
+
+    /// `e^{iω (k + 1)Δt}`.
+    #[inline]
+    pub fn end(&self) -> &[C64] {
+        &self.end
+    }
+
+    /// Move to the next step (allocation-free): the end phasors become the start ones and the
+    /// next step's mid and end phasors are rotated (or re-evaluated, module docs).
+    #[inline]
+    pub fn advance(&mut self) {
+        std::mem::swap(&mut self.now, &mut self.end);
+        self.step += 1;
+        self.stages();
+    }
+
+    fn stages(&mut self) {
+        if (self.step + 1) % RENORMALISE_EVERY == 0 {
+            // The integrator's own stage times: t + 0.5Δt with t = kΔt, and (k + 1)Δt.
+            let t = self.step as f64 * self.dt;
+            let t_end = (self.step + 1) as f64 * self.dt;
+            for ((m, e), &w) in self.mid.iter_mut().zip(&mut self.end).zip(&self.omega) {
+                *m = exact(w, t + 0.5 * self.dt);
+                *e = exact(w, t_end);
+            }
+        } else {
+            for (((m, e), &p), &r) in self
+                .mid
+                .iter_mut()
+                .zip(&mut self.end)
+                .zip(&self.now)
+                .zip(&self.half)
+            {
+                *m = p * r;
+                *e = *m * r;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotation_tracks_direct_evaluation() {
+        // 50 frequencies over 0.2–3.5 rad/s, 120,000 steps of 0.09 s (3 h): every stage phasor
+        // against sin_cos at the same time. Bound of the module docs: 10·256·ε ≈ 2.8e-13, plus the
+        // direct evaluation's own rounding of ω t (|ω t| ≤ 3.8e4 ⇒ ≤ ulp/2 = 3.6e-12), so 5e-12.
+        let omega: Vec<f64> = (0..50).map(|i| 0.2 + 3.3 * i as f64 / 49.0).collect();
+        let dt = 0.09;
+        let mut clock = PhasorClock::new(omega.iter().copied(), dt);
+        let mut worst: f64 = 0.0;
+        for k in 0..120_000usize {
+            let t = k as f64 * dt;
+            for (i, &w) in omega.iter().enumerate() {
+                worst = worst
+                    .max((clock.now()[i] - exact(w, t)).norm())
+                    .max((clock.mid()[i] - exact(w, t + 0.5 * dt)).norm())
+                    .max((clock.end()[i] - exact(w, (k + 1) as f64 * dt)).norm());
+            }
+            clock.advance();
+        }
+        println!("worst |rotated − direct| over 3 h: {worst:.2e}");
+        assert!(worst < 5e-12, "drift {worst:e}");
+    }
+}
