@@ -3,7 +3,8 @@
 #   benches/run.sh [path/to/shipsim]        (default: target/release/shipsim; build it first with
 #                                            `cargo build --release`)
 # Prints one line per case: wall time [s], peak resident memory [MB] (GNU time), the load average
-# when the case started, and for the time-domain runs the simulated/wall-time ratio. Uses a fresh
+# when the case started, the user CPU time, and for the time-domain runs the simulated/wall-time
+# and simulated/CPU-time ratios (the latter is the figure that survives a loaded machine). Uses a fresh
 # temporary model cache (never the user's), so "cold" means an empty cache and "warm" a second
 # run on the same hull and options. Run from the repository root.
 set -euo pipefail
@@ -23,12 +24,13 @@ printf '%-44s %9s %8s %6s %s\n' case wall_s peak_MB load extra
 run() {
   local name=$1 simulated=$2; shift 2
   local load; load=$(cut -d' ' -f1 /proc/loadavg)
-  /usr/bin/time -f '%e %M' -o "$WORK/t" "$@" >"$WORK/out" 2>"$WORK/err" || {
+  /usr/bin/time -f '%e %M %U' -o "$WORK/t" "$@" >"$WORK/out" 2>"$WORK/err" || {
     echo "$name: failed:" >&2; cat "$WORK/err" >&2; exit 1; }
-  read -r wall rss <"$WORK/t"
-  local extra=""
+  read -r wall rss user <"$WORK/t"
+  local extra="cpu ${user} s"
   if [ "$simulated" != 0 ]; then
-    extra="simulated/wall = $(awk -v s="$simulated" -v w="$wall" 'BEGIN{ if (w > 0) printf "%.0f", s/w; else print "inf" }')"
+    extra="$extra, simulated/wall = $(awk -v s="$simulated" -v w="$wall" 'BEGIN{ if (w > 0) printf "%.0f", s/w; else print "inf" }')"
+    extra="$extra, simulated/cpu = $(awk -v s="$simulated" -v w="$user" 'BEGIN{ if (w > 0) printf "%.0f", s/w; else print "inf" }')"
   fi
   printf '%-44s %9s %8d %6s %s\n' "$name" "$wall" $((rss / 1024)) "$load" "$extra"
 }
@@ -62,3 +64,10 @@ RAYON_NUM_THREADS=1 run "tanker: 3 h nonlinear + MCAP, 1 thread" 10800 \
   "$BIN" simulate --hull hulls/tanker.toml --lambda 2.4 --duration 10800 --out "$WORK/run.mcap"
 RAYON_NUM_THREADS=1 run "tanker: 3 h linear, 1 thread" 10800 \
   "$BIN" simulate --hull hulls/tanker.toml --lambda 2.4 --duration 10800 --hydrostatics linear
+# Irregular sea (issue 10): JONSWAP Hs 5 m, Tp 12 s, 200 components, nonlinear (Variant F), one
+# thread; 900 s (the shortest run the CLI accepts after its ramp is ~800 s), each radiation model.
+for radiation in convolution state-space; do
+  RAYON_NUM_THREADS=1 run "tanker: JONSWAP 900 s nonlinear, $radiation" 900 \
+    "$BIN" simulate --hull hulls/tanker.toml --sea jonswap --hs 5 --tp 12 --duration 900 \
+    --radiation $radiation --out "$WORK/sea.mcap"
+done

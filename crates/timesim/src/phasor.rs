@@ -140,23 +140,37 @@ mod tests {
     #[test]
     fn rotation_tracks_direct_evaluation() {
         // 50 frequencies over 0.2–3.5 rad/s, 120,000 steps of 0.09 s (3 h): every stage phasor
-        // against sin_cos at the same time. Bound of the module docs: 10·256·ε ≈ 2.8e-13, plus the
-        // direct evaluation's own rounding of ω t (|ω t| ≤ 3.8e4 ⇒ ≤ ulp/2 = 3.6e-12), so 5e-12.
+        // against sin_cos at the same time. The direct value has its own error, the rounding of
+        // the argument ω·t (≤ ulp(ω t)/2 from the product, ω·ulp(t)/2 from t = kΔt), and so do the
+        // clock's re-evaluated anchors; the rotation adds ≤ 10·256·ε ≈ 2.8e-13 (module docs).
+        // Bound per step: 2.8e-13 + 2·(ulp(ω t) + ω ulp(t)) (anchor and reference), i.e. the
+        // rotation may not be worse than the direct evaluation's own rounding, at any time.
         let omega: Vec<f64> = (0..50).map(|i| 0.2 + 3.3 * i as f64 / 49.0).collect();
         let dt = 0.09;
+        let ulp = |x: f64| f64::EPSILON * x.abs().max(f64::MIN_POSITIVE);
         let mut clock = PhasorClock::new(omega.iter().copied(), dt);
-        let mut worst: f64 = 0.0;
+        let mut worst_ratio: f64 = 0.0;
+        let mut worst_early: f64 = 0.0;
         for k in 0..120_000usize {
             let t = k as f64 * dt;
+            let t_end = (k + 1) as f64 * dt;
             for (i, &w) in omega.iter().enumerate() {
-                worst = worst
-                    .max((clock.now()[i] - exact(w, t)).norm())
+                let err = (clock.now()[i] - exact(w, t))
+                    .norm()
                     .max((clock.mid()[i] - exact(w, t + 0.5 * dt)).norm())
-                    .max((clock.end()[i] - exact(w, (k + 1) as f64 * dt)).norm());
+                    .max((clock.end()[i] - exact(w, t_end)).norm());
+                let bound = 2.8e-13 + 2.0 * (ulp(w * t_end) + w * ulp(t_end));
+                worst_ratio = worst_ratio.max(err / bound);
+                if k < 10 * RENORMALISE_EVERY {
+                    worst_early = worst_early.max(err);
+                }
             }
             clock.advance();
         }
-        println!("worst |rotated − direct| over 3 h: {worst:.2e}");
-        assert!(worst < 5e-12, "drift {worst:e}");
+        println!("worst |rotated − direct| / bound over 3 h: {worst_ratio:.2}; first 10 windows: {worst_early:.2e}");
+        assert!(worst_ratio <= 1.0, "drift {worst_ratio} × bound");
+        // Early on (ω t < 810, argument rounding ≤ 1.1e-13) the rotation's own drift shows: it
+        // must stay within its bound 2.8e-13 plus the two roundings of the argument.
+        assert!(worst_early < 6e-13, "early drift {worst_early:e}");
     }
 }

@@ -18,7 +18,7 @@ use crate::error::SimError;
 use crate::hydrostatics::{HydrostaticsMode, PressureVariant};
 use crate::integrate::{InitialCondition, Integrator};
 use crate::kernels::{RadiationKernels, OMEGA_MAX_NONDIM};
-use crate::model::{CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring};
+use crate::model::{CumminsModel, ExcitationComponent, LinearRestoring, Restoring};
 use crate::observe::{Observer, RunInfo, Summary};
 use crate::response_table::{ResponseTable, DEFAULT_POINTS};
 use crate::ship::{ShipModel, WettedRestoring};
@@ -404,15 +404,8 @@ impl Simulation {
         let omega_e = wave.characteristic_encounter_frequency();
         let period = 2.0 * PI / omega_e;
         let irregular = matches!(wave, Wave::Irregular(_));
-        let dt = match self.dt {
-            Some(dt) if dt > 0.0 && dt.is_finite() => dt,
-            Some(dt) => {
-                return Err(SimError::InvalidOption {
-                    field: "dt",
-                    value: dt,
-                    reason: "must be finite and > 0",
-                })
-            }
+        let dt = match positive_option("dt", self.dt)? {
+            Some(dt) => dt,
             None => {
                 let mut dt = default_time_step(period, hull.lpp);
                 if irregular {
@@ -426,15 +419,8 @@ impl Simulation {
                 dt
             }
         };
-        let duration = match self.duration {
-            Some(d) if d > 0.0 && d.is_finite() => d,
-            Some(d) => {
-                return Err(SimError::InvalidOption {
-                    field: "duration",
-                    value: d,
-                    reason: "must be finite and > 0",
-                })
-            }
+        let duration = match positive_option("duration", self.duration)? {
+            Some(d) => d,
             None if irregular => 3.0 * 3600.0,
             None => 30.0 * period,
         };
@@ -486,17 +472,11 @@ impl Simulation {
                 rho_g: hull.rho * g,
             })
         };
-        let memory = if self.memory {
-            MemoryKernels::from_radiation_kernels(&kernels, dt)?
-        } else {
-            MemoryKernels::none(dt)
-        };
-        let mut model = CumminsModel::new(
+        let mut model = CumminsModel::from_kernels(
             ship.strip.mass_matrix(),
-            kernels.added_mass_inf,
-            kernels.damping_inf,
-            kernels.restoring,
-            memory,
+            &kernels,
+            dt,
+            self.memory,
             restoring,
             excitation,
         )?;
@@ -547,6 +527,18 @@ impl Simulation {
         observers: &mut [&mut dyn Observer],
     ) -> Result<Summary, SimError> {
         self.prepare(ship)?.run(observers)
+    }
+}
+
+/// An optional option `field` that, when given, must be finite and > 0.
+fn positive_option(field: &'static str, value: Option<f64>) -> Result<Option<f64>, SimError> {
+    match value {
+        Some(v) if !(v > 0.0 && v.is_finite()) => Err(SimError::InvalidOption {
+            field,
+            value: v,
+            reason: "must be finite and > 0",
+        }),
+        other => Ok(other),
     }
 }
 

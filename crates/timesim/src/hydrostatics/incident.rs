@@ -24,6 +24,8 @@ const PHI_SERIES: [f64; 16] = series(1);
 const CHI_SERIES: [f64; 16] = series(2);
 /// Below this `x = k·d` the decay factors use the series (the closed forms would cancel).
 const SERIES_LIMIT: f64 = 0.5;
+/// Below this `x` the first 8 terms suffice: the first one dropped is < (1/32)⁸/8! ≈ 2e-17.
+const SHORT_SERIES_LIMIT: f64 = 1.0 / 32.0;
 
 /// The coefficients `(−1)ⁿ/(n!(n + m))` of `∫_0^1 w^{m−1} e^{−xw} dw`, n = 0‥15 (compile time).
 const fn series(m: usize) -> [f64; 16] {
@@ -43,18 +45,21 @@ const fn series(m: usize) -> [f64; 16] {
 
 /// Horner evaluation of the series `c` at `x`.
 #[inline]
-fn horner(c: &[f64; 16], x: f64) -> f64 {
+fn horner(c: &[f64], x: f64) -> f64 {
     c.iter().rev().fold(0.0, |acc, &cn| acc * x + cn)
 }
 
 /// `∫_{z0}^{z0+d} e^{−k(z0 + d − z)} B(z) dz` over segment `seg` and `e^{−kd}`, exact
 /// (`0 ≤ d ≤ z1 − z0`, `k ≥ 0`): with `v = z0 + d − z`, `B = 2(y_t − s v)`, `y_t = y(z0 + d)`, it is
 /// `2 y_t d φ(kd) − 2 s d² χ(kd)` (`φ`, `χ` of [`PHI_SERIES`], [`CHI_SERIES`]). At most one `exp`,
-/// none below [`SERIES_LIMIT`] (there `e^{−x} = 1 − xφ(x)`).
+/// none below [`SERIES_LIMIT`] (there `e^{−x} = 1 − xφ(x)`; 8 terms below [`SHORT_SERIES_LIMIT`]).
 #[inline]
 fn segment_decay(seg: &Segment, k: f64, d: f64) -> (f64, f64) {
     let x = k * d;
-    let (u, phi, chi) = if x < SERIES_LIMIT {
+    let (u, phi, chi) = if x < SHORT_SERIES_LIMIT {
+        let phi = horner(&PHI_SERIES[..8], x);
+        (1.0 - x * phi, phi, horner(&CHI_SERIES[..8], x))
+    } else if x < SERIES_LIMIT {
         let phi = horner(&PHI_SERIES, x);
         (1.0 - x * phi, phi, horner(&CHI_SERIES, x))
     } else {

@@ -193,16 +193,28 @@ impl fmt::Display for HydrostaticsMode {
     }
 }
 
+/// `s` (trimmed, any case) among the spellings `choices`, else an error naming `what` and the
+/// accepted values `names`.
+fn parse_choice<T: Copy>(
+    s: &str,
+    what: &str,
+    choices: &[(&str, T)],
+    names: &str,
+) -> Result<T, String> {
+    let key = s.trim().to_ascii_lowercase();
+    choices
+        .iter()
+        .find(|(name, _)| *name == key)
+        .map(|&(_, v)| v)
+        .ok_or_else(|| format!("{what} '{key}' is not one of: {names}"))
+}
+
 impl FromStr for HydrostaticsMode {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "linear" => Ok(HydrostaticsMode::Linear),
-            "nonlinear" => Ok(HydrostaticsMode::Nonlinear),
-            other => Err(format!(
-                "hydrostatics mode '{other}' is not one of: linear, nonlinear"
-            )),
-        }
+        use HydrostaticsMode::*;
+        let choices = [("linear", Linear), ("nonlinear", Nonlinear)];
+        parse_choice(s, "hydrostatics mode", &choices, "linear, nonlinear")
     }
 }
 
@@ -240,14 +252,18 @@ impl fmt::Display for PressureVariant {
 impl FromStr for PressureVariant {
     type Err = String;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "froude-krylov" | "froude_krylov" | "f" => Ok(PressureVariant::FroudeKrylov),
-            "paper" | "p" => Ok(PressureVariant::Paper),
-            "buoyancy" | "b" => Ok(PressureVariant::Buoyancy),
-            other => Err(format!(
-                "pressure variant '{other}' is not one of: froude-krylov, buoyancy, paper"
-            )),
-        }
+        use PressureVariant::*;
+        let choices = [
+            ("froude-krylov", FroudeKrylov),
+            ("froude_krylov", FroudeKrylov),
+            ("f", FroudeKrylov),
+            ("paper", Paper),
+            ("p", Paper),
+            ("buoyancy", Buoyancy),
+            ("b", Buoyancy),
+        ];
+        let names = "froude-krylov, buoyancy, paper";
+        parse_choice(s, "pressure variant", &choices, names)
     }
 }
 
