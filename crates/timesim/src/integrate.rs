@@ -87,6 +87,9 @@ impl History {
     /// The last `len` samples `[x3, x5, v3, v5]`, oldest first, newest last.
     #[inline]
     pub fn window(&self) -> &[[f64; 4]] {
+        if self.len == 0 {
+            return &[];
+        }
         &self.buf[self.pos + 1..self.pos + 1 + self.len]
     }
 }
@@ -512,5 +515,10 @@ mod tests {
         }
         let x3: Vec<f64> = h.window().iter().map(|s| s[0]).collect();
         assert_eq!(x3, [3.0, 4.0, 5.0]);
+        // No memory (state-space radiation, memory off): an empty window, no convolution.
+        let mut empty = History::new(0);
+        empty.push([1.0; 4]);
+        assert!(empty.window().is_empty());
+        assert_eq!(convolve(&[], &empty), Vector2::zeros());
     }
 }
