@@ -74,7 +74,7 @@ fn verdict(holds: bool) -> &'static str {
 /// over max |K|).
 fn kernel_decay(ship: &ShipModel, mode: usize) -> (f64, f64) {
     let k = ship.kernels(ship.hull().speed, 0.05, None).unwrap();
-    let v: Vec<f64> = k.velocity.iter().map(|m| m[(mode, mode)].abs()).collect();
+    let v: Vec<f64> = k.velocity().iter().map(|m| m[(mode, mode)].abs()).collect();
     let peak = v.iter().cloned().fold(0.0, f64::max);
     let half = v.iter().position(|&x| x < 0.5 * peak).unwrap_or(v.len()) as f64 * k.dt;
     let from = (30.0 / k.dt).ceil() as usize;
