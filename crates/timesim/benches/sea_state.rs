@@ -49,13 +49,11 @@ fn sea(ship: &ShipModel, radiation: RadiationModel, duration: f64) -> timesim::P
 
 /// The memory sum over the sampled kernels for the current history (as the integrator forms it).
 fn memory_sum(m: &MemoryKernels, h: &History) -> Vector2<f64> {
-    let n = m.len;
-    let (x3, x5, v3, v5) = (h.window(0), h.window(1), h.window(2), h.window(3));
     let (pv, pd) = (&m.past_velocity, &m.past_displacement);
     let (mut s3, mut s5) = (0.0, 0.0);
-    for i in 0..n {
-        s3 += pv[0][i] * v3[i] + pv[1][i] * v5[i] + pd[0][i] * x3[i] + pd[1][i] * x5[i];
-        s5 += pv[2][i] * v3[i] + pv[3][i] * v5[i] + pd[2][i] * x3[i] + pd[3][i] * x5[i];
+    for (i, &[x3, x5, v3, v5]) in h.window().iter().enumerate().take(m.len) {
+        s3 += pv[0][i] * v3 + pv[1][i] * v5 + pd[0][i] * x3 + pd[1][i] * x5;
+        s5 += pv[2][i] * v3 + pv[3][i] * v5 + pd[2][i] * x3 + pd[3][i] * x5;
     }
     Vector2::new(s3, s5)
 }
