@@ -39,6 +39,15 @@ pub fn ship_title(name: &str, speed: f64) -> String {
     format!("{name}, U = {:.1} kn", speed / KNOT)
 }
 
+fn panel(title: &str, x_label: &str, y_label: &str, curves: Vec<Curve>) -> Panel {
+    Panel {
+        title: title.into(),
+        x_label: x_label.into(),
+        y_label: y_label.into(),
+        curves,
+    }
+}
+
 fn curve(label: &str, points: Vec<(f64, f64)>, color: plotters::style::RGBColor) -> Curve {
     Curve {
         label: label.to_string(),
@@ -62,12 +71,7 @@ pub fn damping_figure(
     let pick = |i: usize, j: usize, scale: f64| -> Vec<(f64, f64)> {
         rows.iter().map(|(w, b)| (*w, b[i][j] / scale)).collect()
     };
-    let panel = |title: &str, y: &str, curves| Panel {
-        title: title.into(),
-        x_label: "ω_e [rad/s]".into(),
-        y_label: y.into(),
-        curves,
-    };
+    let panel = |title: &str, y: &str, curves| panel(title, "ω_e [rad/s]", y, curves);
     Stacked {
         caption: format!("{title}: non-dimensional damping (paper Figs 2–3)"),
         panels: vec![
@@ -116,12 +120,7 @@ pub fn kernel_figure(
             .collect()
     };
     let mg = mass * g;
-    let panel = |title: &str, y: &str, curves| Panel {
-        title: title.into(),
-        x_label: "time t [s]".into(),
-        y_label: y.into(),
-        curves,
-    };
+    let panel = |title: &str, y: &str, curves| panel(title, "time t [s]", y, curves);
     Stacked {
         caption: format!("{title}: retardation functions (paper Figs 4–5)"),
         panels: vec![
@@ -196,12 +195,7 @@ pub fn time_history_figure(
             r.color,
         ));
     }
-    let panel = |title: &str, y: &str, curves| Panel {
-        title: title.into(),
-        x_label: "time t [s]".into(),
-        y_label: y.into(),
-        curves,
-    };
+    let panel = |title: &str, y: &str, curves| panel(title, "time t [s]", y, curves);
     Stacked {
         caption: caption.to_string(),
         panels: vec![

@@ -685,16 +685,8 @@ pub fn design(fp: &FormParameters) -> Result<Hull, HullError> {
     let q = ((cp - fp.parallel_midbody) / (1.0 - fp.parallel_midbody)).clamp(0.3, 0.98);
     // Continuous estimate p/(p+1) = q for both ends; iterate in u = ln p.
     let start = [(q / (1.0 - q)).ln(); 2];
-    let target = Target {
-        volume: fp.volume,
-        lcb: fp.lcb,
-        length: fp.lpp,
-    };
-    let solve = Newton2 {
-        step: 1e-6,
-        max_step: 0.5,
-        bounds: (-3.0, 4.0),
-    };
+    let target = Target::new(fp.volume, fp.lcb, fp.lpp);
+    let solve = Newton2::new(1e-6, 0.5, (-3.0, 4.0));
     match solve.run(start, |u| target.residual(&build(u, Some(0.0))?))? {
         Ok(u) => build(u, fp.lcg),
         Err(u) => Err(design_err(
@@ -722,6 +714,15 @@ pub(super) struct Target {
 }
 
 impl Target {
+    /// ∇ \[m³\], LCB \[m\] and length scale \[m\].
+    pub fn new(volume: f64, lcb: f64, length: f64) -> Self {
+        Target {
+            volume,
+            lcb,
+            length,
+        }
+    }
+
     /// Residuals ((∇ − ∇₀)/∇₀, (LCB − LCB₀)/L) of `hull` at its design draft.
     pub fn residual(&self, hull: &Hull) -> Result<[f64; 2], HullError> {
         let h = hull.hydrostatics();
@@ -743,6 +744,15 @@ pub(super) struct Newton2 {
 }
 
 impl Newton2 {
+    /// Difference step, largest step per iteration and bounds of the unknowns.
+    pub fn new(step: f64, max_step: f64, bounds: (f64, f64)) -> Self {
+        Newton2 {
+            step,
+            max_step,
+            bounds,
+        }
+    }
+
     /// Solves `residual(u) = 0` from `start`: `Ok(Ok(u))` converged (both residuals below 1e-10),
     /// `Ok(Err(u))` no convergence in 60 iterations or a singular Jacobian (the last iterate).
     #[allow(clippy::type_complexity)]

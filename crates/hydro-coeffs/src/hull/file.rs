@@ -144,15 +144,7 @@ impl Hull {
     /// draft; if it gives no `lcg`, the LCG is the LCB at the design draft (so the hull floats at
     /// its design draft on even keel).
     pub fn from_toml_str(text: &str, file: &str) -> Result<Hull, HullError> {
-        let raw: HullFile = toml::from_str(text).map_err(|e| {
-            let (line, column) = e.span().map_or((0, 0), |s| line_col(text, s.start));
-            HullError::Toml {
-                file: file.to_string(),
-                line,
-                column,
-                message: e.message().trim().to_string(),
-            }
-        })?;
+        let raw: HullFile = parse_toml(text, file)?;
         let name = require(raw.name, file, "name")?;
         let lpp = check_positive(require(raw.lpp, file, "lpp")?, file, "lpp")?;
         let draft = check_positive(require(raw.draft, file, "draft")?, file, "draft")?;

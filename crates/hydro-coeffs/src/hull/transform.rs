@@ -31,24 +31,18 @@ use super::{Hull, HullError, Station};
 pub struct TransformParameters {
     /// Name of the transformed hull.
     pub name: String,
-    /// Target length between perpendiculars L \[m\].
+    /// Target length between perpendiculars L \[m\] (x scaled by L/L₀).
     pub lpp: f64,
-    /// Target largest waterline beam B \[m\].
+    /// Target largest waterline beam B \[m\] (y scaled by B/B₀).
     pub beam: f64,
-    /// Target design draft T \[m\] (even keel).
+    /// Target design draft T \[m\], even keel (z scaled by T/T₀).
     pub draft: f64,
+    /// Target displaced volume ∇ at the design draft \[m³\] (reached by the area-curve shift).
+    pub volume: f64,
+    /// Target LCB [m from midship, + forward] (reached by the area-curve shift).
+    pub lcb: f64,
     /// Deck height above the baseline after scaling \[m\] (≥ the scaled source's highest point).
     pub depth: f64,
-    /// Water density [kg/m³] (default 1025).
-    #[serde(default = "default_rho")]
-    pub rho: f64,
-    /// Gravitational acceleration [m/s²] (default 9.81).
-    #[serde(default = "default_g")]
-    pub g: f64,
-    /// Target displaced volume ∇ at the design draft \[m³\].
-    pub volume: f64,
-    /// Target LCB [m from midship, + forward].
-    pub lcb: f64,
     /// KG [m above baseline].
     pub vcg: f64,
     /// Pitch radius of gyration about G \[m\].
@@ -59,6 +53,12 @@ pub struct TransformParameters {
     /// Default speed \[kn\].
     #[serde(default)]
     pub speed_knots: f64,
+    /// Water density of the transformed hull [kg/m³] (default 1025).
+    #[serde(default = "default_rho")]
+    pub rho: f64,
+    /// Gravitational acceleration [m/s²] (default 9.81).
+    #[serde(default = "default_g")]
+    pub g: f64,
 }
 
 fn default_rho() -> f64 {
@@ -69,15 +69,10 @@ fn default_g() -> f64 {
 }
 
 impl TransformParameters {
-    /// Parse transformation parameters from TOML text; `file` names the source in errors.
+    /// Parse transformation parameters from TOML text (e.g. `hulls/design/containership-real.toml`);
+    /// `file` names the source in errors.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, HullError> {
         super::file::parse_toml(text, file)
-    }
-
-    /// Read transformation parameters from a TOML file.
-    pub fn from_toml_file(path: &std::path::Path) -> Result<Self, HullError> {
-        let (text, file) = super::file::read_text(path)?;
-        Self::from_toml_str(&text, &file)
     }
 
     fn check(&self) -> Result<(), HullError> {
@@ -121,10 +116,7 @@ fn shifted_x(x: f64, half: f64, c: [f64; 2]) -> f64 {
 }
 
 /// The source scaled to the target L, B, T and continued up to the deck (steps 1 and 3).
-fn scaled_stations(
-    source: &Hull,
-    p: &TransformParameters,
-) -> Result<Vec<(f64, Vec<[f64; 2]>)>, HullError> {
+fn scaled_stations(source: &Hull, p: &TransformParameters) -> Result<Vec<Station>, HullError> {
     let b0 = source.hydrostatics().beam;
     if b0.is_nan() || b0 <= 0.0 {
         return Err(design_err(
@@ -164,7 +156,10 @@ fn scaled_stations(
             pts.push([y_deck.min(y_cap.max(top[0])), p.depth]);
         }
         pts.dedup();
-        out.push((st.x * sx, pts));
+        out.push(Station {
+            x: st.x * sx,
+            points: pts,
+        });
     }
     Ok(out)
 }
@@ -180,9 +175,9 @@ pub fn transform(source: &Hull, p: &TransformParameters) -> Result<Hull, HullErr
     let build = |c: [f64; 2], lcg: Option<f64>| {
         let stations = scaled
             .iter()
-            .map(|(x, pts)| Station {
-                x: shifted_x(*x, half, c),
-                points: pts.clone(),
+            .map(|st| Station {
+                x: shifted_x(st.x, half, c),
+                points: st.points.clone(),
             })
             .collect();
         finish_hull(
@@ -198,16 +193,8 @@ pub fn transform(source: &Hull, p: &TransformParameters) -> Result<Hull, HullErr
             stations,
         )
     };
-    let target = Target {
-        volume: p.volume,
-        lcb: p.lcb,
-        length: p.lpp,
-    };
-    let solve = Newton2 {
-        step: 1e-7,
-        max_step: 0.2,
-        bounds: (-0.9, 0.9),
-    };
+    let target = Target::new(p.volume, p.lcb, p.lpp);
+    let solve = Newton2::new(1e-7, 0.2, (-0.9, 0.9));
     match solve.run([0.0, 0.0], |c| target.residual(&build(c, Some(0.0))?))? {
         Ok(c) => build(c, p.lcg),
         Err(c) => Err(design_err(

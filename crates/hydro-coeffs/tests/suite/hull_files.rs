@@ -43,9 +43,9 @@ fn generated() -> Vec<(&'static str, Hull)> {
         out.push((file, design::design(&fp).unwrap()));
     }
     let s175 = out[2].1.clone();
-    let tp =
-        TransformParameters::from_toml_file(&repo().join("hulls/design/containership-real.toml"))
-            .unwrap();
+    let params = repo().join("hulls/design/containership-real.toml");
+    let text = std::fs::read_to_string(&params).unwrap();
+    let tp = TransformParameters::from_toml_str(&text, &params.display().to_string()).unwrap();
     out.push((
         "containership-real.toml",
         transform::transform(&s175, &tp).unwrap(),
