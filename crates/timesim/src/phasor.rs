@@ -110,7 +110,7 @@ impl PhasorClock {
     }
 
     fn stages(&mut self) {
-        if (self.step + 1) % RENORMALISE_EVERY == 0 {
+        if (self.step + 1).is_multiple_of(RENORMALISE_EVERY) {
             // The integrator's own stage times: t + 0.5Δt with t = kΔt, and (k + 1)Δt.
             let t = self.step as f64 * self.dt;
             let t_end = (self.step + 1) as f64 * self.dt;
