@@ -345,13 +345,13 @@ impl Figure for Panels {
     }
 }
 
+/// One panel of [`spectra_figure`]: title, y label, Welch points, frequency-domain points.
+pub type SpectrumPanel<'a> = (&'a str, &'a str, Vec<(f64, f64)>, Vec<(f64, f64)>);
+
 /// The sea-state spectra figure (`simulate --sea … --plot-spectra`): one panel per signal
 /// `(title, y label with units, Welch spectrum of the record, frequency-domain RAO²·S)`, both as
 /// `(ω_e [rad/s], S)` points over the encounter frequency.
-pub fn spectra_figure(
-    caption: &str,
-    panels: Vec<(&str, &str, Vec<(f64, f64)>, Vec<(f64, f64)>)>,
-) -> Panels {
+pub fn spectra_figure(caption: &str, panels: Vec<SpectrumPanel<'_>>) -> Panels {
     Panels {
         caption: caption.to_string(),
         panels: panels

@@ -215,7 +215,7 @@ impl WelchAccumulator {
         let n = self.segment;
         self.ring[self.taken % n] = x;
         self.taken += 1;
-        if self.taken < n || (self.taken - n) % (n / 2) != 0 {
+        if self.taken < n || !(self.taken - n).is_multiple_of(n / 2) {
             return;
         }
         // Oldest sample of the segment first.
