@@ -44,7 +44,7 @@ impl Mesh {
             let pi_panel = all(i);
             let p = pi_panel.mid;
             let hull_row = i < n;
-            cache.iter_mut().for_each(|c| *c = [None, None]);
+            cache.fill([None, None]);
             let mut node = |q: usize, side: usize| -> NodeValue {
                 *cache[q][side].get_or_insert_with(|| {
                     let x = nodes[q];

@@ -48,11 +48,13 @@ pub const MIN_XI: f64 = 1e-3;
 /// Highest `ξ = K b/2` at which a table solves its section; above it the table's last interval
 /// is the high-frequency asymptotic branch (docs/theory.md §2.8): `a33` interpolated towards the
 /// exact `a33∞`, `b33` a power-law decay from the highest solved nodes, the diffraction terms
-/// towards `ψ∞`. Against direct solves on the S-175 sections at ξ = 10–30: `a33` within 0.5 % of
-/// `a33∞`, `b33` within 4 % of the section's peak damping (0.7 % of `ω·a33`), the diffraction
-/// integral within 3.5 % of the long-wave force, all at waves shorter than 1/25 of the beam. The
-/// refined meshes above ξ ≈ 8 cost 70 % of a table (measured: 1.8 s against 6.1 s for the S-175).
-pub const MAX_XI: f64 = 8.0;
+/// towards `ψ∞`. Against direct solves on the S-175 sections at ξ = 45: `a33` within 0.2 % of
+/// `a33∞`, `b33` within 0.8 % of the section's peak damping, the diffraction integral within
+/// 0.5 % of the long-wave force. (ξ = 8 would make a table 3.4× cheaper, with `a33`, `b33` and
+/// the diffraction within 0.5 %, 4 % and 3.5 % at ξ = 10–30, but the b33 tail it extrapolates
+/// moves the S-175 retardation kernel K^(0) by 3.3 % between ω_max and 2·ω_max, beyond the
+/// kernels' 1 % convergence test.)
+pub const MAX_XI: f64 = 30.0;
 /// Target spacing of the initial lattice in `v`.
 pub const LATTICE_STEP: f64 = 1.2;
 /// Default relative interpolation tolerance of [`FrequencyTable::build`].

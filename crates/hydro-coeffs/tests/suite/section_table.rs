@@ -93,10 +93,10 @@ fn table_tail_towards_the_infinite_frequency_limit() {
     println!("S-175 station 12 tail: a33 {ea:.2e}, b33 {eb:.2e}, diffraction {ed:.2e}");
     assert!(ea < 1e-2 && eb < 1e-2 && ed < 1e-2);
     // A shallow stern section (T/(b/2) = 0.5), where b33 decays slowly (≈ ξ^−0.6) and the power
-    // law fitted below MAX_XI is the least accurate, up to 3.75·MAX_XI = 30: measured a33 4e-3,
-    // b33 and diffraction 3.4e-2 (of the section's peak damping and long-wave force, at waves
-    // shorter than 1/20 of its beam, where the motions are about zero); bound 5 %.
-    let (ea, eb, ed, _) = errors(1, &[1.7 * MAX_XI, 2.5 * MAX_XI, 3.75 * MAX_XI]);
+    // law fitted below MAX_XI is the least accurate, at 1.5·MAX_XI = 45: measured a33 1.3e-3,
+    // b33 and diffraction 4.4e-3 (of the section's peak damping and long-wave force); bound 5 %,
+    // the error measured at 3.75·MAX_XI when the table stopped at ξ = 8 (3.4e-2).
+    let (ea, eb, ed, _) = errors(1, &[1.5 * MAX_XI]);
     println!("S-175 station 1 tail: a33 {ea:.2e}, b33 {eb:.2e}, diffraction {ed:.2e}");
     assert!(ea < 1e-2 && eb < 5e-2 && ed < 5e-2);
 }
