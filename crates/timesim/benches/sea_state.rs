@@ -49,9 +49,9 @@ fn sea(ship: &ShipModel, radiation: RadiationModel, duration: f64) -> timesim::P
 
 /// The memory sum over the sampled kernels for the current history (as the integrator forms it).
 fn memory_sum(m: &MemoryKernels, h: &History) -> Vector2<f64> {
-    let (pv, pd) = (&m.past_velocity, &m.past_displacement);
+    let (pv, pd) = m.past();
     let (mut s3, mut s5) = (0.0, 0.0);
-    for (i, &[x3, x5, v3, v5]) in h.window().iter().enumerate().take(m.len) {
+    for (i, &[x3, x5, v3, v5]) in h.window().iter().enumerate().take(m.len()) {
         s3 += pv[0][i] * v3 + pv[1][i] * v5 + pd[0][i] * x3 + pd[1][i] * x5;
         s5 += pv[2][i] * v3 + pv[3][i] * v5 + pd[2][i] * x3 + pd[3][i] * x5;
     }
@@ -111,12 +111,12 @@ fn bench(c: &mut Criterion) {
     let dt = ss.options.dt;
     eprintln!(
         "radiation per step: convolution over {} kernel samples (dt {:.4} s) vs state space of {} states",
-        memory.len,
+        memory.len(),
         conv.options.dt,
         fit.state_len()
     );
     let mut g = c.benchmark_group("radiation_force_per_step");
-    let mut history = History::new(memory.len);
+    let mut history = History::new(memory.len());
     let mut k = 0u64;
     g.bench_function("convolution", |b| {
         b.iter(|| {

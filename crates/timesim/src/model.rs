@@ -174,22 +174,51 @@ impl ExcitationComponent {
 /// convolution over the history window (oldest first) is a forward dot product; the lag-0 term
 /// `Δt/2 K(0)` multiplies the current stage value.
 #[derive(Debug, Clone, PartialEq)]
+///
+/// The fields are private to the crate (read them through the getters): `len` is the length of
+/// every weighted-kernel vector, and the time loop's history buffer is sized by it.
 pub struct MemoryKernels {
     /// Time step \[s\].
-    pub dt: f64,
+    pub(crate) dt: f64,
     /// Number of past samples (lags 1..=len).
-    pub len: usize,
+    pub(crate) len: usize,
     /// `Δt/2 · K^v(0)`.
-    pub velocity_end: Matrix2<f64>,
+    pub(crate) velocity_end: Matrix2<f64>,
     /// `Δt/2 · K^d(0)`.
-    pub displacement_end: Matrix2<f64>,
+    pub(crate) displacement_end: Matrix2<f64>,
     /// Weighted velocity kernels, entries (33, 35, 53, 55), reversed lag order.
-    pub past_velocity: [Vec<f64>; 4],
+    pub(crate) past_velocity: [Vec<f64>; 4],
     /// Weighted displacement kernels, entries (33, 35, 53, 55), reversed lag order.
-    pub past_displacement: [Vec<f64>; 4],
+    pub(crate) past_displacement: [Vec<f64>; 4],
 }
 
 impl MemoryKernels {
+    /// Time step \[s\].
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Number of past samples (lags 1..=len).
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// `true` without memory (no past samples).
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// `Δt/2 · K^v(0)` and `Δt/2 · K^d(0)`, the lag-0 terms.
+    pub fn lag_zero(&self) -> (Matrix2<f64>, Matrix2<f64>) {
+        (self.velocity_end, self.displacement_end)
+    }
+
+    /// Weighted velocity and displacement kernels `Δt w_j K(t_j)`, entries (33, 35, 53, 55), each
+    /// of length [`MemoryKernels::len`], oldest lag first.
+    pub fn past(&self) -> (&[Vec<f64>; 4], &[Vec<f64>; 4]) {
+        (&self.past_velocity, &self.past_displacement)
+    }
+
     /// No memory (K ≡ 0).
     pub fn none(dt: f64) -> Self {
         MemoryKernels {
