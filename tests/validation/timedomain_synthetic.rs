@@ -341,8 +341,8 @@ fn realised_coefficients_agree_with_closed_form_trapezoid_sums() {
     let m = CumminsModel::from_kernels(mass(), &rk, dt, true, linear(), vec![]).unwrap();
     let trapezoid = |a: C64| {
         let q = (-a * dt).exp();
-        let sum = (C64::new(1.0, 0.0) - q.powi(n as i32)) / (C64::new(1.0, 0.0) - q);
-        (sum - (C64::new(1.0, 0.0) + q.powi(n as i32 - 1)) * 0.5) * dt
+        let sum = (C64::new(1.0, 0.0) - q.powi(n)) / (C64::new(1.0, 0.0) - q);
+        (sum - (C64::new(1.0, 0.0) + q.powi(n - 1)) * 0.5) * dt
     };
     let mut worst: f64 = 0.0;
     for omega in [0.2, 0.7, 1.2, 3.0] {
