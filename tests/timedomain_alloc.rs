@@ -1,7 +1,8 @@
 //! Proof that the time-step loop allocates nothing: a counting global allocator wraps the system
 //! allocator in this test binary, and an observer reads the counter at every step. Between the
 //! first and the last observed step (the whole loop: RK4 stages, restoring force, excitation,
-//! memory convolution over a 2,000-sample history, ring-buffer push, peak statistics and the
+//! memory convolution over a 2,000-sample history, ring-buffer push, peak statistics, the growth
+//! guard with the bow/stern relative-motion record (`timesim::validity`) and the
 //! in-memory recorder, which reserves its storage in `begin`) the count must not change. The count
 //! is kept per thread: the test harness's own threads allocate now and then while the run goes on
 //! (seen as 4 stray allocations in about half the runs), and those are not the loop's.
@@ -14,6 +15,7 @@ use shipsim::timesim::nalgebra::Matrix2;
 use std::ops::ControlFlow;
 
 use shipsim::timesim::observe::{MemoryRecorder, Observer, ObserverError, StepSample};
+use shipsim::timesim::validity::{EndMotion, MotionBounds, RunGuard};
 use shipsim::timesim::wave::{RegularWave, Wave, WaveAmplitude};
 use shipsim::timesim::{simulate, RunOptions};
 
@@ -92,10 +94,17 @@ fn time_step_loop_does_not_allocate() {
     let steps = 5000;
     let mut probe = AllocProbe::default();
     let mut rec = MemoryRecorder::default();
+    let mut options = RunOptions::new(dt, steps);
+    // Bounds far above this model's motion (order 1): the check runs every step, never trips.
+    options.guard = Some(RunGuard {
+        bounds: MotionBounds::new(10.0, 20.0, 1.0, Some([1.0, 1.0])),
+        bow: EndMotion::new(10.0, 1.0, 1.0),
+        stern: EndMotion::new(-10.0, 1.0, 1.0),
+    });
     simulate(
         &model,
         &wave,
-        &RunOptions::new(dt, steps),
+        &options,
         &mut [&mut rec as &mut dyn Observer, &mut probe],
     )
     .unwrap();
@@ -108,4 +117,9 @@ fn time_step_loop_does_not_allocate() {
     assert_eq!(probe.steps, steps);
     assert_eq!(rec.samples.len(), steps);
     assert_eq!(during, 0);
+    let summary = rec.summary.unwrap();
+    assert!(
+        summary.bow.unwrap().max_immersion.is_finite(),
+        "the record ran"
+    );
 }

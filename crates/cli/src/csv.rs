@@ -219,24 +219,22 @@ mod tests {
         let e = parse_sweep_csv("x,y\n", "f").unwrap_err();
         println!("{e}");
         assert!(e.to_string().starts_with("f:1: header `x,y`"));
-        let e = parse_sweep_csv(
-            &format!("{}\n1,2,x,4,5,6,7,8,9,10,11\n", SWEEP_COLUMNS.join(",")),
-            "g",
-        )
-        .unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "g:2: field `heave_neg` = `x` is not a number"
-        );
-        let e = parse_sweep_csv(
-            &format!("{}\n1,2,3,4,5,6,7,8,9,1.5,0\n", SWEEP_COLUMNS.join(",")),
-            "h",
-        )
-        .unwrap_err();
-        assert_eq!(
-            e.to_string(),
-            "h:2: field `emergence_events` = `1.5` is not a count"
-        );
+        for (row, expected) in [
+            (
+                "1,2,x,4,5,6,7,8,9,10,11",
+                "g:2: field `heave_neg` = `x` is not a number",
+            ),
+            (
+                "1,2,3,4,5,6,7,8,9,1.5,0",
+                "g:2: field `emergence_events` = `1.5` is not a count",
+            ),
+        ] {
+            let text = format!("{}\n{row}\n", SWEEP_COLUMNS.join(","));
+            assert_eq!(
+                parse_sweep_csv(&text, "g").unwrap_err().to_string(),
+                expected
+            );
+        }
     }
 
     #[test]

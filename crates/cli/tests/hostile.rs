@@ -118,7 +118,14 @@ fn corpus() -> Vec<Case> {
             "vcg = 8.956",
             "vcg = 50.0",
             // G above the deck (19.62 m); GM_L stays +132 m (BM_L 176 m): only GM_T is negative.
-            &[refused[0], refused[1], "h.toml", "mass.vcg", "50 m", "0 … 19.62 m"],
+            &[
+                refused[0],
+                refused[1],
+                "h.toml",
+                "mass.vcg",
+                "50 m",
+                "0 … 19.62 m",
+            ],
         ),
         loading_case(
             "overweight barge",

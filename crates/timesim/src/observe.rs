@@ -117,6 +117,27 @@ pub struct StepSample {
     pub deck_immersed_sections: u32,
 }
 
+#[cfg(test)]
+impl StepSample {
+    /// A sample with the given step, time \[s\], heave \[m\] and pitch \[rad\], everything else zero.
+    pub(crate) fn at_rest_except(step: usize, time: f64, heave: f64, pitch: f64) -> Self {
+        StepSample {
+            step,
+            time,
+            heave,
+            pitch,
+            heave_velocity: 0.0,
+            pitch_velocity: 0.0,
+            wetted_volume: 0.0,
+            wave_elevation_at_origin: 0.0,
+            restoring_heave: 0.0,
+            restoring_pitch: 0.0,
+            emerged_sections: 0,
+            deck_immersed_sections: 0,
+        }
+    }
+}
+
 /// Totals and results of a run; passed to [`Observer::end`] and returned by the simulation.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct Summary {

@@ -364,20 +364,7 @@ mod tests {
     }
 
     fn sample(step: usize, t: f64, h: f64, p: f64) -> StepSample {
-        StepSample {
-            step,
-            time: t,
-            heave: h,
-            pitch: p,
-            heave_velocity: 0.0,
-            pitch_velocity: 0.0,
-            wetted_volume: 0.0,
-            wave_elevation_at_origin: 0.0,
-            restoring_heave: 0.0,
-            restoring_pitch: 0.0,
-            emerged_sections: 0,
-            deck_immersed_sections: 0,
-        }
+        StepSample::at_rest_except(step, t, h, p)
     }
 
     #[test]

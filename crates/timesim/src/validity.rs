@@ -186,16 +186,7 @@ impl MotionBounds {
 
 /// Depth of a hull \[m\]: the highest deck edge above the lowest keel point over all stations.
 pub fn hull_depth(hull: &hydro_coeffs::hull::Hull) -> f64 {
-    let deck = hull
-        .stations
-        .iter()
-        .map(|s| s.deck_z())
-        .fold(f64::NEG_INFINITY, f64::max);
-    let keel = hull
-        .stations
-        .iter()
-        .map(|s| s.keel_z())
-        .fold(f64::INFINITY, f64::min);
+    let (keel, deck) = hull.vertical_extent();
     (deck - keel).max(0.0)
 }
 
@@ -204,20 +195,7 @@ mod tests {
     use super::*;
 
     fn sample(heave: f64, pitch: f64) -> StepSample {
-        StepSample {
-            step: 7,
-            time: 0.7,
-            heave,
-            pitch,
-            heave_velocity: 0.0,
-            pitch_velocity: 0.0,
-            wetted_volume: 0.0,
-            wave_elevation_at_origin: 0.0,
-            restoring_heave: 0.0,
-            restoring_pitch: 0.0,
-            emerged_sections: 0,
-            deck_immersed_sections: 0,
-        }
+        StepSample::at_rest_except(7, 0.7, heave, pitch)
     }
 
     #[test]

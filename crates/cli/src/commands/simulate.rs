@@ -255,6 +255,18 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     }
 }
 
+/// The emergence and deck-immersion counts with the fraction of the time each lasted.
+fn events_text(s: &Summary) -> String {
+    format!(
+        "keel emergence events: {} ({:.1}% of the time), deck immersion events: {} ({:.1}% of the \
+         time)",
+        s.emergence_events,
+        100.0 * s.emergence_fraction(),
+        s.deck_immersion_events,
+        100.0 * s.deck_immersion_fraction()
+    )
+}
+
 /// One line on the relative motion at an end station: largest emergence against the local draft,
 /// largest immersion against the local freeboard.
 fn end_motion_text(name: &str, e: &timesim::validity::EndMotion) -> String {
@@ -272,13 +284,7 @@ pub fn warn_broken_assumptions(s: &Summary) {
     if !s.assumptions_broken() {
         return;
     }
-    let mut why = format!(
-        "{} keel emergence events ({:.1}% of the time), {} deck immersion events ({:.1}% of the time)",
-        s.emergence_events,
-        100.0 * s.emergence_fraction(),
-        s.deck_immersion_events,
-        100.0 * s.deck_immersion_fraction()
-    );
+    let mut why = events_text(s);
     for (name, end) in [("bow", s.bow), ("stern", s.stern)] {
         if let Some(e) = end.filter(|e| e.beyond_limits()) {
             why.push_str(&format!("; {}", end_motion_text(name, &e)));
@@ -432,13 +438,7 @@ fn summary_text(
             s.pitch_fd / (k * za)
         ));
     }
-    t.push_str(&format!(
-        "keel emergence events: {} ({:.1}% of the time), deck immersion events: {} ({:.1}% of the time)\n",
-        s.emergence_events,
-        100.0 * s.emergence_fraction(),
-        s.deck_immersion_events,
-        100.0 * s.deck_immersion_fraction()
-    ));
+    t.push_str(&format!("{}\n", events_text(s)));
     for (name, end) in [("bow", s.bow), ("stern", s.stern)] {
         if let Some(e) = end {
             t.push_str(&format!("{}\n", end_motion_text(name, &e)));

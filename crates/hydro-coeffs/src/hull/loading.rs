@@ -1,11 +1,13 @@
 //! The loading check of a hull: a ship the heave/pitch model cannot float is refused at load
-//! (docs/hull-format.md, "Loading check"): statically unstable in pitch (GM_L ≤ 0 at the design
+//! (docs/cli.md, "Loading check"): statically unstable in pitch (GM_L ≤ 0 at the design
 //! draft), heavier than its closed volume can carry (mass > ρ · volume up to the deck), or with
 //! its centre of gravity outside the hull (LCG outside the stations' x extent, KG below the keel
 //! or above the deck).
 //!
 //! GM_T is not checked: the model has no roll, so a ship unstable in roll still has meaningful
-//! heave and pitch equations (it would capsize in reality; the user is warned by nothing here).
+//! heave and pitch equations (it would capsize in reality). Note that a high KG makes GM_T
+//! negative long before GM_L: the tanker with KG = 50 m keeps GM_L = +132 m (BM_L = 176 m) and is
+//! refused because G is above its deck.
 
 use std::fmt;
 
@@ -87,6 +89,15 @@ impl fmt::Display for LoadingProblem {
 }
 
 impl Hull {
+    /// The lowest keel point and the highest deck edge over all stations \[m above baseline\].
+    pub fn vertical_extent(&self) -> (f64, f64) {
+        self.stations
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(k, d), s| {
+                (k.min(s.keel_z()), d.max(s.deck_z()))
+            })
+    }
+
     /// Every reason the loading check refuses this hull (module docs); empty for a hull the
     /// model can float.
     pub fn loading_problems(&self) -> Vec<LoadingProblem> {
@@ -99,16 +110,7 @@ impl Hull {
         if !(aft..=fwd).contains(&lcg) {
             out.push(LoadingProblem::LcgOutside { lcg, aft, fwd });
         }
-        let keel = self
-            .stations
-            .iter()
-            .map(|s| s.keel_z())
-            .fold(f64::INFINITY, f64::min);
-        let deck = self
-            .stations
-            .iter()
-            .map(|s| s.deck_z())
-            .fold(f64::NEG_INFINITY, f64::max);
+        let (keel, deck) = self.vertical_extent();
         let kg = self.mass.vcg;
         if !(keel..=deck).contains(&kg) {
             out.push(LoadingProblem::KgOutside { kg, keel, deck });
