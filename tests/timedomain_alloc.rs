@@ -95,9 +95,13 @@ fn time_step_loop_does_not_allocate() {
     let mut probe = AllocProbe::default();
     let mut rec = MemoryRecorder::default();
     let mut options = RunOptions::new(dt, steps);
-    // Bounds far above this model's motion (order 1): the check runs every step, never trips.
+    // Bounds far above this synthetic model's motion (order 1 m and rad, beyond the physical 30°
+    // pitch cap): the check runs every step and never trips.
     options.guard = Some(RunGuard {
-        bounds: MotionBounds::new(10.0, 20.0, 1.0, Some([1.0, 1.0])),
+        bounds: MotionBounds {
+            heave: 1e3,
+            pitch: 1e3,
+        },
         bow: EndMotion::new(10.0, 1.0, 1.0),
         stern: EndMotion::new(-10.0, 1.0, 1.0),
     });
