@@ -882,11 +882,13 @@ fn interrupted_run_leaves_a_complete_marked_file() {
         let samples: u64 = status["samples"].parse().unwrap();
         let planned: u64 = status["steps_planned"].parse().unwrap();
         assert!(samples > 0 && samples < planned, "{samples} of {planned}");
-        assert_eq!(stats.message_count, 4 * samples);
+        // Six channels a step: /heave, /pitch, /wetted_volume, /state and the wave elevation at
+        // midship and at the bow.
+        assert_eq!(stats.message_count, 6 * samples);
         let read = mcap::MessageStream::new(&bytes).unwrap().count() as u64;
         assert_eq!(
             read,
-            4 * samples,
+            6 * samples,
             "Rust reader reads every message to the end"
         );
         println!(

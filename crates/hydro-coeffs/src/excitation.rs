@@ -44,11 +44,14 @@ impl Excitation {
 /// mean of `e^{kz}` over the segment: `(e^{k zb} − e^{k za}) / (k (zb − za))`, evaluated without
 /// cancellation (`expm1`) and exactly `e^{k za}` for a horizontal segment.
 pub fn mean_exp_kz(k: f64, za: f64, zb: f64) -> f64 {
-    let d = k * (zb - za);
-    if d.abs() < 1e-12 {
-        (k * za).exp() * (1.0 + 0.5 * d)
+    // Factored about the upper end, e^{k z_max} (1 − e^{−d})/d with d = k|z_b − z_a| ≥ 0, so that
+    // short waves (k|z| of thousands) underflow to 0 instead of forming 0·∞.
+    let z_max = za.max(zb);
+    let d = k * (zb - za).abs();
+    if d < 1e-12 {
+        (k * z_max).exp() * (1.0 - 0.5 * d)
     } else {
-        (k * za).exp() * d.exp_m1() / d
+        (k * z_max).exp() * -(-d).exp_m1() / d
     }
 }
 
@@ -131,6 +134,13 @@ mod tests {
         // k → 0: mean → 1; horizontal segment: e^{k za}.
         assert!((mean_exp_kz(1e-14, -2.0, 0.0) - 1.0).abs() < 1e-12);
         assert!((mean_exp_kz(0.5, -2.0, -2.0) - (-1.0f64).exp()).abs() < 1e-15);
+        // Either orientation of the segment.
+        assert!((mean_exp_kz(k, zb, za) - direct).abs() < 1e-15);
+        // Short waves: e^{k za} underflows while e^{k(zb − za)} overflows; the mean stays the
+        // exact (1 − e^{−k·10})/(k·10) ≈ 1/(k·10) for a segment reaching the waterline.
+        let k = 400.0;
+        let m = mean_exp_kz(k, -10.0, 0.0);
+        assert!((m - 1.0 / (k * 10.0)).abs() < 1e-15, "{m}");
     }
 
     #[test]
