@@ -115,9 +115,9 @@ pub struct SeaSetup {
     pub spectrum: Spectrum,
     /// Number of wave components.
     pub components: usize,
-    /// Simulated duration [s].
+    /// Simulated duration \[s\].
     pub duration: f64,
-    /// Time step override [s].
+    /// Time step override \[s\].
     pub dt: Option<f64>,
     /// Hydrostatics model.
     pub hydrostatics: HydrostaticsMode,
@@ -189,7 +189,7 @@ impl SeaSetup {
         .runtime_err(|| "frequency-domain responses of the sea state".to_string())
     }
 
-    /// The prepared run of `seed` and the time the statistics start [s] (3 ramp times); an input
+    /// The prepared run of `seed` and the time the statistics start \[s\] (3 ramp times); an input
     /// error if too little of the run is left after it.
     pub fn prepare(
         &self,
