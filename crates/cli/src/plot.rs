@@ -256,7 +256,10 @@ impl Figure for Panels {
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         root.fill(&WHITE).map_err(s)?;
-        let root = root.titled(&self.caption, ("sans-serif", 18)).map_err(s)?;
+        let font = caption_font(&self.caption, self.size().0);
+        let root = root
+            .titled(&self.caption, ("sans-serif", font))
+            .map_err(s)?;
         let areas = root.split_evenly((1, self.panels.len().max(1)));
         for (panel, area) in self.panels.iter().zip(areas.iter()) {
             draw_panel(area, panel, SeriesLabelPosition::LowerRight, true)?;
@@ -318,11 +321,7 @@ impl Figure for Stacked {
 
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String> {
         root.fill(&WHITE).map_err(s)?;
-        // 18 px, smaller for a long caption so it fits the width (DejaVu Sans ≈ 0.55 em a glyph).
-        let chars = self.caption.chars().count().max(1) as f64;
-        let font = (18.0f64)
-            .min(self.panel_size.0 as f64 / (0.56 * chars))
-            .max(11.0);
+        let font = caption_font(&self.caption, self.panel_size.0);
         let root = root
             .titled(&self.caption, ("sans-serif", font))
             .map_err(s)?;
@@ -332,6 +331,13 @@ impl Figure for Stacked {
         }
         Ok(())
     }
+}
+
+/// Caption font size: 18 px, smaller for a long caption so it fits `width` pixels (DejaVu Sans
+/// ≈ 0.56 em a glyph), never below 11 px.
+fn caption_font(caption: &str, width: u32) -> f64 {
+    let chars = caption.chars().count().max(1) as f64;
+    (18.0f64).min(width as f64 / (0.56 * chars)).max(11.0)
 }
 
 /// Curves in drawing order: marked curves (nonlinear peaks) first, then the unmarked lines
