@@ -71,26 +71,54 @@ pub fn damping_figure(
     let pick = |i: usize, j: usize, scale: f64| -> Vec<(f64, f64)> {
         rows.iter().map(|(w, b)| (*w, b[i][j] / scale)).collect()
     };
-    let panel = |title: &str, y: &str, curves| panel(title, "ω_e [rad/s]", y, curves);
+    let caption = format!("{title}: non-dimensional damping (paper Figs 2–3)");
+    let labels = [
+        "B33 / (M √(g/L))",
+        "B55 / (M L² √(g/L))",
+        "B35, B53 / (M L √(g/L))",
+    ];
+    let scales = [n, n * lpp * lpp, n * lpp];
+    matrix_figure(caption, "ω_e [rad/s]", "B", labels, scales, pick)
+}
+
+/// Three stacked panels of a (heave, pitch) coefficient matrix `symbol`: heave (33), pitch (55)
+/// and the couplings (35, 53), each curve `pick(row, column, scale)` with the panels' y labels
+/// `labels` and scales `scales` (33, 55, couplings).
+fn matrix_figure(
+    caption: String,
+    x_label: &str,
+    symbol: &str,
+    labels: [&str; 3],
+    scales: [f64; 3],
+    pick: impl Fn(usize, usize, f64) -> Vec<(f64, f64)>,
+) -> Stacked {
+    let panel = |title: &str, y: &str, curves| panel(title, x_label, y, curves);
+    let entry = |i: usize, j: usize, scale: f64, color| {
+        curve(
+            &format!("{symbol}{}{}", 2 * i + 3, 2 * j + 3),
+            pick(i, j, scale),
+            color,
+        )
+    };
     Stacked {
-        caption: format!("{title}: non-dimensional damping (paper Figs 2–3)"),
+        caption,
         panels: vec![
             panel(
                 "Heave",
-                "B33 / (M √(g/L))",
-                vec![curve("B33", pick(0, 0, n), colors::LINEAR)],
+                labels[0],
+                vec![entry(0, 0, scales[0], colors::LINEAR)],
             ),
             panel(
                 "Pitch",
-                "B55 / (M L² √(g/L))",
-                vec![curve("B55", pick(1, 1, n * lpp * lpp), colors::LINEAR)],
+                labels[1],
+                vec![entry(1, 1, scales[1], colors::LINEAR)],
             ),
             panel(
                 "Coupling",
-                "B35, B53 / (M L √(g/L))",
+                labels[2],
                 vec![
-                    curve("B35", pick(0, 1, n * lpp), colors::NONLINEAR),
-                    curve("B53", pick(1, 0, n * lpp), colors::NEGATIVE),
+                    entry(0, 1, scales[2], colors::NONLINEAR),
+                    entry(1, 0, scales[2], colors::NEGATIVE),
                 ],
             ),
         ],
@@ -120,31 +148,16 @@ pub fn kernel_figure(
             .collect()
     };
     let mg = mass * g;
-    let panel = |title: &str, y: &str, curves| panel(title, "time t [s]", y, curves);
-    Stacked {
-        caption: format!("{title}: retardation functions (paper Figs 4–5)"),
-        panels: vec![
-            panel(
-                "Heave",
-                "K33 / (M g/L)",
-                vec![curve("K33", pick(0, 0, mg / lpp), colors::LINEAR)],
-            ),
-            panel(
-                "Pitch",
-                "K55 / (M g L)",
-                vec![curve("K55", pick(1, 1, mg * lpp), colors::LINEAR)],
-            ),
-            panel(
-                "Coupling",
-                "K35, K53 / (M g)",
-                vec![
-                    curve("K35", pick(0, 1, mg), colors::NONLINEAR),
-                    curve("K53", pick(1, 0, mg), colors::NEGATIVE),
-                ],
-            ),
-        ],
-        panel_size: (1200, 330),
-    }
+    let caption = format!("{title}: retardation functions (paper Figs 4–5)");
+    let labels = ["K33 / (M g/L)", "K55 / (M g L)", "K35, K53 / (M g)"];
+    matrix_figure(
+        caption,
+        "time t [s]",
+        "K",
+        labels,
+        [mg / lpp, mg * lpp, mg],
+        pick,
+    )
 }
 
 /// One recorded run of a time-history figure.
