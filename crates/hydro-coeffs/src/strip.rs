@@ -238,6 +238,16 @@ impl StripModel {
     /// density or g; [`StripError::NoWettedHull`] for fewer than two stations or no immersed
     /// station; [`StripError::Section`] when a section solver cannot be built.
     pub fn new(hull: &Hull, options: &StripOptions) -> Result<StripModel, StripError> {
+        Self::assemble(hull, options, None)
+    }
+
+    /// [`StripModel::new`], with the frequency tables given when `tables` is `Some` (then checked
+    /// against the stations, and `a33∞` taken from their `ω = ∞` nodes, so nothing is meshed).
+    fn assemble(
+        hull: &Hull,
+        options: &StripOptions,
+        tables: Option<Vec<Option<FrequencyTable>>>,
+    ) -> Result<StripModel, StripError> {
         let bad = |field: &'static str, value: f64| StripError::InvalidHull {
             hull: hull.name.clone(),
             field,
@@ -311,11 +321,18 @@ impl StripModel {
                 ),
             });
         }
+        if let Some(t) = &tables {
+            check_tables_fit(hull, &strips, t)?;
+        }
         let rho = hull.rho;
         let mut added_mass_inf = [0.0; 3];
-        for s in &strips {
+        for (i, s) in strips.iter().enumerate() {
             if let Some(solver) = &s.solver {
-                let a = solver.added_mass_inf(rho);
+                let a = match &tables {
+                    // The table's ω = ∞ node holds this same a33∞ (no meshing needed).
+                    Some(t) => t[i].as_ref().map_or(0.0, FrequencyTable::added_mass_inf),
+                    None => solver.added_mass_inf(rho),
+                };
                 if !a.is_finite() {
                     return Err(StripError::NonFinite {
                         quantity: "a33_inf",
@@ -352,7 +369,10 @@ impl StripModel {
             volume: hs.volume,
             added_mass_inf,
             direct_solves: options.direct_solves,
-            tables: OnceLock::new(),
+            tables: match tables {
+                Some(t) => OnceLock::from(Ok(t)),
+                None => OnceLock::new(),
+            },
         })
     }
 
@@ -473,33 +493,7 @@ impl StripModel {
         options: &StripOptions,
         tables: Vec<Option<FrequencyTable>>,
     ) -> Result<StripModel, StripError> {
-        let model = StripModel::new(hull, options)?;
-        let mismatch = |message: String| StripError::NoWettedHull {
-            hull: hull.name.clone(),
-            message: format!("frequency tables do not fit the hull: {message}"),
-        };
-        if tables.len() != model.strips.len() {
-            return Err(mismatch(format!(
-                "{} tables for {} stations",
-                tables.len(),
-                model.strips.len()
-            )));
-        }
-        for (s, t) in model.strips.iter().zip(&tables) {
-            let fits = match (&s.solver, t) {
-                (None, None) => true,
-                (Some(solver), Some(t)) => {
-                    (t.half_beam() - 0.5 * solver.beam()).abs() <= 1e-12 * solver.beam()
-                }
-                (Some(solver), None) => solver.beam() <= 0.0 || solver.draft() <= 0.0,
-                (None, Some(_)) => false,
-            };
-            if !fits {
-                return Err(mismatch(format!("station {}", s.index)));
-            }
-        }
-        let _ = model.tables.set(Ok(tables));
-        Ok(model)
+        Self::assemble(hull, options, Some(tables))
     }
 
     /// Make sure the tables exist before a parallel loop over frequencies (no-op with
@@ -710,6 +704,40 @@ impl StripModel {
     }
 }
 
+/// Whether cached frequency tables fit the model's stations (count, dry stations, waterline
+/// beams); [`StripError::NoWettedHull`] naming the first misfit otherwise.
+fn check_tables_fit(
+    hull: &Hull,
+    strips: &[Strip],
+    tables: &[Option<FrequencyTable>],
+) -> Result<(), StripError> {
+    let mismatch = |message: String| StripError::NoWettedHull {
+        hull: hull.name.clone(),
+        message: format!("frequency tables do not fit the hull: {message}"),
+    };
+    if tables.len() != strips.len() {
+        return Err(mismatch(format!(
+            "{} tables for {} stations",
+            tables.len(),
+            strips.len()
+        )));
+    }
+    for (s, t) in strips.iter().zip(tables) {
+        let fits = match (&s.solver, t) {
+            (None, None) => true,
+            (Some(solver), Some(t)) => {
+                (t.half_beam() - 0.5 * solver.beam()).abs() <= 1e-12 * solver.beam()
+            }
+            (Some(solver), None) => solver.beam() <= 0.0 || solver.draft() <= 0.0,
+            (None, Some(_)) => false,
+        };
+        if !fits {
+            return Err(mismatch(format!("station {}", s.index)));
+        }
+    }
+    Ok(())
+}
+
 pub(crate) fn check_frequency(
     name: &'static str,
     index: usize,
@@ -736,53 +764,5 @@ pub(crate) fn check_speed(value: f64) -> Result<(), StripError> {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn trapezoid_weights_integrate_linear_exactly_on_uneven_grid() {
-        // The trapezoidal rule is exact for linear integrands on any grid.
-        let x = [-3.0, -2.5, -1.0, 0.2, 2.0, 4.0];
-        let w = trapezoid_weights(&x);
-        let int: f64 = x.iter().zip(&w).map(|(x, w)| w * (2.0 * x + 1.0)).sum();
-        let exact = (16.0 + 4.0) - (9.0 - 3.0);
-        assert!((int - exact).abs() < 1e-12, "{int} vs {exact}");
-    }
-
-    #[test]
-    fn integration_weights_integrate_quadratics_on_uneven_pairs() {
-        // Composite Simpson on pairs of uneven intervals integrates the interpolating parabola,
-        // exact for quadratics, and the weights reproduce the hull module's rule.
-        let x = [-4.0, -3.5, -2.0, -0.5, 1.0, 1.5, 4.0];
-        let w = integration_weights(&x);
-        let f = |x: f64| -2.0 * x * x + 0.3 * x + 0.5;
-        let int: f64 = x.iter().zip(&w).map(|(x, w)| w * f(*x)).sum();
-        let anti = |x: f64| -2.0 * x.powi(3) / 3.0 + 0.15 * x * x + 0.5 * x;
-        let exact = anti(4.0) - anti(-4.0);
-        assert!(
-            (int - exact).abs() < 1e-11 * exact.abs(),
-            "{int} vs {exact}"
-        );
-        let direct = crate::hull::simpson_uneven(&x, &x.map(f));
-        assert!((int - direct).abs() < 1e-11 * exact.abs());
-    }
-
-    #[test]
-    fn contour_properties_of_a_rectangle() {
-        // Half rectangle b/2 = 2, T = 1: area 4, ∫ z dA = −b T²/2 = −2, beam 4.
-        let c = [[0.0, -1.0], [2.0, -1.0], [2.0, 0.0]];
-        let (beam, area, mz) = contour_properties(&c);
-        assert!((beam - 4.0).abs() < 1e-14);
-        assert!((area - 4.0).abs() < 1e-14);
-        assert!((mz + 2.0).abs() < 1e-14);
-    }
-
-    #[test]
-    fn contour_properties_of_a_triangle() {
-        // V section, half breadth 1 at the waterline, draft 1: area 1, ∫ z dA = −1/3.
-        let c = [[0.0, -1.0], [1.0, 0.0]];
-        let (_, area, mz) = contour_properties(&c);
-        assert!((area - 1.0).abs() < 1e-14);
-        assert!((mz + 1.0 / 3.0).abs() < 1e-14);
-    }
-}
+#[path = "strip_tests.rs"]
+mod tests;

@@ -62,6 +62,18 @@ fn g_series_tol(z: C64, tol2: f64) -> C64 {
 /// `(g(Z), e^Z)` by the power series.
 #[inline]
 fn g_series_exp(z: C64, tol2: f64) -> (C64, C64) {
+    g_series_exp_ln(z, tol2, || {
+        if z.norm_sqr() > 0.0 {
+            upper(z).ln()
+        } else {
+            C64::new(0.0, 0.0)
+        }
+    })
+}
+
+/// [`g_series_exp`] with `ln Z` supplied by `ln_z` (called once; `0` for `Z = 0`).
+#[inline]
+fn g_series_exp_ln(z: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
     // S = Σ_{n≥1} (−Z)^n / (n·n!)
     let mz = -z;
     let mut term = mz; // (−Z)^n / n!
@@ -77,11 +89,7 @@ fn g_series_exp(z: C64, tol2: f64) -> (C64, C64) {
         }
     }
     let ez = z.exp();
-    let lnz = if z.norm_sqr() > 0.0 {
-        upper(z).ln()
-    } else {
-        C64::new(0.0, 0.0)
-    };
+    let lnz = ln_z();
     // e^Z (−γ − ln Z − S) + ln Z = −e^Z (γ + S) + ln Z (1 − e^Z)
     let one_minus_ez = if z.norm_sqr() < 1e-6 {
         // 1 − e^Z without cancellation
@@ -280,22 +288,32 @@ pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
 /// accuracy (~1e-10 relative), for point quadrature.
 #[inline]
 pub(crate) fn g_and_exp(z: C64) -> (C64, C64) {
-    g_and_exp_with(z, false)
-}
-
-/// [`g_and_exp`] to ~1e-13 relative (longer series and Taylor sums): for the closed-form segment
-/// integrals, which take differences of `g` at the two ends of a segment.
-#[inline]
-pub(crate) fn g_and_exp_precise(z: C64) -> (C64, C64) {
-    g_and_exp_with(z, true)
-}
-
-#[inline]
-fn g_and_exp_with(z: C64, precise: bool) -> (C64, C64) {
     let z = upper(z);
+    g_and_exp_ln(z, false, || {
+        if z.norm_sqr() > 0.0 {
+            z.ln()
+        } else {
+            C64::new(0.0, 0.0)
+        }
+    })
+}
+
+/// [`g_and_exp`] to ~1e-13 relative (longer series and Taylor sums), for the closed-form segment
+/// integrals, which take differences of `g` at the two ends of a segment; for `Z` already on
+/// the upper side of the cut, with `ln Z` supplied by
+/// `ln_z` (called at most once, where the series or the asymptotic branch needs it; `0` for
+/// `Z = 0`): the kernel passes `ln K + ln w` with the frequency-independent `ln w`,
+/// `Z = K w`, precomputed per mesh.
+#[inline]
+pub(crate) fn g_and_exp_precise_ln(z: C64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
+    g_and_exp_ln(z, true, ln_z)
+}
+
+#[inline]
+fn g_and_exp_ln(z: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
     let r2 = z.norm_sqr();
     if r2 < SERIES_RADIUS * SERIES_RADIUS {
-        return g_series_exp(z, if precise { 1e-32 } else { 1e-21 });
+        return g_series_exp_ln(z, if precise { 1e-32 } else { 1e-21 }, ln_z);
     }
     let g = match locate(z) {
         Some((k, d)) => {
@@ -312,7 +330,7 @@ fn g_and_exp_with(z: C64, precise: bool) -> (C64, C64) {
             };
             taylor_g(t.g[k], t.f[k], t.w[k], d, terms)
         }
-        None => f_asymptotic(z) + z.ln(),
+        None => f_asymptotic(z) + ln_z(),
     };
     (g, z.exp())
 }

@@ -8,7 +8,7 @@
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
 
-use super::e1::{g_and_exp, g_and_exp_precise, upper};
+use super::e1::{g_and_exp, g_and_exp_precise_ln, upper};
 use crate::C64;
 use std::f64::consts::PI;
 
@@ -57,12 +57,24 @@ fn image(p: [f64; 2]) -> [f64; 2] {
 
 /// `∫_a^b ln|P − Q| ds_Q` and its gradient with respect to P. `self_term` forces the fluid-side
 /// limit (θ = π) for P at the segment's own midpoint.
+#[cfg(test)]
 #[inline]
 pub(crate) fn seg_log(p: [f64; 2], a: [f64; 2], b: [f64; 2], self_term: bool) -> (f64, [f64; 2]) {
     let dy = b[0] - a[0];
     let dz = b[1] - a[1];
     let len = dy.hypot(dz);
-    let t = [dy / len, dz / len];
+    seg_log_t(p, a, [dy / len, dz / len], len, self_term)
+}
+
+/// [`seg_log`] for the segment from `a` with unit tangent `t` and length `len` (precomputed).
+#[inline]
+pub(crate) fn seg_log_t(
+    p: [f64; 2],
+    a: [f64; 2],
+    t: [f64; 2],
+    len: f64,
+    self_term: bool,
+) -> (f64, [f64; 2]) {
     let nu = [t[1], -t[0]];
     let d = [p[0] - a[0], p[1] - a[1]];
     let xi = d[0] * t[0] + d[1] * t[1];
@@ -97,11 +109,18 @@ pub(crate) fn seg_log(p: [f64; 2], a: [f64; 2], b: [f64; 2], self_term: bool) ->
 /// `∫_a^b atan2(y − η, −(z + ζ)) ds_Q` in closed form, as `Im ∫ Log w ds` with
 /// `w = −(z + ζ) + i(y − η)` (Re w ≥ 0 for z, ζ ≤ 0, so the principal log is continuous).
 #[inline]
+#[cfg(test)]
 pub(crate) fn seg_atan(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     let dy = b[0] - a[0];
     let dz = b[1] - a[1];
     let len = dy.hypot(dz);
-    let c = C64::new(-dz / len, -dy / len);
+    seg_atan_t(p, a, b, [dy / len, dz / len])
+}
+
+/// [`seg_atan`] with the segment's unit tangent `t` (a → b) precomputed.
+#[inline]
+pub(crate) fn seg_atan_t(p: [f64; 2], a: [f64; 2], b: [f64; 2], t: [f64; 2]) -> f64 {
+    let c = C64::new(-t[1], -t[0]);
     let wa = C64::new(-(p[1] + a[1]), p[0] - a[0]);
     let wb = C64::new(-(p[1] + b[1]), p[0] - b[0]);
     let f = |w: C64| -> C64 {
@@ -207,11 +226,23 @@ pub(crate) struct PairGeometry {
 
 impl PairGeometry {
     /// Geometry of field point `p` and segment `a → b`.
+    #[cfg(test)]
     pub(crate) fn new(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> PairGeometry {
         let dy = b[0] - a[0];
         let dz = b[1] - a[1];
         let len = dy.hypot(dz);
-        let t = [dy / len, dz / len];
+        PairGeometry::with_tangent(p, a, b, [dy / len, dz / len], len)
+    }
+
+    /// [`PairGeometry::new`] with the segment's unit tangent `t` and length `len` precomputed.
+    #[inline]
+    pub(crate) fn with_tangent(
+        p: [f64; 2],
+        a: [f64; 2],
+        b: [f64; 2],
+        t: [f64; 2],
+        len: f64,
+    ) -> PairGeometry {
         // Distance from P's free-surface image to the segment = from P to the image segment.
         let pi = image(p);
         let d = [pi[0] - a[0], pi[1] - a[1]];
@@ -308,23 +339,50 @@ pub(crate) struct NodeValue {
 
 impl NodeValue {
     /// Values for field point `p` and node `q` at wavenumber `k`.
+    #[cfg(test)]
     #[inline]
     pub(crate) fn new(k: f64, p: [f64; 2], q: [f64; 2]) -> NodeValue {
         let yy = p[0] - q[0];
-        node_value_at(k, p[1] + q[1], yy)
+        node_value_at(k, p[1] + q[1], yy, None)
+    }
+
+    /// [`NodeValue::new`] with `ln_k = ln k` and `ln_w` = [`node_log`]`(p, q)` given (both
+    /// frequency-independent parts of `ln Z` precomputed: `ln Z = ln K + ln w`).
+    #[inline]
+    pub(crate) fn with_log(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], ln_w: C64) -> NodeValue {
+        let yy = p[0] - q[0];
+        node_value_at(k, p[1] + q[1], yy, Some(C64::new(ln_w.re + ln_k, ln_w.im)))
     }
 }
 
+/// `ln w`, `w = z_P + z_Q + i|y_P − y_Q|` (upper side of the cut; `0` for `w = 0`): the part of
+/// `ln Z` that does not depend on the frequency (`Z = K w`).
 #[inline]
-fn node_value_at(k: f64, v: f64, yy: f64) -> NodeValue {
-    let z = C64::new(k * v, k * yy.abs());
-    let (g, e) = g_and_exp_precise(z);
-    let zl = if z.norm_sqr() > 0.0 {
-        z * upper(z).ln() - z
+pub(crate) fn node_log(p: [f64; 2], q: [f64; 2]) -> C64 {
+    let w = C64::new(p[1] + q[1], (p[0] - q[0]).abs());
+    if w.norm_sqr() > 0.0 {
+        upper(w).ln()
     } else {
         C64::new(0.0, 0.0)
-    };
-    NodeValue { g: g + zl, e, yy }
+    }
+}
+
+/// Node value at `Z = K(v + i|yy|)`; `ln_z` = `ln Z` when known (computed here otherwise).
+/// `ln Z` enters twice (`g` and `Z ln Z`) and is evaluated at most once.
+#[inline]
+fn node_value_at(k: f64, v: f64, yy: f64, ln_z: Option<C64>) -> NodeValue {
+    let z = C64::new(k * v, k * yy.abs());
+    if z.norm_sqr() == 0.0 {
+        let (g, e) = g_and_exp_precise_ln(z, || C64::new(0.0, 0.0));
+        return NodeValue { g, e, yy };
+    }
+    let lz = ln_z.unwrap_or_else(|| upper(z).ln());
+    let (g, e) = g_and_exp_precise_ln(upper(z), || lz);
+    NodeValue {
+        g: g + (z * lz - z),
+        e,
+        yy,
+    }
 }
 
 impl PairGeometry {
@@ -364,7 +422,7 @@ impl PairGeometry {
         if na.yy * nb.yy < 0.0 && t[0] != 0.0 {
             // y_P − y_Q(s) = na.yy − t_y s vanishes at s*.
             let s = (na.yy / t[0]).clamp(0.0, len);
-            let mid = node_value_at(k, p[1] + a[1] + t[1] * s, 0.0);
+            let mid = node_value_at(k, p[1] + a[1] + t[1] * s, 0.0, None);
             piece(na, &mid, s);
             piece(&mid, nb, len - s);
         } else {

@@ -2,9 +2,11 @@
 //! influence integrals: the logarithmic parts of the Green function and of its normal derivative,
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
-use super::kernel::{imaged, mirrored, seg_atan, seg_log, PairGeometry, Panel};
+use super::kernel::{imaged, mirrored, node_log, seg_atan_t, seg_log_t, PairGeometry, Panel};
 use super::linalg::lu_solve_real;
+use crate::C64;
 use faer::Mat;
+use std::sync::OnceLock;
 
 /// Panel geometry and frequency-independent influence parts of one mesh resolution.
 #[derive(Debug)]
@@ -28,11 +30,45 @@ pub(super) struct Mesh {
     pub(super) a33_inf_per_rho: f64,
     /// ψ∞ at the hull midpoints [m].
     pub(super) psi_inf: Vec<f64>,
+    /// Row-major `(N+M) × (nodes)`: `ln w` of (midpoint i, node q) direct and mirrored, the
+    /// frequency-independent part of the wave part's `ln Z` ([`Mesh::node_logs`]).
+    node_logs: OnceLock<Vec<[C64; 2]>>,
 }
 
 impl Mesh {
     pub(super) fn ncols(&self) -> usize {
         self.hull.len() + self.lid.len()
+    }
+
+    /// The mesh nodes: hull `0..=N`, then the lid's `0..=M` (none without lid panels); segment
+    /// `j` runs from node `j` (hull) or `j + 1` (lid) to the next one.
+    pub(super) fn nodes(&self) -> Vec<[f64; 2]> {
+        let mut nodes = Vec::with_capacity(self.ncols() + 2);
+        for chain in [&self.hull[..], &self.lid[..]] {
+            if let Some(last) = chain.last() {
+                nodes.extend(chain.iter().map(|p| p.a));
+                nodes.push(last.b);
+            }
+        }
+        nodes
+    }
+
+    /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, computed on
+    /// the first finite-frequency solve and shared by all the frequencies this mesh serves.
+    pub(super) fn node_logs(&self) -> &[[C64; 2]] {
+        self.node_logs.get_or_init(|| {
+            let nodes = self.nodes();
+            let mut v = Vec::with_capacity(self.ncols() * nodes.len());
+            for row in self.hull.iter().chain(&self.lid) {
+                let p = row.mid;
+                v.extend(
+                    nodes
+                        .iter()
+                        .map(|&q| [node_log(p, q), node_log(p, mirrored(q))]),
+                );
+            }
+            v
+        })
     }
 
     pub(super) fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]], infinite: bool) -> Mesh {
@@ -54,23 +90,27 @@ impl Mesh {
             let p = all[i].mid;
             for j in 0..nc {
                 let s = &all[j];
+                // The segment, its mirror (y → −y), image (z → −z) and mirrored image share the
+                // length; their tangents follow by sign changes.
+                let (t, len) = (s.t, s.len);
+                let (ma, mb) = (mirrored(s.a), mirrored(s.b));
+                let tm = [-t[0], t[1]];
                 pairs.push([
-                    PairGeometry::new(p, s.a, s.b),
-                    PairGeometry::new(p, mirrored(s.a), mirrored(s.b)),
+                    PairGeometry::with_tangent(p, s.a, s.b, t, len),
+                    PairGeometry::with_tangent(p, ma, mb, tm, len),
                 ]);
                 let self_term = i == j && i < n;
-                let (l0, g0) = seg_log(p, s.a, s.b, self_term);
-                let (l1, g1) = seg_log(p, mirrored(s.a), mirrored(s.b), false);
-                let (m0, h0) = seg_log(p, imaged(s.a), imaged(s.b), false);
-                let (m1, h1) = seg_log(p, imaged(mirrored(s.a)), imaged(mirrored(s.b)), false);
+                let (l0, g0) = seg_log_t(p, s.a, t, len, self_term);
+                let (l1, g1) = seg_log_t(p, ma, tm, len, false);
+                let (m0, h0) = seg_log_t(p, imaged(s.a), [t[0], -t[1]], len, false);
+                let (m1, h1) = seg_log_t(p, imaged(ma), [-t[0], -t[1]], len, false);
                 lr[i * nc + j] = l0 + l1;
                 li[i * nc + j] = m0 + m1;
                 if i < n {
                     let nn = all[i].n;
                     dr[i * nc + j] = nn[0] * (g0[0] + g1[0]) + nn[1] * (g0[1] + g1[1]);
                     di[i * nc + j] = nn[0] * (h0[0] + h1[0]) + nn[1] * (h0[1] + h1[1]);
-                    at[i * nc + j] =
-                        seg_atan(p, s.a, s.b) + seg_atan(p, mirrored(s.a), mirrored(s.b));
+                    at[i * nc + j] = seg_atan_t(p, s.a, s.b, t) + seg_atan_t(p, ma, mb, tm);
                 }
             }
         }
@@ -85,6 +125,7 @@ impl Mesh {
             pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
+            node_logs: OnceLock::new(),
         };
         if infinite {
             mesh.solve_infinite();

@@ -83,7 +83,7 @@ use kernel::Quadrature;
 use mesh::Mesh;
 use refine::{Level, Wetted, MAX_LEVEL};
 use solve::MeshSolution;
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, OnceLock};
 use thiserror::Error;
 
 /// Errors of the sectional solver (typed; the offending index/field/value is carried).
@@ -179,8 +179,58 @@ pub const IRREGULAR_FREQUENCY_RCOND_LID: f64 = 1e-5;
 enum Kind {
     /// Empty, dry or zero-draft section: all coefficients zero.
     Degenerate,
-    /// A wetted contour.
-    Wetted(Box<Wetted>),
+    /// A wetted contour, meshed on first use.
+    Wetted(Box<Lazy>),
+}
+
+/// A wetted section's validated contour; its meshes (re-panelling, the frequency-independent
+/// influence integrals and the `ω = ∞` solution) are built on the first call that needs them, so
+/// that a model whose frequency tables come from a cache meshes nothing.
+#[derive(Debug)]
+struct Lazy {
+    contour: geometry::CleanContour,
+    segments: usize,
+    richardson: bool,
+    meshes: OnceLock<Wetted>,
+}
+
+impl Lazy {
+    fn get(&self) -> &Wetted {
+        self.meshes.get_or_init(|| {
+            let (c, n) = (&self.contour, self.segments);
+            let params = geometry::repanel(c, n);
+            let hull_params: Vec<f64> = params.iter().step_by(2).copied().collect();
+            let half_beam = c.points.last().map(|p| p[0]).unwrap_or(0.0);
+            // Lid: M ≈ N/4 panels (fine mesh), clustered towards the waterline corner.
+            let mc = n.div_ceil(8).max(1);
+            let lid_params: Vec<f64> = (0..=mc)
+                .map(|k| {
+                    if k == mc {
+                        half_beam
+                    } else {
+                        half_beam * (0.5 * std::f64::consts::PI * k as f64 / mc as f64).sin()
+                    }
+                })
+                .collect();
+            let hl = hull_params.len();
+            let corner_len = (hull_params[hl - 1] - hull_params[hl - 2])
+                .min(lid_params[mc] - lid_params[mc - 1]);
+            let mut w = Wetted {
+                contour: c.clone(),
+                arc: c.arc(),
+                hull_params,
+                lid_params,
+                corner_len,
+                base: Arc::new(Level {
+                    fine: Arc::new(Mesh::new(&[], &[], false)),
+                    coarse: None,
+                }),
+                refined: (0..MAX_LEVEL).map(|_| Mutex::new(None)).collect(),
+            };
+            w.base = Arc::new(w.build_level(0, self.richardson, true));
+            w
+        })
+    }
 }
 
 /// Frank close-fit solver for one symmetric section (see the module docs for the method).
@@ -372,41 +422,16 @@ impl SectionSolver {
                 area: 0.0,
             }),
             geometry::Validated::Contour(c) => {
-                let params = geometry::repanel(&c, n);
-                let hull_params: Vec<f64> = params.iter().step_by(2).copied().collect();
                 let half_beam = c.points.last().map(|p| p[0]).unwrap_or(0.0);
                 let draft = -c.points.iter().map(|p| p[1]).fold(0.0, f64::min);
                 let area = geometry::full_area(&c.points);
-                // Lid: M ≈ N/4 panels (fine mesh), clustered towards the waterline corner.
-                let mc = n.div_ceil(8).max(1);
-                let lid_params: Vec<f64> = (0..=mc)
-                    .map(|k| {
-                        if k == mc {
-                            half_beam
-                        } else {
-                            half_beam * (0.5 * std::f64::consts::PI * k as f64 / mc as f64).sin()
-                        }
-                    })
-                    .collect();
-                let hl = hull_params.len();
-                let corner_len = (hull_params[hl - 1] - hull_params[hl - 2])
-                    .min(lid_params[mc] - lid_params[mc - 1]);
-                let arc = c.arc();
-                let mut w = Wetted {
-                    contour: c,
-                    arc,
-                    hull_params,
-                    lid_params,
-                    corner_len,
-                    base: Arc::new(Level {
-                        fine: Arc::new(Mesh::new(&[], &[], false)),
-                        coarse: None,
-                    }),
-                    refined: (0..MAX_LEVEL).map(|_| Mutex::new(None)).collect(),
-                };
-                w.base = Arc::new(w.build_level(0, opts.richardson, true));
                 Ok(SectionSolver {
-                    kind: Kind::Wetted(Box::new(w)),
+                    kind: Kind::Wetted(Box::new(Lazy {
+                        contour: c,
+                        segments: n,
+                        richardson: opts.richardson,
+                        meshes: OnceLock::new(),
+                    })),
                     options: opts,
                     quadrature,
                     half_beam,
@@ -421,7 +446,9 @@ impl SectionSolver {
     /// when needed). Called once a section's frequency table is built.
     pub(crate) fn release_refined_meshes(&self) {
         if let Kind::Wetted(w) = &self.kind {
-            w.release_refined();
+            if let Some(w) = w.meshes.get() {
+                w.release_refined();
+            }
         }
     }
 
@@ -451,7 +478,7 @@ impl SectionSolver {
         match &self.kind {
             Kind::Degenerate => Vec::new(),
             Kind::Wetted(w) => {
-                let fine = &w.base.fine;
+                let fine = &w.get().base.fine;
                 let mut v: Vec<[f64; 2]> = fine.hull.iter().map(|p| p.a).collect();
                 if let Some(l) = fine.hull.last() {
                     v.push(l.b);
@@ -467,6 +494,7 @@ impl SectionSolver {
         match &self.kind {
             Kind::Degenerate => 0.0,
             Kind::Wetted(w) => {
+                let w = w.get();
                 let (fine, coarse) = (&w.base.fine, &w.base.coarse);
                 let c = match coarse {
                     Some(c) => 2.0 * fine.a33_inf_per_rho - c.a33_inf_per_rho,
@@ -509,7 +537,7 @@ impl SectionSolver {
                     potential: Potential::Zero,
                 })
             }
-            Kind::Wetted(w) => w,
+            Kind::Wetted(w) => w.get(),
         };
         if omega.is_infinite() {
             let (fine, coarse) = (&wet.base.fine, &wet.base.coarse);

@@ -30,13 +30,10 @@ impl Mesh {
         // Potential influence at hull midpoints: needed afterwards for ψ.
         let mut spot = Mat::<C64>::zeros(n, dim);
         // Mesh nodes: hull 0..=n, then the lid's; segment j runs from node start(j) to start(j)+1.
-        let mut nodes: Vec<[f64; 2]> = Vec::with_capacity(dim + 2);
-        for chain in [&self.hull[..], &self.lid[..m]] {
-            if let Some(last) = chain.last() {
-                nodes.extend(chain.iter().map(|p| p.a));
-                nodes.push(last.b);
-            }
-        }
+        // (Without the lid only the hull nodes, the first n + 1, are used.)
+        let nodes = self.nodes();
+        let logs = self.node_logs();
+        let stride = nodes.len();
         let start = |j: usize| if j < n { j } else { j + 1 };
         // Per row: node values of the closed-form wave integrals (direct, mirrored), on first use.
         let mut cache: Vec<[Option<NodeValue>; 2]> = vec![[None, None]; nodes.len()];
@@ -45,10 +42,11 @@ impl Mesh {
             let p = pi_panel.mid;
             let hull_row = i < n;
             cache.fill([None, None]);
-            let mut node = |q: usize, side: usize| -> NodeValue {
-                *cache[q][side].get_or_insert_with(|| {
-                    let x = nodes[q];
-                    NodeValue::new(k, p, if side == 0 { x } else { mirrored(x) })
+            let mut node = |q_index: usize, side: usize| -> NodeValue {
+                *cache[q_index][side].get_or_insert_with(|| {
+                    let x = nodes[q_index];
+                    let q = if side == 0 { x } else { mirrored(x) };
+                    NodeValue::with_log(k, ln_k, p, q, logs[i * stride + q_index][side])
                 })
             };
             for j in 0..dim {

@@ -343,6 +343,12 @@ impl FrequencyTable {
         self.v.is_empty()
     }
 
+    /// `a33(ω = ∞)` [kg/m], the table's last node (the `ψ = 0` free-surface limit, as
+    /// [`SectionSolver::added_mass_inf`]).
+    pub fn added_mass_inf(&self) -> f64 {
+        self.a33.last().copied().unwrap_or(0.0)
+    }
+
     /// Section solves spent on building the table.
     pub fn solves(&self) -> usize {
         self.solves
