@@ -7,9 +7,10 @@
 //!   one byte of the hull, or changing an option, gives another key, hence a rebuild.
 //! * Location: `--cache-dir`, else `$SHIPSIM_CACHE_DIR`, else `$XDG_CACHE_HOME/shipsim`, else
 //!   `$HOME/.cache/shipsim`; `--no-cache` (or `SHIPSIM_NO_CACHE=1`) bypasses it.
-//! * Entry `model-<key>.json`: a first line `shipsim-model-cache 1 <key> <checksum>` and the JSON
-//!   payload; the checksum (FNV-1a of the payload) and the key are verified on reading, and the
-//!   tables must fit the hull's stations. A stale, truncated or corrupt entry is never trusted:
+//! * Entry `model-<key>.bin`: a first line `shipsim-model-cache 2 <key> <checksum>` and a binary
+//!   payload (the key, then each station's table in [`FrequencyTable::encode`]'s form, bit-exact
+//!   `f64`s); the checksum (a word-wise FNV-1a of the payload), the key and the structure of every
+//!   table are verified on reading, and the tables must fit the hull's stations. A stale, truncated or corrupt entry is never trusted:
 //!   it is rebuilt and replaced.
 //! * Writing: to a unique temporary file in the same directory, then an atomic rename, so
 //!   concurrent runs (a parallel CI batch) each see either no entry or a complete one; two runs
@@ -23,10 +24,12 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use hydro_coeffs::hull::Hull;
-use hydro_coeffs::section::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI};
+use hydro_coeffs::section::{
+    FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING,
+};
 use hydro_coeffs::strip::{StripModel, StripOptions};
 
-const MAGIC: &str = "shipsim-model-cache 1";
+const MAGIC: &str = "shipsim-model-cache 2";
 
 /// Where (and whether) to cache.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -124,7 +127,8 @@ fn fnv1a(parts: &[&[u8]]) -> u64 {
 /// such as an offsets table, counts too) and the model options.
 pub fn key(hull_bytes: &[u8], hull: &Hull, options: &StripOptions) -> u64 {
     let model = format!(
-        "{hull:?} {options:?} tol={DEFAULT_TOLERANCE:e} min_xi={MIN_XI:e} max_xi={MAX_XI:e}"
+        "{hull:?} {options:?} tol={DEFAULT_TOLERANCE:e} min_xi={MIN_XI:e} max_xi={MAX_XI:e} \
+         negligible_damping={NEGLIGIBLE_DAMPING:e}"
     );
     fnv1a(&[
         env!("CARGO_PKG_VERSION").as_bytes(),
@@ -135,14 +139,72 @@ pub fn key(hull_bytes: &[u8], hull: &Hull, options: &StripOptions) -> u64 {
     ])
 }
 
-#[derive(serde::Serialize, serde::Deserialize)]
-struct Payload {
-    key: String,
-    tables: Vec<Option<FrequencyTable>>,
+/// Checksum of a payload: FNV-1a over 64-bit little-endian words (the tail zero-padded) and the
+/// length; 8× fewer multiplications than the byte-wise form, for entries of a few MB.
+fn checksum(payload: &[u8]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut mix = |w: u64| {
+        h ^= w;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+        h ^= h >> 29;
+    };
+    let mut chunks = payload.chunks_exact(8);
+    for c in &mut chunks {
+        mix(u64::from_le_bytes(c.try_into().unwrap_or([0; 8])));
+    }
+    let mut last = [0u8; 8];
+    last[..chunks.remainder().len()].copy_from_slice(chunks.remainder());
+    mix(u64::from_le_bytes(last));
+    mix(payload.len() as u64);
+    h
 }
 
 fn entry_path(dir: &Path, key: u64) -> PathBuf {
-    dir.join(format!("model-{key:016x}.json"))
+    dir.join(format!("model-{key:016x}.bin"))
+}
+
+/// The payload: the key, the number of stations, then per station a tag byte (0: no table,
+/// 1: a table) and the table in [`FrequencyTable::encode`]'s binary form.
+fn encode_payload(key: u64, tables: &[Option<FrequencyTable>]) -> Vec<u8> {
+    let mut out = Vec::new();
+    out.extend_from_slice(&key.to_le_bytes());
+    out.extend_from_slice(&(tables.len() as u64).to_le_bytes());
+    for t in tables {
+        match t {
+            None => out.push(0),
+            Some(t) => {
+                out.push(1);
+                t.encode(&mut out);
+            }
+        }
+    }
+    out
+}
+
+fn decode_payload(key: u64, mut b: &[u8]) -> Result<Vec<Option<FrequencyTable>>, String> {
+    let mut word = || -> Result<u64, String> {
+        let (head, rest) = b.split_first_chunk::<8>().ok_or("payload ends early")?;
+        b = rest;
+        Ok(u64::from_le_bytes(*head))
+    };
+    if word()? != key {
+        return Err("key mismatch".to_string());
+    }
+    let n = word()?;
+    let mut tables = Vec::new();
+    for i in 0..n {
+        let (tag, rest) = b.split_first().ok_or("payload ends early")?;
+        b = rest;
+        tables.push(match tag {
+            0 => None,
+            1 => Some(FrequencyTable::decode(&mut b).ok_or(format!("table {i} is damaged"))?),
+            _ => return Err(format!("table {i}: bad tag {tag}")),
+        });
+    }
+    if !b.is_empty() {
+        return Err(format!("{} bytes after the last table", b.len()));
+    }
+    Ok(tables)
 }
 
 /// Read and verify an entry; `None` if absent, `Some(Err)` if present but not usable.
@@ -159,26 +221,18 @@ fn read_entry(path: &Path, key: u64) -> Option<Result<Vec<Option<FrequencyTable>
             .ok_or("no header line")?;
         let header = std::str::from_utf8(&text[..nl]).map_err(|_| "header not UTF-8")?;
         let payload = &text[nl + 1..];
-        let expected = format!("{MAGIC} {key:016x} {:016x}", fnv1a(&[payload]));
+        let expected = format!("{MAGIC} {key:016x} {:016x}", checksum(payload));
         if header != expected {
             return Err(format!("header `{header}` does not match `{expected}`"));
         }
-        let p: Payload = serde_json::from_slice(payload).map_err(|e| e.to_string())?;
-        if p.key != format!("{key:016x}") {
-            return Err("key mismatch".to_string());
-        }
-        Ok(p.tables)
+        decode_payload(key, payload)
     })())
 }
 
 fn write_entry(dir: &Path, key: u64, tables: &[Option<FrequencyTable>]) -> std::io::Result<()> {
     fs::create_dir_all(dir)?;
-    let payload = serde_json::to_vec(&Payload {
-        key: format!("{key:016x}"),
-        tables: tables.to_vec(),
-    })
-    .map_err(std::io::Error::other)?;
-    let header = format!("{MAGIC} {key:016x} {:016x}\n", fnv1a(&[&payload]));
+    let payload = encode_payload(key, tables);
+    let header = format!("{MAGIC} {key:016x} {:016x}\n", checksum(&payload));
     let mut tmp = tempfile::Builder::new()
         .prefix(&format!(".model-{key:016x}-"))
         .suffix(".tmp")

@@ -148,10 +148,19 @@ fn taylor_f(f0: C64, w: C64, d: C64, terms: usize) -> C64 {
     taylor_sum(f0, w, d, terms, |_| 1.0)
 }
 
-/// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m≥0} c_m d^m/(m+1)`, with `c_m = f^(m)(Z0)/m!`.
+/// Taylor coefficients kept per table node for `g`: `m = 0..G_TERMS`.
+const G_TERMS: usize = 16;
+
+/// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m=0}^{terms} a_m d^m` with the node's stored
+/// `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!` (Horner: one complex multiply-add per term).
 #[inline]
-fn taylor_g(g0: C64, f0: C64, w: C64, d: C64, terms: usize) -> C64 {
-    g0 + d * taylor_sum(f0, w, d, terms, |m| 1.0 / (m + 1.0))
+fn taylor_g(g0: C64, a: &[C64; G_TERMS], d: C64, terms: usize) -> C64 {
+    let terms = terms.min(G_TERMS - 1);
+    let mut sum = a[terms];
+    for m in (0..terms).rev() {
+        sum = sum * d + a[m];
+    }
+    g0 + d * sum
 }
 
 struct Table {
@@ -161,6 +170,8 @@ struct Table {
     g: Vec<C64>,
     /// −1/Z0 at the node.
     w: Vec<C64>,
+    /// The `g` Taylor coefficients `a_m = c_m/(m+1)` at the node (see [`taylor_g`]).
+    ga: Vec<[C64; G_TERMS]>,
 }
 
 fn node(ix: usize, iy: usize) -> C64 {
@@ -203,7 +214,23 @@ fn build_table() -> Table {
             }
         }
     }
-    Table { f, g, w }
+    // c_m = (c_{m−1} + (−1/Z0)^m)/m, the ODE f′ = f − 1/Z (as in `taylor_sum`).
+    let ga = f
+        .iter()
+        .zip(&w)
+        .map(|(&f0, &w0)| {
+            let mut a = [C64::new(0.0, 0.0); G_TERMS];
+            let (mut c, mut p) = (f0, C64::new(1.0, 0.0));
+            a[0] = c;
+            for (m, am) in a.iter_mut().enumerate().skip(1) {
+                p *= w0;
+                c = (c + p) / m as f64;
+                *am = c / (m as f64 + 1.0);
+            }
+            a
+        })
+        .collect();
+    Table { f, g, w, ga }
 }
 
 /// One accurate Taylor step of length |z1 − z0| = H from z0 (|z0| ≥ ~5).
@@ -328,7 +355,7 @@ fn g_and_exp_ln(z: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> (C64, C64)
             } else {
                 5
             };
-            taylor_g(t.g[k], t.f[k], t.w[k], d, terms)
+            taylor_g(t.g[k], &t.ga[k], d, terms)
         }
         None => f_asymptotic(z) + ln_z(),
     };

@@ -76,7 +76,7 @@ mod solve;
 mod table;
 
 pub use e1::exp_e1;
-pub use table::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI};
+pub use table::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING};
 
 use crate::C64;
 use kernel::Quadrature;

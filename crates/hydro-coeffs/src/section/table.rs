@@ -21,7 +21,10 @@
 //! and `k = K/4` (the sectional diffraction force `ρ g √(Kk) D` against the section's long-wave
 //! exciting force `ρ g b`, so that the excitation error is relative to the force that sets the
 //! long-wave response). The interval reaching `ω = ∞` is bisected whatever its error until its
-//! midpoint passes `ξ` = [`MAX_XI`]; midpoints above `MAX_XI` are not solved: the last interval
+//! midpoint passes `ξ` = [`MAX_XI`], unless the damping at the newest midpoint has decayed below
+//! [`NEGLIGIBLE_DAMPING`] of the section's peak (then the error decides, as everywhere else: a
+//! wall-sided section, whose damping falls like `e^{−2KT}`, stops near `ξ ≈ 5–12` instead of 30);
+//! midpoints above `MAX_XI` are not solved: the last interval
 //! interpolates between the highest solved frequency and the exact `ω = ∞` limit. This bounds the cost and
 //! the memory of a table whatever the wavelengths later asked for: nothing above `MAX_XI` is ever
 //! solved, so the refined meshes stay at a few levels.
@@ -55,6 +58,11 @@ pub const MIN_XI: f64 = 1e-3;
 /// moves the S-175 retardation kernel K^(0) by 3.3 % between ω_max and 2·ω_max, beyond the
 /// kernels' 1 % convergence test.)
 pub const MAX_XI: f64 = 30.0;
+/// Damping below this fraction of a section's peak `b33` counts as decayed: the interval
+/// reaching `ω = ∞` is then no longer bisected regardless of its error (see
+/// [`FrequencyTable::build`]). At `10⁻³` of the peak, the whole tail is below the interpolation
+/// tolerance of the damping ([`DEFAULT_TOLERANCE`], relative to the same peak).
+pub const NEGLIGIBLE_DAMPING: f64 = 1e-3;
 /// Target spacing of the initial lattice in `v`.
 pub const LATTICE_STEP: f64 = 1.2;
 /// Default relative interpolation tolerance of [`FrequencyTable::build`].
@@ -264,11 +272,16 @@ impl FrequencyTable {
                 let scale_d = long_wave_force / (kk * k).sqrt();
                 err = err.max((pd - d).norm() / scale_d.max(d.norm()));
             }
+            let new_b33 = new.b33;
             let pos = nodes.partition_point(|n| n.v < m);
             nodes.insert(pos, new);
-            // The interval reaching ω = ∞ is bisected up to MAX_XI whatever its error: above the
-            // highest solved node b33 is extrapolated (see `predict_damping`).
-            if err > tolerance || b >= v_hi {
+            // The interval reaching ω = ∞ is bisected up to MAX_XI whatever its error while the
+            // damping is still significant: above the highest solved node b33 is extrapolated
+            // (see `predict_damping`). Once it has decayed below NEGLIGIBLE_DAMPING of the
+            // section's peak (wall-sided sections, b33 ~ e^{−2KT}) the extrapolation cannot
+            // matter, and that interval is bisected on its error like any other.
+            let damping_significant = new_b33 > NEGLIGIBLE_DAMPING * scale_b;
+            if err > tolerance || (b >= v_hi && damping_significant) {
                 work.push((a, m, depth + 1));
                 work.push((m, b, depth + 1));
             } else {
@@ -305,6 +318,90 @@ impl FrequencyTable {
             error_estimate,
             solves,
         }))
+    }
+
+    /// Append the table to `out` in a compact binary form (little-endian `f64`/`u64`; read back
+    /// bit for bit by [`FrequencyTable::decode`]): for the model cache, much faster to read than
+    /// a text encoding.
+    pub fn encode(&self, out: &mut Vec<u8>) {
+        let f = |out: &mut Vec<u8>, x: f64| out.extend_from_slice(&x.to_le_bytes());
+        let u = |out: &mut Vec<u8>, x: usize| out.extend_from_slice(&(x as u64).to_le_bytes());
+        let fs = |out: &mut Vec<u8>, v: &[f64]| {
+            u(out, v.len());
+            v.iter().for_each(|&x| f(out, x));
+        };
+        f(out, self.half_beam);
+        f(out, self.g);
+        f(out, self.error_estimate);
+        u(out, self.solves);
+        fs(out, &self.v);
+        fs(out, &self.a33);
+        fs(out, &self.b33);
+        u(out, self.depth_set.len());
+        self.depth_set.iter().for_each(|&x| u(out, x));
+        for list in [&self.depths, &self.weight_re, &self.weight_im] {
+            u(out, list.len());
+            list.iter().for_each(|v| fs(out, v));
+        }
+    }
+
+    /// Read a table written by [`FrequencyTable::encode`] from the front of `bytes`, advancing
+    /// it. `None` when the bytes end early or do not describe a consistent table (node counts,
+    /// depth-list indices and lengths, ascending nodes): a damaged entry is never trusted.
+    pub fn decode(bytes: &mut &[u8]) -> Option<FrequencyTable> {
+        fn word(b: &mut &[u8]) -> Option<[u8; 8]> {
+            let (head, rest) = b.split_first_chunk::<8>()?;
+            *b = rest;
+            Some(*head)
+        }
+        let f = |b: &mut &[u8]| word(b).map(f64::from_le_bytes);
+        let u = |b: &mut &[u8]| -> Option<usize> {
+            let x = u64::from_le_bytes(word(b)?);
+            // A count can never exceed the bytes left (every element takes ≥ 8).
+            usize::try_from(x).ok().filter(|&n| n <= b.len() / 8)
+        };
+        let fs = |b: &mut &[u8]| -> Option<Vec<f64>> { (0..u(b)?).map(|_| f(b)).collect() };
+        let lists =
+            |b: &mut &[u8]| -> Option<Vec<Vec<f64>>> { (0..u(b)?).map(|_| fs(b)).collect() };
+        let (half_beam, g, error_estimate) = (f(bytes)?, f(bytes)?, f(bytes)?);
+        let solves = usize::try_from(u64::from_le_bytes(word(bytes)?)).ok()?;
+        let (v, a33, b33) = (fs(bytes)?, fs(bytes)?, fs(bytes)?);
+        let depth_set: Vec<usize> = (0..u(bytes)?)
+            .map(|_| usize::try_from(u64::from_le_bytes(word(bytes)?)).ok())
+            .collect::<Option<_>>()?;
+        let (depths, weight_re, weight_im) = (lists(bytes)?, lists(bytes)?, lists(bytes)?);
+        let n = v.len();
+        let consistent = n >= 4
+            && [
+                a33.len(),
+                b33.len(),
+                depth_set.len(),
+                weight_re.len(),
+                weight_im.len(),
+            ]
+            .iter()
+            .all(|&m| m == n)
+            && v.windows(2).all(|w| w[0] < w[1])
+            && (0..n).all(|i| {
+                depths
+                    .get(depth_set[i])
+                    .is_some_and(|d| d.len() == weight_re[i].len() && d.len() == weight_im[i].len())
+            })
+            && half_beam > 0.0
+            && g > 0.0;
+        consistent.then_some(FrequencyTable {
+            half_beam,
+            g,
+            v,
+            a33,
+            b33,
+            depth_set,
+            depths,
+            weight_re,
+            weight_im,
+            error_estimate,
+            solves,
+        })
     }
 
     /// Lowest frequency [rad/s] the table covers; below it [`FrequencyTable::interpolate`]

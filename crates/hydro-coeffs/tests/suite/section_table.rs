@@ -154,3 +154,29 @@ fn rao_with_table_matches_direct_solves() {
     println!("S-175 20 kn: max |Δ heave RAO| {eh:.2e}, max |Δ pitch RAO| {ep:.2e}");
     assert!(eh < 5e-3 && ep < 5e-3);
 }
+
+#[test]
+fn table_binary_form_round_trips_and_rejects_damage() {
+    // The model cache's form: read back bit for bit (PartialEq on every f64), and a truncated or
+    // structurally inconsistent encoding is refused rather than trusted.
+    let c = [[0.0, -1.0], [1.0, -1.0], [1.0, 0.0]];
+    let s = SectionSolver::new(&c, &SolverOptions::default()).unwrap();
+    let t = FrequencyTable::build(&s, &c, RHO, G, DEFAULT_TOLERANCE)
+        .unwrap()
+        .unwrap();
+    let mut bytes = Vec::new();
+    t.encode(&mut bytes);
+    let mut rest = &bytes[..];
+    assert_eq!(FrequencyTable::decode(&mut rest).as_ref(), Some(&t));
+    assert!(rest.is_empty(), "decode left {} bytes", rest.len());
+    for cut in [0, 7, 8, bytes.len() / 2, bytes.len() - 1] {
+        assert!(
+            FrequencyTable::decode(&mut &bytes[..cut]).is_none(),
+            "cut at {cut}"
+        );
+    }
+    // A node count that no longer matches the other arrays (the first count, of `v`, at byte 32).
+    let mut bad = bytes.clone();
+    bad[32] -= 1;
+    assert!(FrequencyTable::decode(&mut &bad[..]).is_none());
+}
