@@ -402,13 +402,15 @@ impl PairGeometry {
         want_ry: bool,
     ) -> (C64, C64) {
         let (a, t, len) = (self.a, self.t, self.len);
+        let inv_k = 1.0 / k;
         let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
         let mut piece = |n0: &NodeValue, n1: &NodeValue, l: f64| {
             if l <= 0.0 {
                 return;
             }
             let sigma = if n0.yy + n1.yy >= 0.0 { 1.0 } else { -1.0 };
-            let inv = C64::new(k * t[1], -sigma * k * t[0]).inv();
+            // 1/Z′ = 1/(K(t_z − iσ t_y)) = (t_z + iσ t_y)/K, the tangent being a unit vector.
+            let inv = C64::new(t[1] * inv_k, sigma * t[0] * inv_k);
             let ig = (n1.g - n0.g) * inv;
             let ie = (n1.e - n0.e) * inv;
             acc.0 += C64::new(-2.0 * (ig.re - ln_k * l - PI * ie.im), 2.0 * PI * ie.re);

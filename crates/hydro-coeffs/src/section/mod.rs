@@ -235,7 +235,9 @@ impl Lazy {
 
 /// Frank close-fit solver for one symmetric section (see the module docs for the method).
 ///
-/// Built once per section (geometry and frequency-independent integrals precomputed), then
+/// Built once per section (the contour validated; the meshes and their frequency-independent
+/// integrals are computed on the first solve that needs them, so a solver whose results come
+/// from a cached table costs nothing), then
 /// [`SectionSolver::solve`] per frequency. `Send + Sync`: solve frequencies/sections in parallel.
 #[derive(Debug)]
 pub struct SectionSolver {

@@ -363,45 +363,41 @@ impl FrequencyTable {
         let fs = |b: &mut &[u8]| -> Option<Vec<f64>> { (0..u(b)?).map(|_| f(b)).collect() };
         let lists =
             |b: &mut &[u8]| -> Option<Vec<Vec<f64>>> { (0..u(b)?).map(|_| fs(b)).collect() };
-        let (half_beam, g, error_estimate) = (f(bytes)?, f(bytes)?, f(bytes)?);
-        let solves = usize::try_from(u64::from_le_bytes(word(bytes)?)).ok()?;
-        let (v, a33, b33) = (fs(bytes)?, fs(bytes)?, fs(bytes)?);
-        let depth_set: Vec<usize> = (0..u(bytes)?)
+        // Filled in `encode`'s order, then checked as a whole.
+        let mut t = FrequencyTable {
+            half_beam: f(bytes)?,
+            g: f(bytes)?,
+            error_estimate: f(bytes)?,
+            solves: usize::try_from(u64::from_le_bytes(word(bytes)?)).ok()?,
+            v: fs(bytes)?,
+            a33: fs(bytes)?,
+            b33: fs(bytes)?,
+            depth_set: Vec::new(),
+            depths: Vec::new(),
+            weight_re: Vec::new(),
+            weight_im: Vec::new(),
+        };
+        t.depth_set = (0..u(bytes)?)
             .map(|_| usize::try_from(u64::from_le_bytes(word(bytes)?)).ok())
             .collect::<Option<_>>()?;
-        let (depths, weight_re, weight_im) = (lists(bytes)?, lists(bytes)?, lists(bytes)?);
-        let n = v.len();
+        t.depths = lists(bytes)?;
+        t.weight_re = lists(bytes)?;
+        t.weight_im = lists(bytes)?;
+        let n = t.v.len();
         let consistent = n >= 4
-            && [
-                a33.len(),
-                b33.len(),
-                depth_set.len(),
-                weight_re.len(),
-                weight_im.len(),
-            ]
-            .iter()
-            .all(|&m| m == n)
-            && v.windows(2).all(|w| w[0] < w[1])
+            && [t.a33.len(), t.b33.len(), t.depth_set.len()]
+                .into_iter()
+                .chain([t.weight_re.len(), t.weight_im.len()])
+                .all(|m| m == n)
+            && t.v.windows(2).all(|w| w[0] < w[1])
             && (0..n).all(|i| {
-                depths
-                    .get(depth_set[i])
-                    .is_some_and(|d| d.len() == weight_re[i].len() && d.len() == weight_im[i].len())
+                t.depths.get(t.depth_set[i]).is_some_and(|d| {
+                    d.len() == t.weight_re[i].len() && d.len() == t.weight_im[i].len()
+                })
             })
-            && half_beam > 0.0
-            && g > 0.0;
-        consistent.then_some(FrequencyTable {
-            half_beam,
-            g,
-            v,
-            a33,
-            b33,
-            depth_set,
-            depths,
-            weight_re,
-            weight_im,
-            error_estimate,
-            solves,
-        })
+            && t.half_beam > 0.0
+            && t.g > 0.0;
+        consistent.then_some(t)
     }
 
     /// Lowest frequency [rad/s] the table covers; below it [`FrequencyTable::interpolate`]
