@@ -9,11 +9,12 @@ use std::f64::consts::PI;
 
 use num_complex::Complex64 as C64;
 use shipsim::timesim::model::{
-    CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring, RestoringSample,
+    CumminsModel, ExcitationComponent, LinearRestoring, MemoryKernels, Restoring, RestoringAt,
+    RestoringSample,
 };
 use shipsim::timesim::nalgebra::{Matrix2, Vector2};
 use shipsim::timesim::stats::wrap_phase;
-use shipsim::timesim::wave::{RegularWave, Wave, WaveAmplitude, WaveField};
+use shipsim::timesim::wave::{RegularWave, Wave, WaveAmplitude};
 use shipsim::timesim::{simulate, InitialCondition, RunOptions, SimError};
 use shipsim::timesim::{MemoryRecorder, Observer};
 
@@ -281,9 +282,13 @@ fn free_decay_with_memory_is_passive() {
 
 struct NanRestoring;
 impl Restoring for NanRestoring {
-    fn restoring(&self, heave: f64, _p: f64, _w: &dyn WaveField, t: f64) -> RestoringSample {
+    fn restoring(&self, at: &RestoringAt<'_>) -> RestoringSample {
         RestoringSample {
-            heave: if t > 3.0 { f64::NAN } else { -4.0 * heave },
+            heave: if at.t > 3.0 {
+                f64::NAN
+            } else {
+                -4.0 * at.heave
+            },
             ..Default::default()
         }
     }

@@ -18,7 +18,7 @@ use nalgebra::Vector2;
 use num_complex::Complex64 as C64;
 
 use crate::error::SimError;
-use crate::model::{CumminsModel, ModelError, RestoringSample};
+use crate::model::{CumminsModel, ModelError, RestoringAt, RestoringSample};
 use crate::observe::StepSample;
 use crate::phasor::{PhasorClock, WavePhase};
 use crate::state_space::StateSpaceStepper;
@@ -369,10 +369,14 @@ impl<'a> Integrator<'a> {
         f_exc: &Vector2<f64>,
     ) -> (Vector2<f64>, RestoringSample) {
         let m = self.model;
-        let r = match self.wave_phase(t, stage) {
-            Some(p) => m.restoring.restoring_phased(x[0], x[1], &self.wave, t, &p),
-            None => m.restoring.restoring(x[0], x[1], &self.wave, t),
-        };
+        let phase = self.wave_phase(t, stage);
+        let r = m.restoring.restoring(&RestoringAt {
+            heave: x[0],
+            pitch: x[1],
+            wave: &self.wave,
+            t,
+            phase: phase.as_ref(),
+        });
         let mu = h + m.memory.velocity_end * v + m.memory.displacement_end * x;
         let a = m.acceleration(x, v, f_exc, &Vector2::new(r.heave, r.pitch), &mu);
         (a, r)

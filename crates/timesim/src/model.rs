@@ -81,24 +81,27 @@ pub struct RestoringSample {
     pub deck_immersed_sections: u32,
 }
 
+/// Where and when a restoring force is evaluated: the ship's displacement and the sea.
+#[derive(Clone, Copy)]
+pub struct RestoringAt<'a> {
+    /// Heave \[m\].
+    pub heave: f64,
+    /// Pitch \[rad\].
+    pub pitch: f64,
+    /// The incident wave.
+    pub wave: &'a dyn WaveField,
+    /// Time \[s\].
+    pub t: f64,
+    /// The incident wave at `t` as rotating phasors ([`crate::phasor`]) when the run keeps them,
+    /// which a restoring model may use instead of evaluating `wave` (equal to rounding).
+    pub phase: Option<&'a WavePhase<'a>>,
+}
+
 /// The restoring (hydrostatic + weight) force model; evaluated at every RK4 stage, so it must not
 /// allocate.
 pub trait Restoring: Send + Sync {
-    /// Force at heave `heave` \[m\], pitch `pitch` \[rad\] and time `t` \[s\] in the wave `wave`.
-    fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample;
-    /// As [`Restoring::restoring`], with the incident wave at `t` also given as rotating phasors
-    /// (`phase`, [`crate::phasor`]), which a restoring model may use instead of evaluating `wave`
-    /// (equal to rounding). The default ignores them.
-    fn restoring_phased(
-        &self,
-        heave: f64,
-        pitch: f64,
-        wave: &dyn WaveField,
-        t: f64,
-        _phase: &WavePhase<'_>,
-    ) -> RestoringSample {
-        self.restoring(heave, pitch, wave, t)
-    }
+    /// Force at the displacement and in the sea of `at`.
+    fn restoring(&self, at: &RestoringAt<'_>) -> RestoringSample;
     /// Its linearisation C about x = 0 in still water (`F ≈ −C x`).
     fn linear_restoring(&self) -> Matrix2<f64>;
     /// `"linear"` or `"nonlinear"`.
@@ -127,7 +130,8 @@ pub struct LinearRestoring {
 
 impl Restoring for LinearRestoring {
     #[inline]
-    fn restoring(&self, heave: f64, pitch: f64, _wave: &dyn WaveField, _t: f64) -> RestoringSample {
+    fn restoring(&self, at: &RestoringAt<'_>) -> RestoringSample {
+        let (heave, pitch) = (at.heave, at.pitch);
         let f = -(self.stiffness * Vector2::new(heave, pitch));
         let c = &self.stiffness;
         RestoringSample {

@@ -16,9 +16,8 @@ use crate::hydrostatics::{
     HydrostaticForce, IncidentPressureTables, PressureVariant, StationPhases, WettedSurface,
 };
 use crate::kernels::{KernelOptions, RadiationKernels};
-use crate::model::{Restoring, RestoringSample};
-use crate::phasor::WavePhase;
-use crate::wave::{Wave, WaveComponent, WaveField};
+use crate::model::{Restoring, RestoringAt, RestoringSample};
+use crate::wave::{Wave, WaveComponent};
 
 /// Restoring over the instantaneous wetted surface (docs/theory.md §7), weight included, with the static
 /// imbalance at rest in still water (hull-table precision, docs/theory.md V15) removed so that x = 0 is the
@@ -86,29 +85,10 @@ impl WettedRestoring {
 
 impl Restoring for WettedRestoring {
     #[inline]
-    fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample {
-        let f = match &self.tables {
-            Some(tables) => {
-                self.surface
-                    .restoring_force_tabulated(heave, pitch, wave, t, self.variant, tables)
-            }
-            None => self
-                .surface
-                .restoring_force(heave, pitch, wave, t, self.variant),
-        };
-        self.sample(f)
-    }
-    #[inline]
-    fn restoring_phased(
-        &self,
-        heave: f64,
-        pitch: f64,
-        wave: &dyn WaveField,
-        t: f64,
-        phase: &WavePhase<'_>,
-    ) -> RestoringSample {
-        match &self.phases {
-            Some(phases) => self.sample(self.surface.restoring_force_phased(
+    fn restoring(&self, at: &RestoringAt<'_>) -> RestoringSample {
+        let (heave, pitch, wave, t) = (at.heave, at.pitch, at.wave, at.t);
+        let f = match (&self.phases, at.phase) {
+            (Some(phases), Some(phase)) => self.surface.restoring_force_phased(
                 heave,
                 pitch,
                 wave,
@@ -117,9 +97,22 @@ impl Restoring for WettedRestoring {
                 self.tables.as_ref(),
                 phases,
                 phase,
-            )),
-            None => self.restoring(heave, pitch, wave, t),
-        }
+            ),
+            _ => match &self.tables {
+                Some(tables) => self.surface.restoring_force_tabulated(
+                    heave,
+                    pitch,
+                    wave,
+                    t,
+                    self.variant,
+                    tables,
+                ),
+                None => self
+                    .surface
+                    .restoring_force(heave, pitch, wave, t, self.variant),
+            },
+        };
+        self.sample(f)
     }
     fn linear_restoring(&self) -> Matrix2<f64> {
         self.linear
