@@ -7,7 +7,7 @@
 //! Everything an embedding program needs is in [`prelude`]:
 //!
 //! * [`Hull`](prelude::Hull) — a validated hull (`Hull::from_toml_file`, format in
-//!   `docs/hull-format.md`);
+//!   `docs/hull-format.md`, or `Hull::new` from its parts), read-only once built;
 //! * [`ShipModel`](prelude::ShipModel) — a hull prepared once (strip theory, radiation moments,
 //!   wetted-surface tables) for RAOs ([`ShipModel::rao`](prelude::ShipModel::rao)) and any number of
 //!   runs;

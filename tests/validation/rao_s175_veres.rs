@@ -237,8 +237,9 @@ fn s175_sensitivity_of_the_remaining_difference() {
         },
         ..StripOptions::default()
     };
-    let mut heavier = hull.clone();
+    let mut heavier = hull.clone().into_parts();
     heavier.mass.mass = 24_589.0e3; // VERES "specified" displacement [t → kg]
+    let heavier = hydro_coeffs::hull::Hull::new(heavier, "s175-heavier").unwrap();
     let variants: Vec<(&str, StripModel)> = vec![
         (
             "default (N=32, Richardson)",

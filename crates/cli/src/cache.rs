@@ -270,8 +270,9 @@ mod tests {
         let mut segs = StripOptions::default();
         segs.solver.segments = 24;
         assert_ne!(key(&bytes, &hull, &segs), base);
-        let mut heavier = hull.clone();
+        let mut heavier = hull.clone().into_parts();
         heavier.mass.mass *= 1.0 + 1e-12;
+        let heavier = Hull::new(heavier, "heavier").unwrap();
         assert_ne!(key(&bytes, &heavier, &StripOptions::default()), base);
         assert_eq!(key(&bytes, &hull, &StripOptions::default()), base);
     }

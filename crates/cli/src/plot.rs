@@ -509,14 +509,14 @@ pub mod colors {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use hydro_coeffs::hull::{Hull, MassProperties, Station};
+    use hydro_coeffs::hull::{Hull, HullParts, MassProperties, Station};
 
     fn box_hull() -> Hull {
         let st = |x: f64| Station {
             x,
             points: vec![[0.0, 0.0], [5.0, 0.0], [5.0, 8.0]],
         };
-        Hull {
+        let parts = HullParts {
             name: "box".into(),
             lpp: 100.0,
             draft: 4.0,
@@ -530,7 +530,8 @@ mod tests {
             },
             speed: 0.0,
             stations: vec![st(-50.0), st(0.0), st(50.0)],
-        }
+        };
+        Hull::new(parts, "box").unwrap()
     }
 
     #[test]

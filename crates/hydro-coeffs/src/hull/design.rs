@@ -5,7 +5,7 @@
 //! Every hull file in `hulls/` is produced by one of these functions; the integration test
 //! `tests/suite/hull_files.rs` regenerates them and checks the committed files are identical.
 
-use super::{Hull, HullError, MassProperties, Station, KNOT};
+use super::{Hull, HullError, HullParts, MassProperties, Station, KNOT};
 
 /// Journée's (1992) Wigley hull formula, half-breadth over B/2:
 /// `η = (1 − ζ²)(1 − ξ²)(1 + 0.2ξ²) + α ζ²(1 − ζ⁸)(1 − ξ²)⁴` with ξ = 2x/L and ζ = z/T, z ≤ 0
@@ -150,7 +150,7 @@ pub(super) fn finish_hull(
     speed_knots: f64,
     stations: Vec<Station>,
 ) -> Result<Hull, HullError> {
-    let mut hull = Hull {
+    let parts = HullParts {
         name: name.to_string(),
         lpp,
         draft,
@@ -165,7 +165,7 @@ pub(super) fn finish_hull(
         speed: speed_knots * KNOT,
         stations,
     };
-    hull.validate("<design>")?;
+    let hull = Hull::new(parts, "<design>")?;
     let h = hull.hydrostatics();
     if h.volume <= 0.0 {
         return Err(HullError::NoDisplacement {
@@ -173,14 +173,88 @@ pub(super) fn finish_hull(
             draft,
         });
     }
-    hull.mass.mass = h.displacement;
-    hull.mass.lcg = lcg.unwrap_or(if h.lcb.abs() < 1e-12 * lpp {
+    let mut parts = hull.into_parts();
+    parts.mass.mass = h.displacement;
+    parts.mass.lcg = lcg.unwrap_or(if h.lcb.abs() < 1e-12 * lpp {
         0.0
     } else {
         h.lcb
     });
-    Ok(hull)
+    Hull::new(parts, "<design>")
 }
+
+/// Declares the parameter struct of a hull generator (a TOML file with these field names,
+/// unknown fields rejected): its own fields, then the ones every generated hull shares (ρ, g, KG,
+/// k_yy, LCG, speed). It also writes `check_loading`, the check of the shared fields, and `finish`,
+/// which turns stations into the hull (mass = ρ∇, LCG = the given one or the LCB).
+macro_rules! hull_parameters {
+    ($(#[$meta:meta])* pub struct $name:ident { $($(#[$fmeta:meta])* pub $field:ident: $ty:ty,)* }) => {
+        $(#[$meta])*
+        #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+        #[serde(deny_unknown_fields)]
+        pub struct $name {
+            $($(#[$fmeta])* pub $field: $ty,)*
+            /// Water density [kg/m³] (default 1025).
+            #[serde(default = "crate::hull::design::default_rho")]
+            pub rho: f64,
+            /// Gravitational acceleration [m/s²] (default 9.81).
+            #[serde(default = "crate::hull::design::default_g")]
+            pub g: f64,
+            /// KG [m above baseline].
+            pub vcg: f64,
+            /// Pitch radius of gyration about G \[m\].
+            pub kyy: f64,
+            /// LCG [m from midship, + forward]; absent: the LCB of the resulting hull.
+            #[serde(default)]
+            pub lcg: Option<f64>,
+            /// Default speed \[kn\].
+            #[serde(default)]
+            pub speed_knots: f64,
+        }
+
+        impl $name {
+            /// Checks the shared fields: ρ, g, k_yy > 0; KG, LCG and speed finite.
+            fn check_loading(&self) -> Result<(), $crate::hull::HullError> {
+                for (field, v) in [("rho", self.rho), ("g", self.g), ("kyy", self.kyy)] {
+                    if !(v.is_finite() && v > 0.0) {
+                        return Err($crate::hull::design::design_err(field, v, "must be a finite number > 0"));
+                    }
+                }
+                for (field, v) in [
+                    ("vcg", self.vcg),
+                    ("lcg", self.lcg.unwrap_or(0.0)),
+                    ("speed_knots", self.speed_knots),
+                ] {
+                    if !v.is_finite() {
+                        return Err($crate::hull::design::design_err(field, v, "must be a finite number"));
+                    }
+                }
+                Ok(())
+            }
+
+            /// The hull of `stations` with these particulars, LCG `lcg` (`None`: the LCB).
+            fn finish(
+                &self,
+                lcg: Option<f64>,
+                stations: Vec<$crate::hull::Station>,
+            ) -> Result<$crate::hull::Hull, $crate::hull::HullError> {
+                $crate::hull::design::finish_hull(
+                    &self.name,
+                    self.lpp,
+                    self.draft,
+                    self.rho,
+                    self.g,
+                    self.vcg,
+                    self.kyy,
+                    lcg,
+                    self.speed_knots,
+                    stations,
+                )
+            }
+        }
+    };
+}
+pub(super) use hull_parameters;
 
 /// Particulars of the S-175 used with its ShipX offsets (validation README §2b).
 #[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -301,10 +375,10 @@ pub fn hull_from_section_table(
 // Form generator for the paper's ships
 // ---------------------------------------------------------------------------------------------
 
-fn default_rho() -> f64 {
+pub(crate) fn default_rho() -> f64 {
     super::DEFAULT_RHO
 }
-fn default_g() -> f64 {
+pub(crate) fn default_g() -> f64 {
     super::DEFAULT_G
 }
 fn default_end_sigma() -> f64 {
@@ -323,92 +397,76 @@ fn default_points_above() -> usize {
     8
 }
 
-/// Form parameters of a generated hull (the `--params` file of `shipsim hull design`, TOML with
-/// these field names; unknown fields are rejected).
-///
-/// The generator ([`design`]) builds, for ξ = 2x/Lpp ∈ [−1, 1]:
-/// * a **sectional-area curve** s(ξ) = a(x)/A_M: 1 over the parallel middle body |ξ| ≤ p_m, and
-///   `1 − t^{p}` beyond it, t = (|ξ| − p_m)/(1 − p_m), with separate exponents p_f (fore body) and
-///   p_a (aft body). p_f and p_a are **solved** (2-D Newton on the discretised hull's own
-///   hydrostatics) so that ∇ and LCB hit `volume` and `lcb`;
-/// * a **section area coefficient** σ(s) = σ_e + (C_M − σ_e)·s (σ_e = `end_section_coefficient`),
-///   which fixes the waterline half-breadth y_w = (B/2)·s·C_M/σ(s) ≤ B/2 (so the waterplane is
-///   fuller than the area curve, and the beam is B wherever s = 1);
-/// * **sections** below the waterline as quarter superellipses `((T − z)/T)^n + (y/y_w)^n = 1`
-///   (flat bottom at the keel, vertical side at the waterline), n solved per station so that the
-///   polygon of the offsets has exactly the area s·C_M·B·T (n = 2: semicircle-like; n → ∞: box;
-///   n = 1: V section);
-/// * **sides above the waterline** flared outward by φ(x) from the vertical up to the deck
-///   (`depth`): φ = φ_end·√(1 − d/(extent·Lpp)) within `extent·Lpp` of each end (d the distance
-///   from the end perpendicular), vertical elsewhere; the half-breadth is capped at B/2.
-///
-/// Lengths in metres, x from midship positive forward, angles in degrees.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct FormParameters {
-    /// Ship name.
-    pub name: String,
-    /// Length between perpendiculars \[m\]; stations run from −Lpp/2 (AP) to +Lpp/2 (FP).
-    pub lpp: f64,
-    /// Moulded beam B \[m\].
-    pub beam: f64,
-    /// Design draft T \[m\] (even keel, flat keel at z = 0).
-    pub draft: f64,
-    /// Deck height above the baseline \[m\] (> T).
-    pub depth: f64,
-    /// Water density [kg/m³] (default 1025).
-    #[serde(default = "default_rho")]
-    pub rho: f64,
-    /// Gravitational acceleration [m/s²] (default 9.81).
-    #[serde(default = "default_g")]
-    pub g: f64,
-    /// Target displaced volume ∇ at the design draft \[m³\].
-    pub volume: f64,
-    /// Target LCB [m from midship, + forward].
-    pub lcb: f64,
-    /// Midship section coefficient C_M (0.5 < C_M < 1).
-    pub midship_coefficient: f64,
-    /// Length of the parallel middle body as a fraction of Lpp (centred on midship; default 0).
-    #[serde(default)]
-    pub parallel_midbody: f64,
-    /// Section area coefficient σ_e at the ends (0.5 < σ_e ≤ C_M; default 0.6).
-    #[serde(default = "default_end_sigma")]
-    pub end_section_coefficient: f64,
-    /// Flare angle from the vertical at the forward perpendicular \[deg\] (default 0).
-    #[serde(default)]
-    pub bow_flare_deg: f64,
-    /// Flare angle from the vertical at the aft perpendicular \[deg\] (default 0).
-    #[serde(default)]
-    pub stern_flare_deg: f64,
-    /// Length over which the flare acts at each end, fraction of Lpp (default 0.3).
-    #[serde(default = "default_flare_extent")]
-    pub flare_extent: f64,
-    /// Height above the design waterline over which the side turns smoothly (tangent-continuous,
-    /// quadratic) from vertical into the flare angle, as a fraction of the freeboard `depth − T`
-    /// (default 0: the flare starts with a knuckle at the waterline). A knuckle makes the
-    /// wetted-surface restoring force contain a `z|z|` term that is first order in the wave
-    /// amplitude; a smooth onset keeps the small-amplitude limit linear, as on a real flared bow.
-    #[serde(default)]
-    pub flare_onset: f64,
-    /// Number of stations, uniform from AP to FP (default 41; odd for Simpson's rule).
-    #[serde(default = "default_stations")]
-    pub stations: usize,
-    /// Offset points per station below the waterline (default 32).
-    #[serde(default = "default_points_below")]
-    pub points_below: usize,
-    /// Offset points per station above the waterline (default 8).
-    #[serde(default = "default_points_above")]
-    pub points_above: usize,
-    /// KG [m above baseline].
-    pub vcg: f64,
-    /// Pitch radius of gyration about G \[m\].
-    pub kyy: f64,
-    /// LCG [m from midship]; absent: the LCB of the generated hull.
-    #[serde(default)]
-    pub lcg: Option<f64>,
-    /// Default speed \[kn\].
-    #[serde(default)]
-    pub speed_knots: f64,
+hull_parameters! {
+    /// Form parameters of a generated hull (the `--params` file of `shipsim hull design`, TOML with
+    /// these field names; unknown fields are rejected).
+    ///
+    /// The generator ([`design`]) builds, for ξ = 2x/Lpp ∈ [−1, 1]:
+    /// * a **sectional-area curve** s(ξ) = a(x)/A_M: 1 over the parallel middle body |ξ| ≤ p_m, and
+    ///   `1 − t^{p}` beyond it, t = (|ξ| − p_m)/(1 − p_m), with separate exponents p_f (fore body) and
+    ///   p_a (aft body). p_f and p_a are **solved** (2-D Newton on the discretised hull's own
+    ///   hydrostatics) so that ∇ and LCB hit `volume` and `lcb`;
+    /// * a **section area coefficient** σ(s) = σ_e + (C_M − σ_e)·s (σ_e = `end_section_coefficient`),
+    ///   which fixes the waterline half-breadth y_w = (B/2)·s·C_M/σ(s) ≤ B/2 (so the waterplane is
+    ///   fuller than the area curve, and the beam is B wherever s = 1);
+    /// * **sections** below the waterline as quarter superellipses `((T − z)/T)^n + (y/y_w)^n = 1`
+    ///   (flat bottom at the keel, vertical side at the waterline), n solved per station so that the
+    ///   polygon of the offsets has exactly the area s·C_M·B·T (n = 2: semicircle-like; n → ∞: box;
+    ///   n = 1: V section);
+    /// * **sides above the waterline** flared outward by φ(x) from the vertical up to the deck
+    ///   (`depth`): φ = φ_end·√(1 − d/(extent·Lpp)) within `extent·Lpp` of each end (d the distance
+    ///   from the end perpendicular), vertical elsewhere; the half-breadth is capped at B/2.
+    ///
+    /// Lengths in metres, x from midship positive forward, angles in degrees.
+    pub struct FormParameters {
+        /// Ship name.
+        pub name: String,
+        /// Length between perpendiculars \[m\]; stations run from −Lpp/2 (AP) to +Lpp/2 (FP).
+        pub lpp: f64,
+        /// Moulded beam B \[m\].
+        pub beam: f64,
+        /// Design draft T \[m\] (even keel, flat keel at z = 0).
+        pub draft: f64,
+        /// Deck height above the baseline \[m\] (> T).
+        pub depth: f64,
+        /// Target displaced volume ∇ at the design draft \[m³\].
+        pub volume: f64,
+        /// Target LCB [m from midship, + forward].
+        pub lcb: f64,
+        /// Midship section coefficient C_M (0.5 < C_M < 1).
+        pub midship_coefficient: f64,
+        /// Length of the parallel middle body as a fraction of Lpp (centred on midship; default 0).
+        #[serde(default)]
+        pub parallel_midbody: f64,
+        /// Section area coefficient σ_e at the ends (0.5 < σ_e ≤ C_M; default 0.6).
+        #[serde(default = "default_end_sigma")]
+        pub end_section_coefficient: f64,
+        /// Flare angle from the vertical at the forward perpendicular \[deg\] (default 0).
+        #[serde(default)]
+        pub bow_flare_deg: f64,
+        /// Flare angle from the vertical at the aft perpendicular \[deg\] (default 0).
+        #[serde(default)]
+        pub stern_flare_deg: f64,
+        /// Length over which the flare acts at each end, fraction of Lpp (default 0.3).
+        #[serde(default = "default_flare_extent")]
+        pub flare_extent: f64,
+        /// Height above the design waterline over which the side turns smoothly (tangent-continuous,
+        /// quadratic) from vertical into the flare angle, as a fraction of the freeboard `depth − T`
+        /// (default 0: the flare starts with a knuckle at the waterline). A knuckle makes the
+        /// wetted-surface restoring force contain a `z|z|` term that is first order in the wave
+        /// amplitude; a smooth onset keeps the small-amplitude limit linear, as on a real flared bow.
+        #[serde(default)]
+        pub flare_onset: f64,
+        /// Number of stations, uniform from AP to FP (default 41; odd for Simpson's rule).
+        #[serde(default = "default_stations")]
+        pub stations: usize,
+        /// Offset points per station below the waterline (default 32).
+        #[serde(default = "default_points_below")]
+        pub points_below: usize,
+        /// Offset points per station above the waterline (default 8).
+        #[serde(default = "default_points_above")]
+        pub points_above: usize,
+    }
 }
 
 impl FormParameters {
@@ -439,10 +497,8 @@ impl FormParameters {
         pos("lpp", self.lpp)?;
         pos("beam", self.beam)?;
         pos("draft", self.draft)?;
-        pos("rho", self.rho)?;
-        pos("g", self.g)?;
         pos("volume", self.volume)?;
-        pos("kyy", self.kyy)?;
+        self.check_loading()?;
         if !(self.depth.is_finite() && self.depth > self.draft) {
             return Err(design_err("depth", self.depth, "must exceed the draft"));
         }
@@ -508,19 +564,8 @@ impl FormParameters {
                 "at least 1",
             ));
         }
-        for (f, v) in [
-            ("lcb", self.lcb),
-            ("vcg", self.vcg),
-            ("speed_knots", self.speed_knots),
-        ] {
-            if !v.is_finite() {
-                return Err(design_err(f, v, "must be a finite number"));
-            }
-        }
-        if let Some(l) = self.lcg {
-            if !l.is_finite() {
-                return Err(design_err("lcg", l, "must be a finite number"));
-            }
+        if !self.lcb.is_finite() {
+            return Err(design_err("lcb", self.lcb, "must be a finite number"));
         }
         let cb = self.volume / (self.lpp * self.beam * self.draft);
         let cp = cb / cm;
@@ -667,20 +712,8 @@ fn build_stations(fp: &FormParameters, pf: f64, pa: f64) -> Vec<Station> {
 /// on the area-curve exponents; mass = ρ∇ of the result, LCG = `lcg` or the LCB.
 pub fn design(fp: &FormParameters) -> Result<Hull, HullError> {
     fp.check()?;
-    let build = |u: [f64; 2], lcg: Option<f64>| {
-        finish_hull(
-            &fp.name,
-            fp.lpp,
-            fp.draft,
-            fp.rho,
-            fp.g,
-            fp.vcg,
-            fp.kyy,
-            lcg,
-            fp.speed_knots,
-            build_stations(fp, u[0].exp(), u[1].exp()),
-        )
-    };
+    let build =
+        |u: [f64; 2], lcg: Option<f64>| fp.finish(lcg, build_stations(fp, u[0].exp(), u[1].exp()));
     let cp = fp.volume / (fp.midship_coefficient * fp.lpp * fp.beam * fp.draft);
     let q = ((cp - fp.parallel_midbody) / (1.0 - fp.parallel_midbody)).clamp(0.3, 0.98);
     // Continuous estimate p/(p+1) = q for both ends; iterate in u = ln p.

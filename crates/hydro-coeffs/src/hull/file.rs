@@ -185,43 +185,45 @@ impl Hull {
             let points = require(s.offsets, file, &format!("station[{i}].offsets"))?;
             stations.push(Station { x, points });
         }
-        let mut hull = Hull {
-            name,
-            lpp,
-            draft,
-            rho,
-            g,
-            mass: MassProperties {
-                mass: mass_given.unwrap_or(1.0),
-                lcg: lcg_given.unwrap_or(0.0),
-                vcg,
-                kyy,
+        let hull = Hull::new(
+            HullParts {
+                name,
+                lpp,
+                draft,
+                rho,
+                g,
+                mass: MassProperties {
+                    mass: mass_given.unwrap_or(1.0),
+                    lcg: lcg_given.unwrap_or(0.0),
+                    vcg,
+                    kyy,
+                },
+                speed: speed_knots * KNOT,
+                stations,
             },
-            speed: speed_knots * KNOT,
-            stations,
-        };
-        hull.validate(file)?;
-        if mass_given.is_none() || lcg_given.is_none() {
-            let h = hull.hydrostatics();
-            if h.volume <= 0.0 {
-                return Err(HullError::NoDisplacement {
-                    file: file.to_string(),
-                    draft,
-                });
-            }
-            if mass_given.is_none() {
-                hull.mass.mass = h.displacement;
-            }
-            if lcg_given.is_none() {
-                hull.mass.lcg = h.lcb;
-            }
+            file,
+        )?;
+        if mass_given.is_some() && lcg_given.is_some() {
+            return Ok(hull);
         }
-        Ok(hull)
+        let h = hull.hydrostatics();
+        if h.volume <= 0.0 {
+            return Err(HullError::NoDisplacement {
+                file: file.to_string(),
+                draft,
+            });
+        }
+        let mut parts = hull.into_parts();
+        parts.mass.mass = mass_given.unwrap_or(h.displacement);
+        parts.mass.lcg = lcg_given.unwrap_or(h.lcb);
+        Hull::new(parts, file)
     }
+}
 
-    /// Validate everything a hull file must satisfy (see `docs/hull-format.md`); `file` names the
-    /// source in the error.
-    pub fn validate(&self, file: &str) -> Result<(), HullError> {
+impl HullParts {
+    /// The one hull validator (see [`Hull`] and `docs/hull-format.md`); `file` names the source in
+    /// the error.
+    pub(super) fn check(&self, file: &str) -> Result<(), HullError> {
         check_positive(self.lpp, file, "lpp")?;
         check_positive(self.draft, file, "draft")?;
         check_positive(self.rho, file, "rho")?;
@@ -249,7 +251,9 @@ impl Hull {
         }
         Ok(())
     }
+}
 
+impl Hull {
     /// Serialise to the TOML hull format (mass written explicitly in kg, speed in knots); the text
     /// loads back to an equal hull (floats are written in shortest round-trip form).
     pub fn to_toml_string(&self) -> String {

@@ -141,7 +141,7 @@ impl Hull {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::hull::{MassProperties, Station};
+    use crate::hull::{HullParts, MassProperties, Station};
 
     /// A box barge 10 m × 2 m beam, 1 m deep, draft 0.5 m: volume to the deck 20 m³, KB 0.25 m,
     /// BM_L = L²/(12 T) = 16.67 m.
@@ -152,7 +152,7 @@ mod tests {
                 points: vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]],
             })
             .collect();
-        Hull {
+        let parts = HullParts {
             name: "barge".into(),
             lpp: 10.0,
             draft: 0.5,
@@ -166,7 +166,8 @@ mod tests {
             },
             speed: 0.0,
             stations,
-        }
+        };
+        Hull::new(parts, "barge").expect("the barge is a valid hull")
     }
 
     #[test]

@@ -270,9 +270,11 @@ pub struct Station {
     pub points: Vec<[f64; 2]>,
 }
 
-/// A ship hull with its mass properties.
+/// The parts of a ship hull, not yet checked: what a hull file, a generator or a program supplies.
+/// [`Hull::new`] validates them into a [`Hull`]; a [`Hull`] reads them back through `Deref`
+/// (`hull.lpp`, `hull.stations`, …) and [`Hull::into_parts`] returns them for editing.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Hull {
+pub struct HullParts {
     /// Ship name.
     pub name: String,
     /// Length between perpendiculars \[m\].
@@ -289,6 +291,49 @@ pub struct Hull {
     pub speed: f64,
     /// Stations, strictly ascending in x.
     pub stations: Vec<Station>,
+}
+
+/// A validated ship hull with its mass properties.
+///
+/// The only way to a `Hull` is [`Hull::new`] (which the TOML loader, the offsets readers, the
+/// form generator and the transformation all call), so every `Hull` satisfies the rules of
+/// `docs/hull-format.md`: positive Lpp, draft, ρ, g, mass and k_yy, finite LCG, KG and speed, at
+/// least three stations strictly ascending in x, each with at least two finite offset points that
+/// start on the centreline and run keel → deck. Code that reads a `Hull` (the strip model, the
+/// wetted-surface tables) relies on that and checks the geometry no further.
+///
+/// The parts are read through `Deref` to [`HullParts`] (`hull.lpp`, `hull.stations[0].x`, …)
+/// and cannot be changed in place: to change one, take [`Hull::into_parts`], edit, and build
+/// again with [`Hull::new`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hull {
+    parts: HullParts,
+}
+
+impl std::ops::Deref for Hull {
+    type Target = HullParts;
+
+    fn deref(&self) -> &HullParts {
+        &self.parts
+    }
+}
+
+impl Hull {
+    /// Validates `parts` (the rules of `docs/hull-format.md`, see [`Hull`]) into a hull; `file`
+    /// names the source in the error (a path, or e.g. `"<design>"`).
+    ///
+    /// # Errors
+    /// [`HullError::InvalidValue`] naming the field and value of a bad scalar,
+    /// [`HullError::TooFewStations`], or [`HullError::Station`] naming the station, point and field.
+    pub fn new(parts: HullParts, file: &str) -> Result<Hull, HullError> {
+        parts.check(file)?;
+        Ok(Hull { parts })
+    }
+
+    /// The parts of this hull, for editing and building again with [`Hull::new`].
+    pub fn into_parts(self) -> HullParts {
+        self.parts
+    }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -21,51 +21,28 @@
 //!
 //! Mass = ρ∇ of the result; LCG = `lcg` or the LCB.
 
-use super::design::{design_err, finish_hull, Newton2, Target};
+use super::design::{design_err, hull_parameters, Newton2, Target};
 use super::{Hull, HullError, Station};
 
-/// Parameters of [`transform`] (the `--params` file of `shipsim hull transform`; TOML with these
-/// field names, unknown fields rejected). Lengths in metres, x from midship positive forward.
-#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct TransformParameters {
-    /// Name of the transformed hull.
-    pub name: String,
-    /// Target length between perpendiculars L \[m\] (x scaled by L/L₀).
-    pub lpp: f64,
-    /// Target largest waterline beam B \[m\] (y scaled by B/B₀).
-    pub beam: f64,
-    /// Target design draft T \[m\], even keel (z scaled by T/T₀).
-    pub draft: f64,
-    /// Target displaced volume ∇ at the design draft \[m³\] (reached by the area-curve shift).
-    pub volume: f64,
-    /// Target LCB [m from midship, + forward] (reached by the area-curve shift).
-    pub lcb: f64,
-    /// Deck height above the baseline after scaling \[m\] (≥ the scaled source's highest point).
-    pub depth: f64,
-    /// KG [m above baseline].
-    pub vcg: f64,
-    /// Pitch radius of gyration about G \[m\].
-    pub kyy: f64,
-    /// LCG [m from midship]; absent: the LCB of the transformed hull.
-    #[serde(default)]
-    pub lcg: Option<f64>,
-    /// Default speed \[kn\].
-    #[serde(default)]
-    pub speed_knots: f64,
-    /// Water density of the transformed hull [kg/m³] (default 1025).
-    #[serde(default = "default_rho")]
-    pub rho: f64,
-    /// Gravitational acceleration [m/s²] (default 9.81).
-    #[serde(default = "default_g")]
-    pub g: f64,
-}
-
-fn default_rho() -> f64 {
-    super::DEFAULT_RHO
-}
-fn default_g() -> f64 {
-    super::DEFAULT_G
+hull_parameters! {
+    /// Parameters of [`transform`] (the `--params` file of `shipsim hull transform`; TOML with these
+    /// field names, unknown fields rejected). Lengths in metres, x from midship positive forward.
+    pub struct TransformParameters {
+        /// Name of the transformed hull.
+        pub name: String,
+        /// Target length between perpendiculars L \[m\] (x scaled by L/L₀).
+        pub lpp: f64,
+        /// Target largest waterline beam B \[m\] (y scaled by B/B₀).
+        pub beam: f64,
+        /// Target design draft T \[m\], even keel (z scaled by T/T₀).
+        pub draft: f64,
+        /// Target displaced volume ∇ at the design draft \[m³\] (reached by the area-curve shift).
+        pub volume: f64,
+        /// Target LCB [m from midship, + forward] (reached by the area-curve shift).
+        pub lcb: f64,
+        /// Deck height above the baseline after scaling \[m\] (≥ the scaled source's highest point).
+        pub depth: f64,
+    }
 }
 
 impl TransformParameters {
@@ -81,26 +58,16 @@ impl TransformParameters {
             ("beam", self.beam),
             ("draft", self.draft),
             ("depth", self.depth),
-            ("rho", self.rho),
-            ("g", self.g),
             ("volume", self.volume),
-            ("kyy", self.kyy),
         ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(design_err(field, v, "must be a finite number > 0"));
             }
         }
-        for (field, v) in [
-            ("lcb", self.lcb),
-            ("vcg", self.vcg),
-            ("lcg", self.lcg.unwrap_or(0.0)),
-            ("speed_knots", self.speed_knots),
-        ] {
-            if !v.is_finite() {
-                return Err(design_err(field, v, "must be a finite number"));
-            }
+        if !self.lcb.is_finite() {
+            return Err(design_err("lcb", self.lcb, "must be a finite number"));
         }
-        Ok(())
+        self.check_loading()
     }
 }
 
@@ -180,18 +147,7 @@ pub fn transform(source: &Hull, p: &TransformParameters) -> Result<Hull, HullErr
                 points: st.points.clone(),
             })
             .collect();
-        finish_hull(
-            &p.name,
-            p.lpp,
-            p.draft,
-            p.rho,
-            p.g,
-            p.vcg,
-            p.kyy,
-            lcg,
-            p.speed_knots,
-            stations,
-        )
+        p.finish(lcg, stations)
     };
     let target = Target::new(p.volume, p.lcb, p.lpp);
     let solve = Newton2::new(1e-7, 0.2, (-0.9, 0.9));

@@ -255,8 +255,9 @@ fn hydrostatics_stay_finite_from_dry_to_submerged_and_equilibrium_fails_cleanly(
             v_prev = v;
         }
         // Heavier than the hull can carry: a typed error, no NaN.
-        let mut heavy = hull.clone();
+        let mut heavy = hull.clone().into_parts();
         heavy.mass.mass *= 10.0;
+        let heavy = Hull::new(heavy, f).unwrap();
         let e = heavy.equilibrium().unwrap_err();
         println!("{f}: {e}");
         assert!(matches!(

@@ -8,7 +8,7 @@
 //!   coupling at zero speed: A35, A53, B35, B53, C35 vanish; and mirroring an asymmetric hull flips
 //!   the sign of the couplings and leaves the diagonal terms unchanged.
 
-use hydro_coeffs::hull::{Hull, MassProperties, Station};
+use hydro_coeffs::hull::{Hull, HullParts, MassProperties, Station};
 use hydro_coeffs::section::SolverOptions;
 use hydro_coeffs::strip::{StripModel, StripOptions};
 
@@ -56,7 +56,7 @@ fn random_hull(rng: &mut Rng, stations: usize) -> Hull {
             station(rng, x, draft, beam)
         })
         .collect();
-    let hull = Hull {
+    let parts = HullParts {
         name: "random".into(),
         lpp,
         draft,
@@ -71,8 +71,7 @@ fn random_hull(rng: &mut Rng, stations: usize) -> Hull {
         speed: 0.0,
         stations,
     };
-    hull.validate("random").expect("generated hull is valid");
-    hull
+    Hull::new(parts, "random").expect("generated hull is valid")
 }
 
 #[test]
@@ -104,7 +103,7 @@ fn scaling_by_s_scales_volume_by_s_cubed() {
     for case in 0..100 {
         let hull = random_hull(&mut rng, 5 + case % 9);
         let s = rng.range(0.01, 50.0);
-        let mut scaled = hull.clone();
+        let mut scaled = hull.clone().into_parts();
         scaled.lpp *= s;
         scaled.draft *= s;
         scaled.mass.lcg *= s;
@@ -117,6 +116,7 @@ fn scaling_by_s_scales_volume_by_s_cubed() {
                 p[1] *= s;
             }
         }
+        let scaled = Hull::new(scaled, "scaled").unwrap();
         let (a, b) = (hull.hydrostatics(), scaled.hydrostatics());
         for (name, x, y, power) in [
             ("volume", a.volume, b.volume, 3),
@@ -143,7 +143,7 @@ fn scaling_by_s_scales_volume_by_s_cubed() {
 
 /// The hull mirrored fore-aft: x → −x, stations re-ordered, LCG mirrored.
 fn mirrored(hull: &Hull) -> Hull {
-    let mut m = hull.clone();
+    let mut m = hull.clone().into_parts();
     m.stations = hull
         .stations
         .iter()
@@ -154,19 +154,19 @@ fn mirrored(hull: &Hull) -> Hull {
         })
         .collect();
     m.mass.lcg = -hull.mass.lcg;
-    m
+    Hull::new(m, "mirrored").unwrap()
 }
 
 /// A fore-aft symmetric hull: the stations aft of midship mirrored forward (odd count).
 fn symmetric(rng: &mut Rng, half: usize) -> Hull {
-    let mut hull = random_hull(rng, 2 * half + 1);
+    let mut hull = random_hull(rng, 2 * half + 1).into_parts();
     let n = hull.stations.len();
     for i in 0..half {
         let aft = hull.stations[i].points.clone();
         hull.stations[n - 1 - i].points = aft;
     }
     hull.mass.lcg = 0.0;
-    hull
+    Hull::new(hull, "symmetric").unwrap()
 }
 
 fn strip(hull: &Hull) -> StripModel {

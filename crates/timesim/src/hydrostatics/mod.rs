@@ -77,71 +77,17 @@ pub use tables::{WettedSurface, WettedSurfaceOptions};
 /// the station (index and x from midship) or field and the offending value.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum HydrostaticsError {
-    /// Fewer than two stations carry geometry: nothing can be integrated along x.
-    #[error("hull '{hull}': {count} station(s); the hydrostatics need at least 2")]
-    TooFewStations {
-        /// Hull name.
-        hull: String,
-        /// Number of stations found.
-        count: usize,
-    },
-    /// A scalar hull parameter (lpp, draft, rho, g, mass, lcg, vcg, origin_x) is not finite or out of range.
+    /// A parameter of the tables (the origin `origin_x`) is not finite.
     #[error("hull '{hull}': field '{field}' = {value} is invalid ({reason})")]
     InvalidParameter {
         /// Hull name.
         hull: String,
-        /// Field name, e.g. `"rho"` or `"mass.vcg"`.
+        /// Field name, e.g. `"origin_x"`.
         field: &'static str,
         /// Offending value.
         value: f64,
         /// What is wrong with it.
         reason: &'static str,
-    },
-    /// Station positions are not strictly ascending or not finite.
-    #[error("hull '{hull}': station {station} at x = {x} m is not strictly aft-to-fore after x = {previous_x} m")]
-    StationsNotAscending {
-        /// Hull name.
-        hull: String,
-        /// Station index.
-        station: usize,
-        /// Its x \[m from midship\].
-        x: f64,
-        /// The previous station's x \[m from midship\].
-        previous_x: f64,
-    },
-    /// An offset point is not finite or has a negative half-breadth.
-    #[error("hull '{hull}': station {station} (x = {x} m), point {point}: field '{field}' = {value} is invalid ({reason})")]
-    InvalidPoint {
-        /// Hull name.
-        hull: String,
-        /// Station index.
-        station: usize,
-        /// Station x \[m from midship\].
-        x: f64,
-        /// Point index within the station.
-        point: usize,
-        /// `"y"` or `"z"`.
-        field: &'static str,
-        /// Offending value.
-        value: f64,
-        /// What is wrong with it.
-        reason: &'static str,
-    },
-    /// The girth goes back down: z must be non-decreasing from keel to deck.
-    #[error("hull '{hull}': station {station} (x = {x} m), point {point}: z = {z} m lies below the previous point's z = {previous_z} m (offsets must run keel → deck)")]
-    GirthNotMonotone {
-        /// Hull name.
-        hull: String,
-        /// Station index.
-        station: usize,
-        /// Station x \[m from midship\].
-        x: f64,
-        /// Point index.
-        point: usize,
-        /// Its z \[m above baseline\].
-        z: f64,
-        /// The previous point's z \[m above baseline\].
-        previous_z: f64,
     },
     /// An option is out of range.
     #[error("wetted-surface option '{field}' = {value} is invalid ({reason})")]

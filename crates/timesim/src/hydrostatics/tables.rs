@@ -147,8 +147,8 @@ impl WettedSurface {
     /// (metres from midship, positive forward; normally `hull.mass.lcg`). Default options.
     ///
     /// # Errors
-    /// [`HydrostaticsError`] naming the hull, station, point, field and value when the geometry or a
-    /// parameter is invalid.
+    /// [`HydrostaticsError::InvalidParameter`] when `origin_x` is not finite (the hull itself is
+    /// valid by construction, see [`Hull`]).
     pub fn new(hull: &Hull, origin_x: f64) -> Result<WettedSurface, HydrostaticsError> {
         Self::with_options(hull, origin_x, &WettedSurfaceOptions::default())
     }
@@ -162,7 +162,6 @@ impl WettedSurface {
         origin_x: f64,
         options: &WettedSurfaceOptions,
     ) -> Result<WettedSurface, HydrostaticsError> {
-        let name = || hull.name.clone();
         if options.cells_per_station == 0 || options.cells_per_station > u32::MAX as usize / 2 {
             return Err(HydrostaticsError::InvalidOption {
                 field: "cells_per_station",
@@ -170,55 +169,15 @@ impl WettedSurface {
                 reason: "must be between 1 and 2^31",
             });
         }
-        let check_positive = |field: &'static str, value: f64| {
-            if !value.is_finite() || value <= 0.0 {
-                Err(HydrostaticsError::InvalidParameter {
-                    hull: name(),
-                    field,
-                    value,
-                    reason: "must be finite and positive",
-                })
-            } else {
-                Ok(())
-            }
-        };
-        let check_finite = |field: &'static str, value: f64| {
-            if !value.is_finite() {
-                Err(HydrostaticsError::InvalidParameter {
-                    hull: name(),
-                    field,
-                    value,
-                    reason: "must be finite",
-                })
-            } else {
-                Ok(())
-            }
-        };
-        check_positive("draft", hull.draft)?;
-        check_positive("rho", hull.rho)?;
-        check_positive("g", hull.g)?;
-        check_positive("mass.mass", hull.mass.mass)?;
-        check_finite("mass.lcg", hull.mass.lcg)?;
-        check_finite("mass.vcg", hull.mass.vcg)?;
-        check_finite("origin_x", origin_x)?;
-
-        if hull.stations.len() < 2 {
-            return Err(HydrostaticsError::TooFewStations {
-                hull: name(),
-                count: hull.stations.len(),
+        // The hull's scalars and geometry were checked by `Hull::new` (finite, ascending
+        // stations; offsets finite, y ≥ 0, z non-decreasing); only the origin is new here.
+        if !origin_x.is_finite() {
+            return Err(HydrostaticsError::InvalidParameter {
+                hull: hull.name.clone(),
+                field: "origin_x",
+                value: origin_x,
+                reason: "must be finite",
             });
-        }
-        let mut previous_x = f64::NEG_INFINITY;
-        for (i, st) in hull.stations.iter().enumerate() {
-            if !st.x.is_finite() || st.x <= previous_x {
-                return Err(HydrostaticsError::StationsNotAscending {
-                    hull: name(),
-                    station: i,
-                    x: st.x,
-                    previous_x,
-                });
-            }
-            previous_x = st.x;
         }
         let xs: Vec<f64> = hull.stations.iter().map(|s| s.x).collect();
         let weights = quadrature_weights(&xs, options.rule);
@@ -227,53 +186,18 @@ impl WettedSurface {
         let mut sections = Vec::with_capacity(hull.stations.len());
         for (i, st) in hull.stations.iter().enumerate() {
             let mut segments: Vec<Segment> = Vec::with_capacity(st.points.len());
-            let mut previous_z = f64::NEG_INFINITY;
-            for (j, p) in st.points.iter().enumerate() {
-                let (y, z) = (p[0], p[1]);
-                let bad = |field: &'static str, value: f64, reason: &'static str| {
-                    HydrostaticsError::InvalidPoint {
-                        hull: name(),
-                        station: i,
-                        x: st.x,
-                        point: j,
-                        field,
-                        value,
-                        reason,
-                    }
-                };
-                if !y.is_finite() {
-                    return Err(bad("y", y, "not finite"));
-                }
-                if y < 0.0 {
-                    return Err(bad("y", y, "negative half-breadth"));
-                }
-                if !z.is_finite() {
-                    return Err(bad("z", z, "not finite"));
-                }
-                if z < previous_z {
-                    return Err(HydrostaticsError::GirthNotMonotone {
-                        hull: name(),
-                        station: i,
-                        x: st.x,
-                        point: j,
-                        z,
-                        previous_z,
+            for w in st.points.windows(2) {
+                let (q, p) = (w[0], w[1]);
+                let (z0, z1) = (q[1] - draft, p[1] - draft);
+                if z1 > z0 {
+                    segments.push(Segment {
+                        z0,
+                        z1,
+                        y0: q[0],
+                        slope: (p[0] - q[0]) / (z1 - z0),
+                        area_below: 0.0,
+                        moment_below: 0.0,
                     });
-                }
-                previous_z = z;
-                if j > 0 {
-                    let q = st.points[j - 1];
-                    let (z0, z1) = (q[1] - draft, z - draft);
-                    if z1 > z0 {
-                        segments.push(Segment {
-                            z0,
-                            z1,
-                            y0: q[0],
-                            slope: (y - q[0]) / (z1 - z0),
-                            area_below: 0.0,
-                            moment_below: 0.0,
-                        });
-                    }
                 }
             }
             // Cumulative exact area and moment at each segment's foot.

@@ -11,7 +11,7 @@ use crate::hydrostatics_support as support;
 
 use std::f64::consts::PI;
 
-use hydro_coeffs::hull::{Hull, MassProperties, Station};
+use hydro_coeffs::hull::{Hull, Station};
 use hydro_coeffs::C64;
 use support::*;
 use timesim::hydrostatics::{PressureVariant, WettedSurface};
@@ -104,24 +104,11 @@ fn prismatic(name: &str, lpp: f64, draft: f64, points: Vec<[f64; 2]>, n: usize) 
             points: points.clone(),
         })
         .collect();
-    let mut hull = Hull {
-        name: name.into(),
-        lpp,
-        draft,
-        rho: RHO,
-        g: G,
-        mass: MassProperties {
-            mass: 1.0,
-            lcg: 0.0,
-            vcg: draft,
-            kyy: 0.25 * lpp,
-        },
-        speed: 0.0,
-        stations,
-    };
+    let hull = test_hull(name, lpp, draft, 1.0, draft, stations);
     let ws = WettedSurface::new(&hull, 0.0).unwrap();
-    hull.mass.mass = RHO * ws.displaced_volume();
-    hull
+    let mut parts = hull.into_parts();
+    parts.mass.mass = RHO * ws.displaced_volume();
+    Hull::new(parts, name).unwrap()
 }
 
 #[test]

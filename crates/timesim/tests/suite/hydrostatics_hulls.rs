@@ -107,9 +107,10 @@ fn static_equilibrium_matches_the_hull_module() {
         assert!((f.heave - f3_hull).abs() < 1e-9 * mg);
         assert!((f.pitch - f5_hull).abs() < 1e-9 * mg * hull.lpp);
         // With m = ρ∇ and LCG = LCB from the hull module, the ship floats at rest: F = 0 to round-off.
-        let mut balanced = hull.clone();
+        let mut balanced = hull.clone().into_parts();
         balanced.mass.mass = hull.rho * hs.volume;
         balanced.mass.lcg = hs.lcb;
+        let balanced = Hull::new(balanced, "balanced").unwrap();
         let ws = WettedSurface::new(&balanced, balanced.mass.lcg).unwrap();
         let f = ws.restoring_force(0.0, 0.0, &StillWater, 0.0, PressureVariant::Paper);
         let mg = balanced.mass.mass * hull.g;

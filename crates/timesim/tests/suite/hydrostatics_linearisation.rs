@@ -4,6 +4,7 @@
 
 use crate::hydrostatics_support as support;
 
+use hydro_coeffs::hull::{Hull, HullError, HullParts, StationProblem};
 use nalgebra::Matrix2;
 use support::*;
 use timesim::hydrostatics::{
@@ -135,59 +136,40 @@ fn quadrature_weights_are_exact_for_quadratics_on_uneven_stations() {
     }
 }
 
+/// The hydrostatics never see an invalid hull: each defect the wetted-surface tables used to
+/// check on their own is refused by `Hull::new` with a typed error naming station, point and
+/// field; the tables check only what is theirs (the origin).
 #[test]
 fn invalid_hulls_give_typed_errors() {
     let good = box_hull(100.0, 20.0, 6.0, 12.0, 5, 7.0);
-    let mut h = good.clone();
-    h.stations[2].x = h.stations[1].x;
-    let e = WettedSurface::new(&h, 0.0).unwrap_err();
-    println!("{e}");
+    let rejected = |edit: &dyn Fn(&mut HullParts)| {
+        let mut parts = good.clone().into_parts();
+        edit(&mut parts);
+        let e = Hull::new(parts, "box").unwrap_err();
+        println!("{e}");
+        e
+    };
+    let station = |e: HullError| match e {
+        HullError::Station {
+            station, problem, ..
+        } => (station, problem),
+        other => panic!("not a station error: {other}"),
+    };
+    let (i, p) = station(rejected(&|h| h.stations[2].x = h.stations[1].x));
+    assert!(i == 2 && matches!(p, StationProblem::NotAscending { .. }));
+    let (i, p) = station(rejected(&|h| h.stations[3].points[1][0] = -1.0));
+    assert!(i == 3 && matches!(p, StationProblem::NegativeHalfBreadth { point: 1, .. }));
+    let (i, p) = station(rejected(&|h| h.stations[0].points[2][1] = f64::NAN));
+    assert!(i == 0 && matches!(p, StationProblem::NonFinite { field: "z", .. }));
+    let (i, p) = station(rejected(&|h| h.stations[1].points[2][1] = -1.0));
+    assert!(i == 1 && matches!(p, StationProblem::ZDecreasing { point: 2, .. }));
     assert!(matches!(
-        e,
-        HydrostaticsError::StationsNotAscending { station: 2, .. }
+        rejected(&|h| h.rho = 0.0),
+        HullError::InvalidValue { ref field, .. } if field == "rho"
     ));
-    let mut h = good.clone();
-    h.stations[3].points[1][0] = -1.0;
-    let e = WettedSurface::new(&h, 0.0).unwrap_err();
-    println!("{e}");
     assert!(matches!(
-        e,
-        HydrostaticsError::InvalidPoint {
-            station: 3,
-            point: 1,
-            field: "y",
-            ..
-        }
-    ));
-    let mut h = good.clone();
-    h.stations[0].points[2][1] = f64::NAN;
-    assert!(matches!(
-        WettedSurface::new(&h, 0.0).unwrap_err(),
-        HydrostaticsError::InvalidPoint { field: "z", .. }
-    ));
-    let mut h = good.clone();
-    h.stations[1].points[2][1] = -1.0;
-    let e = WettedSurface::new(&h, 0.0).unwrap_err();
-    println!("{e}");
-    assert!(matches!(
-        e,
-        HydrostaticsError::GirthNotMonotone {
-            station: 1,
-            point: 2,
-            ..
-        }
-    ));
-    let mut h = good.clone();
-    h.rho = 0.0;
-    assert!(matches!(
-        WettedSurface::new(&h, 0.0).unwrap_err(),
-        HydrostaticsError::InvalidParameter { field: "rho", .. }
-    ));
-    let mut h = good.clone();
-    h.stations.truncate(1);
-    assert!(matches!(
-        WettedSurface::new(&h, 0.0).unwrap_err(),
-        HydrostaticsError::TooFewStations { count: 1, .. }
+        rejected(&|h| h.stations.truncate(1)),
+        HullError::TooFewStations { count: 1, .. }
     ));
     assert!(matches!(
         WettedSurface::new(&good, f64::INFINITY).unwrap_err(),

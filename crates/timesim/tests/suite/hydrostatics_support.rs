@@ -1,13 +1,41 @@
 //! Hulls and wave fields built in code for the hydrostatics tests (independent of the hull files).
 #![allow(dead_code)]
 
-use hydro_coeffs::hull::{Hull, MassProperties, Station};
+use hydro_coeffs::hull::{Hull, HullParts, MassProperties, Station};
 use timesim::wave::{HarmonicSum, WaveComponent, WaveField};
 
 /// Sea-water density [kg/m³] used by the test hulls.
 pub const RHO: f64 = 1025.0;
 /// Gravity.
 pub const G: f64 = 9.81;
+
+/// A valid test hull: sea water, LCG midship, k_yy = L/4, no speed.
+pub fn test_hull(
+    name: &str,
+    lpp: f64,
+    draft: f64,
+    mass: f64,
+    vcg: f64,
+    stations: Vec<Station>,
+) -> Hull {
+    let mass = MassProperties {
+        mass,
+        lcg: 0.0,
+        vcg,
+        kyy: 0.25 * lpp,
+    };
+    let parts = HullParts {
+        name: name.into(),
+        lpp,
+        draft,
+        rho: RHO,
+        g: G,
+        mass,
+        speed: 0.0,
+        stations,
+    };
+    Hull::new(parts, name).expect("the test hull is valid")
+}
 
 /// `n` stations evenly spaced over [-L/2, L/2] (midship origin).
 pub fn even_stations(lpp: f64, n: usize) -> Vec<f64> {
@@ -26,21 +54,7 @@ pub fn box_hull(lpp: f64, beam: f64, draft: f64, depth: f64, n: usize, kg: f64) 
             points: vec![[0.0, 0.0], [0.5 * beam, 0.0], [0.5 * beam, depth]],
         })
         .collect();
-    Hull {
-        name: "box".into(),
-        lpp,
-        draft,
-        rho: RHO,
-        g: G,
-        mass: MassProperties {
-            mass: RHO * lpp * beam * draft,
-            lcg: 0.0,
-            vcg: kg,
-            kyy: 0.25 * lpp,
-        },
-        speed: 0.0,
-        stations,
-    }
+    test_hull("box", lpp, draft, RHO * lpp * beam * draft, kg, stations)
 }
 
 /// Parabolic, flared hull: half-breadth `y(x, z) = (1 − ξ²)(y_keel + s z)`, ξ = 2x/L, z above the
@@ -62,33 +76,19 @@ pub fn flared_parabolic_hull(
         .map(|x| {
             let f = 1.0 - (2.0 * x / lpp).powi(2);
             let f = f.max(0.0);
-            Station {
-                x,
-                points: vec![
-                    [0.0, 0.0],
-                    [f * y_keel, 0.0],
-                    [f * (y_keel + slope * depth), depth],
-                ],
-            }
+            let mut points = vec![
+                [0.0, 0.0],
+                [f * y_keel, 0.0],
+                [f * (y_keel + slope * depth), depth],
+            ];
+            // At the ends (f = 0) the keel and bilge points coincide: one zero-breadth line.
+            points.dedup();
+            Station { x, points }
         })
         .collect();
     let a0 = 2.0 * (y_keel * draft + 0.5 * slope * draft * draft);
     let volume = 2.0 / 3.0 * lpp * a0;
-    Hull {
-        name: "flared-parabolic".into(),
-        lpp,
-        draft,
-        rho: RHO,
-        g: G,
-        mass: MassProperties {
-            mass: RHO * volume,
-            lcg: 0.0,
-            vcg: kg,
-            kyy: 0.25 * lpp,
-        },
-        speed: 0.0,
-        stations,
-    }
+    test_hull("flared-parabolic", lpp, draft, RHO * volume, kg, stations)
 }
 
 /// Wigley-type hull (Journée's formula, α = 0 below the waterline) with a flared topside:
@@ -128,21 +128,7 @@ pub fn wigley_flared(
         })
         .collect();
     let volume = lpp * beam * draft * (2.0 / 3.0) * (1.0 - 0.8 / 3.0 - 0.04);
-    Hull {
-        name: "wigley-flared".into(),
-        lpp,
-        draft,
-        rho: RHO,
-        g: G,
-        mass: MassProperties {
-            mass: RHO * volume,
-            lcg: 0.0,
-            vcg: draft,
-            kyy: 0.25 * lpp,
-        },
-        speed: 0.0,
-        stations,
-    }
+    test_hull("wigley-flared", lpp, draft, RHO * volume, draft, stations)
 }
 
 /// Calm water.
