@@ -40,20 +40,10 @@ fn case(_i: usize, lambda_over_l: f64) -> Result<SweepPoint, SimError> {
         &RunOptions::new(dt, 60 * 15),
         &mut [],
     )?;
-    let (za, kza) = (w.amplitude(), w.amplitude() * w.wavenumber());
-    Ok(SweepPoint {
-        lambda_over_l,
-        heave_pos: s.heave.positive_peak / za,
-        heave_neg: s.heave.negative_peak / za,
-        pitch_pos: s.pitch.positive_peak / kza,
-        pitch_neg: s.pitch.negative_peak / kza,
-        heave_rao: s.heave_fd / za,
-        pitch_rao: s.pitch_fd / kza,
-        heave_mean: s.heave.mean / za,
-        pitch_mean: s.pitch.mean / kza,
-        emergence_events: s.emergence_events,
-        deck_immersion_events: s.deck_immersion_events,
-    })
+    // The summary's wave amplitude and wavenumber are those of `w`.
+    assert_eq!(s.wave_amplitude, w.amplitude());
+    assert_eq!(s.wavenumber, w.wavenumber());
+    Ok(SweepPoint::from_summary(lambda_over_l, &s))
 }
 
 #[test]

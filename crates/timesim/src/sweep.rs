@@ -14,6 +14,7 @@ use rayon::prelude::*;
 use thiserror::Error;
 
 use crate::error::SimError;
+use crate::observe::Summary;
 use crate::ship::ShipModel;
 use crate::simulation::{Simulation, WaveSpec};
 use crate::wave::{WaveAmplitude, WaveFrequency};
@@ -187,6 +188,28 @@ where
     results.into_iter().collect()
 }
 
+impl SweepPoint {
+    /// The row of a regular-wave run at `lambda_over_l` (λ/L) from its summary: peaks and means
+    /// divided by ζa (heave) and kζa (pitch), beside the strip-theory RAOs.
+    pub fn from_summary(lambda_over_l: f64, s: &Summary) -> SweepPoint {
+        let za = s.wave_amplitude;
+        let kza = za * s.wavenumber;
+        SweepPoint {
+            lambda_over_l,
+            heave_pos: s.heave.positive_peak / za,
+            heave_neg: s.heave.negative_peak / za,
+            pitch_pos: s.pitch.positive_peak / kza,
+            pitch_neg: s.pitch.negative_peak / kza,
+            heave_rao: s.heave_fd / za,
+            pitch_rao: s.pitch_fd / kza,
+            heave_mean: s.heave.mean / za,
+            pitch_mean: s.pitch.mean / kza,
+            emergence_events: s.emergence_events,
+            deck_immersion_events: s.deck_immersion_events,
+        }
+    }
+}
+
 /// Sweep `ship` over `lambdas` (λ/L) with the settings of `template` (speed, amplitude or
 /// steepness, hydrostatics, variant, dt, duration, memory), on `jobs` threads, optionally one
 /// shard. Each case replaces the template's wave by a regular wave at its λ/L (keeping the
@@ -219,20 +242,7 @@ pub fn sweep_ship(
                 reason: "a sweep divides by the wave amplitude: it must be > 0",
             });
         }
-        let kza = za * s.wavenumber;
-        Ok(SweepPoint {
-            lambda_over_l,
-            heave_pos: s.heave.positive_peak / za,
-            heave_neg: s.heave.negative_peak / za,
-            pitch_pos: s.pitch.positive_peak / kza,
-            pitch_neg: s.pitch.negative_peak / kza,
-            heave_rao: s.heave_fd / za,
-            pitch_rao: s.pitch_fd / kza,
-            heave_mean: s.heave.mean / za,
-            pitch_mean: s.pitch.mean / kza,
-            emergence_events: s.emergence_events,
-            deck_immersion_events: s.deck_immersion_events,
-        })
+        Ok(SweepPoint::from_summary(lambda_over_l, &s))
     };
     run_cases(lambdas, shard, jobs, case, progress)
 }

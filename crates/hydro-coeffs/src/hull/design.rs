@@ -547,22 +547,18 @@ impl FormParameters {
                 "must lie in (0, 0.5]",
             ));
         }
-        if self.stations < 5 {
-            return Err(design_err("stations", self.stations as f64, "at least 5"));
-        }
-        if self.points_below < 4 {
-            return Err(design_err(
-                "points_below",
-                self.points_below as f64,
-                "at least 4",
-            ));
-        }
-        if self.points_above < 1 {
-            return Err(design_err(
-                "points_above",
-                self.points_above as f64,
-                "at least 1",
-            ));
+        for (field, count, least) in [
+            ("stations", self.stations, 5),
+            ("points_below", self.points_below, 4),
+            ("points_above", self.points_above, 1),
+        ] {
+            if count < least {
+                return Err(design_err(
+                    field,
+                    count as f64,
+                    &format!("at least {least}"),
+                ));
+            }
         }
         if !self.lcb.is_finite() {
             return Err(design_err("lcb", self.lcb, "must be a finite number"));

@@ -251,11 +251,8 @@ pub struct StateSpaceRadiation {
 struct Block {
     /// Input selector: 0: v3 + U x5, 1: x3, 2: x5, 3: v5, 4: v3.
     input: u8,
-    /// σ (or the real pole).
-    re: f64,
-    /// β (0 for a real pole).
-    im: f64,
-    pair: bool,
+    /// The pole: one state (real) or two (a complex pair σ ± iβ).
+    pole: Pole,
     /// Offset of the first state.
     offset: usize,
     /// Output weights into (μ3, μ5) for the one or two states.
@@ -449,15 +446,9 @@ impl StateSpaceRadiation {
                         Out::Integral5(a5) => w5[q] = a5 * fit.integral_weights[j + q],
                     }
                 }
-                let (re, im, pair) = match *p {
-                    Pole::Real(a) => (a, 0.0, false),
-                    Pole::Pair { re, im } => (re, im, true),
-                };
                 blocks.push(Block {
                     input,
-                    re,
-                    im,
-                    pair,
+                    pole: *p,
                     offset,
                     w3,
                     w5,
@@ -488,7 +479,7 @@ impl StateSpaceRadiation {
             let z0 = z[b.offset];
             m3 += b.w3[0] * z0;
             m5 += b.w5[0] * z0;
-            if b.pair {
+            if let Pole::Pair { .. } = b.pole {
                 let z1 = z[b.offset + 1];
                 m3 += b.w3[1] * z1;
                 m5 += b.w5[1] * z1;
@@ -505,12 +496,13 @@ impl StateSpaceRadiation {
         for b in &self.blocks {
             let u = inputs[b.input as usize];
             let z0 = z[b.offset];
-            if b.pair {
-                let z1 = z[b.offset + 1];
-                dz[b.offset] = b.re * z0 + b.im * z1 + 2.0 * u;
-                dz[b.offset + 1] = -b.im * z0 + b.re * z1;
-            } else {
-                dz[b.offset] = b.re * z0 + u;
+            match b.pole {
+                Pole::Pair { re, im } => {
+                    let z1 = z[b.offset + 1];
+                    dz[b.offset] = re * z0 + im * z1 + 2.0 * u;
+                    dz[b.offset + 1] = -im * z0 + re * z1;
+                }
+                Pole::Real(re) => dz[b.offset] = re * z0 + u,
             }
         }
     }
@@ -531,13 +523,14 @@ impl StateSpaceRadiation {
         ];
         for b in &self.blocks {
             let u = inputs[b.input as usize] * e;
-            if b.pair {
-                // (sI − A)⁻¹ [2, 0]ᵀ u.
-                let d = (s - b.re) * (s - b.re) + b.im * b.im;
-                z[b.offset] = (2.0 * (s - b.re) / d * u).re;
-                z[b.offset + 1] = (-2.0 * b.im / d * u).re;
-            } else {
-                z[b.offset] = (u / (s - b.re)).re;
+            match b.pole {
+                Pole::Pair { re, im } => {
+                    // (sI − A)⁻¹ [2, 0]ᵀ u.
+                    let d = (s - re) * (s - re) + im * im;
+                    z[b.offset] = (2.0 * (s - re) / d * u).re;
+                    z[b.offset + 1] = (-2.0 * im / d * u).re;
+                }
+                Pole::Real(re) => z[b.offset] = (u / (s - re)).re,
             }
         }
     }
