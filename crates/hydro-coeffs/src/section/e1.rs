@@ -148,14 +148,14 @@ fn taylor_f(f0: C64, w: C64, d: C64, terms: usize) -> C64 {
     taylor_sum(f0, w, d, terms, |_| 1.0)
 }
 
-/// Taylor coefficients kept per table node for `g`: `m = 0..G_TERMS`.
+/// At most this many Taylor coefficients of `g` are kept per table node (`m = 0..G_TERMS`).
 const G_TERMS: usize = 16;
 
 /// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m=0}^{terms} a_m d^m` with the node's stored
 /// `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!` (Horner: one complex multiply-add per term).
 #[inline]
-fn taylor_g(g0: C64, a: &[C64; G_TERMS], d: C64, terms: usize) -> C64 {
-    let terms = terms.min(G_TERMS - 1);
+fn taylor_g(g0: C64, a: &[C64], d: C64, terms: usize) -> C64 {
+    let terms = terms.min(a.len() - 1);
     let mut sum = a[terms];
     for m in (0..terms).rev() {
         sum = sum * d + a[m];
@@ -170,8 +170,11 @@ struct Table {
     g: Vec<C64>,
     /// −1/Z0 at the node.
     w: Vec<C64>,
-    /// The `g` Taylor coefficients `a_m = c_m/(m+1)` at the node (see [`taylor_g`]).
-    ga: Vec<[C64; G_TERMS]>,
+    /// The `g` Taylor coefficients `a_m = c_m/(m+1)` of all nodes (see [`taylor_g`]), node `k`'s
+    /// at `ga[ga_start[k]..ga_start[k + 1]]`: as many as the precise evaluation needs anywhere
+    /// within `H/√2` of the node (fewer far from the origin).
+    ga: Vec<C64>,
+    ga_start: Vec<usize>,
 }
 
 fn node(ix: usize, iy: usize) -> C64 {
@@ -215,22 +218,30 @@ fn build_table() -> Table {
         }
     }
     // c_m = (c_{m−1} + (−1/Z0)^m)/m, the ODE f′ = f − 1/Z (as in `taylor_sum`).
-    let ga = f
-        .iter()
-        .zip(&w)
-        .map(|(&f0, &w0)| {
-            let mut a = [C64::new(0.0, 0.0); G_TERMS];
-            let (mut c, mut p) = (f0, C64::new(1.0, 0.0));
-            a[0] = c;
-            for (m, am) in a.iter_mut().enumerate().skip(1) {
-                p *= w0;
+    let (mut ga, mut ga_start) = (Vec::new(), Vec::with_capacity(n + 1));
+    for iy in 0..=NX {
+        for ix in 0..=NX {
+            let k = idx(ix, iy);
+            let reach = (node(ix, iy).norm() - H * std::f64::consts::FRAC_1_SQRT_2).max(0.0);
+            let count = (terms_for(reach) + 1).min(G_TERMS);
+            ga_start.push(ga.len());
+            let (mut c, mut p) = (f[k], C64::new(1.0, 0.0));
+            ga.push(c);
+            for m in 1..count {
+                p *= w[k];
                 c = (c + p) / m as f64;
-                *am = c / (m as f64 + 1.0);
+                ga.push(c / (m as f64 + 1.0));
             }
-            a
-        })
-        .collect();
-    Table { f, g, w, ga }
+        }
+    }
+    ga_start.push(ga.len());
+    Table {
+        f,
+        g,
+        w,
+        ga,
+        ga_start,
+    }
 }
 
 /// One accurate Taylor step of length |z1 − z0| = H from z0 (|z0| ≥ ~5).
@@ -355,7 +366,7 @@ fn g_and_exp_ln(z: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> (C64, C64)
             } else {
                 5
             };
-            taylor_g(t.g[k], &t.ga[k], d, terms)
+            taylor_g(t.g[k], &t.ga[t.ga_start[k]..t.ga_start[k + 1]], d, terms)
         }
         None => f_asymptotic(z) + ln_z(),
     };

@@ -6,7 +6,7 @@ use super::kernel::{imaged, mirrored, node_log, seg_atan_t, seg_log_t, PairGeome
 use super::linalg::lu_solve_real;
 use crate::C64;
 use faer::Mat;
-use std::sync::OnceLock;
+use std::sync::{Arc, Mutex};
 
 /// Panel geometry and frequency-independent influence parts of one mesh resolution.
 #[derive(Debug)]
@@ -32,7 +32,7 @@ pub(super) struct Mesh {
     pub(super) psi_inf: Vec<f64>,
     /// Row-major `(N+M) × (nodes)`: `ln w` of (midpoint i, node q) direct and mirrored, the
     /// frequency-independent part of the wave part's `ln Z` ([`Mesh::node_logs`]).
-    node_logs: OnceLock<Vec<[C64; 2]>>,
+    node_logs: Mutex<Option<Arc<Vec<[C64; 2]>>>>,
 }
 
 impl Mesh {
@@ -54,9 +54,11 @@ impl Mesh {
     }
 
     /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, computed on
-    /// the first finite-frequency solve and shared by all the frequencies this mesh serves.
-    pub(super) fn node_logs(&self) -> &[[C64; 2]] {
-        self.node_logs.get_or_init(|| {
+    /// the first finite-frequency solve and shared by all the frequencies this mesh serves
+    /// (until [`Mesh::release_node_logs`]).
+    pub(super) fn node_logs(&self) -> Arc<Vec<[C64; 2]>> {
+        let mut slot = self.node_logs.lock().unwrap_or_else(|e| e.into_inner());
+        let logs = slot.get_or_insert_with(|| {
             let nodes = self.nodes();
             let mut v = Vec::with_capacity(self.ncols() * nodes.len());
             for row in self.hull.iter().chain(&self.lid) {
@@ -67,8 +69,14 @@ impl Mesh {
                         .map(|&q| [node_log(p, q), node_log(p, mirrored(q))]),
                 );
             }
-            v
-        })
+            Arc::new(v)
+        });
+        logs.clone()
+    }
+
+    /// Drop the cached `ln w` (memory; recomputed by the next solve that needs them).
+    pub(super) fn release_node_logs(&self) {
+        *self.node_logs.lock().unwrap_or_else(|e| e.into_inner()) = None;
     }
 
     pub(super) fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]], infinite: bool) -> Mesh {
@@ -125,7 +133,7 @@ impl Mesh {
             pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
-            node_logs: OnceLock::new(),
+            node_logs: Mutex::new(None),
         };
         if infinite {
             mesh.solve_infinite();

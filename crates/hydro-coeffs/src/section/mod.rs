@@ -444,8 +444,9 @@ impl SectionSolver {
         }
     }
 
-    /// Drop the refined high-frequency meshes cached by earlier solves (memory; they are rebuilt
-    /// when needed). Called once a section's frequency table is built.
+    /// Drop the refined high-frequency meshes cached by earlier solves and the base meshes'
+    /// per-mesh logarithms (memory; rebuilt when needed). Called once a section's frequency
+    /// table is built.
     pub(crate) fn release_refined_meshes(&self) {
         if let Kind::Wetted(w) = &self.kind {
             if let Some(w) = w.meshes.get() {

@@ -104,8 +104,12 @@ impl Wetted {
             .clone()
     }
 
-    /// Drop the cached refined levels (they are rebuilt on demand).
+    /// Drop the cached refined levels (they are rebuilt on demand) and the base level's `ln w`.
     pub(super) fn release_refined(&self) {
+        self.base.fine.release_node_logs();
+        if let Some(c) = &self.base.coarse {
+            c.release_node_logs();
+        }
         for slot in &self.refined {
             *slot.lock().unwrap_or_else(|e| e.into_inner()) = None;
         }
