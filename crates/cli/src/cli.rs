@@ -261,6 +261,35 @@ pub struct WaveArgs {
     pub amplitude: Option<f64>,
 }
 
+/// How a run is modelled and stepped, shared by `simulate` and `sweep` (a sweep applies it to
+/// each of its runs).
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// Hydrostatics model: `linear` (restoring C·x) or `nonlinear` (hydrostatic pressure over
+    /// the instantaneous wetted surface, the paper's model).
+    #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
+          value_parser = HydrostaticsMode::from_str)]
+    pub hydrostatics: HydrostaticsMode,
+    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3–7.4) [default:
+    /// froude-krylov]: `froude-krylov` (Variant F: the Wheeler-stretched incident pressure over
+    /// the wetted hull up to the wave profile, excitation = linear diffraction only), `buoyancy`
+    /// (Variant B: buoyancy under the profile, Froude–Krylov reduced by its long-wave part) or
+    /// `paper` (Variant P: pressure up to the wave profile with the lid term, full Froude–Krylov +
+    /// diffraction excitation). An input error with `--hydrostatics linear`.
+    #[arg(long, value_name = "VARIANT", value_parser = PressureVariant::from_str)]
+    pub pressure: Option<PressureVariant>,
+    /// Memory model of the radiation force (docs/theory.md §6.3).
+    #[arg(long, value_enum, default_value_t = RadiationArg::Convolution)]
+    pub radiation: RadiationArg,
+    /// Simulated duration [s] (of each run, in a sweep); default 30 encounter periods (regular)
+    /// or 3 h (sea state).
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub duration: Option<f64>,
+    /// Time step [s] (of each run, in a sweep); default from the encounter period.
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
+    pub dt: Option<f64>,
+}
+
 /// `shipsim simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -282,34 +311,15 @@ pub struct SimulateArgs {
     /// Irregular head sea instead of a regular wave.
     #[command(flatten)]
     pub sea: SeaArgs,
-    /// Memory model of the radiation force (docs/theory.md §6.3).
-    #[arg(long, value_enum, default_value_t = RadiationArg::Convolution)]
-    pub radiation: RadiationArg,
-    /// Simulated duration [s]; default 30 encounter periods (regular) or 3 h (sea state).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub duration: Option<f64>,
-    /// Time step [s]; default from the encounter period.
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub dt: Option<f64>,
+    /// Hydrostatics, radiation model, duration and step.
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Write the time series to an MCAP file while running.
     #[arg(long, value_name = "FILE.mcap")]
     pub out: Option<PathBuf>,
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Hydrostatics model: `linear` (restoring C·x) or `nonlinear` (hydrostatic pressure over
-    /// the instantaneous wetted surface, the paper's model).
-    #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
-          value_parser = HydrostaticsMode::from_str)]
-    pub hydrostatics: HydrostaticsMode,
-    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3–7.4) [default:
-    /// froude-krylov]: `froude-krylov` (Variant F: the Wheeler-stretched incident pressure over
-    /// the wetted hull up to the wave profile, excitation = linear diffraction only), `buoyancy`
-    /// (Variant B: buoyancy under the profile, Froude–Krylov reduced by its long-wave part) or
-    /// `paper` (Variant P: pressure up to the wave profile with the lid term, full Froude–Krylov +
-    /// diffraction excitation). An input error with `--hydrostatics linear`.
-    #[arg(long, value_name = "VARIANT", value_parser = PressureVariant::from_str)]
-    pub pressure: Option<PressureVariant>,
     /// Draw heave and pitch time histories (PNG or SVG by extension). Regular waves with
     /// nonlinear hydrostatics: the linear run with the same settings is computed too and overlaid
     /// (the paper's Figs 6–13); irregular seas: the run with the wave elevation at O.
@@ -338,7 +348,9 @@ pub enum SeaKind {
 }
 
 /// Spectrum of an irregular sea, shared by `simulate --sea` and `sweep --sea`.
+/// Every spectrum parameter requires `--sea`.
 #[derive(Debug, Args)]
+#[group(requires = "sea", multiple = true)]
 pub struct SpectrumArgs {
     /// Irregular long-crested head sea with this spectrum (instead of `--lambda`); started from
     /// rest with a tanh ramp of 3 peak encounter periods, statistics after 3 ramp times.
@@ -346,52 +358,22 @@ pub struct SpectrumArgs {
           conflicts_with_all = ["steepness", "amplitude", "lambda"])]
     pub sea: Option<SeaKind>,
     /// Significant wave height Hs [m] (with `--sea`).
-    #[arg(
-        long,
-        value_name = "M",
-        requires = "sea",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_name = "M", allow_negative_numbers = true)]
     pub hs: Option<f64>,
     /// Peak period Tp [s] (jonswap, pm).
-    #[arg(
-        long,
-        value_name = "S",
-        requires = "sea",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub tp: Option<f64>,
     /// Mean period T1 [s] (ittc).
-    #[arg(
-        long,
-        value_name = "S",
-        requires = "sea",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_name = "S", allow_negative_numbers = true)]
     pub t1: Option<f64>,
     /// JONSWAP peak enhancement γ, 1 ≤ γ ≤ 20 (default 3.3).
-    #[arg(
-        long,
-        value_name = "γ",
-        requires = "sea",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_name = "γ", allow_negative_numbers = true)]
     pub gamma: Option<f64>,
     /// JONSWAP peak width σ_a below the peak (ω ≤ ωp), 0 < σ_a ≤ 0.5 (default 0.07).
-    #[arg(
-        long,
-        value_name = "σ_a",
-        requires = "sea",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_name = "σ_a", allow_negative_numbers = true)]
     pub sigma_a: Option<f64>,
     /// JONSWAP peak width σ_b above the peak (ω > ωp), 0 < σ_b ≤ 0.5 (default 0.09).
-    #[arg(
-        long,
-        value_name = "σ_b",
-        requires = "sea",
-        allow_negative_numbers = true
-    )]
+    #[arg(long, value_name = "σ_b", allow_negative_numbers = true)]
     pub sigma_b: Option<f64>,
     /// Number of wave components (random frequencies within unequal bins over [0.5, 3]·ωp;
     /// 200 keep the record from repeating within 3 h and resolve the RAOs, docs/theory.md §9).
@@ -459,28 +441,9 @@ pub struct SweepArgs {
     /// `1:10,20`; each seed once.
     #[arg(long, value_name = "SPEC", requires = "sea")]
     pub seeds: Option<String>,
-    /// Hydrostatics model: `linear` (restoring C·x) or `nonlinear` (hydrostatic pressure over
-    /// the instantaneous wetted surface, the paper's model).
-    #[arg(long, value_name = "MODE", default_value_t = HydrostaticsMode::Nonlinear,
-          value_parser = HydrostaticsMode::from_str)]
-    pub hydrostatics: HydrostaticsMode,
-    /// Pressure split of the nonlinear hydrostatics (docs/theory.md §7.3–7.4) [default:
-    /// froude-krylov]: `froude-krylov` (Variant F: the Wheeler-stretched incident pressure over
-    /// the wetted hull up to the wave profile, excitation = linear diffraction only), `buoyancy`
-    /// (Variant B: buoyancy under the profile, Froude–Krylov reduced by its long-wave part) or
-    /// `paper` (Variant P: pressure up to the wave profile with the lid term, full Froude–Krylov +
-    /// diffraction excitation). An input error with `--hydrostatics linear`.
-    #[arg(long, value_name = "VARIANT", value_parser = PressureVariant::from_str)]
-    pub pressure: Option<PressureVariant>,
-    /// Memory model of the radiation force (docs/theory.md §6.3).
-    #[arg(long, value_enum, default_value_t = RadiationArg::Convolution)]
-    pub radiation: RadiationArg,
-    /// Simulated duration of each run [s]; default 30 encounter periods (regular) or 3 h (sea).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub duration: Option<f64>,
-    /// Time step of each run [s]; default from the encounter period.
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub dt: Option<f64>,
+    /// Hydrostatics, radiation model, duration and step.
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,

@@ -14,7 +14,7 @@ use timesim::{
     IrregularOptions, Observer, PreparedRun, RadiationModel, Simulation, Spectrum, WaveSpec,
 };
 
-use crate::cli::{SeaKind, SimulateArgs, SpectrumArgs};
+use crate::cli::{RunArgs, SeaKind, SimulateArgs, SpectrumArgs};
 use crate::commands::simulate::{radiation_json, TimeDomainShip};
 use crate::config;
 use crate::error::{Classify, CliError, CliResult};
@@ -129,15 +129,9 @@ pub struct SeaSetup {
 
 impl SeaSetup {
     /// Validates the options (exit 2 naming the flag and value).
-    pub fn from_args(
-        spectrum_args: &SpectrumArgs,
-        hydrostatics: HydrostaticsMode,
-        pressure: Option<PressureVariant>,
-        radiation: RadiationModel,
-        duration: Option<f64>,
-        dt: Option<f64>,
-    ) -> CliResult<Self> {
-        let variant = super::simulate::pressure_variant(hydrostatics, pressure)?;
+    pub fn from_args(spectrum_args: &SpectrumArgs, run: &RunArgs) -> CliResult<Self> {
+        let hydrostatics = run.hydrostatics;
+        let variant = super::simulate::pressure_variant(hydrostatics, run.pressure)?;
         let spectrum = spectrum(spectrum_args)?;
         let components = spectrum_args.components;
         if !(1..=5000).contains(&components) {
@@ -145,7 +139,8 @@ impl SeaSetup {
                 "--components: {components} is outside 1..=5000"
             )));
         }
-        let duration = duration
+        let duration = run
+            .duration
             .map(|d| config::positive("duration", d))
             .transpose()?
             .unwrap_or(3.0 * 3600.0);
@@ -154,7 +149,7 @@ impl SeaSetup {
                 "--duration: {duration} s is longer than the limit of 48 h"
             )));
         }
-        let dt = dt.map(|d| config::positive("dt", d)).transpose()?;
+        let dt = run.dt.map(|d| config::positive("dt", d)).transpose()?;
         Ok(SeaSetup {
             spectrum,
             components,
@@ -162,7 +157,7 @@ impl SeaSetup {
             dt,
             hydrostatics,
             variant,
-            radiation,
+            radiation: run.radiation.model(),
         })
     }
 
@@ -306,14 +301,7 @@ fn spectrum_segment(samples: usize) -> usize {
 
 /// Runs `shipsim simulate --sea …`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
-    let setup = SeaSetup::from_args(
-        &args.sea.spectrum,
-        args.hydrostatics,
-        args.pressure,
-        args.radiation.model(),
-        args.duration,
-        args.dt,
-    )?;
+    let setup = SeaSetup::from_args(&args.sea.spectrum, &args.run)?;
     if let Some(out) = &args.out {
         files::check_output("out", out, &[&args.ship.hull])?;
     }
@@ -403,7 +391,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             "band_rad_s": [options.omega_min_factor * wp, options.omega_max_factor * wp],
         },
         "hydrostatics": summary.hydrostatics,
-        "pressure": match args.hydrostatics {
+        "pressure": match args.run.hydrostatics {
             HydrostaticsMode::Nonlinear => serde_json::Value::from(setup.variant.to_string()),
             _ => serde_json::Value::Null,
         },

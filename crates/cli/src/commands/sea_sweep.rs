@@ -163,8 +163,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
              `simulate --sea … --plot-spectra FILE`)",
         ));
     }
-    let (h, p, d, t) = (args.hydrostatics, args.pressure, args.duration, args.dt);
-    let setup = SeaSetup::from_args(&args.sea, h, p, args.radiation.model(), d, t)?;
+    let setup = SeaSetup::from_args(&args.sea, &args.run)?;
     let spec = args
         .seeds
         .as_deref()

@@ -7,7 +7,7 @@ use hydro_coeffs::hull::Hull;
 use timesim::hydrostatics::{HydrostaticsMode, PressureVariant};
 use timesim::{RadiationModel, ShipModel, Simulation, Summary, WaveAmplitude, WaveFrequency};
 
-use crate::cli::{ShipArgs, SimulateArgs, WaveArgs};
+use crate::cli::{RunArgs, ShipArgs, SimulateArgs, WaveArgs};
 use crate::commands::hull::load_hull;
 use crate::config::{self, WaveHeight};
 use crate::error::{Classify, CliError, CliResult};
@@ -102,22 +102,17 @@ pub fn pressure_variant(
 
 impl RunSettings {
     /// Validates the raw arguments.
-    pub fn from_args(
-        wave: &WaveArgs,
-        hydrostatics: HydrostaticsMode,
-        pressure: Option<PressureVariant>,
-        duration: Option<f64>,
-        dt: Option<f64>,
-    ) -> CliResult<Self> {
+    pub fn from_args(wave: &WaveArgs, run: &RunArgs) -> CliResult<Self> {
         Ok(RunSettings {
             height: WaveHeight::from_args(wave.steepness.as_deref(), wave.amplitude)?,
-            hydrostatics,
-            variant: pressure_variant(hydrostatics, pressure)?,
-            duration: duration
+            hydrostatics: run.hydrostatics,
+            variant: pressure_variant(run.hydrostatics, run.pressure)?,
+            duration: run
+                .duration
                 .map(|d| config::positive("duration", d))
                 .transpose()?,
-            dt: dt.map(|d| config::positive("dt", d)).transpose()?,
-            radiation: RadiationModel::Convolution,
+            dt: run.dt.map(|d| config::positive("dt", d)).transpose()?,
+            radiation: run.radiation.model(),
         })
     }
 
@@ -169,14 +164,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         return crate::commands::sea::run(args);
     }
     let lambda = config::positive("lambda", args.lambda.unwrap_or(f64::NAN))?;
-    let mut settings = RunSettings::from_args(
-        &args.wave,
-        args.hydrostatics,
-        args.pressure,
-        args.duration,
-        args.dt,
-    )?;
-    settings.radiation = args.radiation.model();
+    let settings = RunSettings::from_args(&args.wave, &args.run)?;
     if let Some(out) = &args.out {
         files::check_output("out", out, &[&args.ship.hull])?;
     }

@@ -20,14 +20,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     }
     let lambda_spec = args.lambda.as_deref().unwrap_or_default();
     let lambdas = config::positive_values("lambda", lambda_spec, false)?;
-    let mut settings = RunSettings::from_args(
-        &args.wave,
-        args.hydrostatics,
-        args.pressure,
-        args.duration,
-        args.dt,
-    )?;
-    settings.radiation = args.radiation.model();
+    let settings = RunSettings::from_args(&args.wave, &args.run)?;
     if settings.height == WaveHeight::Amplitude(0.0) {
         return Err(CliError::input(
             "--amplitude 0: a sweep divides the peaks by the wave amplitude, which must be > 0",
@@ -82,7 +75,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
             crate::figures::height_title(settings.height),
             crate::commands::simulate::pressure_name(&settings)
         );
-        let fig = sweep_figure(&title, &args.hydrostatics.to_string(), &points);
+        let fig = sweep_figure(&title, &args.run.hydrostatics.to_string(), &points);
         // A plot that fails after the runs must not lose the computed table.
         plot::save(&fig, "plot", p).map_err(|e| e.with_output(text.clone()))?;
     }

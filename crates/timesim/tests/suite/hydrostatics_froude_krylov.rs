@@ -343,14 +343,13 @@ fn linear_limit_is_the_linear_froude_krylov_force() {
         let (mut r3, mut r5, mut scale) = (C64::new(0.0, 0.0), C64::new(0.0, 0.0), 0.0);
         for i in 0..=n {
             let x = -0.5 * l + i as f64 * h;
-            let wgt = if i == 0 || i == n {
+            // Composite Simpson: 1, 4, 2, 4, …, 4, 1 times h/3.
+            let c = if i == 0 || i == n {
                 1.0
-            } else if i % 2 == 1 {
-                4.0
             } else {
-                2.0
-            } * h
-                / 3.0;
+                [2.0, 4.0][i % 2]
+            };
+            let wgt = c * h / 3.0;
             r3 += C64::from_polar(sec(x), k * x) * wgt;
             r5 -= C64::from_polar(x * sec(x), k * x) * wgt;
             scale += sec(x) * wgt;
