@@ -49,16 +49,10 @@ fn thirty_point_sweeps_deterministic_and_shardable() {
             "{name}: 30-point sweep wall time: jobs 1 {t1:.1?}, jobs 2 {t2:.1?}, 3 shards (jobs 2) {t3:.1?}; jobs 1 = jobs 2 = merged shards (bit-identical records)"
         );
         println!("{name} (nonlinear, H/λ = 1/40):\n{csv}");
-        for p in &one {
-            for v in [
-                p.heave_pos,
-                p.heave_neg,
-                p.pitch_pos,
-                p.pitch_neg,
-                p.heave_rao,
-                p.pitch_rao,
-            ] {
-                assert!(v.is_finite() && v >= 0.0);
+        // Every printed value (λ/L, peaks and RAOs as magnitudes) is finite and non-negative.
+        for line in csv.lines().skip(1) {
+            for v in line.split(',').map(|v| v.parse::<f64>().unwrap()) {
+                assert!(v.is_finite() && v >= 0.0, "{name}: `{line}`");
             }
         }
         if let Ok(dir) = std::env::var("SHIPSIM_SWEEP_OUT") {
@@ -69,19 +63,17 @@ fn thirty_point_sweeps_deterministic_and_shardable() {
 
 /// The sweep as the CLI's CSV prints it (header, then one row per λ/L), for the printed figures.
 fn table(points: &[shipsim::timesim::SweepPoint]) -> String {
-    let mut s =
-        String::from("lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao\n");
+    let header = "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao";
+    let mut s = format!("{header}\n");
     for p in points {
-        s += &format!(
-            "{},{},{},{},{},{},{}\n",
-            p.lambda_over_l,
-            p.heave_pos,
-            p.heave_neg,
-            p.pitch_pos,
-            p.pitch_neg,
-            p.heave_rao,
-            p.pitch_rao
-        );
+        // The columns by name from the point's serde form (each an f64, printed as `{}`).
+        let v = serde_json::to_value(p).expect("a sweep point serialises");
+        let row: Vec<String> = header
+            .split(',')
+            .map(|k| v[k].as_f64().expect("numeric column").to_string())
+            .collect();
+        s += &row.join(",");
+        s.push('\n');
     }
     s
 }

@@ -73,14 +73,10 @@ pub fn steepness(text: &str) -> CliResult<f64> {
     let bad = |why: &str| CliError::input(format!("--steepness: `{text}` {why}"));
     let t = text.trim();
     let value = if let Some((num, den)) = t.split_once('/') {
-        let num: f64 = num
-            .trim()
-            .parse()
-            .map_err(|_| bad("is not a fraction like 1/40"))?;
-        let den: f64 = den
-            .trim()
-            .parse()
-            .map_err(|_| bad("is not a fraction like 1/40"))?;
+        let part = |p: &str| p.trim().parse::<f64>();
+        let (Ok(num), Ok(den)) = (part(num), part(den)) else {
+            return Err(bad("is not a fraction like 1/40"));
+        };
         if den == 0.0 {
             return Err(bad("divides by zero"));
         }

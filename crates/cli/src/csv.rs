@@ -6,6 +6,7 @@
 
 use thiserror::Error;
 use timesim::kernels::RadiationKernels;
+use timesim::nalgebra::Matrix2;
 use timesim::sweep::{merge, SweepError, SweepPoint};
 
 /// Columns of a sweep table, exactly: heave ± peaks over ζa [m/m], pitch ± peaks over kζa [–]
@@ -154,19 +155,24 @@ pub fn merge_sweep_csv(files: &[(String, String)]) -> Result<String, CsvError> {
 
 /// Row j of the kernel table in [`KERNEL_COLUMNS`] order (None if j is out of range).
 pub fn kernel_row(k: &RadiationKernels, j: usize) -> Option<[f64; 9]> {
-    let v = k.velocity().get(j)?;
-    let d = k.displacement().get(j)?;
+    let v = entries(k.velocity().get(j)?);
+    let d = entries(k.displacement().get(j)?);
     Some([
         j as f64 * k.dt,
-        v[(0, 0)],
-        v[(0, 1)],
-        v[(1, 0)],
-        v[(1, 1)],
-        d[(0, 0)],
-        d[(0, 1)],
-        d[(1, 0)],
-        d[(1, 1)],
+        v[0],
+        v[1],
+        v[2],
+        v[3],
+        d[0],
+        d[1],
+        d[2],
+        d[3],
     ])
+}
+
+/// The entries of a 2×2 (heave, pitch) matrix in the tables' column order: 33, 35, 53, 55.
+pub fn entries(m: &Matrix2<f64>) -> [f64; 4] {
+    [m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]]
 }
 
 #[cfg(test)]
@@ -239,7 +245,6 @@ mod tests {
 
     #[test]
     fn kernel_rows_follow_the_columns() {
-        use timesim::nalgebra::Matrix2;
         // Rows built by hand: K^v_j = j·[[1, 2], [3, 4]], K^d_j = −K^v_j.
         let kv: Vec<Matrix2<f64>> = (0..4)
             .map(|j| Matrix2::new(1.0, 2.0, 3.0, 4.0) * j as f64)

@@ -208,42 +208,24 @@ mod tests {
             parse_values("1,x"),
             Err(SpecError::NotANumber { token, .. }) if token == "x"
         ));
-        assert!(matches!(
-            parse_values("1,,2"),
-            Err(SpecError::EmptyEntry { position: 2, .. })
-        ));
-        assert!(matches!(
-            parse_values("nan"),
-            Err(SpecError::NotFinite { .. })
-        ));
-        assert!(matches!(
-            parse_values("-inf"),
-            Err(SpecError::NotFinite { .. })
-        ));
-        assert!(matches!(
-            parse_values("0:1:0"),
-            Err(SpecError::BadCount { .. })
-        ));
-        assert!(matches!(
-            parse_values("0:1:1"),
-            Err(SpecError::BadCount { .. })
-        ));
-        assert!(matches!(
-            parse_values("0:1:2.5"),
-            Err(SpecError::BadCount { .. })
-        ));
-        assert!(matches!(
-            parse_values("0:1"),
-            Err(SpecError::BadRange { parts: 2, .. })
-        ));
-        assert!(matches!(
-            parse_values("0:inf:3"),
-            Err(SpecError::NotFinite { .. })
-        ));
-        assert!(matches!(
-            parse_values("0:1:100000000"),
-            Err(SpecError::TooMany { .. })
-        ));
+        type Check = fn(&SpecError) -> bool;
+        let cases: [(&str, Check); 9] = [
+            ("nan", |e| matches!(e, SpecError::NotFinite { .. })),
+            ("-inf", |e| matches!(e, SpecError::NotFinite { .. })),
+            ("0:1:0", |e| matches!(e, SpecError::BadCount { .. })),
+            ("0:1:1", |e| matches!(e, SpecError::BadCount { .. })),
+            ("0:1:2.5", |e| matches!(e, SpecError::BadCount { .. })),
+            ("0:1", |e| matches!(e, SpecError::BadRange { parts: 2, .. })),
+            ("0:inf:3", |e| matches!(e, SpecError::NotFinite { .. })),
+            ("0:1:100000000", |e| matches!(e, SpecError::TooMany { .. })),
+            ("1,,2", |e| {
+                matches!(e, SpecError::EmptyEntry { position: 2, .. })
+            }),
+        ];
+        for (text, check) in cases {
+            let e = parse_values(text).unwrap_err();
+            assert!(check(&e), "`{text}`: {e:?}");
+        }
         let msg = parse_values("1,abc").unwrap_err().to_string();
         assert!(msg.contains("abc") && msg.contains("1,abc"), "{msg}");
     }

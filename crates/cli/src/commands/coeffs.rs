@@ -3,6 +3,7 @@
 use crate::cli::CoeffsArgs;
 use crate::commands::ship::Ship;
 use crate::config;
+use crate::csv::entries;
 use crate::error::{Classify, CliResult};
 use crate::limits;
 use crate::output::Table;
@@ -33,16 +34,9 @@ pub fn run(args: &CoeffsArgs) -> CliResult<String> {
             .strip
             .coefficients(w, ship.speed)
             .runtime_err(|| format!("strip-theory coefficients at ω_e = {w} rad/s"))?;
+        let (ea, eb) = (entries(&a), entries(&b));
         table.push(vec![
-            w,
-            a[(0, 0)],
-            a[(0, 1)],
-            a[(1, 0)],
-            a[(1, 1)],
-            b[(0, 0)],
-            b[(0, 1)],
-            b[(1, 0)],
-            b[(1, 1)],
+            w, ea[0], ea[1], ea[2], ea[3], eb[0], eb[1], eb[2], eb[3],
         ])?;
         damping.push((w, [[b[(0, 0)], b[(0, 1)]], [b[(1, 0)], b[(1, 1)]]]));
     }

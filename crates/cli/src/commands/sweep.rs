@@ -133,56 +133,50 @@ pub fn sweep_figure(hull_name: &str, hydrostatics: &str, rows: &[SweepPoint]) ->
             .map(|r| (r.lambda_over_l, f(r)))
             .collect()
     };
-    let panel =
-        |title: &str, y: &str, lin: Vec<(f64, f64)>, pos, neg, clip: Vec<(f64, f64)>| Panel {
-            title: title.to_string(),
-            x_label: "λ/L".to_string(),
-            y_label: y.to_string(),
-            curves: vec![
-                Curve {
-                    label: "linear (frequency domain)".into(),
-                    points: lin,
-                    color: colors::LINEAR,
-                    marker: Marker::None,
-                },
-                Curve {
-                    label: format!("{hydrostatics} + peaks"),
-                    points: pos,
-                    color: colors::POSITIVE,
-                    marker: Marker::Up,
-                },
-                Curve {
-                    label: format!("{hydrostatics} − peaks"),
-                    points: neg,
-                    color: colors::NEGATIVE,
-                    marker: Marker::Down,
-                },
-                Curve {
-                    label: "○ clipped: keel emerged or deck under".into(),
-                    points: clip,
-                    color: colors::CLIPPED,
-                    marker: Marker::Ring,
-                },
-            ],
-        };
+    // One panel from the columns of its linear RAO, + peaks and − peaks.
+    let panel = |title: &str, y: &str, [lin, pos, neg]: [fn(&SweepPoint) -> f64; 3]| Panel {
+        title: title.to_string(),
+        x_label: "λ/L".to_string(),
+        y_label: y.to_string(),
+        curves: vec![
+            Curve {
+                label: "linear (frequency domain)".into(),
+                points: pick(lin),
+                color: colors::LINEAR,
+                marker: Marker::None,
+            },
+            Curve {
+                label: format!("{hydrostatics} + peaks"),
+                points: pick(pos),
+                color: colors::POSITIVE,
+                marker: Marker::Up,
+            },
+            Curve {
+                label: format!("{hydrostatics} − peaks"),
+                points: pick(neg),
+                color: colors::NEGATIVE,
+                marker: Marker::Down,
+            },
+            Curve {
+                label: "○ clipped: keel emerged or deck under".into(),
+                points: clipped(pos),
+                color: colors::CLIPPED,
+                marker: Marker::Ring,
+            },
+        ],
+    };
     Panels {
         caption: format!("{hull_name}: pseudo-transfer functions in head waves"),
         panels: vec![
             panel(
                 "Heave",
                 "x3 / ζa",
-                pick(|r| r.heave_rao),
-                pick(|r| r.heave_pos),
-                pick(|r| r.heave_neg),
-                clipped(|r| r.heave_pos),
+                [|r| r.heave_rao, |r| r.heave_pos, |r| r.heave_neg],
             ),
             panel(
                 "Pitch",
                 "x5 / (k ζa)",
-                pick(|r| r.pitch_rao),
-                pick(|r| r.pitch_pos),
-                pick(|r| r.pitch_neg),
-                clipped(|r| r.pitch_pos),
+                [|r| r.pitch_rao, |r| r.pitch_pos, |r| r.pitch_neg],
             ),
         ],
     }

@@ -124,6 +124,11 @@ pub fn parse_csv(text: &str) -> (Vec<String>, Vec<Vec<f64>>) {
     (header, rows)
 }
 
+/// The column names of a CSV header line.
+pub fn header(line: &str) -> Vec<&str> {
+    line.split(',').collect()
+}
+
 /// Asserts the CSV header is exactly `columns`.
 pub fn assert_columns(text: &str, columns: &[&str]) -> Vec<Vec<f64>> {
     let (header, rows) = parse_csv(text);

@@ -5,15 +5,9 @@ use crate::common::*;
 const COEFFS: [&str; 9] = [
     "omega_e", "A33", "A35", "A53", "A55", "B33", "B35", "B53", "B55",
 ];
-const RAO: [&str; 7] = [
-    "lambda_over_l",
-    "omega",
-    "omega_e",
-    "heave_amp",
-    "heave_phase_deg",
-    "pitch_amp",
-    "pitch_phase_deg",
-];
+/// The exact header, as the program prints it.
+const RAO_HEADER: &str =
+    "lambda_over_l,omega,omega_e,heave_amp,heave_phase_deg,pitch_amp,pitch_phase_deg";
 
 #[test]
 fn coeffs_columns_and_zero_speed_symmetry_of_a_box() {
@@ -63,7 +57,7 @@ fn coeffs_columns_and_zero_speed_symmetry_of_a_box() {
 #[test]
 fn rao_columns_and_long_wave_limit() {
     let run = shipsim(&["rao", "--hull", &data("box.toml"), "--lambda", "0.5,1,30"]).ok();
-    let rows = assert_columns(&run.stdout, &RAO);
+    let rows = assert_columns(&run.stdout, &header(RAO_HEADER));
     assert_eq!(rows.len(), 3);
     // λ/L = 30: the ship follows the wave; heave and pitch RAO → 1 (docs/theory.md §5). The remaining
     // deviation is O((kL)²) with kL = 2π/30 ≈ 0.21, so 10% is the honest band.

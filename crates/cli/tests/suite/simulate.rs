@@ -3,19 +3,8 @@
 
 use crate::common::*;
 
-const SUMMARY_KEYS: [&str; 11] = [
-    "heave_pos",
-    "heave_neg",
-    "pitch_pos",
-    "pitch_neg",
-    "heave_fd",
-    "pitch_fd",
-    "wave_amplitude",
-    "omega_e",
-    "dt",
-    "steps",
-    "hydrostatics",
-];
+/// Keys every JSON summary carries (space-separated).
+const SUMMARY_KEYS: &str = "heave_pos heave_neg pitch_pos pitch_neg heave_fd pitch_fd wave_amplitude omega_e dt steps hydrostatics";
 
 fn summary(args: &[&str]) -> serde_json::Value {
     let run = shipsim(args).ok();
@@ -34,7 +23,7 @@ fn linear_run_matches_the_frequency_domain() {
         "linear",
         "--json",
     ]);
-    for k in SUMMARY_KEYS {
+    for k in SUMMARY_KEYS.split(' ') {
         assert!(!v[k].is_null(), "key {k} missing: {v}");
     }
     assert_eq!(v["hydrostatics"], "linear");

@@ -2,19 +2,8 @@
 
 use crate::common::*;
 
-const COLUMNS: [&str; 11] = [
-    "lambda_over_l",
-    "heave_pos",
-    "heave_neg",
-    "pitch_pos",
-    "pitch_neg",
-    "heave_rao",
-    "pitch_rao",
-    "heave_mean",
-    "pitch_mean",
-    "emergence_events",
-    "deck_immersion_events",
-];
+/// The exact header, as the program prints it.
+const COLUMNS_HEADER: &str = "lambda_over_l,heave_pos,heave_neg,pitch_pos,pitch_neg,heave_rao,pitch_rao,heave_mean,pitch_mean,emergence_events,deck_immersion_events";
 
 fn sweep(extra: &[&str]) -> String {
     let b = data("wigley5.toml");
@@ -34,7 +23,7 @@ fn sweep(extra: &[&str]) -> String {
 #[test]
 fn jobs_shards_and_merge_agree() {
     let one = sweep(&["--jobs", "1"]);
-    let rows = assert_columns(&one, &COLUMNS);
+    let rows = assert_columns(&one, &header(COLUMNS_HEADER));
     assert_eq!(rows.len(), 3);
     for r in &rows {
         println!(
@@ -69,7 +58,7 @@ fn json_and_plot() {
     let png = dir.path().join("fig14.png");
     let text = sweep(&["--format", "json", "--plot", png.to_str().unwrap()]);
     let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    for k in COLUMNS {
+    for k in header(COLUMNS_HEADER) {
         assert!(v[0][k].is_number(), "{k}");
     }
     assert!(std::fs::metadata(&png).unwrap().len() > 1000);
