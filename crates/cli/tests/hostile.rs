@@ -901,26 +901,7 @@ fn interrupted_run_leaves_a_complete_marked_file() {
 
 /// The official Python reader (`pip install mcap`), when importable.
 fn python_check(path: &Path) {
-    let have = std::process::Command::new("python3")
-        .args(["-c", "import mcap"])
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    if !have {
-        println!("python mcap reader not importable; Rust reader checks only");
-        return;
+    if let Some(text) = python_mcap_check(path, &["any", "interrupted"]) {
+        println!("python mcap reader: {}", &text[..text.len().min(300)]);
     }
-    let out = std::process::Command::new("python3")
-        .arg(data("check_mcap.py"))
-        .arg(path)
-        .args(["any", "interrupted"])
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "python mcap check failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8_lossy(&out.stdout);
-    println!("python mcap reader: {}", &text[..text.len().min(300)]);
 }

@@ -8,34 +8,38 @@ use nalgebra::Matrix2;
 
 use crate::C64;
 
-/// `Z(ω) = −ω² M + iω B + C` at a real frequency `omega` [rad/s], for the inertia `mass`
-/// (rigid-body plus added mass), damping `damping` and stiffness `stiffness` (all 2×2 in the
-/// (3, 5) order).
-#[inline]
-pub fn impedance(
-    omega: f64,
-    mass: &Matrix2<f64>,
-    damping: &Matrix2<f64>,
-    stiffness: &Matrix2<f64>,
-) -> Matrix2<C64> {
-    let w2 = omega * omega;
-    Matrix2::from_fn(|i, j| {
-        C64::new(
-            -w2 * mass[(i, j)] + stiffness[(i, j)],
-            omega * damping[(i, j)],
-        )
-    })
+/// The coefficient matrices of `M ẍ + B ẋ + C x = F`, all 2×2 in the (3, 5) order: the inertia
+/// (rigid-body plus added mass), the damping and the stiffness.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Coefficients {
+    /// Inertia M [kg, kg·m, kg·m²].
+    pub mass: Matrix2<f64>,
+    /// Damping B [kg/s, kg·m/s, kg·m²/s].
+    pub damping: Matrix2<f64>,
+    /// Stiffness C [N/m, N, N·m/rad].
+    pub stiffness: Matrix2<f64>,
 }
 
-/// `Z(s) = s² M + s B + C` at a complex frequency `s` [1/s] (Laplace variable, `x ∝ e^{st}`).
-#[inline]
-pub fn impedance_laplace(
-    s: C64,
-    mass: &Matrix2<f64>,
-    damping: &Matrix2<f64>,
-    stiffness: &Matrix2<f64>,
-) -> Matrix2<C64> {
-    Matrix2::from_fn(|i, j| s * s * mass[(i, j)] + s * damping[(i, j)] + stiffness[(i, j)])
+impl Coefficients {
+    /// `Z(ω) = −ω² M + iω B + C` at a real frequency `omega` [rad/s].
+    #[inline]
+    pub fn impedance(&self, omega: f64) -> Matrix2<C64> {
+        let (mass, damping, stiffness) = (&self.mass, &self.damping, &self.stiffness);
+        let w2 = omega * omega;
+        Matrix2::from_fn(|i, j| {
+            C64::new(
+                -w2 * mass[(i, j)] + stiffness[(i, j)],
+                omega * damping[(i, j)],
+            )
+        })
+    }
+
+    /// `Z(s) = s² M + s B + C` at a complex frequency `s` [1/s] (Laplace variable, `x ∝ e^{st}`).
+    #[inline]
+    pub fn impedance_laplace(&self, s: C64) -> Matrix2<C64> {
+        let (mass, damping, stiffness) = (&self.mass, &self.damping, &self.stiffness);
+        Matrix2::from_fn(|i, j| s * s * mass[(i, j)] + s * damping[(i, j)] + stiffness[(i, j)])
+    }
 }
 
 /// Determinant `z11 z22 − z12 z21` of a complex 2×2 matrix.
@@ -67,14 +71,19 @@ mod tests {
         let b = Matrix2::new(0.5, 0.1, 0.2, 0.7);
         let c = Matrix2::new(10.0, -1.0, -1.0, 30.0);
         let f = [C64::new(1.0, 0.5), C64::new(-0.3, 2.0)];
-        let z = impedance(1.3, &m, &b, &c);
+        let eq = Coefficients {
+            mass: m,
+            damping: b,
+            stiffness: c,
+        };
+        let z = eq.impedance(1.3);
         let xi = solve(&z, &f).expect("regular system");
         for i in 0..2 {
             let r = z[(i, 0)] * xi[0] + z[(i, 1)] * xi[1] - f[i];
             assert!(r.norm() < 1e-12, "residual {r}");
         }
         // Z(s = iω) is Z(ω) (the two forms are the same operator).
-        let zl = impedance_laplace(C64::new(0.0, 1.3), &m, &b, &c);
+        let zl = eq.impedance_laplace(C64::new(0.0, 1.3));
         assert!((zl - z).norm() < 1e-12);
     }
 

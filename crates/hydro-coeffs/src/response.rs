@@ -93,10 +93,12 @@ pub fn solve_motion(
     restoring: &Matrix2<f64>,
     excitation: &[C64; 2],
 ) -> Option<[C64; 2]> {
-    linalg::solve(
-        &linalg::impedance(omega_e, &(mass + added_mass), damping, restoring),
-        excitation,
-    )
+    let equations = linalg::Coefficients {
+        mass: mass + added_mass,
+        damping: *damping,
+        stiffness: *restoring,
+    };
+    linalg::solve(&equations.impedance(omega_e), excitation)
 }
 
 impl StripModel {
@@ -143,24 +145,17 @@ impl StripModel {
         )?;
         let mass = self.mass_matrix();
         let restoring = self.restoring();
-        let motion = solve_motion(
-            omega_e,
-            &mass,
-            &added_mass,
-            &damping,
-            &restoring,
-            &excitation,
-        )
-        .ok_or_else(|| StripError::SingularEquations {
-            omega0,
-            determinant: linalg::determinant(&linalg::impedance(
-                omega_e,
-                &(mass + added_mass),
-                &damping,
-                &restoring,
-            ))
-            .norm(),
-        })?;
+        let z = linalg::Coefficients {
+            mass: mass + added_mass,
+            damping,
+            stiffness: restoring,
+        }
+        .impedance(omega_e);
+        let motion =
+            linalg::solve(&z, &excitation).ok_or_else(|| StripError::SingularEquations {
+                omega0,
+                determinant: linalg::determinant(&z).norm(),
+            })?;
         check_finite(["heave motion", "pitch motion"], &motion, omega0)?;
         Ok(FrequencyResponse {
             omega0,

@@ -521,9 +521,7 @@ impl CumminsModel {
     pub fn impedance(&self, omega: f64) -> Matrix2<C64> {
         let (zv, zd) = self.memory_transforms(omega);
         let iw = C64::new(0.0, omega);
-        linalg::impedance(omega, &self.inertia(), &self.damping_inf, &self.stiffness())
-            + zv * iw
-            + zd
+        self.coefficients().impedance(omega) + zv * iw + zd
     }
 
     /// The model's linear impedance at a complex frequency `s` (Laplace variable, `x ∝ e^{st}`):
@@ -536,9 +534,16 @@ impl CumminsModel {
             zv += sv;
             zd += sd;
         }
-        linalg::impedance_laplace(s, &self.inertia(), &self.damping_inf, &self.stiffness())
-            + zv * s
-            + zd
+        self.coefficients().impedance_laplace(s) + zv * s + zd
+    }
+
+    /// The model's inertia `M + A∞`, damping `B∞` and stiffness `C + C^R`.
+    fn coefficients(&self) -> linalg::Coefficients {
+        linalg::Coefficients {
+            mass: self.inertia(),
+            damping: self.damping_inf,
+            stiffness: self.stiffness(),
+        }
     }
 
     /// Generalised inertia `M + A∞`.

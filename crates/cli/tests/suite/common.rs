@@ -78,6 +78,27 @@ pub fn workspace_root() -> PathBuf {
         .expect("root")
 }
 
+/// Runs the official Python MCAP reader (`tests/data/check_mcap.py`; `pip install mcap`) on
+/// `path` with the script's further `args`, and fails the test if it rejects the file. Its
+/// standard output, or `None` (with a note) when `mcap` is not importable.
+pub fn python_mcap_check(path: &Path, args: &[&str]) -> Option<String> {
+    let probe = Command::new("python3").args(["-c", "import mcap"]).status();
+    if !matches!(probe, Ok(s) if s.success()) {
+        println!("python mcap reader not importable; Rust reader checks only");
+        return None;
+    }
+    let script = data("check_mcap.py");
+    let out = Command::new("python3")
+        .arg(script)
+        .arg(path)
+        .args(args)
+        .output();
+    let out = out.expect("python3 runs");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "python mcap check failed: {stderr}");
+    Some(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
 /// A file under `crates/cli/tests/data/`, as an absolute path string.
 pub fn data(name: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))

@@ -167,29 +167,8 @@ fn mcap_output_is_complete_and_readable() {
     let expect = (steps as f64 * dt * 1e9).round() as i64;
     assert!((last["/heave"] as i64 - expect).abs() <= 1);
     // Official Python reader, when importable.
-    let have_python = std::process::Command::new("python3")
-        .args(["-c", "import mcap"])
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    if have_python {
-        let out = std::process::Command::new("python3")
-            .arg(data("check_mcap.py"))
-            .arg(&out)
-            .arg(steps.to_string())
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "python mcap: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        println!(
-            "python mcap reader: {}",
-            String::from_utf8_lossy(&out.stdout)
-        );
-    } else {
-        println!("python mcap not importable: Rust reader checks only");
+    if let Some(text) = python_mcap_check(&out, &[&steps.to_string()]) {
+        println!("python mcap reader: {text}");
     }
 }
 
