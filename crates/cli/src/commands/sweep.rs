@@ -20,14 +20,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     }
     let lambda_spec = args.lambda.as_deref().unwrap_or_default();
     let lambdas = config::positive_values("lambda", lambda_spec, false)?;
-    let mut settings = RunSettings::from_args(
-        &args.wave,
-        args.hydrostatics,
-        args.pressure,
-        args.duration,
-        args.dt,
-    )?;
-    settings.radiation = args.radiation.model();
+    let settings = RunSettings::from_args(&args.wave, &args.run)?;
     if settings.height == WaveHeight::Amplitude(0.0) {
         return Err(CliError::input(
             "--amplitude 0: a sweep divides the peaks by the wave amplitude, which must be > 0",
@@ -82,7 +75,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
             crate::figures::height_title(settings.height),
             crate::commands::simulate::pressure_name(&settings)
         );
-        let fig = sweep_figure(&title, &args.hydrostatics.to_string(), &points);
+        let fig = sweep_figure(&title, &args.run.hydrostatics.to_string(), &points);
         // A plot that fails after the runs must not lose the computed table.
         plot::save(&fig, "plot", p).map_err(|e| e.with_output(text.clone()))?;
     }
@@ -140,56 +133,50 @@ pub fn sweep_figure(hull_name: &str, hydrostatics: &str, rows: &[SweepPoint]) ->
             .map(|r| (r.lambda_over_l, f(r)))
             .collect()
     };
-    let panel =
-        |title: &str, y: &str, lin: Vec<(f64, f64)>, pos, neg, clip: Vec<(f64, f64)>| Panel {
-            title: title.to_string(),
-            x_label: "λ/L".to_string(),
-            y_label: y.to_string(),
-            curves: vec![
-                Curve {
-                    label: "linear (frequency domain)".into(),
-                    points: lin,
-                    color: colors::LINEAR,
-                    marker: Marker::None,
-                },
-                Curve {
-                    label: format!("{hydrostatics} + peaks"),
-                    points: pos,
-                    color: colors::POSITIVE,
-                    marker: Marker::Up,
-                },
-                Curve {
-                    label: format!("{hydrostatics} − peaks"),
-                    points: neg,
-                    color: colors::NEGATIVE,
-                    marker: Marker::Down,
-                },
-                Curve {
-                    label: "○ clipped: keel emerged or deck under".into(),
-                    points: clip,
-                    color: colors::CLIPPED,
-                    marker: Marker::Ring,
-                },
-            ],
-        };
+    // One panel from the columns of its linear RAO, + peaks and − peaks.
+    let panel = |title: &str, y: &str, [lin, pos, neg]: [fn(&SweepPoint) -> f64; 3]| Panel {
+        title: title.to_string(),
+        x_label: "λ/L".to_string(),
+        y_label: y.to_string(),
+        curves: vec![
+            Curve {
+                label: "linear (frequency domain)".into(),
+                points: pick(lin),
+                color: colors::LINEAR,
+                marker: Marker::None,
+            },
+            Curve {
+                label: format!("{hydrostatics} + peaks"),
+                points: pick(pos),
+                color: colors::POSITIVE,
+                marker: Marker::Up,
+            },
+            Curve {
+                label: format!("{hydrostatics} − peaks"),
+                points: pick(neg),
+                color: colors::NEGATIVE,
+                marker: Marker::Down,
+            },
+            Curve {
+                label: "○ clipped: keel emerged or deck under".into(),
+                points: clipped(pos),
+                color: colors::CLIPPED,
+                marker: Marker::Ring,
+            },
+        ],
+    };
     Panels {
         caption: format!("{hull_name}: pseudo-transfer functions in head waves"),
         panels: vec![
             panel(
                 "Heave",
                 "x3 / ζa",
-                pick(|r| r.heave_rao),
-                pick(|r| r.heave_pos),
-                pick(|r| r.heave_neg),
-                clipped(|r| r.heave_pos),
+                [|r| r.heave_rao, |r| r.heave_pos, |r| r.heave_neg],
             ),
             panel(
                 "Pitch",
                 "x5 / (k ζa)",
-                pick(|r| r.pitch_rao),
-                pick(|r| r.pitch_pos),
-                pick(|r| r.pitch_neg),
-                clipped(|r| r.pitch_pos),
+                [|r| r.pitch_rao, |r| r.pitch_pos, |r| r.pitch_neg],
             ),
         ],
     }

@@ -3,19 +3,8 @@
 
 use crate::common::*;
 
-const SUMMARY_KEYS: [&str; 11] = [
-    "heave_pos",
-    "heave_neg",
-    "pitch_pos",
-    "pitch_neg",
-    "heave_fd",
-    "pitch_fd",
-    "wave_amplitude",
-    "omega_e",
-    "dt",
-    "steps",
-    "hydrostatics",
-];
+/// Keys every JSON summary carries (space-separated).
+const SUMMARY_KEYS: &str = "heave_pos heave_neg pitch_pos pitch_neg heave_fd pitch_fd wave_amplitude omega_e dt steps hydrostatics";
 
 fn summary(args: &[&str]) -> serde_json::Value {
     let run = shipsim(args).ok();
@@ -34,7 +23,7 @@ fn linear_run_matches_the_frequency_domain() {
         "linear",
         "--json",
     ]);
-    for k in SUMMARY_KEYS {
+    for k in SUMMARY_KEYS.split(' ') {
         assert!(!v[k].is_null(), "key {k} missing: {v}");
     }
     assert_eq!(v["hydrostatics"], "linear");
@@ -178,29 +167,8 @@ fn mcap_output_is_complete_and_readable() {
     let expect = (steps as f64 * dt * 1e9).round() as i64;
     assert!((last["/heave"] as i64 - expect).abs() <= 1);
     // Official Python reader, when importable.
-    let have_python = std::process::Command::new("python3")
-        .args(["-c", "import mcap"])
-        .status()
-        .map(|s| s.success())
-        .unwrap_or(false);
-    if have_python {
-        let out = std::process::Command::new("python3")
-            .arg(data("check_mcap.py"))
-            .arg(&out)
-            .arg(steps.to_string())
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "python mcap: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        println!(
-            "python mcap reader: {}",
-            String::from_utf8_lossy(&out.stdout)
-        );
-    } else {
-        println!("python mcap not importable: Rust reader checks only");
+    if let Some(text) = python_mcap_check(&out, &[&steps.to_string()]) {
+        println!("python mcap reader: {text}");
     }
 }
 
