@@ -24,11 +24,12 @@
 //! * `log_time` = `publish_time` = simulated time in nanoseconds.
 //!
 //! Each step costs four (six with the wave probes) small JSON messages formatted into a reused
-//! buffer (no allocation per step).
+//! buffer (no allocation per step), numbers as shortest round-trip decimals (`zmij`); the chunks
+//! are compressed with zstd level 1 on the calling thread.
 
 use std::collections::BTreeMap;
 use std::fs::File;
-use std::io::{BufWriter, Write as _};
+use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
 use mcap::records::{MessageHeader, Metadata};
@@ -237,7 +238,25 @@ pub struct McapRecorder {
     sequence: u32,
     last_time: f64,
     buffer: Vec<u8>,
+    /// Float formatter of the messages (shortest round-trip decimal).
+    floats: zmij::Buffer,
     messages_per_channel: u64,
+}
+
+/// `{"name":value,...}` of `fields` (finite values, shortest round-trip decimals) into `buffer`.
+fn json_object(buffer: &mut Vec<u8>, floats: &mut zmij::Buffer, fields: &[(&str, f64)]) {
+    buffer.clear();
+    buffer.push(b'{');
+    for (i, &(name, value)) in fields.iter().enumerate() {
+        if i > 0 {
+            buffer.push(b',');
+        }
+        buffer.push(b'"');
+        buffer.extend_from_slice(name.as_bytes());
+        buffer.extend_from_slice(b"\":");
+        buffer.extend_from_slice(floats.format_finite(value).as_bytes());
+    }
+    buffer.push(b'}');
 }
 
 impl McapRecorder {
@@ -278,6 +297,7 @@ impl McapRecorder {
             sequence: 0,
             last_time: 0.0,
             buffer: Vec::with_capacity(512),
+            floats: zmij::Buffer::new(),
             messages_per_channel: 0,
         };
         let mcap_err = |source| McapOutError::Mcap {
@@ -286,6 +306,11 @@ impl McapRecorder {
         };
         let mut writer = WriteOptions::new()
             .compression(Some(Compression::Zstd))
+            // One thread: the run itself is single-threaded, and zstd's worker pool costs a mutex
+            // per small write. Level 1: the messages are short and repetitive, level 3 compresses
+            // them hardly better at twice the cost.
+            .compression_threads(0)
+            .compression_level(1)
             .chunk_size(Some(1 << 20))
             .profile("")
             .library(concat!("shipsim ", env!("CARGO_PKG_VERSION")))
@@ -406,31 +431,23 @@ impl McapRecorder {
             });
         };
         for (channel, message) in self.channels.iter().enumerate() {
-            self.buffer.clear();
-            // Writing into a Vec cannot fail.
-            let _ = match channel {
-                0 => write!(self.buffer, "{{\"heave\":{}}}", s.heave),
-                1 => write!(self.buffer, "{{\"pitch\":{}}}", s.pitch),
-                2 => write!(self.buffer, "{{\"wetted_volume\":{}}}", s.wetted_volume),
-                4 => write!(
-                    self.buffer,
-                    "{{\"wave_elevation_midship\":{}}}",
-                    s.wave_midship
-                ),
-                5 => write!(self.buffer, "{{\"wave_elevation_bow\":{}}}", s.wave_bow),
-                _ => write!(
-                    self.buffer,
-                    "{{\"time\":{},\"heave\":{},\"pitch\":{},\"heave_velocity\":{},\
-                     \"pitch_velocity\":{},\"wetted_volume\":{},\"wave_elevation\":{}}}",
-                    s.time,
-                    s.heave,
-                    s.pitch,
-                    s.heave_velocity,
-                    s.pitch_velocity,
-                    s.wetted_volume,
-                    s.wave_elevation
-                ),
+            let fields: &[(&str, f64)] = match channel {
+                0 => &[("heave", s.heave)],
+                1 => &[("pitch", s.pitch)],
+                2 => &[("wetted_volume", s.wetted_volume)],
+                4 => &[("wave_elevation_midship", s.wave_midship)],
+                5 => &[("wave_elevation_bow", s.wave_bow)],
+                _ => &[
+                    ("time", s.time),
+                    ("heave", s.heave),
+                    ("pitch", s.pitch),
+                    ("heave_velocity", s.heave_velocity),
+                    ("pitch_velocity", s.pitch_velocity),
+                    ("wetted_volume", s.wetted_volume),
+                    ("wave_elevation", s.wave_elevation),
+                ],
             };
+            json_object(&mut self.buffer, &mut self.floats, fields);
             writer
                 .write_to_known_channel(
                     &MessageHeader {
@@ -772,129 +789,5 @@ fn interrupt_error(signal: i32) -> timesim::ObserverError {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn metadata() -> RunMetadata {
-        RunMetadata {
-            hull_name: "test".into(),
-            hull_file: "hull.toml".into(),
-            speed: 7.2,
-            lambda_over_l: 2.4,
-            wavelength: 400.0,
-            wave_amplitude: 5.0,
-            omega0: 0.39,
-            omega_e: 0.5,
-            hydrostatics: "nonlinear".into(),
-            pressure: "froude-krylov".into(),
-            dt: 0.1,
-            duration: 10.0,
-            sea: Vec::new(),
-            probes: None,
-        }
-    }
-
-    /// A fake sample stream: a harmonic heave/pitch oscillation.
-    fn fake(i: usize) -> Sample {
-        let t = i as f64 * 0.1;
-        Sample {
-            time: t,
-            heave: (0.5 * t).cos(),
-            pitch: 0.01 * (0.5 * t).sin(),
-            heave_velocity: -0.5 * (0.5 * t).sin(),
-            pitch_velocity: 0.005 * (0.5 * t).cos(),
-            wetted_volume: 42_000.0 + (0.5 * t).cos(),
-            wave_elevation: 5.0 * (0.5 * t).cos(),
-            wave_midship: 0.0,
-            wave_bow: 0.0,
-        }
-    }
-
-    #[test]
-    fn writes_readable_file_and_no_temp() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("run.mcap");
-        let mut rec =
-            McapRecorder::create(&path, &metadata(), "hull.toml", b"name = 'x'\n").unwrap();
-        let steps = 101;
-        for i in 0..steps {
-            rec.record(&fake(i)).unwrap();
-        }
-        rec.finish(&RunStatus {
-            status: "complete",
-            signal: None,
-            steps_planned: steps,
-        })
-        .unwrap();
-        let entries: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
-        assert_eq!(entries.len(), 1, "only the final file remains");
-        let bytes = std::fs::read(&path).unwrap();
-        let summary = mcap::Summary::read(&bytes)
-            .unwrap()
-            .expect("summary present");
-        assert_eq!(summary.channels.len(), 4);
-        let stats = summary.stats.expect("statistics");
-        assert_eq!(stats.message_count, 4 * steps as u64);
-        assert_eq!(stats.attachment_count, 1);
-        assert_eq!(stats.metadata_count, 2, "run description and status");
-        let mut last = [0u64; 4];
-        let mut count = [0usize; 4];
-        for m in mcap::MessageStream::new(&bytes).unwrap() {
-            let m = m.unwrap();
-            let k = TOPICS.iter().position(|t| *t == m.channel.topic).unwrap();
-            assert!(m.log_time >= last[k]);
-            last[k] = m.log_time;
-            count[k] += 1;
-            let v: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
-            assert!(v.is_object());
-        }
-        assert_eq!(count, [steps; 4]);
-        python_check(&path, steps);
-    }
-
-    /// The official Python reader, when importable (CI installs it); the Rust checks above always run.
-    fn python_check(path: &Path, samples: usize) {
-        let have = std::process::Command::new("python3")
-            .args(["-c", "import mcap"])
-            .status()
-            .map(|s| s.success())
-            .unwrap_or(false);
-        if !have {
-            println!("python mcap reader not importable; Rust reader checks only");
-            return;
-        }
-        let script = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/check_mcap.py");
-        let out = std::process::Command::new("python3")
-            .arg(script)
-            .arg(path)
-            .arg(samples.to_string())
-            .output()
-            .unwrap();
-        assert!(
-            out.status.success(),
-            "python mcap check failed: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        println!(
-            "python mcap reader: {}",
-            String::from_utf8_lossy(&out.stdout)
-        );
-    }
-
-    #[test]
-    fn unfinished_or_bad_sample_leaves_nothing() {
-        let dir = tempfile::tempdir().unwrap();
-        let path = dir.path().join("bad.mcap");
-        {
-            let mut rec = McapRecorder::create(&path, &metadata(), "h.toml", b"").unwrap();
-            rec.record(&fake(0)).unwrap();
-            let mut s = fake(1);
-            s.heave = f64::NAN;
-            assert!(matches!(
-                rec.record(&s),
-                Err(McapOutError::NonFinite { .. })
-            ));
-        }
-        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
-    }
-}
+#[path = "mcap_out_tests.rs"]
+mod tests;

@@ -51,9 +51,10 @@ fn sea(ship: &ShipModel, radiation: RadiationModel, duration: f64) -> timesim::P
 fn memory_sum(m: &MemoryKernels, h: &History) -> Vector2<f64> {
     let (pv, pd) = m.past();
     let (mut s3, mut s5) = (0.0, 0.0);
-    for (i, &[x3, x5, v3, v5]) in h.window().iter().enumerate().take(m.len()) {
-        s3 += pv[0][i] * v3 + pv[1][i] * v5 + pd[0][i] * x3 + pd[1][i] * x5;
-        s5 += pv[2][i] * v3 + pv[3][i] * v5 + pd[2][i] * x3 + pd[3][i] * x5;
+    let [x3, x5, v3, v5] = h.columns();
+    for i in 0..m.len().min(x3.len()) {
+        s3 += pv[0][i] * v3[i] + pv[1][i] * v5[i] + pd[0][i] * x3[i] + pd[1][i] * x5[i];
+        s5 += pv[2][i] * v3[i] + pv[3][i] * v5[i] + pd[2][i] * x3[i] + pd[3][i] * x5[i];
     }
     Vector2::new(s3, s5)
 }

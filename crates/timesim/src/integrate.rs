@@ -55,12 +55,14 @@ pub enum InitialCondition {
     },
 }
 
-/// Pre-allocated mirrored ring buffer of the last `len` states `[x3, x5, v3, v5]`.
+/// Pre-allocated mirrored ring buffer of the last `len` states `x3, x5, v3, v5`, one column per
+/// quantity (structure of arrays, so the convolution reads each as a contiguous slice).
 #[derive(Debug, Clone)]
 pub struct History {
     len: usize,
     pos: usize,
-    buf: Vec<[f64; 4]>,
+    /// Columns x3, x5, v3, v5, each of `2·len` samples (every sample stored twice).
+    columns: [Vec<f64>; 4],
 }
 
 impl History {
@@ -69,7 +71,7 @@ impl History {
         History {
             len,
             pos: 0,
-            buf: vec![[0.0; 4]; 2 * len],
+            columns: std::array::from_fn(|_| vec![0.0; 2 * len]),
         }
     }
 
@@ -80,63 +82,120 @@ impl History {
             return;
         }
         self.pos = (self.pos + 1) % self.len;
-        self.buf[self.pos] = s;
-        self.buf[self.pos + self.len] = s;
+        for (column, value) in self.columns.iter_mut().zip(s) {
+            column[self.pos] = value;
+            column[self.pos + self.len] = value;
+        }
     }
 
-    /// The last `len` samples `[x3, x5, v3, v5]`, oldest first, newest last.
+    /// The last `len` samples of x3, x5, v3 and v5, oldest first, newest last.
     #[inline]
-    pub fn window(&self) -> &[[f64; 4]] {
-        if self.len == 0 {
-            return &[];
-        }
-        &self.buf[self.pos + 1..self.pos + 1 + self.len]
+    pub fn columns(&self) -> [&[f64]; 4] {
+        let start = if self.len == 0 { 0 } else { self.pos + 1 };
+        let end = start + self.len;
+        [0, 1, 2, 3].map(|c| &self.columns[c][start..end])
     }
 }
 
-/// Lags summed per pass of the convolution: independent partial sums, so the loop is not bound
-/// by the latency of one running sum and each lag's two outputs form one SIMD pair.
+/// Lags summed per pass of the convolution: independent partial sums (one per lag modulo 4), so
+/// the loop is not bound by the latency of one running sum and vectorises across lags.
 const LANES: usize = 4;
 
-/// The memory kernels interleaved per lag for the step loop: `[K^v_33, K^v_53, K^v_35, K^v_55,
-/// K^d_33, K^d_53, K^d_35, K^d_55]` (trapezoid-weighted, oldest lag first, as
-/// [`crate::model::MemoryKernels`]); built once per run.
-fn interleaved_kernels(model: &CumminsModel) -> Vec<[f64; 8]> {
-    let m = &model.memory;
-    let (pv, pd) = (&m.past_velocity, &m.past_displacement);
-    (0..m.len)
-        .map(|i| {
+/// The memory kernels in blocks of [`LANES`] lags for the step loop: per block the columns
+/// `[K^v_33, K^v_53, K^v_35, K^v_55, K^d_33, K^d_53, K^d_35, K^d_55]` over its lags
+/// (trapezoid-weighted, oldest lag first, as [`crate::model::MemoryKernels`]), and the lags left
+/// over (fewer than [`LANES`]) one per row; built once per run.
+#[derive(Debug, Clone, Default)]
+struct BlockedKernels {
+    blocks: Vec<[[f64; LANES]; 8]>,
+    rest: Vec<[f64; 8]>,
+    /// Whether the CPU runs the AVX build of the sum (same arithmetic, wider registers).
+    avx: bool,
+}
+
+impl BlockedKernels {
+    fn new(model: &CumminsModel) -> Self {
+        let m = &model.memory;
+        let (pv, pd) = (&m.past_velocity, &m.past_displacement);
+        let lag = |i: usize| {
             [
                 pv[0][i], pv[2][i], pv[1][i], pv[3][i], pd[0][i], pd[2][i], pd[1][i], pd[3][i],
             ]
-        })
-        .collect()
+        };
+        let full = m.len / LANES;
+        let blocks = (0..full)
+            .map(|b| std::array::from_fn(|c| std::array::from_fn(|l| lag(b * LANES + l)[c])))
+            .collect();
+        #[cfg(target_arch = "x86_64")]
+        let avx = std::arch::is_x86_feature_detected!("avx");
+        #[cfg(not(target_arch = "x86_64"))]
+        let avx = false;
+        BlockedKernels {
+            blocks,
+            rest: (full * LANES..m.len).map(lag).collect(),
+            avx,
+        }
+    }
 }
 
 /// Past part of the convolution `H` for the current history (allocation-free).
 ///
-/// The lags are summed in `LANES` interleaved partial sums per output, combined at the end in a
-/// fixed order: deterministic, and different from one running sum by float rounding only.
+/// Lane `l` sums the lags `≡ l (mod 4)` (the left-over lags go to lane 0), the lanes are combined
+/// at the end in a fixed order: deterministic, and different from one running sum by float
+/// rounding only. The AVX build performs exactly the same operations (no fused multiply-add), so
+/// both give bit-identical sums.
 #[inline]
-fn convolve(kernels: &[[f64; 8]], h: &History) -> Vector2<f64> {
-    let window = h.window();
-    let mut acc = [[0.0f64; 2]; LANES];
-    let lag = |acc: &mut [f64; 2], k: &[f64; 8], x: &[f64; 4]| {
+fn convolve(kernels: &BlockedKernels, h: &History) -> Vector2<f64> {
+    #[cfg(target_arch = "x86_64")]
+    if kernels.avx {
+        // SAFETY: `avx` is set only where the CPU reports AVX (`BlockedKernels::new`).
+        return unsafe { convolve_avx(kernels, h) };
+    }
+    convolve_lanes(kernels, h)
+}
+
+/// [`convolve_lanes`] compiled for AVX (4 doubles a register instead of SSE2's 2).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx")]
+fn convolve_avx(kernels: &BlockedKernels, h: &History) -> Vector2<f64> {
+    convolve_lanes(kernels, h)
+}
+
+/// The first `n` samples of `column` in blocks of [`LANES`].
+#[inline(always)]
+fn chunks(column: &[f64], n: usize) -> &[[f64; LANES]] {
+    column[..n].as_chunks::<LANES>().0
+}
+
+#[inline(always)]
+fn convolve_lanes(kernels: &BlockedKernels, h: &History) -> Vector2<f64> {
+    let [x3, x5, v3, v5] = h.columns();
+    let split = kernels.blocks.len() * LANES;
+    let (a3, a5, b3, b5) = (
+        chunks(x3, split),
+        chunks(x5, split),
+        chunks(v3, split),
+        chunks(v5, split),
+    );
+    let mut acc = [[0.0f64; LANES]; 2];
+    for (i, k) in kernels.blocks.iter().enumerate() {
+        let (a3, a5, b3, b5) = (&a3[i], &a5[i], &b3[i], &b5[i]);
         for r in 0..2 {
-            acc[r] += k[r] * x[2] + k[2 + r] * x[3] + k[4 + r] * x[0] + k[6 + r] * x[1];
-        }
-    };
-    let (kc, xc) = (kernels.chunks_exact(LANES), window.chunks_exact(LANES));
-    let (kr, xr) = (kc.remainder(), xc.remainder());
-    for (k, x) in kc.zip(xc) {
-        for l in 0..LANES {
-            lag(&mut acc[l], &k[l], &x[l]);
+            for l in 0..LANES {
+                acc[r][l] += k[r][l] * b3[l]
+                    + k[2 + r][l] * b5[l]
+                    + k[4 + r][l] * a3[l]
+                    + k[6 + r][l] * a5[l];
+            }
         }
     }
-    for (k, x) in kr.iter().zip(xr) {
-        lag(&mut acc[0], k, x);
+    for (i, k) in kernels.rest.iter().enumerate() {
+        let j = split + i;
+        for r in 0..2 {
+            acc[r][0] += k[r] * v3[j] + k[2 + r] * v5[j] + k[4 + r] * x3[j] + k[6 + r] * x5[j];
+        }
     }
-    let total = |r: usize| (acc[0][r] + acc[1][r]) + (acc[2][r] + acc[3][r]);
+    let total = |r: usize| (acc[r][0] + acc[r][1]) + (acc[r][2] + acc[r][3]);
     Vector2::new(total(0), total(1))
 }
 
@@ -158,8 +217,8 @@ pub struct Integrator<'a> {
     x: Vector2<f64>,
     v: Vector2<f64>,
     history: History,
-    /// The memory kernels interleaved per lag ([`interleaved_kernels`]).
-    kernels: Vec<[f64; 8]>,
+    /// The memory kernels in blocks of lags ([`BlockedKernels`]).
+    kernels: BlockedKernels,
     h_prev: Vector2<f64>,
     h_cur: Vector2<f64>,
     h_next: Vector2<f64>,
@@ -251,7 +310,7 @@ impl<'a> Integrator<'a> {
             }
         };
         let len = model.memory.len;
-        let kernels = interleaved_kernels(model);
+        let kernels = BlockedKernels::new(model);
         let mut history = History::new(len);
         // Fill samples t_{−len−1} … t_{−2}; then H_{−1}; push t_{−1}: H_0; push t_0: H_1.
         let first = -(len as isize) - 1;
@@ -513,12 +572,14 @@ mod tests {
         for i in 1..=5 {
             h.push([i as f64, 0.0, 0.0, 0.0]);
         }
-        let x3: Vec<f64> = h.window().iter().map(|s| s[0]).collect();
-        assert_eq!(x3, [3.0, 4.0, 5.0]);
+        assert_eq!(h.columns()[0], [3.0, 4.0, 5.0]);
         // No memory (state-space radiation, memory off): an empty window, no convolution.
         let mut empty = History::new(0);
         empty.push([1.0; 4]);
-        assert!(empty.window().is_empty());
-        assert_eq!(convolve(&[], &empty), Vector2::zeros());
+        assert!(empty.columns()[0].is_empty());
+        assert_eq!(
+            convolve(&BlockedKernels::default(), &empty),
+            Vector2::zeros()
+        );
     }
 }

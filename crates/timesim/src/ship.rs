@@ -13,7 +13,8 @@ use num_complex::Complex64 as C64;
 
 use crate::error::SimError;
 use crate::hydrostatics::{
-    HydrostaticForce, IncidentPressureTables, PressureVariant, StationPhases, WettedSurface,
+    HydrostaticForce, IncidentPressureTables, Lookup, Pose, PressureVariant, StationPhases,
+    WettedSurface,
 };
 use crate::kernels::{KernelOptions, RadiationKernels};
 use crate::model::{Restoring, RestoringSample};
@@ -89,8 +90,9 @@ impl Restoring for WettedRestoring {
     fn restoring(&self, heave: f64, pitch: f64, wave: &dyn WaveField, t: f64) -> RestoringSample {
         let f = match &self.tables {
             Some(tables) => {
+                let pose = Pose::new(heave, pitch, wave, t);
                 self.surface
-                    .restoring_force_tabulated(heave, pitch, wave, t, self.variant, tables)
+                    .restoring_force_at(pose, self.variant, Lookup::Tables(tables))
             }
             None => self
                 .surface
@@ -108,16 +110,15 @@ impl Restoring for WettedRestoring {
         phase: &WavePhase<'_>,
     ) -> RestoringSample {
         match &self.phases {
-            Some(phases) => self.sample(self.surface.restoring_force_phased(
-                heave,
-                pitch,
-                wave,
-                t,
-                self.variant,
-                self.tables.as_ref(),
-                phases,
-                phase,
-            )),
+            Some(phases) => {
+                let pose = Pose::new(heave, pitch, wave, t);
+                let lookup = Lookup::Phased {
+                    tables: self.tables.as_ref(),
+                    phases,
+                    phase,
+                };
+                self.sample(self.surface.restoring_force_at(pose, self.variant, lookup))
+            }
             None => self.restoring(heave, pitch, wave, t),
         }
     }

@@ -3,7 +3,7 @@
 
 use hydro_coeffs::C64;
 
-use super::incident::{decay_integral, decay_integral_untabulated};
+use super::incident::decay_integral_untabulated;
 use super::phases::elevation;
 use super::tables::SectionTable;
 use super::{
@@ -13,15 +13,67 @@ use super::{
 use crate::phasor::WavePhase;
 use crate::wave::{WaveComponent, WaveField};
 
+/// The ship's pose and the incident wave of one force evaluation.
+#[derive(Clone, Copy)]
+pub struct Pose<'a> {
+    /// Heave x3 \[m\], positive up.
+    pub heave: f64,
+    /// Pitch x5 \[rad\], positive bow down.
+    pub pitch: f64,
+    /// The incident wave (elevation ζ(x, t) \[m\], x \[m\] from O).
+    pub wave: &'a dyn WaveField,
+    /// Time \[s\].
+    pub t: f64,
+}
+
+/// How a force evaluation obtains Variant F's incident-pressure integrals and the wave
+/// elevations at the stations. Every choice gives the same force to rounding (or, for Hermite
+/// tables, to their [error bound](IncidentPressureTables::error_bound)); only the speed differs.
+#[derive(Clone, Copy)]
+pub enum Lookup<'a> {
+    /// Integrals computed on the fly (exact, but O(segments) per station and component), the
+    /// elevation by evaluating the wave field.
+    Direct,
+    /// Variant F's tables, built once per run by [`WettedSurface::incident_pressure_tables`] for
+    /// the wave's components. Tables that do not [match](IncidentPressureTables::matches) the
+    /// wave's components are not used (the integrals are then computed on the fly).
+    Tables(&'a IncidentPressureTables),
+    /// As `Tables` (optional), with the incident wave given as rotating phasors (`phase`,
+    /// [`crate::phasor`]) and the stations' spatial phases `phases` (built for
+    /// `phase.components` by [`WettedSurface::station_phases`]): no trigonometry per station.
+    /// Equal to the direct evaluation to rounding (the phasors' drift bound is in
+    /// [`crate::phasor`]). Phases that do not [match](StationPhases::matches) the components are
+    /// not used (the wave field is evaluated instead).
+    Phased {
+        /// Variant F's tables, if any.
+        tables: Option<&'a IncidentPressureTables>,
+        /// The stations' spatial phases.
+        phases: &'a StationPhases,
+        /// The wave's rotors and ramp factor at the evaluation time.
+        phase: &'a WavePhase<'a>,
+    },
+}
+
+impl<'a> Pose<'a> {
+    /// The pose heave \[m\], pitch \[rad\] in the wave `wave` at time `t` \[s\].
+    pub fn new(heave: f64, pitch: f64, wave: &'a dyn WaveField, t: f64) -> Self {
+        Pose {
+            heave,
+            pitch,
+            wave,
+            t,
+        }
+    }
+}
+
 impl WettedSurface {
     /// Hydrostatic force and moment on the hull, including the weight, for heave `heave` \[m, up\],
     /// pitch `pitch` \[rad, bow down\] and the incident wave `wave` at time `t` \[s\] with the
-    /// pressure `variant` (docs/theory.md §7.2–7.4).
+    /// pressure `variant` (docs/theory.md §7.2–7.4), Variant F's integrals computed on the fly
+    /// (a run uses [`WettedSurface::restoring_force_at`] with tables).
     ///
     /// Allocation-free. Never returns NaN: sections with a non-finite immersion contribute nothing and
-    /// are counted in [`HydrostaticForce::non_finite_sections`]. For [`PressureVariant::FroudeKrylov`]
-    /// the incident-pressure integrals are computed on the fly (exact, but O(segments) per station
-    /// and component); a run uses [`WettedSurface::restoring_force_tabulated`].
+    /// are counted in [`HydrostaticForce::non_finite_sections`].
     pub fn restoring_force(
         &self,
         heave: f64,
@@ -30,45 +82,63 @@ impl WettedSurface {
         t: f64,
         variant: PressureVariant,
     ) -> HydrostaticForce {
-        self.force(heave, pitch, wave, t, variant, None)
+        self.restoring_force_at(Pose::new(heave, pitch, wave, t), variant, Lookup::Direct)
     }
 
-    /// As [`WettedSurface::restoring_force`], with Variant F's integrals looked up in `tables`
-    /// (built once per run by [`WettedSurface::incident_pressure_tables`] for the wave's
-    /// components). Tables that do not [match](IncidentPressureTables::matches) the wave's
-    /// components are not used (the integrals are then computed on the fly), so the result never
-    /// depends on which tables are passed, only the speed does.
-    pub fn restoring_force_tabulated(
+    /// As [`WettedSurface::restoring_force`] at `pose`, with the integrals and elevations
+    /// obtained as `lookup` says.
+    pub fn restoring_force_at(
         &self,
-        heave: f64,
-        pitch: f64,
-        wave: &dyn WaveField,
-        t: f64,
+        pose: Pose<'_>,
         variant: PressureVariant,
-        tables: &IncidentPressureTables,
+        lookup: Lookup<'_>,
     ) -> HydrostaticForce {
-        self.force(heave, pitch, wave, t, variant, Some(tables))
-    }
-
-    fn force(
-        &self,
-        heave: f64,
-        pitch: f64,
-        wave: &dyn WaveField,
-        t: f64,
-        variant: PressureVariant,
-        tables: Option<&IncidentPressureTables>,
-    ) -> HydrostaticForce {
-        // Variant F: the components whose dynamic pressure acts.
-        let harmonic = match variant {
-            PressureVariant::FroudeKrylov => wave.harmonic(t),
-            _ => None,
-        };
-        let (components, factor) = harmonic.map_or((&[][..], 0.0), |h| (h.components, h.factor));
-        self.force_with(
+        let Pose {
             heave,
             pitch,
-            variant,
+            wave,
+            t,
+        } = pose;
+        let (tables, phased) = match lookup {
+            Lookup::Direct => (None, None),
+            Lookup::Tables(tables) => (Some(tables), None),
+            Lookup::Phased {
+                tables,
+                phases,
+                phase,
+            } => (
+                tables,
+                phases.matches(phase.components).then_some((phases, phase)),
+            ),
+        };
+        let dynamic = variant == PressureVariant::FroudeKrylov;
+        if let Some((phases, phase)) = phased {
+            let (rotors, factor) = (phase.rotors, phase.factor);
+            // One regular wave in Variant F: the per-station pieces (module `single`).
+            let single = tables
+                .filter(|tb| dynamic && tb.matches(phase.components))
+                .and_then(IncidentPressureTables::single);
+            if let Some(single) = single {
+                let q = |slot: usize| phases.station(slot)[0];
+                return single.force(self, (heave, pitch), q, rotors[0], factor);
+            }
+            let components = if dynamic { phase.components } else { &[] };
+            return self.force_with(
+                (heave, pitch, variant),
+                components,
+                tables,
+                |slot, _| factor * elevation(phases.station(slot), rotors),
+                |n, slot, _| {
+                    let (q, r) = (phases.station(slot)[n], rotors[n]);
+                    factor * (q.re * r.re - q.im * r.im)
+                },
+            );
+        }
+        // Variant F: the components whose dynamic pressure acts.
+        let harmonic = if dynamic { wave.harmonic(t) } else { None };
+        let (components, factor) = harmonic.map_or((&[][..], 0.0), |h| (h.components, h.factor));
+        self.force_with(
+            (heave, pitch, variant),
             components,
             tables,
             |_, s| wave.elevation(s.x, t),
@@ -76,55 +146,13 @@ impl WettedSurface {
         )
     }
 
-    /// As [`WettedSurface::restoring_force_tabulated`], with the incident wave given as rotating
-    /// phasors (`phase`, [`crate::phasor`]) and the stations' spatial phases `phases` (built for
-    /// `phase.components` by [`WettedSurface::station_phases`]): no trigonometry per station.
-    /// Equal to the direct evaluation to rounding (the phasors' drift bound is in
-    /// [`crate::phasor`]). Phases that do not [match](StationPhases::matches) the components
-    /// are not used (the field `wave` is evaluated at `t` instead).
-    #[allow(clippy::too_many_arguments)]
-    pub fn restoring_force_phased(
-        &self,
-        heave: f64,
-        pitch: f64,
-        wave: &dyn WaveField,
-        t: f64,
-        variant: PressureVariant,
-        tables: Option<&IncidentPressureTables>,
-        phases: &StationPhases,
-        phase: &WavePhase<'_>,
-    ) -> HydrostaticForce {
-        if !phases.matches(phase.components) {
-            return self.force(heave, pitch, wave, t, variant, tables);
-        }
-        let (rotors, factor) = (phase.rotors, phase.factor);
-        let components = match variant {
-            PressureVariant::FroudeKrylov => phase.components,
-            _ => &[],
-        };
-        self.force_with(
-            heave,
-            pitch,
-            variant,
-            components,
-            tables,
-            |slot, _| factor * elevation(phases.station(slot), rotors),
-            |n, slot, _| {
-                let (q, r) = (phases.station(slot)[n], rotors[n]);
-                factor * (q.re * r.re - q.im * r.im)
-            },
-        )
-    }
-
-    /// The force sums over the stations for the elevation `zeta(slot, station)` and, in Variant F,
-    /// the elevations `zeta_n(n, slot, station)` of `components` (empty: no dynamic pressure).
-    #[allow(clippy::too_many_arguments)]
+    /// The force sums over the stations at `(heave, pitch, variant)` for the elevation
+    /// `zeta(slot, station)` and, in Variant F, the elevations `zeta_n(n, slot, station)` of
+    /// `components` (empty: no dynamic pressure).
     #[inline]
     fn force_with(
         &self,
-        heave: f64,
-        pitch: f64,
-        variant: PressureVariant,
+        (heave, pitch, variant): (f64, f64, PressureVariant),
         components: &[WaveComponent],
         tables: Option<&IncidentPressureTables>,
         zeta: impl Fn(usize, &SectionTable) -> f64,
@@ -171,7 +199,7 @@ impl WettedSurface {
                     for (n, c) in components.iter().enumerate() {
                         let k = c.wavenumber;
                         let e = match tables {
-                            Some(tb) => decay_integral(s, j, z, z_star, k, tb.scaled(n, slot, j)),
+                            Some(tb) => tb.decay(n, (slot, j), s, z, z_star),
                             None => decay_integral_untabulated(s, j, z, z_star, k),
                         };
                         dynamic += k * zeta_n(n, slot, s) * e;
@@ -184,6 +212,18 @@ impl WettedSurface {
             sum_q += s.weight * q;
             volume += s.weight * a;
         }
+        self.total(
+            pitch,
+            [sum_f, sum_xf, sum_q, volume],
+            [emerged, deck, non_finite],
+        )
+    }
+
+    /// The force from the station sums `[∫f, ∫x f, ∫q_s, ∫a_s]` (quadrature-weighted) at pitch
+    /// `pitch` and the counts `[emerged, deck immersed, non-finite]`.
+    #[inline]
+    pub(super) fn total(&self, pitch: f64, sums: [f64; 4], counts: [u32; 3]) -> HydrostaticForce {
+        let [sum_f, sum_xf, sum_q, volume] = sums;
         let rg = self.rho * self.g;
         let mg = self.mass * self.g;
         let pitch_term = if pitch.is_finite() { pitch } else { 0.0 };
@@ -196,26 +236,29 @@ impl WettedSurface {
             heave: rg * sum_f - mg,
             pitch: -rg * sum_xf - rg * pitch_term * sum_q + mg * (self.x_g + self.z_g * pitch_term),
             wetted_volume: volume,
-            emerged_sections: emerged,
-            deck_immersed_sections: deck,
-            non_finite_sections: non_finite,
+            emerged_sections: counts[0],
+            deck_immersed_sections: counts[1],
+            non_finite_sections: counts[2],
         }
     }
 
-    /// As [`WettedSurface::restoring_force`], but a non-finite immersion anywhere is an error.
+    /// As [`WettedSurface::restoring_force`] at `pose`, but a non-finite immersion anywhere is an error.
     ///
     /// # Errors
     /// [`HydrostaticsError::NonFiniteInput`] naming the first offending station, the motion, the
     /// elevation and the time.
     pub fn try_restoring_force(
         &self,
-        heave: f64,
-        pitch: f64,
-        wave: &dyn WaveField,
-        t: f64,
+        pose: Pose<'_>,
         variant: PressureVariant,
     ) -> Result<HydrostaticForce, HydrostaticsError> {
-        let force = self.restoring_force(heave, pitch, wave, t, variant);
+        let Pose {
+            heave,
+            pitch,
+            wave,
+            t,
+        } = pose;
+        let force = self.restoring_force_at(pose, variant, Lookup::Direct);
         if force.non_finite_sections > 0 {
             for s in &self.sections {
                 let elevation = wave.elevation(s.x, t);

@@ -13,6 +13,7 @@
 //! cancellation); the partial segment up to `z_c` is added in closed form at run time, never
 //! interpolated (docs/theory.md §7.4: interpolating `T_k` errs by `(kΔz)²/8`, amplified for short waves).
 
+use super::single::SinglePieces;
 use super::tables::{SectionTable, Segment};
 use super::{HydrostaticsError, WettedSurface};
 use crate::wave::WaveComponent;
@@ -96,7 +97,7 @@ fn scaled_foot(section: &SectionTable, k: f64, j: usize) -> f64 {
 /// `e^{k(z_c − z*)} [e^{−kd} Ŝ + ∫_{z0}^{z_c} e^{−k(z_c − z)} B dz]`, `d = z_c − z0`; the first
 /// factor is 1 unless the immersion is clamped at the deck (`z* > z_c`).
 #[inline]
-pub(super) fn decay_integral(
+fn decay_integral(
     section: &SectionTable,
     j: usize,
     z_c: f64,
@@ -127,10 +128,54 @@ pub(super) fn decay_integral_untabulated(
     decay_integral(section, j, z_c, z_star, k, scaled_foot(section, k, j))
 }
 
-/// Variant F's tables for one set of wave components: the scaled cumulative integrals
-/// `Ŝ = e^{−k z0} ∫_keel^{z0} e^{kz} B dz` at every offset-segment foot of every station, per
-/// wavenumber. Built once per run ([`WettedSurface::incident_pressure_tables`]); a force evaluation
-/// looks them up by index without allocating.
+/// Accuracy of the Hermite tables: per station, the interpolation error bound of `E_k` is at most
+/// this fraction of the station's full area up to the deck (see [`hermite_cells`]).
+pub const HERMITE_TOLERANCE: f64 = 1e-12;
+/// Node budget of the Hermite tables of one set of components (16 bytes a node, 16 MiB): the
+/// components beyond it (short waves of a many-component sea) keep the closed form.
+const HERMITE_NODE_BUDGET: usize = 1 << 20;
+
+/// The Hermite cells of one segment of one station for one wavenumber: `count` uniform cells of
+/// height `1/inv_h` from `z0`, nodes `first ..= first + count` of the tables' node list.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Cells {
+    z0: f64,
+    inv_h: f64,
+    first: u32,
+    count: u32,
+}
+
+/// Number of cells for segment `seg` (foot value `e0 = E_k(z0)`) so that cubic Hermite
+/// interpolation of `E_k` errs by at most `tol` \[m²\], and the bound reached. In the segment
+/// `B = 2(y0 + s(z − z0))` is linear, so `E' = B − kE`, `E'' = B' − kE'`, `E''' = −kE''`: hence
+/// `E''(z) = E''(z0) e^{−k(z − z0)}` and `|E''''| ≤ k² |E''(z0)|`; the Hermite remainder is at
+/// most `h⁴ max|E''''| / 384`.
+fn hermite_cells(seg: &Segment, k: f64, e0: f64, tol: f64) -> (usize, f64) {
+    let d = seg.z1 - seg.z0;
+    let e2 = 2.0 * seg.slope - k * (2.0 * seg.y0 - k * e0);
+    let m4 = k * k * e2.abs();
+    let h_max = (384.0 * tol / m4).powf(0.25);
+    let count = if h_max.is_finite() && h_max > 0.0 {
+        (d / h_max).ceil().clamp(1.0, 1e7) as usize
+    } else {
+        1
+    };
+    let h = d / count as f64;
+    (count, h.powi(4) * m4 / 384.0)
+}
+
+/// Variant F's tables for one set of wave components (docs/theory.md §7.4), per wavenumber,
+/// station and offset segment:
+/// * the scaled cumulative integrals `Ŝ = e^{−k z0} ∫_keel^{z0} e^{kz} B dz` at the segment feet
+///   (from which the closed form completes a partial segment);
+/// * nodes `(E_k, h·dE_k/dz)` on a uniform grid of each segment, sized by [`hermite_cells`], so
+///   that a lookup is one cubic Hermite interpolation, without `exp` or series. Interpolation
+///   within one segment is accurate because `E_k` is analytic there (the kinks of the offsets lie
+///   on cell boundaries); the error bound per station is [`HERMITE_TOLERANCE`] of its full area.
+///
+/// Components whose grids would exceed a budget of 2²⁰ nodes (the short waves of a many-component
+/// sea) use the closed form. Built once per run ([`WettedSurface::incident_pressure_tables`]); a
+/// force evaluation looks them up by index without allocating.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IncidentPressureTables {
     wavenumbers: Vec<f64>,
@@ -139,6 +184,16 @@ pub struct IncidentPressureTables {
     /// Segments per component block.
     stride: usize,
     scaled: Vec<f64>,
+    /// Per component: whether it has Hermite cells.
+    hermite: Vec<bool>,
+    /// Per component, station and segment (indexed as `scaled`).
+    cells: Vec<Cells>,
+    /// `[E_k, h·E_k']` at the nodes.
+    nodes: Vec<[f64; 2]>,
+    /// Largest interpolation error bound over all cells \[m²\].
+    bound: f64,
+    /// The step loop's pieces when there is one Hermite-tabulated component (module `single`).
+    pub(super) single: Option<SinglePieces>,
 }
 
 impl IncidentPressureTables {
@@ -157,17 +212,57 @@ impl IncidentPressureTables {
                 .all(|(c, &k)| c.wavenumber == k)
     }
 
-    /// `Ŝ` of component `n`, station slot `s` (index into the surface's sections), segment `j`.
+    /// The largest interpolation error bound of the Hermite tables, `h⁴ max|E''''| / 384` over all
+    /// cells \[m²\] (0 without Hermite components).
+    pub fn error_bound(&self) -> f64 {
+        self.bound
+    }
+
+    /// How many components are looked up by Hermite interpolation (the others by the closed
+    /// form): all but the shortest waves of a sea whose grids would exceed the node budget.
+    pub fn hermite_components(&self) -> usize {
+        self.hermite.iter().filter(|&&h| h).count()
+    }
+
+    /// `E_k = e^{−k z*} T_k(z_c)` of component `n` at station slot `slot`, segment `j` of
+    /// `section` holding `z_c = min(z*, z_deck)` (`place = (slot, j)`).
     #[inline]
-    pub(super) fn scaled(&self, n: usize, s: usize, j: usize) -> f64 {
-        self.scaled[n * self.stride + self.offsets[s] + j]
+    pub(super) fn decay(
+        &self,
+        n: usize,
+        place: (usize, usize),
+        section: &SectionTable,
+        z_c: f64,
+        z_star: f64,
+    ) -> f64 {
+        let (slot, j) = place;
+        let index = n * self.stride + self.offsets[slot] + j;
+        let k = self.wavenumbers[n];
+        if !self.hermite[n] {
+            return decay_integral(section, j, z_c, z_star, k, self.scaled[index]);
+        }
+        let c = self.cells[index];
+        let u = ((z_c - c.z0) * c.inv_h).max(0.0);
+        let i = (u as usize).min(c.count as usize - 1);
+        let t = u - i as f64;
+        let first = c.first as usize + i;
+        let ([e0, d0], [e1, d1]) = (self.nodes[first], self.nodes[first + 1]);
+        let s = 1.0 - t;
+        // The cubic Hermite basis on [0, 1] (slopes stored times h).
+        let e = (1.0 + 2.0 * t) * s * s * e0 + t * s * s * d0 + t * t * (3.0 - 2.0 * t) * e1
+            - t * t * s * d1;
+        if z_star > z_c {
+            e * (k * (z_c - z_star)).exp()
+        } else {
+            e
+        }
     }
 }
 
 impl WettedSurface {
     /// Variant F's per-station tables for the wave components of wavenumbers `wavenumbers`
     /// \[rad/m\] (docs/theory.md §7.4), in the order of the wave field's components. Build them once per
-    /// run and pass them to [`WettedSurface::restoring_force_tabulated`].
+    /// run and pass them to [`WettedSurface::restoring_force_at`].
     ///
     /// # Errors
     /// [`HydrostaticsError::InvalidOption`] for a wavenumber that is not finite or negative.
@@ -195,11 +290,88 @@ impl WettedSurface {
                 scaled_feet(section, k, |j, v| scaled[base + j] = v);
             }
         }
+        // The cell counts of every component, then the cheapest components within the budget.
+        let plan: Vec<(usize, f64)> = (0..wavenumbers.len() * stride)
+            .map(|index| {
+                let (n, rest) = (index / stride, index % stride);
+                let s = offsets.partition_point(|&o| o <= rest) - 1;
+                let section = &self.sections[s];
+                let last = &section.segments[section.segments.len() - 1];
+                let full = last.area_below + last.partial(last.z1).0;
+                let tol = HERMITE_TOLERANCE * full.max(f64::MIN_POSITIVE);
+                let seg = &section.segments[rest - offsets[s]];
+                // E_k(z0) of a segment foot is its scaled integral Ŝ.
+                hermite_cells(seg, wavenumbers[n], scaled[index], tol)
+            })
+            .collect();
+        let mut order: Vec<(usize, usize)> = (0..wavenumbers.len())
+            .map(|n| {
+                let block = &plan[n * stride..(n + 1) * stride];
+                (block.iter().map(|&(c, _)| c + 1).sum(), n)
+            })
+            .collect();
+        order.sort_unstable();
+        let mut hermite = vec![false; wavenumbers.len()];
+        let mut budget = HERMITE_NODE_BUDGET;
+        for (count, n) in order {
+            if count <= budget {
+                hermite[n] = true;
+                budget -= count;
+            }
+        }
+        let empty = Cells {
+            z0: 0.0,
+            inv_h: 0.0,
+            first: 0,
+            count: 0,
+        };
+        let mut cells = vec![empty; plan.len()];
+        let mut nodes = Vec::with_capacity(HERMITE_NODE_BUDGET - budget);
+        let mut bound: f64 = 0.0;
+        for (index, &(count, err)) in plan.iter().enumerate() {
+            let (n, rest) = (index / stride, index % stride);
+            if !hermite[n] {
+                continue;
+            }
+            let s = offsets.partition_point(|&o| o <= rest) - 1;
+            let (section, j) = (&self.sections[s], rest - offsets[s]);
+            let seg = &section.segments[j];
+            let h = (seg.z1 - seg.z0) / count as f64;
+            bound = bound.max(err);
+            cells[index] = Cells {
+                z0: seg.z0,
+                inv_h: 1.0 / h,
+                first: nodes.len() as u32,
+                count: count as u32,
+            };
+            let k = wavenumbers[n];
+            for i in 0..=count {
+                let z = if i == count {
+                    seg.z1
+                } else {
+                    seg.z0 + i as f64 * h
+                };
+                let e = decay_integral(section, j, z, z, k, scaled[index]);
+                // E' = B − kE with this segment's B at z.
+                nodes.push([e, h * (2.0 * seg.half_breadth(z) - k * e)]);
+            }
+        }
+        let single = (wavenumbers.len() == 1 && hermite[0]).then(|| {
+            SinglePieces::new(self, wavenumbers[0], |slot, j| {
+                let c = cells[offsets[slot] + j];
+                &nodes[c.first as usize..=(c.first + c.count) as usize]
+            })
+        });
         Ok(IncidentPressureTables {
             wavenumbers: wavenumbers.to_vec(),
             offsets,
             stride,
             scaled,
+            hermite,
+            cells,
+            nodes,
+            bound,
+            single,
         })
     }
 
@@ -216,5 +388,27 @@ impl WettedSurface {
         let z_c = z_star.min(s.z_deck);
         let j = s.segment_at(z_c);
         Some(decay_integral_untabulated(s, j, z_c, z_star, k))
+    }
+
+    /// As [`WettedSurface::decay_integral`] for component `n` of `tables` (built on this surface),
+    /// looked up as the force evaluation does: Hermite interpolation, or the closed form for a
+    /// component outside the node budget. `None` for an unknown station or component.
+    pub fn tabulated_decay_integral(
+        &self,
+        tables: &IncidentPressureTables,
+        n: usize,
+        station: usize,
+        z_star: f64,
+    ) -> Option<f64> {
+        let slot = self.sections.iter().position(|s| s.index == station)?;
+        if n >= tables.wavenumbers.len() || tables.offsets.len() != self.sections.len() {
+            return None;
+        }
+        let s = &self.sections[slot];
+        if z_star.is_nan() || z_star <= s.z_keel {
+            return Some(0.0);
+        }
+        let z_c = z_star.min(s.z_deck);
+        Some(tables.decay(n, (slot, s.segment_at(z_c)), s, z_c, z_star))
     }
 }

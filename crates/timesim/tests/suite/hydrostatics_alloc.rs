@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use support::*;
-use timesim::hydrostatics::{PressureVariant, WettedSurface};
+use timesim::hydrostatics::{Lookup, Pose, PressureVariant, WettedSurface};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
@@ -76,7 +76,7 @@ fn restoring_force_allocates_nothing_and_is_fast() {
         let f = match variant {
             // Variant F with its per-run tables, in a two-component sea.
             PressureVariant::FroudeKrylov => {
-                ws.restoring_force_tabulated(x3, x5, &sea, t, variant, &tables)
+                ws.restoring_force_at(Pose::new(x3, x5, &sea, t), variant, Lookup::Tables(&tables))
             }
             _ => ws.restoring_force(x3, x5, &wave, t, variant),
         };

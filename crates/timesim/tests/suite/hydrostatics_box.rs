@@ -6,7 +6,7 @@
 use crate::hydrostatics_support as support;
 
 use support::*;
-use timesim::hydrostatics::{PressureVariant, WettedSurface};
+use timesim::hydrostatics::{Pose, PressureVariant, WettedSurface};
 
 const L: f64 = 100.0;
 const B: f64 = 20.0;
@@ -235,11 +235,17 @@ fn non_finite_input_is_counted_and_reported_never_nan() {
     assert!(f.heave.is_finite() && f.pitch.is_finite());
     assert_eq!(f.non_finite_sections, 21);
     let err = ws
-        .try_restoring_force(0.0, f64::NAN, &StillWater, 3.0, PressureVariant::Paper)
+        .try_restoring_force(
+            Pose::new(0.0, f64::NAN, &StillWater, 3.0),
+            PressureVariant::Paper,
+        )
         .unwrap_err();
     println!("non-finite pitch → {err}");
     assert!(err.to_string().contains("pitch = NaN"));
     assert!(ws
-        .try_restoring_force(0.1, 0.01, &StillWater, 3.0, PressureVariant::Paper)
+        .try_restoring_force(
+            Pose::new(0.1, 0.01, &StillWater, 3.0),
+            PressureVariant::Paper
+        )
         .is_ok());
 }

@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 use hydro_coeffs::hull::{Hull, MassProperties, Station};
 use hydro_coeffs::C64;
 use support::*;
-use timesim::hydrostatics::{PressureVariant, WettedSurface};
+use timesim::hydrostatics::{Lookup, Pose, PressureVariant, WettedSurface};
 
 /// 16-point Gauss–Legendre nodes and weights on [0, 1] (from the [−1, 1] rule).
 fn gauss16() -> Vec<(f64, f64)> {
@@ -142,13 +142,10 @@ fn box_in_a_regular_wave_matches_the_closed_form_force() {
         for (x3, x5) in [(0.0, 0.0), (1.3, 0.0), (-0.8, 0.02), (0.5, -0.03)] {
             for it in 0..12 {
                 let t = it as f64 * 2.0 * PI / omega / 12.0;
-                let f = ws.restoring_force_tabulated(
-                    x3,
-                    x5,
-                    &wave,
-                    t,
+                let f = ws.restoring_force_at(
+                    Pose::new(x3, x5, &wave, t),
                     PressureVariant::FroudeKrylov,
-                    &tables,
+                    Lookup::Tables(&tables),
                 );
                 let g = ws.restoring_force(x3, x5, &wave, t, PressureVariant::FroudeKrylov);
                 assert_eq!(f.emerged_sections + f.deck_immersed_sections, 0);
@@ -233,13 +230,10 @@ fn sections_match_direct_quadrature_of_the_wheeler_pressure() {
         ] {
             for it in 0..8 {
                 let t = it as f64 * 1.3;
-                let f = ws.restoring_force_tabulated(
-                    x3,
-                    x5,
-                    &wave,
-                    t,
+                let f = ws.restoring_force_at(
+                    Pose::new(x3, x5, &wave, t),
                     PressureVariant::FroudeKrylov,
-                    &tables,
+                    Lookup::Tables(&tables),
                 );
                 emerged += f.emerged_sections;
                 deck += f.deck_immersed_sections;

@@ -1,0 +1,195 @@
+//! The step loop's fast path for Variant F in a single regular wave (docs/theory.md §7.4): per
+//! station one list of pieces (the Hermite cells of the decay integral, which subdivide the
+//! offset segments), each with `a_s`, `q_s` and `E_k` as polynomials of the local coordinate, so
+//! that a station costs one lookup and three short Horner evaluations.
+//!
+//! Inside a piece `a_s` is quadratic and `q_s` cubic in `z` (straight offsets), so their power
+//! series about the piece foot are the exact polynomials of [`super::tables`] re-expanded (equal to
+//! rounding); `E_k` is the cubic Hermite interpolant of [`IncidentPressureTables`] in power form.
+
+use num_complex::Complex64 as C64;
+
+use super::tables::SectionTable;
+use super::{HydrostaticForce, IncidentPressureTables, WettedSurface};
+
+/// One piece `z0 < z ≤ z1` of a station: `p(t) = Σ c_i tⁱ`, `t = (z − z0)/h`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Piece {
+    z0: f64,
+    z1: f64,
+    inv_h: f64,
+    area: [f64; 3],
+    moment: [f64; 4],
+    decay: [f64; 4],
+}
+
+/// A station of the fast path (copied from its [`SectionTable`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Station {
+    x: f64,
+    weight: f64,
+    z_keel: f64,
+    z_deck: f64,
+    inv_dz: f64,
+    /// Grid cells (nodes `grid_start ..= grid_start + cells`).
+    cells: usize,
+    grid_start: usize,
+    last_piece: usize,
+    wet_at_rest: bool,
+    has_area: bool,
+}
+
+/// Per-station pieces for one wave component (see the module docs).
+#[derive(Debug, Clone, PartialEq)]
+pub(super) struct SinglePieces {
+    stations: Vec<Station>,
+    /// Per grid node of a station: the first piece that may hold it.
+    grid: Vec<u32>,
+    pieces: Vec<Piece>,
+    wavenumber: f64,
+}
+
+impl SinglePieces {
+    /// The pieces of `surface` for the Hermite cells `cells(slot, j)` = `(count, nodes)` of
+    /// segment `j` of station slot `slot` (`nodes[i] = [E, h·E']`, `count + 1` of them).
+    pub(super) fn new<'n>(
+        surface: &WettedSurface,
+        wavenumber: f64,
+        cells: impl Fn(usize, usize) -> &'n [[f64; 2]],
+    ) -> Self {
+        let mut stations = Vec::with_capacity(surface.sections.len());
+        let (mut grid, mut pieces) = (Vec::new(), Vec::new());
+        for (slot, s) in surface.sections.iter().enumerate() {
+            let first = pieces.len();
+            for (j, seg) in s.segments.iter().enumerate() {
+                let nodes = cells(slot, j);
+                let count = nodes.len() - 1;
+                let h = (seg.z1 - seg.z0) / count as f64;
+                for (i, pair) in nodes.windows(2).enumerate() {
+                    let z0 = seg.z0 + i as f64 * h;
+                    let z1 = if i + 1 == count { seg.z1 } else { z0 + h };
+                    let (a0, q0, _) = s.evaluate_in(j, z0);
+                    let y = seg.half_breadth(z0);
+                    let sl = seg.slope;
+                    let ([e0, d0], [e1, d1]) = (pair[0], pair[1]);
+                    pieces.push(Piece {
+                        z0,
+                        z1,
+                        inv_h: 1.0 / h,
+                        area: [a0, 2.0 * y * h, sl * h * h],
+                        moment: [
+                            q0,
+                            2.0 * y * z0 * h,
+                            (y + sl * z0) * h * h,
+                            (2.0 / 3.0) * sl * h * h * h,
+                        ],
+                        decay: [
+                            e0,
+                            d0,
+                            3.0 * (e1 - e0) - 2.0 * d0 - d1,
+                            2.0 * (e0 - e1) + d0 + d1,
+                        ],
+                    });
+                }
+            }
+            let cells = s.node_segment.len() - 1;
+            let grid_start = grid.len();
+            let mut p = first;
+            for n in 0..=cells {
+                let z = s.z_keel + n as f64 * s.dz;
+                while p + 1 < pieces.len() && pieces[p].z1 <= z {
+                    p += 1;
+                }
+                grid.push(p as u32);
+            }
+            stations.push(station(s, cells, grid_start, pieces.len() - 1));
+        }
+        SinglePieces {
+            stations,
+            grid,
+            pieces,
+            wavenumber,
+        }
+    }
+
+    /// Variant F's force for the heave `heave` \[m\] and pitch `pitch` \[rad\] in the single
+    /// component with station phases `q` (`a e^{i(k x_s + ε)}`, one per station slot), rotor
+    /// `rotor` (`e^{iω_e t}`) and ramp factor `factor`; as the general evaluation in `forces`.
+    #[inline]
+    pub(super) fn force(
+        &self,
+        surface: &WettedSurface,
+        (heave, pitch): (f64, f64),
+        q: impl Fn(usize) -> C64,
+        rotor: C64,
+        factor: f64,
+    ) -> HydrostaticForce {
+        let k = self.wavenumber;
+        let mut sums = [0.0f64; 4];
+        let (mut emerged, mut deck, mut non_finite) = (0u32, 0u32, 0u32);
+        for (slot, s) in self.stations.iter().enumerate() {
+            let qs = q(slot);
+            let zeta = factor * (qs.re * rotor.re - qs.im * rotor.im);
+            let z_star = zeta - (heave - s.x * pitch);
+            if !z_star.is_finite() {
+                non_finite += 1;
+                continue;
+            }
+            if z_star <= s.z_keel {
+                emerged += u32::from(s.wet_at_rest);
+                continue;
+            }
+            let above = z_star > s.z_deck;
+            let z = if above {
+                deck += u32::from(s.has_area);
+                s.z_deck
+            } else {
+                z_star
+            };
+            let cell = (((z - s.z_keel) * s.inv_dz) as usize).min(s.cells - 1);
+            let mut p = self.grid[s.grid_start + cell] as usize;
+            while p < s.last_piece && self.pieces[p].z1 < z {
+                p += 1;
+            }
+            let piece = &self.pieces[p];
+            let t = ((z - piece.z0) * piece.inv_h).max(0.0);
+            let [a0, a1, a2] = piece.area;
+            let [q0, q1, q2, q3] = piece.moment;
+            let [e0, e1, e2, e3] = piece.decay;
+            let a = a0 + t * (a1 + t * a2);
+            let m = q0 + t * (q1 + t * (q2 + t * q3));
+            let mut e = e0 + t * (e1 + t * (e2 + t * e3));
+            if above {
+                e *= (k * (z - z_star)).exp();
+            }
+            let f = a - k * zeta * e;
+            sums[0] += s.weight * f;
+            sums[1] += s.weight * s.x * f;
+            sums[2] += s.weight * m;
+            sums[3] += s.weight * a;
+        }
+        surface.total(pitch, sums, [emerged, deck, non_finite])
+    }
+}
+
+fn station(s: &SectionTable, cells: usize, grid_start: usize, last_piece: usize) -> Station {
+    Station {
+        x: s.x,
+        weight: s.weight,
+        z_keel: s.z_keel,
+        z_deck: s.z_deck,
+        inv_dz: s.inv_dz,
+        cells,
+        grid_start,
+        last_piece,
+        wet_at_rest: s.area0 > 0.0,
+        has_area: s.has_area,
+    }
+}
+
+impl IncidentPressureTables {
+    /// Whether the single-component fast path applies (one component, Hermite-tabulated).
+    pub(super) fn single(&self) -> Option<&SinglePieces> {
+        self.single.as_ref()
+    }
+}
