@@ -1,11 +1,14 @@
 //! The step loop's fast path for Variant F in a single regular wave (docs/theory.md §7.4): per
 //! station one list of pieces (the Hermite cells of the decay integral, which subdivide the
 //! offset segments), each with `a_s`, `q_s` and `E_k` as polynomials of the local coordinate, so
-//! that a station costs one lookup and three short Horner evaluations.
+//! that a station costs a short search from the piece of its last evaluation and three short
+//! Horner evaluations.
 //!
 //! Inside a piece `a_s` is quadratic and `q_s` cubic in `z` (straight offsets), so their power
 //! series about the piece foot are the exact polynomials of [`super::tables`] re-expanded (equal to
 //! rounding); `E_k` is the cubic Hermite interpolant of [`IncidentPressureTables`] in power form.
+
+use std::sync::atomic::{AtomicU32, Ordering};
 
 use num_complex::Complex64 as C64;
 
@@ -30,23 +33,41 @@ struct Station {
     weight: f64,
     z_keel: f64,
     z_deck: f64,
-    inv_dz: f64,
-    /// Grid cells (nodes `grid_start ..= grid_start + cells`).
-    cells: usize,
-    grid_start: usize,
+    first_piece: usize,
     last_piece: usize,
     wet_at_rest: bool,
     has_area: bool,
 }
 
 /// Per-station pieces for one wave component (see the module docs).
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug)]
 pub(super) struct SinglePieces {
     stations: Vec<Station>,
-    /// Per grid node of a station: the first piece that may hold it.
-    grid: Vec<u32>,
     pieces: Vec<Piece>,
     wavenumber: f64,
+    /// Per station the piece of its last evaluation, where the next search starts (the
+    /// immersion moves little between RK4 stages). Only a starting point: the piece found is the
+    /// unique one holding the immersion, so results never depend on it.
+    hints: Vec<AtomicU32>,
+}
+
+impl Clone for SinglePieces {
+    fn clone(&self) -> Self {
+        SinglePieces {
+            stations: self.stations.clone(),
+            pieces: self.pieces.clone(),
+            wavenumber: self.wavenumber,
+            hints: self.stations.iter().map(|s| AtomicU32::new(s.first_piece as u32)).collect(),
+        }
+    }
+}
+
+impl PartialEq for SinglePieces {
+    fn eq(&self, other: &Self) -> bool {
+        self.stations == other.stations
+            && self.pieces == other.pieces
+            && self.wavenumber == other.wavenumber
+    }
 }
 
 impl SinglePieces {
@@ -58,7 +79,7 @@ impl SinglePieces {
         cells: impl Fn(usize, usize) -> &'n [[f64; 2]],
     ) -> Self {
         let mut stations = Vec::with_capacity(surface.sections.len());
-        let (mut grid, mut pieces) = (Vec::new(), Vec::new());
+        let mut pieces = Vec::new();
         for (slot, s) in surface.sections.iter().enumerate() {
             let first = pieces.len();
             for (j, seg) in s.segments.iter().enumerate() {
@@ -67,7 +88,12 @@ impl SinglePieces {
                 let h = (seg.z1 - seg.z0) / count as f64;
                 for (i, pair) in nodes.windows(2).enumerate() {
                     let z0 = seg.z0 + i as f64 * h;
-                    let z1 = if i + 1 == count { seg.z1 } else { z0 + h };
+                    // Neighbours share their boundary exactly (same formula).
+                    let z1 = if i + 1 == count {
+                        seg.z1
+                    } else {
+                        seg.z0 + (i + 1) as f64 * h
+                    };
                     let (a0, q0, _) = s.evaluate_in(j, z0);
                     let y = seg.half_breadth(z0);
                     let sl = seg.slope;
@@ -92,21 +118,11 @@ impl SinglePieces {
                     });
                 }
             }
-            let cells = s.node_segment.len() - 1;
-            let grid_start = grid.len();
-            let mut p = first;
-            for n in 0..=cells {
-                let z = s.z_keel + n as f64 * s.dz;
-                while p + 1 < pieces.len() && pieces[p].z1 <= z {
-                    p += 1;
-                }
-                grid.push(p as u32);
-            }
-            stations.push(station(s, cells, grid_start, pieces.len() - 1));
+            stations.push(station(s, first, pieces.len() - 1));
         }
         SinglePieces {
+            hints: stations.iter().map(|s| AtomicU32::new(s.first_piece as u32)).collect(),
             stations,
-            grid,
             pieces,
             wavenumber,
         }
@@ -146,11 +162,16 @@ impl SinglePieces {
             } else {
                 z_star
             };
-            let cell = (((z - s.z_keel) * s.inv_dz) as usize).min(s.cells - 1);
-            let mut p = self.grid[s.grid_start + cell] as usize;
+            // The piece z0 < z ≤ z1 (they partition the station from keel to deck).
+            let hint = &self.hints[slot];
+            let mut p = hint.load(Ordering::Relaxed) as usize;
             while p < s.last_piece && self.pieces[p].z1 < z {
                 p += 1;
             }
+            while p > s.first_piece && self.pieces[p].z0 >= z {
+                p -= 1;
+            }
+            hint.store(p as u32, Ordering::Relaxed);
             let piece = &self.pieces[p];
             let t = ((z - piece.z0) * piece.inv_h).max(0.0);
             let [a0, a1, a2] = piece.area;
@@ -172,15 +193,13 @@ impl SinglePieces {
     }
 }
 
-fn station(s: &SectionTable, cells: usize, grid_start: usize, last_piece: usize) -> Station {
+fn station(s: &SectionTable, first_piece: usize, last_piece: usize) -> Station {
     Station {
         x: s.x,
         weight: s.weight,
         z_keel: s.z_keel,
         z_deck: s.z_deck,
-        inv_dz: s.inv_dz,
-        cells,
-        grid_start,
+        first_piece,
         last_piece,
         wet_at_rest: s.area0 > 0.0,
         has_area: s.has_area,

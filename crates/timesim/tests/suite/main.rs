@@ -9,6 +9,7 @@ mod hydrostatics_support;
 mod hydrostatics_alloc;
 mod hydrostatics_box;
 mod hydrostatics_froude_krylov;
+mod hydrostatics_hermite;
 mod hydrostatics_hulls;
 mod hydrostatics_linearisation;
 mod hydrostatics_waves;
