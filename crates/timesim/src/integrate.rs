@@ -93,7 +93,13 @@ impl History {
     pub fn columns(&self) -> [&[f64]; 4] {
         let start = if self.len == 0 { 0 } else { self.pos + 1 };
         let end = start + self.len;
-        [0, 1, 2, 3].map(|c| &self.columns[c][start..end])
+        let c = &self.columns;
+        [
+            &c[0][start..end],
+            &c[1][start..end],
+            &c[2][start..end],
+            &c[3][start..end],
+        ]
     }
 }
 
@@ -101,102 +107,171 @@ impl History {
 /// the loop is not bound by the latency of one running sum and vectorises across lags.
 const LANES: usize = 4;
 
-/// The memory kernels in blocks of [`LANES`] lags for the step loop: per block the columns
-/// `[K^v_33, K^v_53, K^v_35, K^v_55, K^d_33, K^d_53, K^d_35, K^d_55]` over its lags
-/// (trapezoid-weighted, oldest lag first, as [`crate::model::MemoryKernels`]), and the lags left
-/// over (fewer than [`LANES`]) one per row; built once per run.
+/// Steps whose convolutions share one pass over the kernels (see [`Convolution`]).
+const STEPS: usize = 4; // `far_parts_lanes` has one accumulator per step
+
+/// The memory convolution of the step loop over kernels built once per run.
+///
+/// The kernels are stored in blocks of [`LANES`] lags: per block the columns `[K^v_33, K^v_53,
+/// K^v_35, K^v_55, K^d_33, K^d_53, K^d_35, K^d_55]` over its lags (trapezoid-weighted, oldest lag
+/// first, as [`crate::model::MemoryKernels`]), the lags left over one per row.
+///
+/// The sum at step `n + m` (window `W_m`, newest sample last) is `Σ_i K_i W_m[i]`. For
+/// `m < STEPS` its terms with `i < L − m` use samples already in the window at step `n`
+/// (`W_m[i] = W_0[i + m]`), so at every [`STEPS`]-th step one pass over the kernels computes these
+/// "far" parts of the next [`STEPS`] sums (each kernel value is loaded once for four sums, which
+/// halves the cost of this memory-bound loop); each step then adds its `m` newest terms. Lane `l`
+/// of a sum holds its lags `≡ l (mod 4)`, the lanes and the newest terms are combined in a fixed
+/// order: deterministic, and different from one running sum by float rounding only. The AVX build
+/// performs exactly the same operations (no fused multiply-add), so both give the same bits.
 #[derive(Debug, Clone, Default)]
-struct BlockedKernels {
+struct Convolution {
     blocks: Vec<[[f64; LANES]; 8]>,
     rest: Vec<[f64; 8]>,
     /// Whether the CPU runs the AVX build of the sum (same arithmetic, wider registers).
     avx: bool,
+    /// The far parts of the current group of steps, and the position in it.
+    far: [[f64; 2]; STEPS],
+    phase: usize,
 }
 
-impl BlockedKernels {
+impl Convolution {
     fn new(model: &CumminsModel) -> Self {
         let m = &model.memory;
         let (pv, pd) = (&m.past_velocity, &m.past_displacement);
-        let lag = |i: usize| {
-            [
-                pv[0][i], pv[2][i], pv[1][i], pv[3][i], pd[0][i], pd[2][i], pd[1][i], pd[3][i],
-            ]
-        };
-        let full = m.len / LANES;
-        let blocks = (0..full)
-            .map(|b| std::array::from_fn(|c| std::array::from_fn(|l| lag(b * LANES + l)[c])))
-            .collect();
         #[cfg(target_arch = "x86_64")]
         let avx = std::arch::is_x86_feature_detected!("avx");
         #[cfg(not(target_arch = "x86_64"))]
         let avx = false;
-        BlockedKernels {
+        Self::from_lags(m.len, avx, |i| {
+            [
+                pv[0][i], pv[2][i], pv[1][i], pv[3][i], pd[0][i], pd[2][i], pd[1][i], pd[3][i],
+            ]
+        })
+    }
+
+    /// `len` lags of interleaved kernels `lag(i)` (the layout of [`Convolution`]).
+    fn from_lags(len: usize, avx: bool, lag: impl Fn(usize) -> [f64; 8]) -> Self {
+        let full = len / LANES;
+        let blocks = (0..full)
+            .map(|b| std::array::from_fn(|c| std::array::from_fn(|l| lag(b * LANES + l)[c])))
+            .collect();
+        Convolution {
             blocks,
-            rest: (full * LANES..m.len).map(lag).collect(),
+            rest: (full * LANES..len).map(lag).collect(),
             avx,
+            far: [[0.0; 2]; STEPS],
+            phase: 0,
         }
     }
-}
 
-/// Past part of the convolution `H` for the current history (allocation-free).
-///
-/// Lane `l` sums the lags `≡ l (mod 4)` (the left-over lags go to lane 0), the lanes are combined
-/// at the end in a fixed order: deterministic, and different from one running sum by float
-/// rounding only. The AVX build performs exactly the same operations (no fused multiply-add), so
-/// both give bit-identical sums.
-#[inline]
-fn convolve(kernels: &BlockedKernels, h: &History) -> Vector2<f64> {
-    #[cfg(target_arch = "x86_64")]
-    if kernels.avx {
-        // SAFETY: `avx` is set only where the CPU reports AVX (`BlockedKernels::new`).
-        return unsafe { convolve_avx(kernels, h) };
+    /// The 8 kernel values of lag `i`.
+    #[inline]
+    fn lag(&self, i: usize) -> [f64; 8] {
+        match self.blocks.get(i / LANES) {
+            Some(b) => {
+                let l = i % LANES;
+                [
+                    b[0][l], b[1][l], b[2][l], b[3][l], b[4][l], b[5][l], b[6][l], b[7][l],
+                ]
+            }
+            None => self.rest[i - self.blocks.len() * LANES],
+        }
     }
-    convolve_lanes(kernels, h)
+
+    /// Past part of the convolution `H` for the history just pushed (call once after every push;
+    /// allocation-free).
+    #[inline]
+    fn next(&mut self, h: &History) -> Vector2<f64> {
+        let cols = h.columns();
+        let len = cols[0].len();
+        if self.phase == 0 {
+            self.far = self.far_parts(cols);
+        }
+        let m = self.phase;
+        self.phase = (m + 1) % STEPS;
+        let [mut h3, mut h5] = self.far[m];
+        // The m newest lags, whose samples arrived after the far parts were formed.
+        for i in len.saturating_sub(m)..len {
+            let (k, [x3, x5, v3, v5]) = (self.lag(i), sample(cols, i));
+            h3 += k[0] * v3 + k[2] * v5 + k[4] * x3 + k[6] * x5;
+            h5 += k[1] * v3 + k[3] * v5 + k[5] * x3 + k[7] * x5;
+        }
+        Vector2::new(h3, h5)
+    }
+
+    #[inline]
+    fn far_parts(&self, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx {
+            // SAFETY: `avx` is set only where the CPU reports AVX (`Convolution::new`).
+            return unsafe { far_parts_avx(self, cols) };
+        }
+        far_parts_lanes(self, cols)
+    }
 }
 
-/// [`convolve_lanes`] compiled for AVX (4 doubles a register instead of SSE2's 2).
+/// [`far_parts_lanes`] compiled for AVX (4 doubles a register instead of SSE2's 2).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
-fn convolve_avx(kernels: &BlockedKernels, h: &History) -> Vector2<f64> {
-    convolve_lanes(kernels, h)
+fn far_parts_avx(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
+    far_parts_lanes(conv, cols)
 }
 
-/// The first `n` samples of `column` in blocks of [`LANES`].
+/// Sample `i` of the window columns `cols` (x3, x5, v3, v5).
 #[inline(always)]
-fn chunks(column: &[f64], n: usize) -> &[[f64; LANES]] {
-    column[..n].as_chunks::<LANES>().0
+fn sample(cols: [&[f64]; 4], i: usize) -> [f64; 4] {
+    [cols[0][i], cols[1][i], cols[2][i], cols[3][i]]
 }
 
+/// One block of lags into the lanes `acc` of both rows: kernels `k`, samples `x` = x3, x5, v3, v5.
 #[inline(always)]
-fn convolve_lanes(kernels: &BlockedKernels, h: &History) -> Vector2<f64> {
-    let [x3, x5, v3, v5] = h.columns();
-    let split = kernels.blocks.len() * LANES;
-    let (a3, a5, b3, b5) = (
-        chunks(x3, split),
-        chunks(x5, split),
-        chunks(v3, split),
-        chunks(v5, split),
-    );
-    let mut acc = [[0.0f64; LANES]; 2];
-    for (i, k) in kernels.blocks.iter().enumerate() {
-        let (a3, a5, b3, b5) = (&a3[i], &a5[i], &b3[i], &b5[i]);
-        for r in 0..2 {
-            for l in 0..LANES {
-                acc[r][l] += k[r][l] * b3[l]
-                    + k[2 + r][l] * b5[l]
-                    + k[4 + r][l] * a3[l]
-                    + k[6 + r][l] * a5[l];
+fn lanes(acc: &mut [[f64; LANES]; 2], k: &[[f64; LANES]; 8], x: [&[f64; LANES]; 4]) {
+    let [a3, a5, b3, b5] = x;
+    for r in 0..2 {
+        for l in 0..LANES {
+            acc[r][l] +=
+                k[r][l] * b3[l] + k[2 + r][l] * b5[l] + k[4 + r][l] * a3[l] + k[6 + r][l] * a5[l];
+        }
+    }
+}
+
+/// `far[m] = Σ_{i < L − m} K_i W[i + m]` for m < [`STEPS`] over the window columns `cols`
+/// (x3, x5, v3, v5), see [`Convolution`].
+#[inline(always)]
+fn far_parts_lanes(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
+    let len = cols[0].len();
+    // Blocks whose lags all have their samples for every m: 4b + 3 + (STEPS − 1) < L.
+    let shared = ((len + 1).saturating_sub(STEPS) / LANES).min(conv.blocks.len());
+    let view = |m: usize, c: usize| &cols[c][m.min(len)..].as_chunks::<LANES>().0[..shared];
+    let w = |m| [view(m, 0), view(m, 1), view(m, 2), view(m, 3)];
+    let views: [[&[[f64; LANES]]; 4]; STEPS] = [w(0), w(1), w(2), w(3)];
+    let zero = [[0.0f64; LANES]; 2];
+    let (mut acc0, mut acc1, mut acc2, mut acc3) = (zero, zero, zero, zero);
+    let x = |m: usize, b: usize| {
+        let v = &views[m];
+        [&v[0][b], &v[1][b], &v[2][b], &v[3][b]]
+    };
+    for (b, k) in conv.blocks[..shared].iter().enumerate() {
+        lanes(&mut acc0, k, x(0, b));
+        lanes(&mut acc1, k, x(1, b));
+        lanes(&mut acc2, k, x(2, b));
+        lanes(&mut acc3, k, x(3, b));
+    }
+    let acc = [acc0, acc1, acc2, acc3];
+    std::array::from_fn(|m| {
+        let mut acc = acc[m];
+        // The remaining lags of this sum one by one (lane 0).
+        for i in shared * LANES..len.saturating_sub(m) {
+            let k = conv.lag(i);
+            let [x3, x5, v3, v5] = sample(cols, i + m);
+            for (r, acc) in acc.iter_mut().enumerate() {
+                acc[0] += k[r] * v3 + k[2 + r] * v5 + k[4 + r] * x3 + k[6 + r] * x5;
             }
         }
-    }
-    for (i, k) in kernels.rest.iter().enumerate() {
-        let j = split + i;
-        for r in 0..2 {
-            acc[r][0] += k[r] * v3[j] + k[2 + r] * v5[j] + k[4 + r] * x3[j] + k[6 + r] * x5[j];
-        }
-    }
-    let total = |r: usize| (acc[r][0] + acc[r][1]) + (acc[r][2] + acc[r][3]);
-    Vector2::new(total(0), total(1))
+        let total = |a: [f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
+        [total(acc[0]), total(acc[1])]
+    })
 }
 
 /// Memory force of the state-space radiation states (zero without state-space radiation).
@@ -217,8 +292,8 @@ pub struct Integrator<'a> {
     x: Vector2<f64>,
     v: Vector2<f64>,
     history: History,
-    /// The memory kernels in blocks of lags ([`BlockedKernels`]).
-    kernels: BlockedKernels,
+    /// The memory convolution ([`Convolution`]).
+    convolution: Convolution,
     h_prev: Vector2<f64>,
     h_cur: Vector2<f64>,
     h_next: Vector2<f64>,
@@ -310,19 +385,19 @@ impl<'a> Integrator<'a> {
             }
         };
         let len = model.memory.len;
-        let kernels = BlockedKernels::new(model);
+        let mut convolution = Convolution::new(model);
         let mut history = History::new(len);
         // Fill samples t_{−len−1} … t_{−2}; then H_{−1}; push t_{−1}: H_0; push t_0: H_1.
         let first = -(len as isize) - 1;
         for j in first..=-2 {
             history.push(state_at(j as f64 * dt));
         }
-        let h_prev = convolve(&kernels, &history);
+        let h_prev = convolution.next(&history);
         history.push(state_at(-dt));
-        let h_cur = convolve(&kernels, &history);
+        let h_cur = convolution.next(&history);
         let s0 = state_at(0.0);
         history.push(s0);
-        let h_next = convolve(&kernels, &history);
+        let h_next = convolution.next(&history);
         let radiation = model.state_space.as_ref().map(|ss| {
             let motion = match initial {
                 InitialCondition::Rest | InitialCondition::FrequencyDomain => None,
@@ -354,7 +429,7 @@ impl<'a> Integrator<'a> {
             x: Vector2::new(s0[0], s0[1]),
             v: Vector2::new(s0[2], s0[3]),
             history,
-            kernels,
+            convolution,
             h_prev,
             h_cur,
             h_next,
@@ -503,7 +578,7 @@ impl<'a> Integrator<'a> {
         self.history.push([xn[0], xn[1], vn[0], vn[1]]);
         self.h_prev = self.h_cur;
         self.h_cur = self.h_next;
-        self.h_next = convolve(&self.kernels, &self.history);
+        self.h_next = self.convolution.next(&self.history);
         if let Some((_, value)) = self.radiation.as_ref().and_then(|r| r.non_finite()) {
             return Err(SimError::NonFinite {
                 step: self.step,
@@ -567,6 +642,46 @@ mod tests {
     use super::*;
 
     #[test]
+    fn grouped_convolution_equals_the_direct_sum() {
+        // Kernels and states of mixed signs and scales; window lengths around the block sizes.
+        let kernel = |i: usize| -> [f64; 8] {
+            std::array::from_fn(|c| ((i * 7 + c * 3) as f64 * 0.37).sin() * (1.0 + c as f64))
+        };
+        let state = |n: usize| -> [f64; 4] {
+            std::array::from_fn(|c| ((n * 5 + c) as f64 * 0.11).cos() * 10f64.powi(c as i32 - 2))
+        };
+        for len in [0, 1, 2, 3, 4, 5, 7, 8, 9, 17, 100, 1001] {
+            let mut h = History::new(len);
+            let mut plain = Convolution::from_lags(len, false, kernel);
+            #[cfg(target_arch = "x86_64")]
+            let mut wide =
+                Convolution::from_lags(len, std::arch::is_x86_feature_detected!("avx"), kernel);
+            for n in 0..3 * len + 11 {
+                h.push(state(n));
+                let got = plain.next(&h);
+                // Direct sum in one pass, as the convolution is defined.
+                let cols = h.columns();
+                let (mut d3, mut d5, mut scale) = (0.0, 0.0, 0.0);
+                for i in 0..len {
+                    let (k, [x3, x5, v3, v5]) = (kernel(i), cols.map(|c| c[i]));
+                    d3 += k[0] * v3 + k[2] * v5 + k[4] * x3 + k[6] * x5;
+                    d5 += k[1] * v3 + k[3] * v5 + k[5] * x3 + k[7] * x5;
+                    scale += k.iter().map(|v| v.abs()).sum::<f64>() * 10.0;
+                }
+                // Only the grouping of the sum differs: ≤ len · ε · Σ|terms| (ε = 1.1e-16).
+                let tol = 1e-15 * (len as f64 + 1.0) * scale + 1e-300;
+                assert!(
+                    (got[0] - d3).abs() <= tol && (got[1] - d5).abs() <= tol,
+                    "len {len}, n {n}"
+                );
+                // The AVX build performs the very same operations: identical bits.
+                #[cfg(target_arch = "x86_64")]
+                assert_eq!(wide.next(&h), got, "len {len}, n {n}");
+            }
+        }
+    }
+
+    #[test]
     fn ring_buffer_window() {
         let mut h = History::new(3);
         for i in 1..=5 {
@@ -577,9 +692,6 @@ mod tests {
         let mut empty = History::new(0);
         empty.push([1.0; 4]);
         assert!(empty.columns()[0].is_empty());
-        assert_eq!(
-            convolve(&BlockedKernels::default(), &empty),
-            Vector2::zeros()
-        );
+        assert_eq!(Convolution::default().next(&empty), Vector2::zeros());
     }
 }

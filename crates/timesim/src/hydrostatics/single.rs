@@ -57,7 +57,11 @@ impl Clone for SinglePieces {
             stations: self.stations.clone(),
             pieces: self.pieces.clone(),
             wavenumber: self.wavenumber,
-            hints: self.stations.iter().map(|s| AtomicU32::new(s.first_piece as u32)).collect(),
+            hints: self
+                .stations
+                .iter()
+                .map(|s| AtomicU32::new(s.first_piece as u32))
+                .collect(),
         }
     }
 }
@@ -121,7 +125,10 @@ impl SinglePieces {
             stations.push(station(s, first, pieces.len() - 1));
         }
         SinglePieces {
-            hints: stations.iter().map(|s| AtomicU32::new(s.first_piece as u32)).collect(),
+            hints: stations
+                .iter()
+                .map(|s| AtomicU32::new(s.first_piece as u32))
+                .collect(),
             stations,
             pieces,
             wavenumber,

@@ -20,7 +20,9 @@ fn surface(name: &str) -> (WettedSurface, f64) {
     let ws = WettedSurface::new(&hull, 0.0).unwrap();
     let (lo, hi) = ws
         .stations()
-        .fold((f64::MAX, f64::MIN), |(lo, hi), (x, _)| (lo.min(x), hi.max(x)));
+        .fold((f64::MAX, f64::MIN), |(lo, hi), (x, _)| {
+            (lo.min(x), hi.max(x))
+        });
     (ws, hi - lo)
 }
 
@@ -41,7 +43,11 @@ fn hermite_decay_integral_matches_the_closed_form() {
         let (ws, length) = surface(name);
         let ks = wavenumbers(length);
         let tables = ws.incident_pressure_tables(&ks).unwrap();
-        assert_eq!(tables.hermite_components(), ks.len(), "{name}: all within the budget");
+        assert_eq!(
+            tables.hermite_components(),
+            ks.len(),
+            "{name}: all within the budget"
+        );
         let mut worst: f64 = 0.0;
         // Station indices of the hull file; stations without geometry give None.
         for station in 0..ws.station_count() + 8 {
@@ -116,7 +122,10 @@ fn single_wave_fast_path_matches_the_exact_force() {
             }
         }
         println!("{name}: fast path vs exact force, worst relative error {worst:.2e}; emerged {emerged}, deck {deck}");
-        assert!(emerged > 0 && deck > 0, "{name}: the poses must reach the keel and the deck");
+        assert!(
+            emerged > 0 && deck > 0,
+            "{name}: the poses must reach the keel and the deck"
+        );
         // Relative to the displacement: the Hermite bound (1e-12 of each station's area) plus the
         // phasor and re-expansion rounding (~1e-15); 1e-10 fails for any wrong piece or term.
         assert!(worst < 1e-10, "{name}: {worst:e}");
