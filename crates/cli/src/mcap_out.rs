@@ -406,7 +406,7 @@ impl McapRecorder {
             ("wave_elevation_bow", s.wave_bow),
         ];
         let used = if self.channels.len() > 4 { 9 } else { 7 };
-        for (field, value) in fields.into_iter().take(used) {
+        for &(field, value) in fields.iter().take(used) {
             if !value.is_finite() {
                 return Err(McapOutError::NonFinite {
                     time: s.time,
@@ -431,21 +431,14 @@ impl McapRecorder {
             });
         };
         for (channel, message) in self.channels.iter().enumerate() {
-            let fields: &[(&str, f64)] = match channel {
-                0 => &[("heave", s.heave)],
-                1 => &[("pitch", s.pitch)],
-                2 => &[("wetted_volume", s.wetted_volume)],
-                4 => &[("wave_elevation_midship", s.wave_midship)],
-                5 => &[("wave_elevation_bow", s.wave_bow)],
-                _ => &[
-                    ("time", s.time),
-                    ("heave", s.heave),
-                    ("pitch", s.pitch),
-                    ("heave_velocity", s.heave_velocity),
-                    ("pitch_velocity", s.pitch_velocity),
-                    ("wetted_volume", s.wetted_volume),
-                    ("wave_elevation", s.wave_elevation),
-                ],
+            // The channel's fields among `fields` (/state: the first seven).
+            let fields = match channel {
+                0 => &fields[1..2],
+                1 => &fields[2..3],
+                2 => &fields[5..6],
+                4 => &fields[7..8],
+                5 => &fields[8..9],
+                _ => &fields[..7],
             };
             json_object(&mut self.buffer, &mut self.floats, fields);
             writer

@@ -18,12 +18,14 @@ use super::{HydrostaticForce, IncidentPressureTables, WettedSurface};
 /// One piece `z0 < z ≤ z1` of a station: `p(t) = Σ c_i tⁱ`, `t = (z − z0)/h`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Piece {
+    /// Foot and top \[m above the still waterline\].
     z0: f64,
     z1: f64,
+    /// `1/h` \[1/m\].
     inv_h: f64,
-    area: [f64; 3],
-    moment: [f64; 4],
-    decay: [f64; 4],
+    /// `a_s` \[m²\] (quadratic, last coefficient 0), `q_s` \[m³\] and `E_k` \[m²\]: the
+    /// coefficients of `1, t, t², t³`.
+    poly: [[f64; 4]; 3],
 }
 
 /// A station of the fast path (copied from its [`SectionTable`]).
@@ -106,18 +108,20 @@ impl SinglePieces {
                         z0,
                         z1,
                         inv_h: 1.0 / h,
-                        area: [a0, 2.0 * y * h, sl * h * h],
-                        moment: [
-                            q0,
-                            2.0 * y * z0 * h,
-                            (y + sl * z0) * h * h,
-                            (2.0 / 3.0) * sl * h * h * h,
-                        ],
-                        decay: [
-                            e0,
-                            d0,
-                            3.0 * (e1 - e0) - 2.0 * d0 - d1,
-                            2.0 * (e0 - e1) + d0 + d1,
+                        poly: [
+                            [a0, 2.0 * y * h, sl * h * h, 0.0],
+                            [
+                                q0,
+                                2.0 * y * z0 * h,
+                                (y + sl * z0) * h * h,
+                                (2.0 / 3.0) * sl * h * h * h,
+                            ],
+                            [
+                                e0,
+                                d0,
+                                3.0 * (e1 - e0) - 2.0 * d0 - d1,
+                                2.0 * (e0 - e1) + d0 + d1,
+                            ],
                         ],
                     });
                 }
@@ -181,9 +185,7 @@ impl SinglePieces {
             hint.store(p as u32, Ordering::Relaxed);
             let piece = &self.pieces[p];
             let t = ((z - piece.z0) * piece.inv_h).max(0.0);
-            let [a0, a1, a2] = piece.area;
-            let [q0, q1, q2, q3] = piece.moment;
-            let [e0, e1, e2, e3] = piece.decay;
+            let [[a0, a1, a2, _], [q0, q1, q2, q3], [e0, e1, e2, e3]] = piece.poly;
             let a = a0 + t * (a1 + t * a2);
             let m = q0 + t * (q1 + t * (q2 + t * q3));
             let mut e = e0 + t * (e1 + t * (e2 + t * e3));
