@@ -129,7 +129,8 @@ pub(super) fn decay_integral_untabulated(
 }
 
 /// Accuracy of the Hermite tables: per station, the interpolation error bound of `E_k` is at most
-/// this fraction of the station's full area up to the deck (see [`hermite_cells`]).
+/// this fraction of the station's full area up to the deck (cells sized from the Hermite
+/// remainder `h⁴ max|E''''| / 384`, docs/theory.md §7.4).
 pub const HERMITE_TOLERANCE: f64 = 1e-12;
 /// Node budget of the Hermite tables of one set of components (16 bytes a node, 16 MiB): the
 /// components beyond it (short waves of a many-component sea) keep the closed form.
@@ -168,7 +169,7 @@ fn hermite_cells(seg: &Segment, k: f64, e0: f64, tol: f64) -> (usize, f64) {
 /// station and offset segment:
 /// * the scaled cumulative integrals `Ŝ = e^{−k z0} ∫_keel^{z0} e^{kz} B dz` at the segment feet
 ///   (from which the closed form completes a partial segment);
-/// * nodes `(E_k, h·dE_k/dz)` on a uniform grid of each segment, sized by [`hermite_cells`], so
+/// * nodes `(E_k, h·dE_k/dz)` on a uniform grid of each segment, sized from an error bound, so
 ///   that a lookup is one cubic Hermite interpolation, without `exp` or series. Interpolation
 ///   within one segment is accurate because `E_k` is analytic there (the kinks of the offsets lie
 ///   on cell boundaries); the error bound per station is [`HERMITE_TOLERANCE`] of its full area.
