@@ -116,8 +116,8 @@ impl WettedSurface {
             let (rotors, factor) = (phase.rotors, phase.factor);
             // One regular wave in Variant F: the per-station pieces (module `single`).
             let single = tables
-                .filter(|tb| dynamic && tb.matches(phase.components))
-                .and_then(IncidentPressureTables::single);
+                .and_then(IncidentPressureTables::single)
+                .filter(|_| dynamic && tables.is_some_and(|tb| tb.matches(phase.components)));
             if let Some(single) = single {
                 let q = |slot: usize| phases.station(slot)[0];
                 return single.force(self, (heave, pitch), q, rotors[0], factor);

@@ -36,12 +36,13 @@
 //! and the index of the offset segment it lies on. At run time the cell follows from index
 //! arithmetic, and the remainder inside the cell is integrated exactly over the (usually one)
 //! offset segment it overlaps. The results are therefore exact for the polygonal offsets (to
-//! round-off), and a call allocates nothing. Variant F's decay integrals `E_k` are tabulated once per
-//! run ([`IncidentPressureTables`]): per wave component, station and offset segment, on a uniform
-//! grid inside the segment with cubic Hermite interpolation (values and the analytic slope
-//! `dE_k/dz* = B − k E_k`), the cells sized from a bound of the interpolation error
-//! ([`HERMITE_TOLERANCE`] of the section area), so a lookup needs no `exp` or series; the exact
-//! closed form remains the reference ([`WettedSurface::restoring_force`]).
+//! round-off), and a call allocates nothing. Variant F's integrals are tabulated once per run
+//! ([`IncidentPressureTables`]): per wave component, station and segment foot the scaled integral
+//! from the keel, completed in closed form inside the segment; for a single regular wave also
+//! `E_k` itself on a uniform grid inside each segment with cubic Hermite interpolation (values and
+//! the analytic slope `dE_k/dz* = B − k E_k`), the cells sized from a bound of the interpolation
+//! error ([`HERMITE_TOLERANCE`] of the section area), so a lookup needs no `exp` or series. The
+//! exact closed form remains the reference ([`WettedSurface::restoring_force`]).
 //!
 //! # Clipping
 //! * `z*` at or below the keel (emergence): the section contributes nothing (`a_s = q_s = b_w = 0`);

@@ -61,7 +61,9 @@ fn hermite_decay_integral_matches_the_closed_form() {
                 for i in 0..=12_000 {
                     let z = -45.0 + i as f64 * 0.007;
                     let exact = ws.decay_integral(station, z, k).unwrap();
-                    let tab = ws.tabulated_decay_integral(&tables, n, station, z).unwrap();
+                    let tab = ws
+                        .tabulated_decay_integral(&tables[n], 0, station, z)
+                        .unwrap();
                     worst = worst.max((tab - exact).abs() / full.max(1e-300));
                 }
             }
@@ -69,7 +71,7 @@ fn hermite_decay_integral_matches_the_closed_form() {
         println!(
             "{name}: Hermite E_k vs closed form, worst |error| / station area {worst:.2e} \
              (bound {HERMITE_TOLERANCE:e}; largest cell bound {:.2e} m²)",
-            tables.error_bound()
+            bound
         );
         // The cells are sized for an interpolation error ≤ 1e-12 of the area; both sides also
         // carry rounding of a few ulp of the area (E ≤ a_s), so 1e-11 leaves a margin of 10 over
