@@ -42,11 +42,25 @@ fn hermite_decay_integral_matches_the_closed_form() {
     for name in ["tanker", "containership", "s175"] {
         let (ws, length) = surface(name);
         let ks = wavenumbers(length);
-        let tables = ws.incident_pressure_tables(&ks).unwrap();
+        // One table per wavenumber (the Hermite cells are built for a single component).
+        let tables: Vec<_> = ks
+            .iter()
+            .map(|&k| ws.incident_pressure_tables(&[k]).unwrap())
+            .collect();
+        for (t, k) in tables.iter().zip(&ks) {
+            assert_eq!(
+                t.hermite_components(),
+                1,
+                "{name}: k = {k} within the node budget"
+            );
+        }
+        let bound = tables.iter().map(|t| t.error_bound()).fold(0.0, f64::max);
+        // With several components the closed form serves (no cells).
         assert_eq!(
-            tables.hermite_components(),
-            ks.len(),
-            "{name}: all within the budget"
+            ws.incident_pressure_tables(&ks)
+                .unwrap()
+                .hermite_components(),
+            0
         );
         let mut worst: f64 = 0.0;
         // Station indices of the hull file; stations without geometry give None.
