@@ -87,9 +87,10 @@ fn hermite_decay_integral_matches_the_closed_form() {
              (bound {HERMITE_TOLERANCE:e}; largest cell bound {:.2e} m²)",
             bound
         );
-        // The cells are sized for an interpolation error ≤ 1e-12 of the area; both sides also
-        // carry rounding of a few ulp of the area (E ≤ a_s), so 1e-11 leaves a margin of 10 over
-        // the design bound while catching any wrong slope or cell (those err by ≥ 1e-4).
+        // The cells are sized for an interpolation error ≤ 1e-12 of the station area (the worst
+        // measured is ≈ 1e-12: the bound is met and tight); rounding adds a few ulp of the area
+        // (E ≤ a_s). 1e-11 leaves a factor 10 over the design bound and no more: an error
+        // in the cells or slopes that grows the interpolation error tenfold fails.
         assert!(worst < 1e-11, "{name}: {worst:e}");
     }
 }
@@ -143,7 +144,8 @@ fn single_wave_fast_path_matches_the_exact_force() {
             "{name}: the poses must reach the keel and the deck"
         );
         // Relative to the displacement: the Hermite bound (1e-12 of each station's area) plus the
-        // phasor and re-expansion rounding (~1e-15); 1e-10 fails for any wrong piece or term.
+        // phasor and re-expansion rounding (~1e-15); measured ≤ 2e-13, so 1e-10 is a margin of
+        // 100 over the design bound, far below any physical effect (the sweep's peaks move ~1e-12).
         assert!(worst < 1e-10, "{name}: {worst:e}");
     }
 }
