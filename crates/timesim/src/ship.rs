@@ -13,7 +13,8 @@ use num_complex::Complex64 as C64;
 
 use crate::error::SimError;
 use crate::hydrostatics::{
-    HydrostaticForce, IncidentPressureTables, PressureVariant, StationPhases, WettedSurface,
+    HydrostaticForce, IncidentPressureTables, Lookup, Pose, PressureVariant, StationPhases,
+    WettedSurface,
 };
 use crate::kernels::{KernelOptions, RadiationKernels};
 use crate::model::{Restoring, RestoringAt, RestoringSample};
@@ -86,33 +87,16 @@ impl WettedRestoring {
 impl Restoring for WettedRestoring {
     #[inline]
     fn restoring(&self, at: &RestoringAt<'_>) -> RestoringSample {
-        let (heave, pitch, wave, t) = (at.heave, at.pitch, at.wave, at.t);
-        let f = match (&self.phases, at.phase) {
-            (Some(phases), Some(phase)) => self.surface.restoring_force_phased(
-                heave,
-                pitch,
-                wave,
-                t,
-                self.variant,
-                self.tables.as_ref(),
+        let pose = Pose::new(at.heave, at.pitch, at.wave, at.t);
+        let lookup = match (&self.phases, at.phase) {
+            (Some(phases), Some(phase)) => Lookup::Phased {
+                tables: self.tables.as_ref(),
                 phases,
                 phase,
-            ),
-            _ => match &self.tables {
-                Some(tables) => self.surface.restoring_force_tabulated(
-                    heave,
-                    pitch,
-                    wave,
-                    t,
-                    self.variant,
-                    tables,
-                ),
-                None => self
-                    .surface
-                    .restoring_force(heave, pitch, wave, t, self.variant),
             },
+            _ => self.tables.as_ref().map_or(Lookup::Direct, Lookup::Tables),
         };
-        self.sample(f)
+        self.sample(self.surface.restoring_force_at(pose, self.variant, lookup))
     }
     fn linear_restoring(&self) -> Matrix2<f64> {
         self.linear
