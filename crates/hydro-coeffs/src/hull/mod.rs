@@ -19,6 +19,7 @@ pub mod design;
 mod file;
 pub mod hydrostatics;
 pub mod loading;
+mod matching;
 mod offsets;
 pub mod transform;
 

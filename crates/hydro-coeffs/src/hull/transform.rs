@@ -21,7 +21,8 @@
 //!
 //! Mass = ρ∇ of the result; LCG = `lcg` or the LCB.
 
-use super::design::{design_err, hull_parameters, Newton2, Target};
+use super::design::{design_err, hull_parameters};
+use super::matching::{Newton2, Target};
 use super::{Hull, HullError, Station};
 
 hull_parameters! {
