@@ -162,23 +162,13 @@ pub struct RunStatus {
     pub steps_planned: usize,
 }
 
-/// One step of the run as recorded (SI; pitch positive bow down).
+/// One step of the run as recorded: the run's state after the step plus the wave probes (SI;
+/// pitch positive bow down).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Sample {
-    /// Simulated time \[s\] (≥ 0, non-decreasing).
-    pub time: f64,
-    /// Heave x3 \[m\], positive up.
-    pub heave: f64,
-    /// Pitch x5 \[rad\], positive bow down.
-    pub pitch: f64,
-    /// Heave velocity [m/s].
-    pub heave_velocity: f64,
-    /// Pitch velocity [rad/s].
-    pub pitch_velocity: f64,
-    /// Instantaneous immersed volume \[m³\].
-    pub wetted_volume: f64,
-    /// Incident-wave elevation at O \[m\].
-    pub wave_elevation: f64,
+    /// The state after the step; recorded are its time (≥ 0, non-decreasing), heave, pitch,
+    /// their velocities, the wetted volume and the wave elevation at O.
+    pub step: timesim::StepSample,
     /// Incident-wave elevation at midship \[m\] (recorded with the wave probes).
     pub wave_midship: f64,
     /// Incident-wave elevation at the bow \[m\] (recorded with the wave probes).
@@ -393,7 +383,8 @@ impl McapRecorder {
     }
 
     /// Records one sample: one message on each channel. Allocation-free after the first call.
-    pub fn record(&mut self, s: &Sample) -> Result<(), McapOutError> {
+    pub fn record(&mut self, sample: &Sample) -> Result<(), McapOutError> {
+        let s = &sample.step;
         let fields = [
             ("time", s.time),
             ("heave", s.heave),
@@ -401,9 +392,9 @@ impl McapRecorder {
             ("heave_velocity", s.heave_velocity),
             ("pitch_velocity", s.pitch_velocity),
             ("wetted_volume", s.wetted_volume),
-            ("wave_elevation", s.wave_elevation),
-            ("wave_elevation_midship", s.wave_midship),
-            ("wave_elevation_bow", s.wave_bow),
+            ("wave_elevation", s.wave_elevation_at_origin),
+            ("wave_elevation_midship", sample.wave_midship),
+            ("wave_elevation_bow", sample.wave_bow),
         ];
         let used = if self.channels.len() > 4 { 9 } else { 7 };
         for &(field, value) in fields.iter().take(used) {
@@ -726,15 +717,9 @@ impl timesim::Observer for McapObserver {
             None => [0.0; 2],
         };
         let sample = Sample {
-            time: s.time,
+            step: *s,
             wave_midship,
             wave_bow,
-            heave: s.heave,
-            pitch: s.pitch,
-            heave_velocity: s.heave_velocity,
-            pitch_velocity: s.pitch_velocity,
-            wetted_volume: s.wetted_volume,
-            wave_elevation: s.wave_elevation_at_origin,
         };
         let result = match self.recorder.as_mut() {
             Some(r) => r.record(&sample),

@@ -25,13 +25,17 @@ fn metadata() -> RunMetadata {
 fn fake(i: usize) -> Sample {
     let t = i as f64 * 0.1;
     Sample {
-        time: t,
-        heave: (0.5 * t).cos(),
-        pitch: 0.01 * (0.5 * t).sin(),
-        heave_velocity: -0.5 * (0.5 * t).sin(),
-        pitch_velocity: 0.005 * (0.5 * t).cos(),
-        wetted_volume: 42_000.0 + (0.5 * t).cos(),
-        wave_elevation: 5.0 * (0.5 * t).cos(),
+        step: timesim::StepSample {
+            step: i,
+            time: t,
+            heave: (0.5 * t).cos(),
+            pitch: 0.01 * (0.5 * t).sin(),
+            heave_velocity: -0.5 * (0.5 * t).sin(),
+            pitch_velocity: 0.005 * (0.5 * t).cos(),
+            wetted_volume: 42_000.0 + (0.5 * t).cos(),
+            wave_elevation_at_origin: 5.0 * (0.5 * t).cos(),
+            ..Default::default()
+        },
         wave_midship: 0.0,
         wave_bow: 0.0,
     }
@@ -115,7 +119,7 @@ fn unfinished_or_bad_sample_leaves_nothing() {
         let mut rec = McapRecorder::create(&path, &metadata(), "h.toml", b"").unwrap();
         rec.record(&fake(0)).unwrap();
         let mut s = fake(1);
-        s.heave = f64::NAN;
+        s.step.heave = f64::NAN;
         assert!(matches!(
             rec.record(&s),
             Err(McapOutError::NonFinite { .. })

@@ -87,8 +87,8 @@ pub struct RunInfo {
     pub initial_pitch: f64,
 }
 
-/// The state after one time step; passed to [`Observer::observe`].
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+/// The state after one time step; passed to [`Observer::observe`]. The default is all zero.
+#[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct StepSample {
     /// Step number, 1-based (the sample after the first step is 1).
     pub step: usize,
@@ -126,14 +126,7 @@ impl StepSample {
             time,
             heave,
             pitch,
-            heave_velocity: 0.0,
-            pitch_velocity: 0.0,
-            wetted_volume: 0.0,
-            wave_elevation_at_origin: 0.0,
-            restoring_heave: 0.0,
-            restoring_pitch: 0.0,
-            emerged_sections: 0,
-            deck_immersed_sections: 0,
+            ..Self::default()
         }
     }
 }
