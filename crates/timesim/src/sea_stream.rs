@@ -172,12 +172,20 @@ pub struct WelchAccumulator {
 
 impl std::fmt::Debug for WelchAccumulator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The settings and the progress; the window, ring, FFT plan and buffers are left out.
+        let Self {
+            dt,
+            segment,
+            taken,
+            count,
+            ..
+        } = self;
         f.debug_struct("WelchAccumulator")
-            .field("dt", &self.dt)
-            .field("segment", &self.segment)
-            .field("taken", &self.taken)
-            .field("segments", &self.count)
-            .finish()
+            .field("dt", dt)
+            .field("segment", segment)
+            .field("taken", taken)
+            .field("segments", count)
+            .finish_non_exhaustive()
     }
 }
 
