@@ -174,7 +174,7 @@ impl WettedSurface {
                 continue;
             }
             if z_star <= s.z_keel {
-                if s.area0 > 0.0 {
+                if s.still.0 > 0.0 {
                     emerged += 1;
                 }
                 continue;
@@ -232,9 +232,10 @@ impl WettedSurface {
         // counterpart, second order and smaller by kζ, together with the first-order moment of the
         // longitudinal FK force that §4.1 drops too: keeping either in F alone would break F's
         // linear limit (docs/theory.md §7.4).
+        let (x_g, z_g) = self.gravity_centre;
         HydrostaticForce {
             heave: rg * sum_f - mg,
-            pitch: -rg * sum_xf - rg * pitch_term * sum_q + mg * (self.x_g + self.z_g * pitch_term),
+            pitch: -rg * sum_xf - rg * pitch_term * sum_q + mg * (x_g + z_g * pitch_term),
             wetted_volume: volume,
             emerged_sections: counts[0],
             deck_immersed_sections: counts[1],
@@ -287,7 +288,7 @@ impl WettedSurface {
         let mut heave = C64::new(0.0, 0.0);
         let mut pitch = C64::new(0.0, 0.0);
         for s in &self.sections {
-            let e = C64::from_polar(1.0, wavenumber * s.x) * (s.weight * s.breadth0);
+            let e = C64::from_polar(1.0, wavenumber * s.x) * (s.weight * s.still.2);
             heave += e;
             pitch -= e * s.x;
         }
@@ -309,7 +310,7 @@ impl WettedSurface {
             let z = 0.0f64.min(s.z_deck);
             let e = decay_integral_untabulated(s, s.segment_at(z), z, 0.0, wavenumber);
             let f =
-                C64::from_polar(1.0, wavenumber * s.x) * (s.weight * (s.breadth0 - wavenumber * e));
+                C64::from_polar(1.0, wavenumber * s.x) * (s.weight * (s.still.2 - wavenumber * e));
             heave += f;
             pitch -= f * s.x;
         }

@@ -302,7 +302,7 @@ impl WettedSurface {
                     let s = offsets.partition_point(|&o| o <= index) - 1;
                     let section = &self.sections[s];
                     let last = &section.segments[section.segments.len() - 1];
-                    let full = last.area_below + last.partial(last.z1).0;
+                    let full = last.below.0 + last.partial(last.z1).0;
                     let tol = HERMITE_TOLERANCE * full.max(f64::MIN_POSITIVE);
                     let seg = &section.segments[index - offsets[s]];
                     // E_k(z0) of a segment foot is its scaled integral Ŝ.

@@ -210,7 +210,7 @@ fn station(s: &SectionTable, first_piece: usize, last_piece: usize) -> Station {
         z_deck: s.z_deck,
         first_piece,
         last_piece,
-        wet_at_rest: s.area0 > 0.0,
+        wet_at_rest: s.still.0 > 0.0,
         has_area: s.has_area,
     }
 }

@@ -33,10 +33,9 @@ pub(super) struct Segment {
     pub(super) z1: f64,
     pub(super) y0: f64,
     pub(super) slope: f64,
-    /// Exact full-section area below z0 \[m²\].
-    pub(super) area_below: f64,
-    /// Exact first moment about the still waterline below z0 \[m³\].
-    pub(super) moment_below: f64,
+    /// Exact full-section area \[m²\] and first moment about the still waterline \[m³\] below
+    /// z0, as [`Segment::partial`] gives them.
+    pub(super) below: (f64, f64),
 }
 
 impl Segment {
@@ -75,10 +74,9 @@ pub(super) struct SectionTable {
     /// Segment index containing each node (node j at z_keel + j·dz).
     pub(super) node_segment: Vec<u32>,
     pub(super) segments: Vec<Segment>,
-    /// Still-water area, moment and waterline breadth.
-    pub(super) area0: f64,
-    pub(super) moment0: f64,
-    pub(super) breadth0: f64,
+    /// Still-water area \[m²\], moment \[m³\] and waterline breadth \[m\], as
+    /// [`SectionTable::evaluate`] gives them (zero for a section above the still waterline).
+    pub(super) still: (f64, f64, f64),
     /// Whether the section has any area up to the deck (a stem/stern line of zero breadth has none).
     pub(super) has_area: bool,
     /// Index (in the hull's station list).
@@ -122,7 +120,7 @@ impl SectionTable {
         if zc == seg.z1 && k < last && self.segments[k + 1].z0 == zc {
             y = y.max(self.segments[k + 1].y0);
         }
-        (seg.area_below + da, seg.moment_below + dq, 2.0 * y)
+        (seg.below.0 + da, seg.below.1 + dq, 2.0 * y)
     }
 }
 
@@ -134,10 +132,8 @@ pub struct WettedSurface {
     pub(super) rho: f64,
     pub(super) g: f64,
     pub(super) mass: f64,
-    /// LCG relative to O \[m\].
-    pub(super) x_g: f64,
-    /// VCG above the still waterline \[m\].
-    pub(super) z_g: f64,
+    /// Centre of gravity G: (LCG relative to O, VCG above the still waterline) \[m\].
+    pub(super) gravity_centre: (f64, f64),
     pub(super) origin_x: f64,
     pub(super) rule: LongitudinalRule,
 }
@@ -195,16 +191,14 @@ impl WettedSurface {
                         z1,
                         y0: q[0],
                         slope: (p[0] - q[0]) / (z1 - z0),
-                        area_below: 0.0,
-                        moment_below: 0.0,
+                        below: (0.0, 0.0),
                     });
                 }
             }
             // Cumulative exact area and moment at each segment's foot.
             let (mut area, mut moment) = (0.0, 0.0);
             for seg in segments.iter_mut() {
-                seg.area_below = area;
-                seg.moment_below = moment;
+                seg.below = (area, moment);
                 let (da, dq) = seg.partial(seg.z1);
                 area += da;
                 moment += dq;
@@ -235,17 +229,13 @@ impl WettedSurface {
                 inv_dz: 1.0 / dz,
                 node_segment,
                 segments,
-                area0: 0.0,
-                moment0: 0.0,
-                breadth0: 0.0,
+                still: (0.0, 0.0, 0.0),
                 has_area: area > 0.0,
                 index: i,
             };
             if z_keel < 0.0 {
                 let (a, q, b) = table.evaluate(0.0f64.min(z_deck));
-                table.area0 = a;
-                table.moment0 = q;
-                table.breadth0 = if z_deck >= 0.0 { b } else { 0.0 };
+                table.still = (a, q, if z_deck >= 0.0 { b } else { 0.0 });
             }
             sections.push(table);
         }
@@ -254,8 +244,7 @@ impl WettedSurface {
             rho: hull.rho,
             g: hull.g,
             mass: hull.mass.mass,
-            x_g: hull.mass.lcg - origin_x,
-            z_g: hull.mass.vcg - hull.draft,
+            gravity_centre: (hull.mass.lcg - origin_x, hull.mass.vcg - hull.draft),
             origin_x,
             rule: options.rule,
         })
@@ -268,10 +257,10 @@ impl WettedSurface {
         let mg = self.mass * self.g;
         let (mut v, mut xv) = (0.0, 0.0);
         for s in &self.sections {
-            v += s.weight * s.area0;
-            xv += s.weight * s.x * s.area0;
+            v += s.weight * s.still.0;
+            xv += s.weight * s.x * s.still.0;
         }
-        [rg * v - mg, -rg * xv + mg * self.x_g]
+        [rg * v - mg, -rg * xv + mg * self.gravity_centre.0]
     }
 
     /// The linear restoring matrix `C` about O that [`WettedSurface::restoring_force`] linearises to at
@@ -283,15 +272,15 @@ impl WettedSurface {
         let rg = self.rho * self.g;
         let (mut awp, mut mwp, mut iwp, mut q) = (0.0, 0.0, 0.0, 0.0);
         for s in &self.sections {
-            let wb = s.weight * s.breadth0;
+            let wb = s.weight * s.still.2;
             awp += wb;
             mwp += wb * s.x;
             iwp += wb * s.x * s.x;
-            q += s.weight * s.moment0;
+            q += s.weight * s.still.1;
         }
         let c33 = rg * awp;
         let c35 = -rg * mwp;
-        let c55 = rg * iwp + rg * q - self.mass * self.g * self.z_g;
+        let c55 = rg * iwp + rg * q - self.mass * self.g * self.gravity_centre.1;
         Matrix2::new(c33, c35, c35, c55)
     }
 
@@ -310,9 +299,9 @@ impl WettedSurface {
     pub fn linear_wetted_volume(&self, heave: f64, pitch: f64) -> f64 {
         let (mut v, mut awp, mut mwp) = (0.0, 0.0, 0.0);
         for s in &self.sections {
-            v += s.weight * s.area0;
-            awp += s.weight * s.breadth0;
-            mwp += s.weight * s.breadth0 * s.x;
+            v += s.weight * s.still.0;
+            awp += s.weight * s.still.2;
+            mwp += s.weight * s.still.2 * s.x;
         }
         v - awp * heave + mwp * pitch
     }
@@ -331,12 +320,12 @@ impl WettedSurface {
 
     /// Still-water displaced volume `∫ a_s(0) dx` \[m³\].
     pub fn displaced_volume(&self) -> f64 {
-        self.sections.iter().map(|s| s.weight * s.area0).sum()
+        self.sections.iter().map(|s| s.weight * s.still.0).sum()
     }
 
     /// Still-water waterplane area `∫ b dx` \[m²\].
     pub fn waterplane_area(&self) -> f64 {
-        self.sections.iter().map(|s| s.weight * s.breadth0).sum()
+        self.sections.iter().map(|s| s.weight * s.still.2).sum()
     }
 
     /// Number of stations that carry geometry (used in the force sums).
@@ -361,7 +350,7 @@ impl WettedSurface {
 
     /// LCG relative to O \[m\] and VCG above the still waterline \[m\].
     pub fn centre_of_gravity(&self) -> (f64, f64) {
-        (self.x_g, self.z_g)
+        self.gravity_centre
     }
 
     /// Water density \[kg/m³\] and gravity \[m/s²\].
