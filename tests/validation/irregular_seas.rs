@@ -187,8 +187,7 @@ fn linear_significant_motions_match_spectral_prediction() {
         // S_R(ω_e) on a fine grid of ω0 (dω_e = (1 + 2ω0U/g) dω0).
         let fine: Vec<(f64, f64)> = (0..4000)
             .map(|i| {
-                let w0 = tab.omega0[0]
-                    + (tab.omega0[tab.omega0.len() - 1] - tab.omega0[0]) * i as f64 / 3999.0;
+                let w0 = tab.band.0 + (tab.band.1 - tab.band.0) * i as f64 / 3999.0;
                 let r = tab.at(w0);
                 (
                     r.omega_e,

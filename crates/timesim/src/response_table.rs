@@ -28,9 +28,9 @@ pub struct ResponseTable {
     pub speed: f64,
     /// g \[m/s²\].
     pub g: f64,
-    /// Grid of wave frequencies ω0 \[rad/s\], uniform, ascending.
-    pub omega0: Vec<f64>,
-    /// Responses per unit amplitude at the grid frequencies.
+    /// Ends `(lo, hi)` of the uniform grid of wave frequencies ω0 \[rad/s\], lo < hi.
+    pub band: (f64, f64),
+    /// Responses per unit amplitude at the grid frequencies (ascending; each carries its ω0).
     pub responses: Vec<FrequencyResponse>,
 }
 
@@ -58,21 +58,21 @@ impl ResponseTable {
         Ok(Arc::new(ResponseTable {
             speed,
             g: ship.hull().g,
-            omega0,
+            band: (omega0[0], omega0[points - 1]),
             responses,
         }))
     }
 
     /// `true` if the table is for `speed` and covers `[lo, hi]`.
     pub fn covers(&self, speed: f64, lo: f64, hi: f64) -> bool {
-        let (a, b) = (self.omega0[0], self.omega0[self.omega0.len() - 1]);
+        let (a, b) = self.band;
         self.speed == speed && a <= lo * (1.0 + 1e-12) && hi <= b * (1.0 + 1e-12)
     }
 
     /// The response at `omega0` \[rad/s\] by linear interpolation (clamped to the grid's ends).
     pub fn at(&self, omega0: f64) -> FrequencyResponse {
-        let n = self.omega0.len();
-        let (a, b) = (self.omega0[0], self.omega0[n - 1]);
+        let n = self.responses.len();
+        let (a, b) = self.band;
         let u = ((omega0 - a) / (b - a) * (n - 1) as f64).clamp(0.0, (n - 1) as f64);
         let i = (u.floor() as usize).min(n - 2);
         let f = u - i as f64;

@@ -594,7 +594,7 @@ pub fn predict(
     duration: f64,
 ) -> SeaStatePrediction {
     let n = points.max(8);
-    let (lo, hi) = (table.omega0[0], table.omega0[table.omega0.len() - 1]);
+    let (lo, hi) = table.band;
     let fr: Vec<FrequencyResponse> = (0..n)
         .map(|i| table.at(lo + (hi - lo) * i as f64 / (n - 1) as f64))
         .collect();

@@ -492,12 +492,10 @@ impl Simulation {
             restoring,
             excitation,
         )?;
-        let mut state_space = None;
         if let (RadiationModel::StateSpace(fit), true) = (&self.radiation, self.memory) {
             let band = OMEGA_MAX_NONDIM * (g / hull.lpp).sqrt();
             // A non-passive or inaccurate fit is an error here, never used silently.
             let ss = StateSpaceRadiation::from_kernels(&kernels, band, fit)?;
-            state_space = Some(ss.report.clone());
             model = model.with_state_space(ss);
         }
         let periods = PeakStatistics::whole_periods(steps as f64 * dt, period);
@@ -513,12 +511,11 @@ impl Simulation {
             .unwrap_or(if irregular { 3.0 * period } else { 0.0 });
         options.statistics = self.statistics.unwrap_or(!irregular);
         options.discard_periods = discard.max(5);
-        let (reference, fd) = match (&wave, responses.first()) {
-            (Wave::Regular(w), Some(r)) => (
-                Some([r.motion[0] * w.amplitude(), r.motion[1] * w.amplitude()]),
-                Some(r.clone()),
-            ),
-            _ => (None, None),
+        let reference = match (&wave, responses.first()) {
+            (Wave::Regular(w), Some(r)) => {
+                Some([r.motion[0] * w.amplitude(), r.motion[1] * w.amplitude()])
+            }
+            _ => None,
         };
         options.reference = reference;
         options.guard = Some(RunGuard::for_hull(
@@ -532,11 +529,9 @@ impl Simulation {
         Ok(PreparedRun {
             model,
             wave,
+            responses,
             options,
             kernels,
-            frequency_response: fd,
-            responses,
-            state_space,
         })
     }
 
@@ -568,21 +563,31 @@ pub struct PreparedRun {
     pub model: CumminsModel,
     /// The incident wave.
     pub wave: Wave,
+    /// Strip-theory frequency responses (per unit amplitude) of every wave component, in the
+    /// order of `wave.components()`.
+    pub responses: Vec<FrequencyResponse>,
     /// Step, duration, initial condition, statistics.
     pub options: RunOptions,
     /// The kernels used (also when memory is off, for reference).
     pub kernels: RadiationKernels,
-    /// Strip-theory frequency response of a regular wave (per unit amplitude).
-    pub frequency_response: Option<FrequencyResponse>,
-    /// Strip-theory frequency responses (per unit amplitude) of every wave component, in the
-    /// order of `wave.components()`.
-    pub responses: Vec<FrequencyResponse>,
-    /// The state-space fit's report (order, error, stability, passivity) when state-space
-    /// radiation is used.
-    pub state_space: Option<FitReport>,
 }
 
 impl PreparedRun {
+    /// Strip-theory frequency response (per unit amplitude) of a regular wave: that of its one
+    /// component; `None` for an irregular sea.
+    pub fn frequency_response(&self) -> Option<&FrequencyResponse> {
+        match self.wave {
+            Wave::Regular(_) => self.responses.first(),
+            Wave::Irregular(_) => None,
+        }
+    }
+
+    /// The state-space fit's report (order, error, stability, passivity) when state-space
+    /// radiation is used (that of `model.state_space`).
+    pub fn state_space(&self) -> Option<&FitReport> {
+        self.model.state_space.as_ref().map(|ss| &ss.report)
+    }
+
     /// Run, streaming to `observers`.
     pub fn run(&self, observers: &mut [&mut dyn Observer]) -> Result<Summary, SimError> {
         simulate(&self.model, &self.wave, &self.options, observers)

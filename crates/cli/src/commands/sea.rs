@@ -395,7 +395,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
             HydrostaticsMode::Nonlinear => serde_json::Value::from(setup.variant.to_string()),
             _ => serde_json::Value::Null,
         },
-        "radiation": radiation_json(&setup.radiation, prepared.state_space.as_ref()),
+        "radiation": radiation_json(&setup.radiation, prepared.state_space()),
         "dt": summary.dt,
         "steps": summary.steps,
         "duration": summary.duration,
@@ -443,7 +443,7 @@ fn spectra_figure(
     spectra: &RecordSpectra,
 ) -> crate::plot::Panels {
     let n = 800;
-    let (lo, hi) = (table.omega0[0], table.omega0[table.omega0.len() - 1]);
+    let (lo, hi) = table.band;
     let fd = |h: &dyn Fn(&hydro_coeffs::response::FrequencyResponse) -> f64| -> Vec<(f64, f64)> {
         (0..n)
             .map(|i| {

@@ -175,7 +175,7 @@ pub fn run(args: &SweepArgs) -> CliResult<String> {
     // Input errors (duration too short for the ramp) before any run.
     let (prepared, skip) = setup.prepare(&ship, &table, seeds[0])?;
     let analysed = setup.duration - skip;
-    let fit = prepared.state_space.clone();
+    let fit = prepared.state_space().cloned();
     drop(prepared);
     let selected = timesim::sweep::shard_indices(seeds.len(), shard);
     let bar = if crate::ui::quiet() {

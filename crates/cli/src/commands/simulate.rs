@@ -73,16 +73,42 @@ pub const MCAP_BYTES_PER_STEP: f64 = 200.0;
 pub struct RunSettings {
     /// Wave height selection.
     pub height: WaveHeight,
-    /// Hydrostatics model.
-    pub hydrostatics: HydrostaticsMode,
-    /// Pressure variant of the nonlinear hydrostatics.
-    pub variant: PressureVariant,
+    /// Hydrostatics model and pressure variant.
+    pub hydrostatics: Hydrostatics,
     /// Duration override \[s\].
     pub duration: Option<f64>,
     /// Time step override \[s\].
     pub dt: Option<f64>,
     /// Memory model of the radiation force (default: the convolution).
     pub radiation: RadiationModel,
+}
+
+/// The hydrostatics of a run: the model and its pressure variant, which acts only in nonlinear
+/// mode (docs/theory.md §7.3).
+#[derive(Debug, Clone, Copy)]
+pub struct Hydrostatics {
+    /// Hydrostatics model.
+    pub mode: HydrostaticsMode,
+    /// Pressure variant of the nonlinear hydrostatics.
+    pub variant: PressureVariant,
+}
+
+impl Hydrostatics {
+    /// `--hydrostatics` and `--pressure`, validated by [`pressure_variant`] (exit 2).
+    pub fn from_args(mode: HydrostaticsMode, pressure: Option<PressureVariant>) -> CliResult<Self> {
+        Ok(Hydrostatics {
+            mode,
+            variant: pressure_variant(mode, pressure)?,
+        })
+    }
+
+    /// The pressure variant in effect: `Some` in nonlinear mode, `None` in linear mode.
+    pub fn pressure(&self) -> Option<PressureVariant> {
+        match self.mode {
+            HydrostaticsMode::Nonlinear => Some(self.variant),
+            HydrostaticsMode::Linear => None,
+        }
+    }
 }
 
 /// The pressure variant of a run: `--pressure` (default Variant F), refused with
@@ -105,8 +131,7 @@ impl RunSettings {
     pub fn from_args(wave: &WaveArgs, run: &RunArgs) -> CliResult<Self> {
         Ok(RunSettings {
             height: WaveHeight::from_args(wave.steepness.as_deref(), wave.amplitude)?,
-            hydrostatics: run.hydrostatics,
-            variant: pressure_variant(run.hydrostatics, run.pressure)?,
+            hydrostatics: Hydrostatics::from_args(run.hydrostatics, run.pressure)?,
             duration: run
                 .duration
                 .map(|d| config::positive("duration", d))
@@ -137,8 +162,8 @@ impl RunSettings {
         let mut sim = Simulation::regular(WaveFrequency::LengthRatio(lambda_over_l))
             .with_speed(speed)
             .with_amplitude(amplitude)
-            .with_hydrostatics(self.hydrostatics)
-            .with_variant(self.variant)
+            .with_hydrostatics(self.hydrostatics.mode)
+            .with_variant(self.hydrostatics.variant)
             .with_radiation(self.radiation);
         if let Some(dt) = self.dt {
             sim = sim.with_dt(dt);
@@ -152,10 +177,10 @@ impl RunSettings {
 
 /// The pressure variant as recorded in outputs: its name in nonlinear mode, `none` in linear mode.
 pub fn pressure_name(settings: &RunSettings) -> String {
-    match settings.hydrostatics {
-        HydrostaticsMode::Nonlinear => settings.variant.to_string(),
-        HydrostaticsMode::Linear => "none".to_string(),
-    }
+    settings
+        .hydrostatics
+        .pressure()
+        .map_or_else(|| "none".to_string(), |v| v.to_string())
 }
 
 /// Runs `shipsim simulate`; returns the summary text or JSON.
@@ -231,12 +256,14 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
         &hull.name,
         args.out.as_deref(),
     )?;
-    value["radiation"] = radiation_json(&settings.radiation, prepared.state_space.as_ref());
+    value["radiation"] = radiation_json(&settings.radiation, prepared.state_space());
     // The pressure split only acts in nonlinear mode (docs/theory.md §7.3).
-    value["pressure"] = match settings.hydrostatics {
-        HydrostaticsMode::Nonlinear => serde_json::Value::from(settings.variant.to_string()),
-        HydrostaticsMode::Linear => serde_json::Value::Null,
-    };
+    value["pressure"] = settings
+        .hydrostatics
+        .pressure()
+        .map_or(serde_json::Value::Null, |v| {
+            serde_json::Value::from(v.to_string())
+        });
     if args.json {
         Ok(json_text(&value))
     } else {
@@ -281,7 +308,7 @@ fn plot_regular(
     recorder: &PlotRecorder,
     path: &Path,
 ) -> CliResult<()> {
-    let mut linear = PlotRecorder::new(settings.hydrostatics == HydrostaticsMode::Nonlinear);
+    let mut linear = PlotRecorder::new(settings.hydrostatics.pressure().is_some());
     if linear.0.is_some() {
         settings
             .simulation(ship.speed, lambda)
@@ -292,9 +319,9 @@ fn plot_regular(
             .runtime_err(|| "linear run of the plot".to_string())?;
     }
     let mut runs = Vec::new();
-    if settings.hydrostatics == HydrostaticsMode::Nonlinear {
+    if let Some(variant) = settings.hydrostatics.pressure() {
         runs.push(History {
-            label: format!("nonlinear hydrostatics (variant {})", settings.variant),
+            label: format!("nonlinear hydrostatics (variant {variant})"),
             color: colors::NONLINEAR,
             samples: recorder.samples(),
         });
@@ -310,9 +337,9 @@ fn plot_regular(
     });
     let end = recorder.samples().last().map_or(0.0, |s| s.time);
     let start = args.plot_window.map_or(0.0, |w| (end - w).max(0.0));
-    let variant = match settings.hydrostatics {
-        HydrostaticsMode::Nonlinear => format!("pressure {}", settings.variant),
-        HydrostaticsMode::Linear => "linear hydrostatics".into(),
+    let variant = match settings.hydrostatics.pressure() {
+        Some(v) => format!("pressure {v}"),
+        None => "linear hydrostatics".into(),
     };
     let caption = format!(
         "{}, {}, {variant}",

@@ -106,8 +106,8 @@ fn sweep_provenance(
             WaveHeight::Amplitude(a) => format!("amplitude {a}"),
         },
     );
-    p.push("hydrostatics", settings.hydrostatics);
-    p.push("pressure", settings.variant);
+    p.push("hydrostatics", settings.hydrostatics.mode);
+    p.push("pressure", settings.hydrostatics.variant);
     let or_default = |v: Option<f64>| v.map_or("default".to_string(), |x| x.to_string());
     p.push("dt_s", or_default(settings.dt));
     p.push("duration_s", or_default(settings.duration));

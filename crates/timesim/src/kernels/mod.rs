@@ -180,13 +180,13 @@ pub struct TailFit {
 pub struct KernelReport {
     /// Tail fits for m = 0, 1, 2.
     pub tails: [TailFit; 3],
-    /// Upper end of the tail quadrature \[rad/s\].
-    pub omega_end: f64,
     /// `∫_{ω_end}^∞ |tail| dω / ∫_0^{ω_end} |B^(m)| dω` for m = 0, 1, 2: the relative part of K(0)
     /// left out by the band limit (infinite for a fitted exponent n ≤ 1).
     pub neglected_tail: [f64; 3],
     /// Share of `∫_0^{ω_end} |B^(m)| dω` carried by the fitted tail (beyond the data), m = 0, 1, 2.
     pub tail_share: [f64; 3],
+    /// Upper end ω_end of the tail quadrature \[rad/s\].
+    pub omega_end: f64,
     /// Memory length actually used, `(samples − 1)·dt` \[s\].
     pub memory_length: f64,
     /// Frequencies \[rad/s\] whose damping moments were rejected as irregular-frequency spikes and
