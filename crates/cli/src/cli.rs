@@ -182,49 +182,73 @@ pub struct ShipArgs {
     pub no_cache: bool,
 }
 
-/// `shipsim coeffs`.
-#[derive(Debug, Args)]
-pub struct CoeffsArgs {
-    /// Hull and speed.
-    #[command(flatten)]
-    pub ship: ShipArgs,
-    /// Encounter frequencies ω_e [rad/s]: `A:B:N` or a list.
-    #[arg(
-        long,
-        value_name = "SPEC",
-        default_value = "0.2:2.0:37",
-        allow_hyphen_values = true
-    )]
-    pub omega: String,
-    /// Output format.
-    #[arg(long, value_enum, default_value_t = Format::Csv)]
-    pub format: Format,
-    /// Also draw the non-dimensional damping B33/(M√(g/L)), B55/(M L²√(g/L)), B35, B53/(M L√(g/L))
-    /// against ω_e (the paper's Figs 2–3; PNG or SVG by extension).
-    #[arg(long, value_name = "FILE")]
-    pub plot: Option<PathBuf>,
+/// `shipsim coeffs`: the table over encounter frequencies.
+pub type CoeffsArgs = TableArgs<EncounterFrequencies>;
+
+/// `shipsim rao`: the table over wave lengths.
+pub type RaoArgs = TableArgs<WaveLengths>;
+
+/// The sweep axis of a [`TableArgs`] command: its option, default and help texts.
+pub trait TableAxis {
+    /// Long option naming the axis values, e.g. `omega` for `--omega`.
+    const LONG: &'static str;
+    /// Default value of the option (an `A:B:N` spec).
+    const DEFAULT: &'static str;
+    /// Help of the axis option.
+    const HELP: &'static str;
+    /// Help of `--plot`: what the figure shows.
+    const PLOT_HELP: &'static str;
 }
 
-/// `shipsim rao`.
+/// The axis of `shipsim coeffs`: encounter frequencies ω_e \[rad/s\].
+#[derive(Debug, Clone, Copy)]
+pub struct EncounterFrequencies;
+
+/// The axis of `shipsim rao`: wave lengths λ/Lpp.
+#[derive(Debug, Clone, Copy)]
+pub struct WaveLengths;
+
+impl TableAxis for EncounterFrequencies {
+    const LONG: &'static str = "omega";
+    const DEFAULT: &'static str = "0.2:2.0:37";
+    const HELP: &'static str = "Encounter frequencies ω_e [rad/s]: `A:B:N` or a list";
+    const PLOT_HELP: &'static str = "Also draw the non-dimensional damping B33/(M√(g/L)), \
+        B55/(M L²√(g/L)), B35, B53/(M L√(g/L)) against ω_e (the paper's Figs 2–3; PNG or SVG by \
+        extension)";
+}
+
+impl TableAxis for WaveLengths {
+    const LONG: &'static str = "lambda";
+    const DEFAULT: &'static str = "0.5:3.0:26";
+    const HELP: &'static str = "Wave lengths λ/Lpp: `A:B:N` or a list";
+    const PLOT_HELP: &'static str =
+        "Also draw heave and pitch RAOs against λ/L (PNG or SVG by extension)";
+}
+
+/// A frequency-domain table over one sweep axis `A` (`shipsim coeffs`, `shipsim rao`).
 #[derive(Debug, Args)]
-pub struct RaoArgs {
+pub struct TableArgs<A: TableAxis> {
     /// Hull and speed.
     #[command(flatten)]
     pub ship: ShipArgs,
-    /// Wave lengths λ/Lpp: `A:B:N` or a list.
+    /// The axis values (`--omega` or `--lambda`): `A:B:N` or a list.
     #[arg(
-        long,
+        long = A::LONG,
         value_name = "SPEC",
-        default_value = "0.5:3.0:26",
-        allow_hyphen_values = true
+        default_value = A::DEFAULT,
+        allow_hyphen_values = true,
+        help = A::HELP
     )]
-    pub lambda: String,
+    pub axis: String,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
-    /// Also draw heave and pitch RAOs against λ/L (PNG or SVG by extension).
-    #[arg(long, value_name = "FILE")]
+    /// Also draw the table (PNG or SVG by extension).
+    #[arg(long, value_name = "FILE", help = A::PLOT_HELP)]
     pub plot: Option<PathBuf>,
+    /// The axis type (no option of its own).
+    #[arg(skip)]
+    axis_type: std::marker::PhantomData<A>,
 }
 
 /// `shipsim kernels`.

@@ -19,7 +19,7 @@ pub fn run(args: &CoeffsArgs) -> CliResult<String> {
         crate::files::check_output("plot", p, &[&args.ship.hull])?;
         crate::plot::ImageFormat::from_path("plot", p)?;
     }
-    let omegas = config::positive_values("omega", &args.omega, false)?;
+    let omegas = config::positive_values("omega", &args.axis, false)?;
     limits::spec_count("omega", omegas.len())?;
     let ship = Ship::load_checked(&args.ship, |hull, _| {
         let omega_a = limits::asymptotic_omega(hull);

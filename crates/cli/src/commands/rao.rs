@@ -20,7 +20,7 @@ pub const RAO_COLUMNS: [&str; 7] = [
 
 /// Runs `shipsim rao`; returns the table text (and writes the plot if asked).
 pub fn run(args: &RaoArgs) -> CliResult<String> {
-    let lambdas = config::positive_values("lambda", &args.lambda, false)?;
+    let lambdas = config::positive_values("lambda", &args.axis, false)?;
     if let Some(p) = &args.plot {
         crate::files::check_output("plot", p, &[&args.ship.hull])?;
         ImageFormat::from_path("plot", p)?;
