@@ -332,18 +332,18 @@ pub struct SimulateArgs {
     /// Wave height.
     #[command(flatten)]
     pub wave: WaveArgs,
-    /// Irregular head sea instead of a regular wave.
-    #[command(flatten)]
-    pub sea: SeaArgs,
-    /// Hydrostatics, radiation model, duration and step.
-    #[command(flatten)]
-    pub run: RunArgs,
     /// Write the time series to an MCAP file while running.
     #[arg(long, value_name = "FILE.mcap")]
     pub out: Option<PathBuf>,
+    /// Irregular head sea instead of a regular wave.
+    #[command(flatten)]
+    pub sea: SeaArgs,
     /// Print the summary as one JSON object.
     #[arg(long)]
     pub json: bool,
+    /// Hydrostatics, radiation model, duration and step.
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Draw heave and pitch time histories (PNG or SVG by extension). Regular waves with
     /// nonlinear hydrostatics: the linear run with the same settings is computed too and overlaid
     /// (the paper's Figs 6–13); irregular seas: the run with the wave elevation at O.
@@ -352,9 +352,9 @@ pub struct SimulateArgs {
     /// Length of the plotted stretch [s]: regular waves the last S seconds (default: the whole
     /// run), irregular seas S seconds from the end of the discarded ramp (default 300).
     #[arg(
+        requires = "plot",
         long,
         value_name = "S",
-        requires = "plot",
         allow_negative_numbers = true
     )]
     pub plot_window: Option<f64>,
@@ -371,38 +371,53 @@ pub enum SeaKind {
     Ittc,
 }
 
-/// Spectrum of an irregular sea, shared by `simulate --sea` and `sweep --sea`.
-/// Every spectrum parameter requires `--sea`.
-#[derive(Debug, Args)]
-#[group(requires = "sea", multiple = true)]
-pub struct SpectrumArgs {
-    /// Irregular long-crested head sea with this spectrum (instead of `--lambda`); started from
-    /// rest with a tanh ramp of 3 peak encounter periods, statistics after 3 ramp times.
-    #[arg(long, value_enum, value_name = "SPECTRUM",
-          conflicts_with_all = ["steepness", "amplitude", "lambda"])]
-    pub sea: Option<SeaKind>,
+/// Declares [`SpectrumArgs`] with its numeric spectrum parameters written once, one line each
+/// (flag field, value name, help), and [`SpectrumArgs::parameters`] listing them, so the checks
+/// that refuse a parameter (without `--sea`, or not of the chosen spectrum) walk one table.
+macro_rules! spectrum_args {
+    ($($(#[$doc:meta])* $field:ident: $flag:literal, $value:literal;)*) => {
+        /// Spectrum of an irregular sea, shared by `simulate --sea` and `sweep --sea`.
+        /// Every spectrum parameter requires `--sea`.
+        #[derive(Debug, Args)]
+        #[group(requires = "sea", multiple = true)]
+        pub struct SpectrumArgs {
+            /// Irregular long-crested head sea with this spectrum (instead of `--lambda`); started
+            /// from rest with a tanh ramp of 3 peak encounter periods, statistics after 3 ramp
+            /// times.
+            #[arg(long, value_enum, value_name = "SPECTRUM",
+                  conflicts_with_all = ["steepness", "amplitude", "lambda"])]
+            pub sea: Option<SeaKind>,
+            $($(#[$doc])* #[arg(long = $flag, value_name = $value, allow_negative_numbers = true)]
+            pub $field: Option<f64>,)*
+            /// Number of wave components (random frequencies within unequal bins over
+            /// [0.5, 3]·ωp; 200 keep the record from repeating within 3 h and resolve the RAOs,
+            /// docs/theory.md §9).
+            #[arg(long, value_name = "N", default_value_t = 200, requires = "sea")]
+            pub components: usize,
+        }
+
+        impl SpectrumArgs {
+            /// The numeric spectrum parameters as (flag without `--`, value given), in flag order.
+            pub fn parameters(&self) -> impl Iterator<Item = (&'static str, Option<f64>)> + '_ {
+                [$(($flag, self.$field)),*].into_iter()
+            }
+        }
+    };
+}
+
+spectrum_args! {
     /// Significant wave height Hs [m] (with `--sea`).
-    #[arg(long, value_name = "M", allow_negative_numbers = true)]
-    pub hs: Option<f64>,
+    hs: "hs", "M";
     /// Peak period Tp [s] (jonswap, pm).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub tp: Option<f64>,
+    tp: "tp", "S";
     /// Mean period T1 [s] (ittc).
-    #[arg(long, value_name = "S", allow_negative_numbers = true)]
-    pub t1: Option<f64>,
+    t1: "t1", "S";
     /// JONSWAP peak enhancement γ, 1 ≤ γ ≤ 20 (default 3.3).
-    #[arg(long, value_name = "γ", allow_negative_numbers = true)]
-    pub gamma: Option<f64>,
+    gamma: "gamma", "γ";
     /// JONSWAP peak width σ_a below the peak (ω ≤ ωp), 0 < σ_a ≤ 0.5 (default 0.07).
-    #[arg(long, value_name = "σ_a", allow_negative_numbers = true)]
-    pub sigma_a: Option<f64>,
+    sigma_a: "sigma-a", "σ_a";
     /// JONSWAP peak width σ_b above the peak (ω > ωp), 0 < σ_b ≤ 0.5 (default 0.09).
-    #[arg(long, value_name = "σ_b", allow_negative_numbers = true)]
-    pub sigma_b: Option<f64>,
-    /// Number of wave components (random frequencies within unequal bins over [0.5, 3]·ωp;
-    /// 200 keep the record from repeating within 3 h and resolve the RAOs, docs/theory.md §9).
-    #[arg(long, value_name = "N", default_value_t = 200, requires = "sea")]
-    pub components: usize,
+    sigma_b: "sigma-b", "σ_b";
 }
 
 /// Irregular-sea selection of `simulate`.
@@ -444,9 +459,6 @@ impl RadiationArg {
 /// `shipsim sweep`.
 #[derive(Debug, Args)]
 pub struct SweepArgs {
-    /// Hull and speed.
-    #[command(flatten)]
-    pub ship: ShipArgs,
     /// Wave lengths λ/Lpp: `A:B:N` or a list (or give `--sea` and `--seeds`).
     #[arg(
         long,
@@ -455,22 +467,25 @@ pub struct SweepArgs {
         required_unless_present = "sea"
     )]
     pub lambda: Option<String>,
+    /// Hull and speed.
+    #[command(flatten)]
+    pub ship: ShipArgs,
     /// Wave height.
     #[command(flatten)]
     pub wave: WaveArgs,
-    /// Irregular sea of a seed batch (`--sea … --seeds SPEC`: one row of statistics per seed).
-    #[command(flatten)]
-    pub sea: SpectrumArgs,
     /// Seeds of a sea-state batch: `A:B` (all integers from A to B), a list `1,4,9`, or both
     /// `1:10,20`; each seed once.
     #[arg(long, value_name = "SPEC", requires = "sea")]
     pub seeds: Option<String>,
-    /// Hydrostatics, radiation model, duration and step.
+    /// Irregular sea of a seed batch (`--sea … --seeds SPEC`: one row of statistics per seed).
     #[command(flatten)]
-    pub run: RunArgs,
+    pub sea: SpectrumArgs,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Csv)]
     pub format: Format,
+    /// Hydrostatics, radiation model, duration and step.
+    #[command(flatten)]
+    pub run: RunArgs,
     /// Draw the paper's Fig. 14–15 layout (PNG or SVG by extension).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,

@@ -22,6 +22,20 @@ use crate::mcap_out::McapObserver;
 use crate::output::json_text;
 use crate::{files, signals};
 
+/// Refuses a spectrum parameter given without `--sea` (exit 2 naming it): clap's group
+/// requirement does not see them, and a regular-wave run would otherwise ignore them silently.
+pub fn refuse_without_sea(args: &SpectrumArgs) -> CliResult<()> {
+    if args.sea.is_some() {
+        return Ok(());
+    }
+    match args.parameters().find(|(_, v)| v.is_some()) {
+        Some((flag, _)) => Err(CliError::input(format!(
+            "--{flag}: a sea-state parameter, only with --sea (a regular wave is set by --lambda)"
+        ))),
+        None => Ok(()),
+    }
+}
+
 /// The spectrum from the raw arguments (exit 2 naming the option on a bad or missing value).
 pub fn spectrum(args: &SpectrumArgs) -> CliResult<Spectrum> {
     let kind = args

@@ -185,6 +185,7 @@ pub fn pressure_name(settings: &RunSettings) -> String {
 
 /// Runs `shipsim simulate`; returns the summary text or JSON.
 pub fn run(args: &SimulateArgs) -> CliResult<String> {
+    crate::commands::sea::refuse_without_sea(&args.sea.spectrum)?;
     if args.sea.spectrum.sea.is_some() {
         return crate::commands::sea::run(args);
     }

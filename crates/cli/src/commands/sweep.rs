@@ -15,6 +15,7 @@ use timesim::sweep::SweepPoint;
 
 /// Runs `shipsim sweep`; returns the CSV or JSON text (and writes the plot if asked).
 pub fn run(args: &SweepArgs) -> CliResult<String> {
+    crate::commands::sea::refuse_without_sea(&args.sea)?;
     if args.sea.sea.is_some() {
         return crate::commands::sea_sweep::run(args);
     }

@@ -190,6 +190,9 @@ fn sea_options_are_validated() {
         "0.1",
     ];
     shipsim(&pm).fails_with(2, &["--sigma-b", "not a parameter of --sea pm"]);
+    // A spectrum parameter without --sea would otherwise be ignored by the regular-wave run.
+    shipsim(&["simulate", "--hull", &hull, "--lambda", "1", "--hs", "3"])
+        .fails_with(2, &["--hs", "only with --sea"]);
     batch(&[]).fails_with(2, &["--seeds", "required"]);
     batch(&["--seeds", "4:2"]).fails_with(2, &["--seeds", "4:2"]);
     batch(&["--seeds", "1,2,1"]).fails_with(2, &["--seeds", "seed 1 is given twice"]);
