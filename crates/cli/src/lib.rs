@@ -16,6 +16,7 @@ pub mod hull_bounds;
 pub mod input;
 pub mod limits;
 pub mod mcap_out;
+mod mcap_writer;
 pub mod output;
 pub mod plot;
 pub mod provenance;

@@ -12,28 +12,37 @@
 //!   parameters instead (`spectrum`, `hs_m`, `tp_s` or `t1_s`, `gamma`, `sigma_a`, `sigma_b`,
 //!   `components`, `seed`) and the peak's ω0, ω_e;
 //! * the hull file as an attachment (`application/toml`);
-//! * channels, all `json` messages with JSON-Schema (`jsonschema`) schemas so Foxglove plots them:
-//!   - `/heave` `{ "heave": m }` — heave x3, positive up;
-//!   - `/pitch` `{ "pitch": rad }` — pitch x5, positive bow down;
-//!   - `/wetted_volume` `{ "wetted_volume": m³ }` — instantaneous immersed volume;
-//!   - `/state` — all of the above plus velocities, wave elevation at O and time;
-//!   - `/wave_elevation_midship` `{ "wave_elevation_midship": m }` and `/wave_elevation_bow`
-//!     `{ "wave_elevation_bow": m }` — the incident-wave elevation (ramped as in the run) at
-//!     midship and at the forward perpendicular, when the run gives its wave
+//! * channels ([`CHANNELS`]), all with message encoding `ros1` and `ros1msg` schemas made of
+//!   `float64` fields (Foxglove decodes and plots them; a message is its fields' little-endian
+//!   IEEE-754 doubles back to back, so a one-field message is 8 bytes):
+//!   - `/heave` (`shipsim/Heave`: `float64 heave`) — heave x3 \[m\], positive up;
+//!   - `/pitch` (`shipsim/Pitch`: `float64 pitch`) — pitch x5 \[rad\], positive bow down;
+//!   - `/wetted_volume` (`shipsim/WettedVolume`: `float64 wetted_volume`) — instantaneous
+//!     immersed volume \[m³\];
+//!   - `/state` (`shipsim/State`: `time`, `heave`, `pitch`, `heave_velocity`, `pitch_velocity`,
+//!     `wetted_volume`, `wave_elevation`, 56 bytes) — all of the above plus velocities, wave
+//!     elevation at O and time;
+//!   - `/wave_elevation_midship` (`float64 wave_elevation_midship`) and `/wave_elevation_bow`
+//!     (`float64 wave_elevation_bow`) — the incident-wave elevation \[m\] (ramped as in the run)
+//!     at midship and at the forward perpendicular, when the run gives its wave
 //!     ([`McapObserver::with_wave_probes`]: every `simulate` run does);
-//! * `log_time` = `publish_time` = simulated time in nanoseconds.
+//! * `log_time` = `publish_time` = simulated time in nanoseconds;
+//! * the summary section: schemas, channels, statistics, chunk, attachment and metadata indexes,
+//!   summary offsets; message indexes after every chunk; chunk, attachment, data and summary
+//!   CRCs.
 //!
-//! Each step costs four (six with the wave probes) small JSON messages formatted into a reused
-//! buffer (no allocation per step), numbers as shortest round-trip decimals (`zmij`); the chunks
-//! are compressed with zstd level 1 on the calling thread.
+//! Each step copies six (four without the wave probes) messages, 96 bytes of samples plus 31
+//! bytes of record header each, into a reused 1 MiB chunk buffer (no allocation per step); a full
+//! chunk is compressed in one zstd (level 1) call on the calling thread. The file is written by a
+//! small writer of this crate, not the `mcap` crate's, whose per-message bookkeeping cost more than
+//! a simulation step.
 
 use std::collections::BTreeMap;
 use std::fs::File;
 use std::io::BufWriter;
 use std::path::{Path, PathBuf};
 
-use mcap::records::{MessageHeader, Metadata};
-use mcap::{Attachment, Compression, WriteOptions, Writer};
+use crate::mcap_writer::ChunkedMcapWriter;
 
 /// Errors of the MCAP recorder.
 #[derive(Debug, thiserror::Error)]
@@ -45,14 +54,6 @@ pub enum McapOutError {
         path: PathBuf,
         /// Underlying error.
         source: std::io::Error,
-    },
-    /// Error of the MCAP writer.
-    #[error("{path}: MCAP writer: {source}")]
-    Mcap {
-        /// File concerned (the final name).
-        path: PathBuf,
-        /// Underlying error.
-        source: mcap::McapError,
     },
     /// A sample carried a non-finite value (never written to the file).
     #[error("sample at t = {time} s: `{field}` is not finite ({value})")]
@@ -175,78 +176,130 @@ pub struct Sample {
     pub wave_bow: f64,
 }
 
-/// Topic names, in channel order (the last two with the wave probes only).
-pub const TOPICS: [&str; 6] = [
-    "/heave",
-    "/pitch",
-    "/wetted_volume",
-    "/state",
-    "/wave_elevation_midship",
-    "/wave_elevation_bow",
+/// One `float64` field of a message: name and description with the unit.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Field {
+    /// Field name in the schema.
+    pub name: &'static str,
+    /// What it is, with its unit in brackets (the schema's comment).
+    pub description: &'static str,
+}
+
+/// One recorded channel: topic, `ros1msg` schema name and the message's `float64` fields in
+/// order (the message is their little-endian values, 8 bytes each).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct ChannelSpec {
+    /// Topic.
+    pub topic: &'static str,
+    /// Schema (message type) name.
+    pub schema_name: &'static str,
+    /// The message's fields.
+    pub fields: &'static [Field],
+}
+
+const fn field(name: &'static str, description: &'static str) -> Field {
+    Field { name, description }
+}
+
+/// Fields of `/state`, in order.
+const STATE_FIELDS: [Field; 7] = [
+    field("time", "simulated time [s]"),
+    field("heave", "heave x3, positive up [m]"),
+    field("pitch", "pitch x5, positive bow down [rad]"),
+    field("heave_velocity", "heave velocity [m/s]"),
+    field("pitch_velocity", "pitch velocity [rad/s]"),
+    field("wetted_volume", "instantaneous immersed volume [m^3]"),
+    field("wave_elevation", "incident wave elevation at the origin O [m]"),
 ];
 
-fn scalar_schema(title: &str, field: &str, unit: &str, description: &str) -> String {
-    serde_json::json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": title,
-        "type": "object",
-        "properties": {
-            field: { "type": "number", "description": format!("{description} [{unit}]") }
-        },
-        "required": [field]
-    })
-    .to_string()
+/// The channels, in channel order (the last two with the wave probes only).
+pub const CHANNELS: [ChannelSpec; 6] = [
+    ChannelSpec {
+        topic: "/heave",
+        schema_name: "shipsim/Heave",
+        fields: &[field("heave", "heave x3, positive up [m]")],
+    },
+    ChannelSpec {
+        topic: "/pitch",
+        schema_name: "shipsim/Pitch",
+        fields: &[field("pitch", "pitch x5, positive bow down [rad]")],
+    },
+    ChannelSpec {
+        topic: "/wetted_volume",
+        schema_name: "shipsim/WettedVolume",
+        fields: &[field("wetted_volume", "instantaneous immersed volume [m^3]")],
+    },
+    ChannelSpec {
+        topic: "/state",
+        schema_name: "shipsim/State",
+        fields: &STATE_FIELDS,
+    },
+    ChannelSpec {
+        topic: "/wave_elevation_midship",
+        schema_name: "shipsim/WaveElevationMidship",
+        fields: &[field(
+            "wave_elevation_midship",
+            "incident wave elevation at midship [m]",
+        )],
+    },
+    ChannelSpec {
+        topic: "/wave_elevation_bow",
+        schema_name: "shipsim/WaveElevationBow",
+        fields: &[field(
+            "wave_elevation_bow",
+            "incident wave elevation at the forward perpendicular [m]",
+        )],
+    },
+];
+
+/// Message encoding of every channel.
+pub const MESSAGE_ENCODING: &str = "ros1";
+
+/// Schema encoding of every channel.
+pub const SCHEMA_ENCODING: &str = "ros1msg";
+
+impl ChannelSpec {
+    /// The `ros1msg` schema text: one `float64 NAME  # description [unit]` line per field.
+    pub fn schema(&self) -> String {
+        let mut text = String::new();
+        for f in self.fields {
+            text.push_str(&format!("float64 {}  # {}\n", f.name, f.description));
+        }
+        text
+    }
 }
 
-fn state_schema() -> String {
-    let num = |d: &str| serde_json::json!({ "type": "number", "description": d });
-    serde_json::json!({
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        "title": "shipsim.State",
-        "type": "object",
-        "properties": {
-            "time": num("simulated time [s]"),
-            "heave": num("heave x3, positive up [m]"),
-            "pitch": num("pitch x5, positive bow down [rad]"),
-            "heave_velocity": num("heave velocity [m/s]"),
-            "pitch_velocity": num("pitch velocity [rad/s]"),
-            "wetted_volume": num("instantaneous immersed volume [m^3]"),
-            "wave_elevation": num("incident wave elevation at the origin O [m]")
-        },
-        "required": ["time", "heave", "pitch", "heave_velocity", "pitch_velocity",
-                     "wetted_volume", "wave_elevation"]
-    })
-    .to_string()
+/// The `float64` field names of a `ros1msg` schema text made only of `float64 NAME` lines
+/// (comments after `#` and blank lines ignored), in order; `None` for any other schema.
+pub fn float64_fields(schema: &str) -> Option<Vec<&str>> {
+    let mut names = Vec::new();
+    for line in schema.lines() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let mut words = line.split_whitespace();
+        match (words.next(), words.next(), words.next()) {
+            (Some("float64"), Some(name), None) => names.push(name),
+            _ => return None,
+        }
+    }
+    Some(names)
 }
+
+/// Uncompressed bytes at which a chunk is compressed and written (1 MiB: about 3,700 steps with
+/// the six channels).
+const CHUNK_SIZE: usize = 1 << 20;
 
 /// A streaming MCAP writer for one run; see the module docs.
 pub struct McapRecorder {
-    writer: Option<Writer<BufWriter<File>>>,
+    writer: Option<ChunkedMcapWriter<BufWriter<File>>>,
     temp: Option<tempfile::TempPath>,
     path: PathBuf,
     channels: Vec<u16>,
     sequence: u32,
     last_time: f64,
-    buffer: Vec<u8>,
-    /// Float formatter of the messages (shortest round-trip decimal).
-    floats: zmij::Buffer,
     messages_per_channel: u64,
-}
-
-/// `{"name":value,...}` of `fields` (finite values, shortest round-trip decimals) into `buffer`.
-fn json_object(buffer: &mut Vec<u8>, floats: &mut zmij::Buffer, fields: &[(&str, f64)]) {
-    buffer.clear();
-    buffer.push(b'{');
-    for (i, &(name, value)) in fields.iter().enumerate() {
-        if i > 0 {
-            buffer.push(b',');
-        }
-        buffer.push(b'"');
-        buffer.extend_from_slice(name.as_bytes());
-        buffer.extend_from_slice(b"\":");
-        buffer.extend_from_slice(floats.format_finite(value).as_bytes());
-    }
-    buffer.push(b'}');
 }
 
 impl McapRecorder {
@@ -283,89 +336,34 @@ impl McapRecorder {
             writer: None,
             temp: Some(temp_path),
             path: path.to_path_buf(),
-            channels: Vec::with_capacity(TOPICS.len()),
+            channels: Vec::with_capacity(CHANNELS.len()),
             sequence: 0,
             last_time: 0.0,
-            buffer: Vec::with_capacity(512),
-            floats: zmij::Buffer::new(),
             messages_per_channel: 0,
         };
-        let mcap_err = |source| McapOutError::Mcap {
-            path: path.to_path_buf(),
-            source,
-        };
-        let mut writer = WriteOptions::new()
-            .compression(Some(Compression::Zstd))
-            // One thread: the run itself is single-threaded, and zstd's worker pool costs a mutex
-            // per small write. Level 1: the messages are short and repetitive, level 3 compresses
-            // them hardly better at twice the cost.
-            .compression_threads(0)
-            .compression_level(1)
-            .chunk_size(Some(1 << 20))
-            .profile("")
-            .library(concat!("shipsim ", env!("CARGO_PKG_VERSION")))
-            .create(BufWriter::new(file))
-            .map_err(mcap_err)?;
+        // zstd level 1: level 3 compresses the binary samples hardly better at twice the cost.
+        let mut writer = ChunkedMcapWriter::new(
+            BufWriter::with_capacity(1 << 16, file),
+            "",
+            concat!("shipsim ", env!("CARGO_PKG_VERSION")),
+            CHUNK_SIZE,
+            1,
+        )
+        .map_err(io)?;
         writer
-            .write_metadata(&Metadata {
-                name: "shipsim".to_string(),
-                metadata: metadata.to_map(),
-            })
-            .map_err(mcap_err)?;
+            .write_metadata("shipsim", &metadata.to_map())
+            .map_err(io)?;
         writer
-            .attach(&Attachment {
-                log_time: 0,
-                create_time: 0,
-                name: hull_attachment_name.to_string(),
-                media_type: "application/toml".to_string(),
-                data: std::borrow::Cow::Borrowed(hull_bytes),
-            })
-            .map_err(mcap_err)?;
-        let schemas = [
-            scalar_schema("shipsim.Heave", "heave", "m", "heave x3, positive up"),
-            scalar_schema(
-                "shipsim.Pitch",
-                "pitch",
-                "rad",
-                "pitch x5, positive bow down",
-            ),
-            scalar_schema(
-                "shipsim.WettedVolume",
-                "wetted_volume",
-                "m^3",
-                "instantaneous immersed volume",
-            ),
-            state_schema(),
-            scalar_schema(
-                "shipsim.WaveElevationMidship",
-                "wave_elevation_midship",
-                "m",
-                "incident wave elevation at midship",
-            ),
-            scalar_schema(
-                "shipsim.WaveElevationBow",
-                "wave_elevation_bow",
-                "m",
-                "incident wave elevation at the forward perpendicular",
-            ),
-        ];
-        let schema_names = [
-            "shipsim.Heave",
-            "shipsim.Pitch",
-            "shipsim.WettedVolume",
-            "shipsim.State",
-            "shipsim.WaveElevationMidship",
-            "shipsim.WaveElevationBow",
-        ];
-        let no_meta = BTreeMap::new();
+            .attach(hull_attachment_name, "application/toml", 0, 0, hull_bytes)
+            .map_err(io)?;
         let count = if metadata.probes.is_some() { 6 } else { 4 };
-        for (i, (schema, schema_name)) in schemas.iter().zip(schema_names).enumerate().take(count) {
+        for spec in CHANNELS.iter().take(count) {
             let schema_id = writer
-                .add_schema(schema_name, "jsonschema", schema.as_bytes())
-                .map_err(mcap_err)?;
+                .add_schema(spec.schema_name, SCHEMA_ENCODING, spec.schema().as_bytes())
+                .map_err(io)?;
             let channel = writer
-                .add_channel(schema_id, TOPICS[i], "json", &no_meta)
-                .map_err(mcap_err)?;
+                .add_channel(schema_id, spec.topic, MESSAGE_ENCODING)
+                .map_err(io)?;
             recorder.channels.push(channel);
         }
         recorder.writer = Some(writer);
@@ -382,23 +380,30 @@ impl McapRecorder {
         self.messages_per_channel
     }
 
-    /// Records one sample: one message on each channel. Allocation-free after the first call.
+    /// Records one sample: one message on each channel. Allocation-free once the first chunk is
+    /// written.
     pub fn record(&mut self, sample: &Sample) -> Result<(), McapOutError> {
         let s = &sample.step;
-        let fields = [
-            ("time", s.time),
-            ("heave", s.heave),
-            ("pitch", s.pitch),
-            ("heave_velocity", s.heave_velocity),
-            ("pitch_velocity", s.pitch_velocity),
-            ("wetted_volume", s.wetted_volume),
-            ("wave_elevation", s.wave_elevation_at_origin),
-            ("wave_elevation_midship", sample.wave_midship),
-            ("wave_elevation_bow", sample.wave_bow),
+        // In the order of the /state fields, then the two probes.
+        let values = [
+            s.time,
+            s.heave,
+            s.pitch,
+            s.heave_velocity,
+            s.pitch_velocity,
+            s.wetted_volume,
+            s.wave_elevation_at_origin,
+            sample.wave_midship,
+            sample.wave_bow,
         ];
         let used = if self.channels.len() > 4 { 9 } else { 7 };
-        for &(field, value) in fields.iter().take(used) {
+        for (i, &value) in values.iter().enumerate().take(used) {
             if !value.is_finite() {
+                let field = match i {
+                    7 => "wave_elevation_midship",
+                    8 => "wave_elevation_bow",
+                    _ => STATE_FIELDS[i].name,
+                };
                 return Err(McapOutError::NonFinite {
                     time: s.time,
                     field,
@@ -421,28 +426,31 @@ impl McapRecorder {
                 source: std::io::Error::other("recorder already finished"),
             });
         };
-        for (channel, message) in self.channels.iter().enumerate() {
-            // The channel's fields among `fields` (/state: the first seven).
-            let fields = match channel {
-                0 => &fields[1..2],
-                1 => &fields[2..3],
-                2 => &fields[5..6],
-                4 => &fields[7..8],
-                5 => &fields[8..9],
-                _ => &fields[..7],
+        // ros1 serialisation of `float64` fields: their little-endian bytes, back to back.
+        let mut bytes = [0u8; 7 * 8];
+        for (chunk, v) in bytes.chunks_exact_mut(8).zip(&values) {
+            chunk.copy_from_slice(&v.to_le_bytes());
+        }
+        let scalar = |v: f64| v.to_le_bytes();
+        for (channel, &id) in self.channels.iter().enumerate() {
+            let probe;
+            let payload: &[u8] = match channel {
+                0 => &bytes[8..16],
+                1 => &bytes[16..24],
+                2 => &bytes[40..48],
+                3 => &bytes[..],
+                4 => {
+                    probe = scalar(sample.wave_midship);
+                    &probe
+                }
+                _ => {
+                    probe = scalar(sample.wave_bow);
+                    &probe
+                }
             };
-            json_object(&mut self.buffer, &mut self.floats, fields);
             writer
-                .write_to_known_channel(
-                    &MessageHeader {
-                        channel_id: *message,
-                        sequence: self.sequence,
-                        log_time,
-                        publish_time: log_time,
-                    },
-                    &self.buffer,
-                )
-                .map_err(|source| McapOutError::Mcap {
+                .write_message(id, self.sequence, log_time, log_time, payload)
+                .map_err(|source| McapOutError::Io {
                     path: path.clone(),
                     source,
                 })?;
@@ -457,32 +465,6 @@ impl McapRecorder {
     /// the temporary file to the final name.
     pub fn finish(mut self, status: &RunStatus) -> Result<PathBuf, McapOutError> {
         let path = self.path.clone();
-        if let Some(writer) = self.writer.as_mut() {
-            let mut m = BTreeMap::new();
-            m.insert("status".to_string(), status.status.to_string());
-            m.insert("samples".to_string(), self.messages_per_channel.to_string());
-            m.insert("simulated_time_s".to_string(), self.last_time.to_string());
-            m.insert(
-                "steps_planned".to_string(),
-                status.steps_planned.to_string(),
-            );
-            if let Some(sig) = status.signal {
-                m.insert("signal".to_string(), sig.to_string());
-            }
-            writer
-                .write_metadata(&Metadata {
-                    name: "shipsim_status".to_string(),
-                    metadata: m,
-                })
-                .map_err(|source| McapOutError::Mcap {
-                    path: path.clone(),
-                    source,
-                })?;
-        }
-        let mcap_err = |source| McapOutError::Mcap {
-            path: path.clone(),
-            source,
-        };
         let io = |source| McapOutError::Io {
             path: path.clone(),
             source,
@@ -491,9 +473,21 @@ impl McapRecorder {
             .writer
             .take()
             .ok_or_else(|| io(std::io::Error::other("recorder already finished")))?;
-        writer.finish().map_err(mcap_err)?;
+        let mut m = BTreeMap::new();
+        m.insert("status".to_string(), status.status.to_string());
+        m.insert("samples".to_string(), self.messages_per_channel.to_string());
+        m.insert("simulated_time_s".to_string(), self.last_time.to_string());
+        m.insert(
+            "steps_planned".to_string(),
+            status.steps_planned.to_string(),
+        );
+        if let Some(sig) = status.signal {
+            m.insert("signal".to_string(), sig.to_string());
+        }
+        writer.write_metadata("shipsim_status", &m).map_err(io)?;
         let file = writer
-            .into_inner()
+            .finish()
+            .map_err(io)?
             .into_inner()
             .map_err(|e| io(e.into_error()))?;
         file.sync_all().map_err(io)?;
@@ -509,8 +503,8 @@ impl McapRecorder {
 
 impl Drop for McapRecorder {
     fn drop(&mut self) {
-        // Unfinished: drop the writer (its own Drop may try to finish into the temporary file),
-        // then the TempPath removes the temporary file.
+        // Unfinished: drop the writer (its buffer may still go to the temporary file), then the
+        // TempPath removes the temporary file.
         self.writer.take();
         self.temp.take();
     }
