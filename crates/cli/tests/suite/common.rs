@@ -99,6 +99,15 @@ pub fn python_mcap_check(path: &Path, args: &[&str]) -> Option<String> {
     Some(String::from_utf8_lossy(&out.stdout).into_owned())
 }
 
+/// The `float64` fields of a shipsim MCAP message (`ros1` encoding: little-endian doubles back
+/// to back, in schema order).
+pub fn float64s(data: &[u8]) -> Vec<f64> {
+    assert_eq!(data.len() % 8, 0, "a ros1 message of float64 fields");
+    data.chunks_exact(8)
+        .map(|b| f64::from_le_bytes(b.try_into().unwrap()))
+        .collect()
+}
+
 /// A file under `crates/cli/tests/data/`, as an absolute path string.
 pub fn data(name: &str) -> String {
     Path::new(env!("CARGO_MANIFEST_DIR"))

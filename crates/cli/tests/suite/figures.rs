@@ -125,3 +125,79 @@ fn coeffs_kernels_and_simulate_plots() {
     ])
     .fails_with(2, &["plot-window"]);
 }
+
+/// An MCAP file with one `/state` channel of `encoding` and `schema` (name, encoding, text), and
+/// `n` messages of a 0.1 s step made by `message(t)`.
+fn state_file(
+    path: &std::path::Path,
+    encoding: &str,
+    schema: (&str, &str, &str),
+    n: usize,
+    message: impl Fn(f64) -> Vec<u8>,
+) {
+    let mut w = mcap::Writer::new(std::io::BufWriter::new(
+        std::fs::File::create(path).unwrap(),
+    ))
+    .unwrap();
+    let meta = [("hull", "legacy"), ("hydrostatics", "linear"), ("wave", "x")];
+    w.write_metadata(&mcap::records::Metadata {
+        name: "shipsim".into(),
+        metadata: meta.map(|(k, v)| (k.to_string(), v.to_string())).into(),
+    })
+    .unwrap();
+    let id = w
+        .add_schema(schema.0, schema.1, schema.2.as_bytes())
+        .unwrap();
+    let channel = w
+        .add_channel(id, "/state", encoding, &Default::default())
+        .unwrap();
+    for i in 0..n {
+        let t = i as f64 * 0.1;
+        let header = mcap::records::MessageHeader {
+            channel_id: channel,
+            sequence: i as u32,
+            log_time: (t * 1e9) as u64,
+            publish_time: (t * 1e9) as u64,
+        };
+        w.write_to_known_channel(&header, &message(t)).unwrap();
+    }
+    w.finish().unwrap();
+}
+
+/// `shipsim plot` reads the JSON `/state` messages of files from earlier builds, and refuses a
+/// `ros1` `/state` whose schema lacks a field it plots.
+#[test]
+fn plot_reads_legacy_json_and_checks_the_ros1_schema() {
+    let dir = tempfile::tempdir().unwrap();
+    let legacy = dir.path().join("legacy.mcap");
+    state_file(&legacy, "json", ("shipsim.State", "jsonschema", "{}"), 300, |t| {
+        format!(
+            r#"{{"time":{t},"heave":{},"pitch":{},"heave_velocity":0,"pitch_velocity":0,"wetted_volume":1,"wave_elevation":0}}"#,
+            t.sin(),
+            0.01 * t.cos()
+        )
+        .into_bytes()
+    });
+    let png = dir.path().join("legacy.png");
+    let run = shipsim(&[
+        "plot",
+        legacy.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ])
+    .ok();
+    assert!(run.stdout.contains("300 samples"), "{}", run.stdout);
+    assert_png(&png);
+    // A ros1 /state without `time`.
+    let bad = dir.path().join("bad.mcap");
+    state_file(&bad, "ros1", ("shipsim/State", "ros1msg", "float64 heave\n"), 10, |t| {
+        t.to_le_bytes().to_vec()
+    });
+    shipsim(&[
+        "plot",
+        bad.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ])
+    .fails_with(2, &["not a shipsim MCAP run", "float64 time"]);
+}

@@ -260,8 +260,9 @@ fn sea_mcap_has_wave_channels_and_sea_metadata() {
     for m in mcap::MessageStream::new(&bytes).unwrap() {
         let m = m.unwrap();
         if m.channel.topic == "/wave_elevation_midship" && m.log_time as f64 * 1e-9 > from + 1e-6 {
-            let x: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
-            mid.push(x["wave_elevation_midship"].as_f64().unwrap());
+            let x = float64s(&m.data);
+            assert_eq!(x.len(), 1, "one float64");
+            mid.push(x[0]);
         }
     }
     let n = mid.len() as f64;

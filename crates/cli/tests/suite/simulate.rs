@@ -132,35 +132,74 @@ fn mcap_output_is_complete_and_readable() {
         "no temporary file left"
     );
     let bytes = std::fs::read(&out).unwrap();
-    // Rust reader: summary section, channels with JSON-Schema schemas, counts, monotonic log_time.
+    // Rust reader: summary section, channels with ros1msg schemas of float64 fields, counts,
+    // monotonic log_time.
     let summary = mcap::Summary::read(&bytes)
         .unwrap()
         .expect("summary section present");
     let mut topics: Vec<String> = summary.channels.values().map(|c| c.topic.clone()).collect();
     topics.sort();
     println!("channels: {topics:?}, steps {steps}");
-    for t in ["/heave", "/pitch", "/wetted_volume"] {
-        assert!(topics.iter().any(|x| x == t), "channel {t}");
-    }
+    assert_eq!(
+        topics,
+        [
+            "/heave",
+            "/pitch",
+            "/state",
+            "/wave_elevation_bow",
+            "/wave_elevation_midship",
+            "/wetted_volume"
+        ]
+    );
     for c in summary.channels.values() {
         let s = c.schema.as_ref().expect("schema");
-        assert_eq!(s.encoding, "jsonschema");
-        let _: serde_json::Value = serde_json::from_slice(&s.data).unwrap();
-        assert_eq!(c.message_encoding, "json");
+        assert_eq!(s.encoding, "ros1msg");
+        assert_eq!(c.message_encoding, "ros1");
+        let text = std::str::from_utf8(&s.data).unwrap();
+        let first = text.lines().next().unwrap();
+        if c.topic == "/state" {
+            assert_eq!(text.lines().count(), 7, "{text}");
+            assert!(first.starts_with("float64 time "), "{text}");
+        } else {
+            // A one-field message named after its topic.
+            assert_eq!(text.lines().count(), 1, "{text}");
+            assert!(first.starts_with(&format!("float64 {} ", &c.topic[1..])), "{text}");
+        }
     }
     assert_eq!(summary.stats.as_ref().unwrap().metadata_count, 2);
     assert_eq!(summary.stats.as_ref().unwrap().attachment_count, 1);
     let mut count = std::collections::BTreeMap::<String, usize>::new();
     let mut last = std::collections::BTreeMap::<String, u64>::new();
-    for m in mcap::MessageStream::new(&bytes).unwrap() {
+    // Every channel's decoded messages in order, for the scalar channels to agree with /state
+    // bit for bit.
+    let mut values = std::collections::BTreeMap::<String, Vec<Vec<f64>>>::new();
+    let stream =
+        mcap::MessageStream::new_with_options(&bytes, mcap::read::Options::ValidateChunkCrcs.into())
+            .unwrap();
+    for m in stream {
         let m = m.unwrap();
         let t = m.channel.topic.clone();
         let prev = last.insert(t.clone(), m.log_time).unwrap_or(0);
         assert!(m.log_time >= prev, "monotonic log_time on {t}");
-        *count.entry(t).or_default() += 1;
+        *count.entry(t.clone()).or_default() += 1;
+        let v = float64s(&m.data);
+        assert!(v.iter().all(|x| x.is_finite()), "{t}: {v:?}");
+        if t == "/state" {
+            assert_eq!(v.len(), 7);
+            // time [s] against log_time [ns] (rounded to 1 ns).
+            assert!((v[0] * 1e9 - m.log_time as f64).abs() <= 1.0, "{v:?}");
+        } else {
+            assert_eq!(v.len(), 1, "{t}");
+        }
+        values.entry(t).or_default().push(v);
     }
-    for t in ["/heave", "/pitch", "/wetted_volume"] {
+    for t in &topics {
         assert_eq!(count[t], steps, "messages on {t} = steps");
+    }
+    for (t, field) in [("/heave", 1), ("/pitch", 2), ("/wetted_volume", 5)] {
+        for (x, s) in values[t].iter().zip(&values["/state"]) {
+            assert_eq!(x[0], s[field], "{t} against /state");
+        }
     }
     // Last log_time = simulated duration steps·dt in ns (rounding to 1 ns).
     let dt = v["dt"].as_f64().unwrap();
