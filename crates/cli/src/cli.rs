@@ -332,7 +332,9 @@ pub struct SimulateArgs {
     /// Wave height.
     #[command(flatten)]
     pub wave: WaveArgs,
-    /// Write the time series to an MCAP file while running.
+    /// Write the time series to an MCAP file while running (channels /heave, /pitch,
+    /// /wetted_volume, /state, /wave_elevation_midship, /wave_elevation_bow: `ros1` messages of
+    /// float64 fields with `ros1msg` schemas, which Foxglove plots; layout in docs/cli.md).
     #[arg(long, value_name = "FILE.mcap")]
     pub out: Option<PathBuf>,
     /// Irregular head sea instead of a regular wave.

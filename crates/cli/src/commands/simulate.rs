@@ -64,10 +64,10 @@ impl TimeDomainShip {
 /// Runs longer than this many steps get an estimate of time and file size on standard error.
 pub const BIG_RUN_STEPS: u64 = 200_000;
 
-/// MCAP bytes per step (six zstd-compressed JSON messages with the two wave channels), measured:
-/// 151 B with four channels in a regular wave, 252 B with six in a JONSWAP sea (the irregular
-/// elevations compress less); the estimate of a long run's file.
-pub const MCAP_BYTES_PER_STEP: f64 = 200.0;
+/// MCAP bytes per step (six `ros1` messages: 282 B of records in zstd chunks, ≈ 75–95 B
+/// compressed, plus 96 B of message indexes), measured: 168 B (Wigley hull) and 173 B (tanker)
+/// in a regular wave, 193 B in a JONSWAP sea; the estimate of a long run's file.
+pub const MCAP_BYTES_PER_STEP: f64 = 185.0;
 
 /// Validated settings shared by `simulate` and `sweep`.
 pub struct RunSettings {
@@ -198,7 +198,7 @@ pub fn run(args: &SimulateArgs) -> CliResult<String> {
     let (hull, source, speed) = TimeDomainShip::load_hull(&args.ship)?;
     let plan = settings.check(&hull, speed, lambda)?;
     if plan.steps > BIG_RUN_STEPS {
-        // Estimates from a 1.06·10⁶-step run of the test box: 160 MB of MCAP, 10–35 s.
+        // Computing time from a 1.06·10⁶-step run of the test box: 10–35 s.
         let mcap = match &args.out {
             Some(_) => format!(
                 ", an MCAP file of about {} MB",
