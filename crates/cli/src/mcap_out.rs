@@ -209,7 +209,10 @@ const STATE_FIELDS: [Field; 7] = [
     field("heave_velocity", "heave velocity [m/s]"),
     field("pitch_velocity", "pitch velocity [rad/s]"),
     field("wetted_volume", "instantaneous immersed volume [m^3]"),
-    field("wave_elevation", "incident wave elevation at the origin O [m]"),
+    field(
+        "wave_elevation",
+        "incident wave elevation at the origin O [m]",
+    ),
 ];
 
 /// The channels, in channel order (the last two with the wave probes only).
@@ -227,7 +230,10 @@ pub const CHANNELS: [ChannelSpec; 6] = [
     ChannelSpec {
         topic: "/wetted_volume",
         schema_name: "shipsim/WettedVolume",
-        fields: &[field("wetted_volume", "instantaneous immersed volume [m^3]")],
+        fields: &[field(
+            "wetted_volume",
+            "instantaneous immersed volume [m^3]",
+        )],
     },
     ChannelSpec {
         topic: "/state",

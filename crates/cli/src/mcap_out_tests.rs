@@ -133,24 +133,38 @@ fn every_channel_round_trips_through_both_readers() {
     assert_eq!(stats.metadata_count, 2, "run description and status");
     assert_eq!(stats.chunk_count, 3);
     assert_eq!(summary.chunk_indexes.len(), 3);
-    assert!(stats.channel_message_counts.values().all(|&n| n == steps as u64));
+    assert!(stats
+        .channel_message_counts
+        .values()
+        .all(|&n| n == steps as u64));
     let last_ns = (fake(steps - 1).step.time * 1e9).round() as u64;
-    assert_eq!((stats.message_start_time, stats.message_end_time), (0, last_ns));
+    assert_eq!(
+        (stats.message_start_time, stats.message_end_time),
+        (0, last_ns)
+    );
 
     // Linear read, chunk CRCs validated: every message in step order, bit-identical.
     let mut count = [0usize; 6];
-    let stream =
-        mcap::MessageStream::new_with_options(&bytes, mcap::read::Options::ValidateChunkCrcs.into())
-            .unwrap();
+    let stream = mcap::MessageStream::new_with_options(
+        &bytes,
+        mcap::read::Options::ValidateChunkCrcs.into(),
+    )
+    .unwrap();
     for m in stream {
         let m = m.unwrap();
-        let k = CHANNELS.iter().position(|c| c.topic == m.channel.topic).unwrap();
+        let k = CHANNELS
+            .iter()
+            .position(|c| c.topic == m.channel.topic)
+            .unwrap();
         let s = fake_probed(count[k]);
         assert_eq!(m.sequence as usize, count[k]);
         assert_eq!(m.log_time, (s.step.time * 1e9).round() as u64);
         assert_eq!(m.publish_time, m.log_time);
         let got: Vec<u64> = decode(&m.data).iter().map(|v| v.to_bits()).collect();
-        let want: Vec<u64> = expected(&m.channel.topic, &s).iter().map(|v| v.to_bits()).collect();
+        let want: Vec<u64> = expected(&m.channel.topic, &s)
+            .iter()
+            .map(|v| v.to_bits())
+            .collect();
         assert_eq!(got, want, "{} step {}", m.channel.topic, count[k]);
         count[k] += 1;
     }
@@ -161,7 +175,9 @@ fn every_channel_round_trips_through_both_readers() {
     let mut indexed = 0;
     let mut chunk_start = 0;
     for ci in &summary.chunk_indexes {
-        assert!(ci.message_start_time >= chunk_start && ci.message_end_time >= ci.message_start_time);
+        assert!(
+            ci.message_start_time >= chunk_start && ci.message_end_time >= ci.message_start_time
+        );
         chunk_start = ci.message_end_time;
         assert_eq!(ci.compression, "zstd");
         let at = (ci.chunk_start_offset + ci.chunk_length - ci.compressed_size) as usize;
@@ -175,7 +191,10 @@ fn every_channel_round_trips_through_both_readers() {
                 let r = &records[e.offset as usize..];
                 assert_eq!(r[0], 0x05, "a message record");
                 assert_eq!(u16::from_le_bytes([r[9], r[10]]), channel.id);
-                assert_eq!(u64::from_le_bytes(r[15..23].try_into().unwrap()), e.log_time);
+                assert_eq!(
+                    u64::from_le_bytes(r[15..23].try_into().unwrap()),
+                    e.log_time
+                );
                 indexed += 1;
             }
             for e in [&entries[0], &entries[entries.len() - 1]] {
@@ -192,7 +211,10 @@ fn every_channel_round_trips_through_both_readers() {
     // Attachment and metadata through their indexes (the attachment CRC is checked on read).
     assert_eq!(summary.attachment_indexes.len(), 1);
     let a = mcap::read::attachment(&bytes, &summary.attachment_indexes[0]).unwrap();
-    assert_eq!((a.name.as_str(), a.media_type.as_str()), ("hull.toml", "application/toml"));
+    assert_eq!(
+        (a.name.as_str(), a.media_type.as_str()),
+        ("hull.toml", "application/toml")
+    );
     assert_eq!(&a.data[..], b"name = 'x'\n");
     let names: Vec<String> = summary
         .metadata_indexes
@@ -223,7 +245,11 @@ fn four_channels_without_probes() {
     let steps = 101;
     let bytes = write_run(dir.path(), steps, false, fake);
     let summary = mcap::Summary::read(&bytes).unwrap().expect("summary");
-    let mut topics: Vec<&str> = summary.channels.values().map(|c| c.topic.as_str()).collect();
+    let mut topics: Vec<&str> = summary
+        .channels
+        .values()
+        .map(|c| c.topic.as_str())
+        .collect();
     topics.sort();
     assert_eq!(topics, ["/heave", "/pitch", "/state", "/wetted_volume"]);
     assert_eq!(summary.stats.unwrap().message_count, 4 * steps as u64);

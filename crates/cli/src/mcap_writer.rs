@@ -48,6 +48,8 @@ trait Put {
     fn string(&mut self, s: &str);
     /// `Map<string, string>`: `uint32` byte length of the entries, then key and value strings.
     fn string_map(&mut self, m: &BTreeMap<String, String>);
+    /// `Map<uint16, uint64>` (channel id to a count or an offset), keys ascending.
+    fn id_map(&mut self, m: &[(u16, u64)]);
 }
 
 impl Put for Vec<u8> {
@@ -70,6 +72,13 @@ impl Put for Vec<u8> {
         for (k, v) in m {
             self.string(k);
             self.string(v);
+        }
+    }
+    fn id_map(&mut self, m: &[(u16, u64)]) {
+        self.u32((m.len() * 10) as u32);
+        for &(id, v) in m {
+            self.u16(id);
+            self.u64(v);
         }
     }
 }
@@ -302,12 +311,15 @@ impl<W: Write> ChunkedMcapWriter<W> {
     ) -> io::Result<()> {
         let index = usize::from(channel_id).wrapping_sub(1);
         if index >= self.channels.len() {
-            return Err(io::Error::other(format!("unknown MCAP channel {channel_id}")));
+            return Err(io::Error::other(format!(
+                "unknown MCAP channel {channel_id}"
+            )));
         }
         let offset = self.chunk.len() as u64;
         let mut header = [0u8; MESSAGE_HEADER_LEN];
         header[0] = op::MESSAGE;
-        header[1..9].copy_from_slice(&((MESSAGE_HEADER_LEN - 9 + payload.len()) as u64).to_le_bytes());
+        header[1..9]
+            .copy_from_slice(&((MESSAGE_HEADER_LEN - 9 + payload.len()) as u64).to_le_bytes());
         header[9..11].copy_from_slice(&channel_id.to_le_bytes());
         header[11..15].copy_from_slice(&sequence.to_le_bytes());
         header[15..23].copy_from_slice(&log_time.to_le_bytes());
@@ -437,11 +449,7 @@ impl<W: Write> ChunkedMcapWriter<W> {
             b.u32(chunks.len() as u32);
             b.u64(first);
             b.u64(last);
-            b.u32((counts.len() * 10) as u32);
-            for &(id, n) in &counts {
-                b.u16(id);
-                b.u64(n);
-            }
+            b.id_map(&counts);
         })?;
         groups.push((op::STATISTICS, start, self.position - start));
 
@@ -453,11 +461,7 @@ impl<W: Write> ChunkedMcapWriter<W> {
                     b.u64(c.end_time);
                     b.u64(c.offset);
                     b.u64(c.length);
-                    b.u32((c.message_index_offsets.len() * 10) as u32);
-                    for &(id, at) in &c.message_index_offsets {
-                        b.u16(id);
-                        b.u64(at);
-                    }
+                    b.id_map(&c.message_index_offsets);
                     b.u64(c.message_index_length);
                     b.string("zstd");
                     b.u64(c.compressed_size);

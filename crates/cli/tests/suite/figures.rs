@@ -139,7 +139,11 @@ fn state_file(
         std::fs::File::create(path).unwrap(),
     ))
     .unwrap();
-    let meta = [("hull", "legacy"), ("hydrostatics", "linear"), ("wave", "x")];
+    let meta = [
+        ("hull", "legacy"),
+        ("hydrostatics", "linear"),
+        ("wave", "x"),
+    ];
     w.write_metadata(&mcap::records::Metadata {
         name: "shipsim".into(),
         metadata: meta.map(|(k, v)| (k.to_string(), v.to_string())).into(),
@@ -170,14 +174,20 @@ fn state_file(
 fn plot_reads_legacy_json_and_checks_the_ros1_schema() {
     let dir = tempfile::tempdir().unwrap();
     let legacy = dir.path().join("legacy.mcap");
-    state_file(&legacy, "json", ("shipsim.State", "jsonschema", "{}"), 300, |t| {
-        format!(
+    state_file(
+        &legacy,
+        "json",
+        ("shipsim.State", "jsonschema", "{}"),
+        300,
+        |t| {
+            format!(
             r#"{{"time":{t},"heave":{},"pitch":{},"heave_velocity":0,"pitch_velocity":0,"wetted_volume":1,"wave_elevation":0}}"#,
             t.sin(),
             0.01 * t.cos()
         )
         .into_bytes()
-    });
+        },
+    );
     let png = dir.path().join("legacy.png");
     let run = shipsim(&[
         "plot",
@@ -190,9 +200,13 @@ fn plot_reads_legacy_json_and_checks_the_ros1_schema() {
     assert_png(&png);
     // A ros1 /state without `time`.
     let bad = dir.path().join("bad.mcap");
-    state_file(&bad, "ros1", ("shipsim/State", "ros1msg", "float64 heave\n"), 10, |t| {
-        t.to_le_bytes().to_vec()
-    });
+    state_file(
+        &bad,
+        "ros1",
+        ("shipsim/State", "ros1msg", "float64 heave\n"),
+        10,
+        |t| t.to_le_bytes().to_vec(),
+    );
     shipsim(&[
         "plot",
         bad.to_str().unwrap(),

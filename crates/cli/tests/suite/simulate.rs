@@ -163,7 +163,10 @@ fn mcap_output_is_complete_and_readable() {
         } else {
             // A one-field message named after its topic.
             assert_eq!(text.lines().count(), 1, "{text}");
-            assert!(first.starts_with(&format!("float64 {} ", &c.topic[1..])), "{text}");
+            assert!(
+                first.starts_with(&format!("float64 {} ", &c.topic[1..])),
+                "{text}"
+            );
         }
     }
     assert_eq!(summary.stats.as_ref().unwrap().metadata_count, 2);
@@ -173,9 +176,11 @@ fn mcap_output_is_complete_and_readable() {
     // Every channel's decoded messages in order, for the scalar channels to agree with /state
     // bit for bit.
     let mut values = std::collections::BTreeMap::<String, Vec<Vec<f64>>>::new();
-    let stream =
-        mcap::MessageStream::new_with_options(&bytes, mcap::read::Options::ValidateChunkCrcs.into())
-            .unwrap();
+    let stream = mcap::MessageStream::new_with_options(
+        &bytes,
+        mcap::read::Options::ValidateChunkCrcs.into(),
+    )
+    .unwrap();
     for m in stream {
         let m = m.unwrap();
         let t = m.channel.topic.clone();
