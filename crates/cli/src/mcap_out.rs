@@ -220,20 +220,17 @@ pub const CHANNELS: [ChannelSpec; 6] = [
     ChannelSpec {
         topic: "/heave",
         schema_name: "shipsim/Heave",
-        fields: &[field("heave", "heave x3, positive up [m]")],
+        fields: &[STATE_FIELDS[1]],
     },
     ChannelSpec {
         topic: "/pitch",
         schema_name: "shipsim/Pitch",
-        fields: &[field("pitch", "pitch x5, positive bow down [rad]")],
+        fields: &[STATE_FIELDS[2]],
     },
     ChannelSpec {
         topic: "/wetted_volume",
         schema_name: "shipsim/WettedVolume",
-        fields: &[field(
-            "wetted_volume",
-            "instantaneous immersed volume [m^3]",
-        )],
+        fields: &[STATE_FIELDS[5]],
     },
     ChannelSpec {
         topic: "/state",
