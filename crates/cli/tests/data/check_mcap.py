@@ -6,7 +6,9 @@ to the `samples` of the `shipsim_status` record). EXPECTED_STATUS (`complete` or
 is checked against the `shipsim_status` metadata record when given.
 Messages are `ros1` with `ros1msg` schemas of `float64` fields: each message is decoded (its
 fields' little-endian doubles) and checked finite, and the scalar channels against `/state`.
-Chunk and data-section CRCs are validated. Prints one JSON line with what it found; exits
+Chunk and data-section CRCs are validated. When the ROS 1 decoder `mcap_ros1` (pip package
+`mcap-ros1-support`) is importable, every message is decoded through it too and must give the same
+values. Prints one JSON line with what it found; exits
 non-zero on any failed check.
 """
 import json
@@ -30,6 +32,11 @@ def float64_fields(text):
         names.append(words[1])
     return names
 
+
+try:
+    from mcap_ros1.decoder import DecoderFactory
+except ImportError:
+    DecoderFactory = None
 
 path = sys.argv[1]
 expected = None if sys.argv[2] == "any" else int(sys.argv[2])
@@ -72,6 +79,16 @@ with open(path, "rb") as f:
         name = t[1:]
         assert decoded[name] == state[seq][name], (t, seq, decoded, state[seq])
     assert summary.statistics.message_count == sum(counts.values())
+    ros1_decoded = 0
+    if DecoderFactory is not None:
+        f.seek(0)
+        reader = make_reader(f, decoder_factories=[DecoderFactory()])
+        for schema, channel, message, decoded in reader.iter_decoded_messages():
+            names = fields[channel.topic]
+            values = struct.unpack("<%dd" % len(names), message.data)
+            assert tuple(getattr(decoded, n) for n in names) == values, (channel.topic, decoded)
+            ros1_decoded += 1
+        assert ros1_decoded == sum(counts.values())
     f.seek(0)
     reader = make_reader(f)
     metadata = {m.name: dict(m.metadata) for m in reader.iter_metadata()}
@@ -92,5 +109,6 @@ if expected_status is not None:
     assert status["status"] == expected_status, (status, expected_status)
 assert len(attachments) == 1, attachments
 print(json.dumps({"topics": topics, "counts": counts, "fields": fields, "records": records,
+                  "ros1_decoded": ros1_decoded,
                   "metadata": metadata["shipsim"], "status": status,
                   "attachments": attachments}))
