@@ -349,3 +349,18 @@ fn non_finite_probe_is_refused_with_its_name() {
     }
     assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
 }
+
+/// A run interrupted before its first sample still leaves a valid file: no chunks, zero counts.
+#[test]
+fn zero_samples_give_a_valid_empty_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let bytes = write_run(dir.path(), 0, true, fake_probed);
+    let summary = mcap::Summary::read(&bytes).unwrap().expect("summary");
+    assert_eq!(summary.channels.len(), 6);
+    assert!(summary.chunk_indexes.is_empty());
+    let stats = summary.stats.expect("statistics");
+    assert_eq!((stats.message_count, stats.chunk_count), (0, 0));
+    assert!(stats.channel_message_counts.values().all(|&n| n == 0));
+    assert_eq!(mcap::MessageStream::new(&bytes).unwrap().count(), 0);
+    python_check(&dir.path().join("run.mcap"), 0);
+}

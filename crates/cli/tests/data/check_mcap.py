@@ -103,7 +103,7 @@ if expected is None:
 for t in ["/heave", "/pitch", "/wetted_volume", "/state"]:
     assert t in topics, "missing channel " + t
 for t in topics:
-    assert counts.get(t) == expected, (t, counts.get(t), expected)
+    assert counts.get(t, 0) == expected, (t, counts.get(t, 0), expected)
 assert int(status["samples"]) == expected, (status, expected)
 if expected_status is not None:
     assert status["status"] == expected_status, (status, expected_status)
