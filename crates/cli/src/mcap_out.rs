@@ -31,9 +31,10 @@
 //!   summary offsets; message indexes after every chunk; chunk, attachment, data and summary
 //!   CRCs.
 //!
-//! Each step copies six (four without the wave probes) messages, 96 bytes of samples plus 31
-//! bytes of record header each, into a reused 1 MiB chunk buffer (no allocation per step); a full
-//! chunk is compressed in one zstd (level 1) call on the calling thread. The file is written by a
+//! Each step copies six messages (four without the wave probes), each a 31-byte record header
+//! plus 8 bytes (56 for `/state`), 282 bytes in all, into a reused 1 MiB chunk buffer (no
+//! allocation per step once the first chunk is written); a full chunk is compressed in one zstd
+//! (level 1) call on the calling thread. The file is written by a
 //! small writer of this crate, not the `mcap` crate's, whose per-message bookkeeping cost more than
 //! a simulation step.
 
