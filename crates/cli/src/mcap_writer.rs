@@ -214,6 +214,25 @@ impl<W: Write> ChunkedMcapWriter<W> {
         result.map(|()| (offset, length))
     }
 
+    /// Writes one summary group: a record `opcode` per item (`body` writes its fields) and, when
+    /// there is any, the group's `(opcode, start, length)` for the summary offsets.
+    fn group<T>(
+        &mut self,
+        opcode: u8,
+        items: &[T],
+        groups: &mut Vec<(u8, u64, u64)>,
+        body: impl Fn(&mut Vec<u8>, &T),
+    ) -> io::Result<()> {
+        let start = self.position;
+        for item in items {
+            self.record(opcode, |b| body(b, item))?;
+        }
+        if !items.is_empty() {
+            groups.push((opcode, start, self.position - start));
+        }
+        Ok(())
+    }
+
     /// Adds a schema (written at once); returns its id (1, 2, …).
     pub fn add_schema(&mut self, name: &str, encoding: &str, data: &[u8]) -> io::Result<u16> {
         let entry = SchemaEntry {
@@ -420,19 +439,8 @@ impl<W: Write> ChunkedMcapWriter<W> {
         let attachments = std::mem::take(&mut self.attachments);
         let metadata = std::mem::take(&mut self.metadata);
 
-        let start = self.position;
-        for s in &schemas {
-            self.record(op::SCHEMA, |b| schema_body(b, s))?;
-        }
-        groups.push((op::SCHEMA, start, self.position - start));
-
-        let start = self.position;
-        for c in &channels {
-            self.record(op::CHANNEL, |b| channel_body(b, c))?;
-        }
-        groups.push((op::CHANNEL, start, self.position - start));
-
-        let start = self.position;
+        self.group(op::SCHEMA, &schemas, &mut groups, schema_body)?;
+        self.group(op::CHANNEL, &channels, &mut groups, channel_body)?;
         let (first, last) = self.message_times.unwrap_or((0, 0));
         let counts: Vec<(u16, u64)> = channels
             .iter()
@@ -440,64 +448,53 @@ impl<W: Write> ChunkedMcapWriter<W> {
             .map(|(c, &n)| (c.id, n))
             .collect();
         let total: u64 = self.message_counts.iter().sum();
-        self.record(op::STATISTICS, |b| {
-            b.u64(total);
-            b.u16(schemas.len() as u16);
-            b.u32(channels.len() as u32);
-            b.u32(attachments.len() as u32);
-            b.u32(metadata.len() as u32);
-            b.u32(chunks.len() as u32);
-            b.u64(first);
-            b.u64(last);
-            b.id_map(&counts);
+        let statistics = [(schemas.len(), channels.len(), counts)];
+        self.group(
+            op::STATISTICS,
+            &statistics,
+            &mut groups,
+            |b, (s, c, counts)| {
+                b.u64(total);
+                b.u16(*s as u16);
+                b.u32(*c as u32);
+                b.u32(attachments.len() as u32);
+                b.u32(metadata.len() as u32);
+                b.u32(chunks.len() as u32);
+                b.u64(first);
+                b.u64(last);
+                b.id_map(counts);
+            },
+        )?;
+        self.group(op::CHUNK_INDEX, &chunks, &mut groups, |b, c| {
+            b.u64(c.start_time);
+            b.u64(c.end_time);
+            b.u64(c.offset);
+            b.u64(c.length);
+            b.id_map(&c.message_index_offsets);
+            b.u64(c.message_index_length);
+            b.string("zstd");
+            b.u64(c.compressed_size);
+            b.u64(c.uncompressed_size);
         })?;
-        groups.push((op::STATISTICS, start, self.position - start));
-
-        if !chunks.is_empty() {
-            let start = self.position;
-            for c in &chunks {
-                self.record(op::CHUNK_INDEX, |b| {
-                    b.u64(c.start_time);
-                    b.u64(c.end_time);
-                    b.u64(c.offset);
-                    b.u64(c.length);
-                    b.id_map(&c.message_index_offsets);
-                    b.u64(c.message_index_length);
-                    b.string("zstd");
-                    b.u64(c.compressed_size);
-                    b.u64(c.uncompressed_size);
-                })?;
-            }
-            groups.push((op::CHUNK_INDEX, start, self.position - start));
-        }
-
-        if !attachments.is_empty() {
-            let start = self.position;
-            for a in &attachments {
-                self.record(op::ATTACHMENT_INDEX, |b| {
-                    b.u64(a.offset);
-                    b.u64(a.length);
-                    b.u64(a.log_time);
-                    b.u64(a.create_time);
-                    b.u64(a.data_size);
-                    b.string(&a.name);
-                    b.string(&a.media_type);
-                })?;
-            }
-            groups.push((op::ATTACHMENT_INDEX, start, self.position - start));
-        }
-
-        if !metadata.is_empty() {
-            let start = self.position;
-            for (offset, length, name) in &metadata {
-                self.record(op::METADATA_INDEX, |b| {
-                    b.u64(*offset);
-                    b.u64(*length);
-                    b.string(name);
-                })?;
-            }
-            groups.push((op::METADATA_INDEX, start, self.position - start));
-        }
+        self.group(op::ATTACHMENT_INDEX, &attachments, &mut groups, |b, a| {
+            b.u64(a.offset);
+            b.u64(a.length);
+            b.u64(a.log_time);
+            b.u64(a.create_time);
+            b.u64(a.data_size);
+            b.string(&a.name);
+            b.string(&a.media_type);
+        })?;
+        self.group(
+            op::METADATA_INDEX,
+            &metadata,
+            &mut groups,
+            |b, (offset, length, name)| {
+                b.u64(*offset);
+                b.u64(*length);
+                b.string(name);
+            },
+        )?;
 
         let summary_offset_start = self.position;
         for &(opcode, start, length) in &groups {
