@@ -31,7 +31,7 @@ use crate::section::{
 use crate::C64;
 use nalgebra::Matrix2;
 use rayon::prelude::*;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock};
 use thiserror::Error;
 
 /// Errors of the strip-theory stage. Every variant names the offending quantity and value.
@@ -153,8 +153,12 @@ pub(crate) struct Strip {
     pub(crate) area: f64,
     /// First moment of the immersed area about the waterline, ∫ z dA [m³] (negative).
     pub(crate) area_moment_z: f64,
-    /// The 2-D solver; `None` for a dry station (zero coefficients).
-    pub(crate) solver: Option<SectionSolver>,
+    /// The 2-D solver; `None` for a dry station (zero coefficients). Stations with the same
+    /// wetted contour (a parallel middle body) share one solver, hence its meshes.
+    pub(crate) solver: Option<Arc<SectionSolver>>,
+    /// Index of the first strip with this strip's contour (bit for bit): the strip whose
+    /// frequency table this one copies. Its own index when no earlier strip has the contour.
+    pub(crate) twin: usize,
 }
 
 /// Sectional coefficients of all strips at one encounter frequency (interpolated from the
@@ -281,37 +285,41 @@ impl StripModel {
         let origin_x = hull.mass.lcg;
         let xs: Vec<f64> = hull.stations.iter().map(|s| s.x - origin_x).collect();
         let weights = integration_weights(&xs);
-        let strips: Vec<Strip> =
-            hull.stations
-                .par_iter()
-                .enumerate()
-                .map(|(index, station)| {
-                    let contour = station.wetted_contour(hull.draft);
-                    let (beam, area, area_moment_z) = contour_properties(&contour);
-                    let solver =
-                        if contour.len() >= 2 && area > 0.0 {
-                            Some(SectionSolver::new(&contour, &options.solver).map_err(
-                                |source| StripError::Section {
-                                    station: index,
-                                    x: station.x,
-                                    source,
-                                },
-                            )?)
-                        } else {
-                            None
-                        };
-                    Ok(Strip {
-                        index,
-                        x: xs[index],
-                        weight: weights[index],
-                        contour,
-                        beam,
-                        area,
-                        area_moment_z,
-                        solver,
-                    })
+        let strips: Vec<Strip> = hull
+            .stations
+            .par_iter()
+            .enumerate()
+            .map(|(index, station)| {
+                let contour = station.wetted_contour(hull.draft);
+                let (beam, area, area_moment_z) = contour_properties(&contour);
+                let solver = if contour.len() >= 2 && area > 0.0 {
+                    Some(Arc::new(
+                        SectionSolver::new(&contour, &options.solver).map_err(|source| {
+                            StripError::Section {
+                                station: index,
+                                x: station.x,
+                                source,
+                            }
+                        })?,
+                    ))
+                } else {
+                    None
+                };
+                Ok(Strip {
+                    index,
+                    x: xs[index],
+                    weight: weights[index],
+                    contour,
+                    beam,
+                    area,
+                    area_moment_z,
+                    solver,
+                    twin: index,
                 })
-                .collect::<Result<_, StripError>>()?;
+            })
+            .collect::<Result<_, StripError>>()?;
+        let mut strips = strips;
+        share_identical_sections(&mut strips);
         if strips.iter().all(|s| s.solver.is_none()) {
             return Err(StripError::NoWettedHull {
                 hull: hull.name.clone(),
@@ -459,20 +467,33 @@ impl StripModel {
     pub fn frequency_tables(&self) -> Result<&[Option<FrequencyTable>], StripError> {
         let built = self.tables.get_or_init(|| {
             let (rho, g) = (self.hull.rho, self.hull.g);
-            self.strips
-                .par_iter()
-                .map(|s| match &s.solver {
-                    None => Ok(None),
-                    Some(solver) => {
-                        FrequencyTable::build(solver, &s.contour, rho, g, DEFAULT_TOLERANCE)
-                            .map_err(|source| StripError::Section {
-                                station: s.index,
-                                x: s.x + self.origin_x,
-                                source,
-                            })
-                    }
-                })
-                .collect()
+            // One table per distinct wetted section (twins copy it), the costliest first.
+            let mut jobs: Vec<&Strip> = self
+                .strips
+                .iter()
+                .filter(|s| s.twin == s.index && s.solver.is_some())
+                .collect();
+            jobs.sort_by(|a, b| table_cost_rank(b).total_cmp(&table_cost_rank(a)));
+            let built = largest_first(&jobs, |s| {
+                let solver = s.solver.as_deref().expect("jobs have a solver");
+                FrequencyTable::build(solver, &s.contour, rho, g, DEFAULT_TOLERANCE).map_err(
+                    |source| StripError::Section {
+                        station: s.index,
+                        x: s.x + self.origin_x,
+                        source,
+                    },
+                )
+            });
+            let mut by_strip: Vec<Option<FrequencyTable>> = vec![None; self.strips.len()];
+            for (s, t) in jobs.iter().zip(built) {
+                by_strip[s.index] = t?;
+            }
+            for s in &self.strips {
+                if s.twin != s.index {
+                    by_strip[s.index] = by_strip[s.twin].clone();
+                }
+            }
+            Ok(by_strip)
         });
         match built {
             Ok(t) => Ok(t),
@@ -702,6 +723,62 @@ impl StripModel {
             added_mass_inf: self.added_mass_inf,
         })
     }
+}
+
+/// Point every strip whose wetted contour equals (bit for bit) an earlier strip's at that strip:
+/// same solver (so its meshes are built once) and `twin` = the earlier strip's index. The
+/// section results depend only on the contour and the solver options, which all strips share.
+fn share_identical_sections(strips: &mut [Strip]) {
+    let bits = |c: &[[f64; 2]]| -> Vec<[u64; 2]> {
+        c.iter().map(|p| [p[0].to_bits(), p[1].to_bits()]).collect()
+    };
+    let mut seen: std::collections::HashMap<Vec<[u64; 2]>, usize> =
+        std::collections::HashMap::new();
+    for i in 0..strips.len() {
+        if strips[i].solver.is_none() {
+            continue;
+        }
+        let first = *seen.entry(bits(&strips[i].contour)).or_insert(i);
+        if first != i {
+            strips[i].solver = strips[first].solver.clone();
+            strips[i].twin = first;
+        }
+    }
+}
+
+/// Ordering key of a section's table cost for [`largest_first`]: the immersed area (on the
+/// shipped hulls the full midship sections' tables take the most solves; a rough proxy, it only
+/// has to put the long jobs early).
+fn table_cost_rank(s: &Strip) -> f64 {
+    s.area
+}
+
+/// `f` over `jobs` on the rayon pool, each worker taking the next job in order (so with the jobs
+/// sorted costliest first, the long ones do not end up last on one core); results in `jobs`'s
+/// order.
+fn largest_first<T: Sync, R: Send>(jobs: &[T], f: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let slots: Vec<std::sync::Mutex<Option<R>>> =
+        jobs.iter().map(|_| std::sync::Mutex::new(None)).collect();
+    let workers = rayon::current_num_threads().min(jobs.len()).max(1);
+    rayon::scope(|scope| {
+        for _ in 0..workers {
+            scope.spawn(|_| loop {
+                let i = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(job) = jobs.get(i) else { break };
+                let r = f(job);
+                *slots[i].lock().unwrap_or_else(|e| e.into_inner()) = Some(r);
+            });
+        }
+    });
+    slots
+        .into_iter()
+        .map(|m| {
+            m.into_inner()
+                .unwrap_or_else(|e| e.into_inner())
+                .expect("every job ran")
+        })
+        .collect()
 }
 
 /// Whether cached frequency tables fit the model's stations (count, dry stations, waterline
