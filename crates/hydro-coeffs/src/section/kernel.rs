@@ -106,6 +106,95 @@ pub(crate) fn seg_log_t(
     )
 }
 
+/// `ln |P − Q|²` and the direction `atan2(z_P − z_Q, y_P − y_Q)` of one (field point, node)
+/// pair: what [`seg_log_nodes`] and [`seg_atan_nodes`] take from each end of a segment, so that
+/// adjacent segments share the logarithms and angles of their common node.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NodeLog {
+    /// `ln |P − Q|²` (`−∞` for `P = Q`).
+    ln_r2: f64,
+    /// `atan2(z_P − z_Q, y_P − y_Q)` \[rad\].
+    phi: f64,
+}
+
+impl NodeLog {
+    #[inline]
+    pub(crate) fn new(p: [f64; 2], q: [f64; 2]) -> NodeLog {
+        let (dy, dz) = (p[0] - q[0], p[1] - q[1]);
+        NodeLog {
+            ln_r2: (dy * dy + dz * dz).ln(),
+            phi: dz.atan2(dy),
+        }
+    }
+}
+
+/// [`seg_log_t`] (not for the self term) from the node values `na`, `nb` of the segment's ends:
+/// `ln r²` at both ends, and the subtended angle as the difference of the two directions
+/// (wrapped to `(−π, π]`; it equals `atan2(h ℓ, h² + u_a u_b)` to rounding).
+#[inline]
+pub(crate) fn seg_log_nodes(
+    p: [f64; 2],
+    a: [f64; 2],
+    t: [f64; 2],
+    len: f64,
+    na: &NodeLog,
+    nb: &NodeLog,
+) -> (f64, [f64; 2]) {
+    let nu = [t[1], -t[0]];
+    let d = [p[0] - a[0], p[1] - a[1]];
+    let xi = d[0] * t[0] + d[1] * t[1];
+    let h = d[0] * nu[0] + d[1] * nu[1];
+    let ua = -xi;
+    let ub = len - xi;
+    let mut theta = na.phi - nb.phi;
+    if theta > PI {
+        theta -= 2.0 * PI;
+    } else if theta <= -PI {
+        theta += 2.0 * PI;
+    }
+    let fa = na.ln_r2.is_finite();
+    let fb = nb.ln_r2.is_finite();
+    let ula = if fa { 0.5 * ua * na.ln_r2 } else { 0.0 };
+    let ulb = if fb { 0.5 * ub * nb.ln_r2 } else { 0.0 };
+    let integral = ulb - ula - len + h * theta;
+    let lr = if fa && fb {
+        0.5 * (na.ln_r2 - nb.ln_r2)
+    } else {
+        0.0
+    };
+    (
+        integral,
+        [t[0] * lr + nu[0] * theta, t[1] * lr + nu[1] * theta],
+    )
+}
+
+/// [`seg_atan_t`] from the node values of the IMAGE segment's ends (`z → −z`; `|w|` is the
+/// distance from P to the image node and `arg w` its direction turned by π/2). For field points
+/// below the free surface (hull rows), where `Re w ≥ 0`.
+#[inline]
+pub(crate) fn seg_atan_nodes(
+    p: [f64; 2],
+    a: [f64; 2],
+    b: [f64; 2],
+    t: [f64; 2],
+    ia: &NodeLog,
+    ib: &NodeLog,
+) -> f64 {
+    let c = C64::new(-t[1], -t[0]);
+    let f = |q: [f64; 2], n: &NodeLog| -> C64 {
+        if !n.ln_r2.is_finite() {
+            return C64::new(0.0, 0.0);
+        }
+        let w = C64::new(-(p[1] + q[1]), p[0] - q[0]);
+        let mut arg = n.phi + 0.5 * PI;
+        if arg > PI {
+            arg -= 2.0 * PI;
+        }
+        w * C64::new(0.5 * n.ln_r2 - 1.0, arg)
+    };
+    ((f(b, ib) - f(a, ia)) / c).im
+}
+
 /// `∫_a^b atan2(y − η, −(z + ζ)) ds_Q` in closed form, as `Im ∫ Log w ds` with
 /// `w = −(z + ζ) + i(y − η)` (Re w ≥ 0 for z, ζ ≤ 0, so the principal log is continuous).
 #[inline]
@@ -118,6 +207,7 @@ pub(crate) fn seg_atan(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 }
 
 /// [`seg_atan`] with the segment's unit tangent `t` (a → b) precomputed.
+#[cfg(test)]
 #[inline]
 pub(crate) fn seg_atan_t(p: [f64; 2], a: [f64; 2], b: [f64; 2], t: [f64; 2]) -> f64 {
     let c = C64::new(-t[1], -t[0]);
@@ -501,6 +591,65 @@ mod tests {
                 let er = (rc - rr).norm() / (rr.norm() + k * len);
                 println!("k={k} p={p:?}: H {hc} vs {hr} ({eh:.1e}), Ry {rc} vs {rr} ({er:.1e})");
                 assert!(eh < 1e-7 && er < 1e-7, "k={k} {a:?}->{b:?} p={p:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn node_shared_logs_match_segment_logs() {
+        // Field points below, on and level with the segments, segments on the free surface (lid)
+        // and the centreline, collinear pairs (p on the segment's line outside it), and the
+        // mirrored / image / mirrored-image segments as the mesh forms them.
+        let segments = [
+            ([0.3, -0.5], [0.6, -0.2]),
+            ([0.0, -1.0], [0.4, -1.0]),
+            ([0.2, 0.0], [0.5, 0.0]),
+            ([0.6, -0.3], [0.6, 0.0]),
+        ];
+        let points = [
+            [1.0, -0.7],
+            [0.45, -0.35],
+            [0.2, -1.0],
+            [0.8, -1.0],
+            [0.35, 0.0],
+            [0.6, -0.15],
+            [0.1, -0.05],
+            [-0.3, -2.0],
+        ];
+        for (a, b) in segments {
+            for p in points {
+                for (sa, sb) in [
+                    (a, b),
+                    (mirrored(a), mirrored(b)),
+                    (imaged(a), imaged(b)),
+                    (imaged(mirrored(a)), imaged(mirrored(b))),
+                ] {
+                    let (dy, dz) = (sb[0] - sa[0], sb[1] - sa[1]);
+                    let len = dy.hypot(dz);
+                    let t = [dy / len, dz / len];
+                    let (l0, g0) = seg_log_t(p, sa, t, len, false);
+                    let (l1, g1) =
+                        seg_log_nodes(p, sa, t, len, &NodeLog::new(p, sa), &NodeLog::new(p, sb));
+                    let e = (l0 - l1)
+                        .abs()
+                        .max((g0[0] - g1[0]).abs())
+                        .max((g0[1] - g1[1]).abs());
+                    assert!(
+                        e < 1e-13,
+                        "{sa:?}->{sb:?} p={p:?}: {l0} {g0:?} vs {l1} {g1:?}"
+                    );
+                }
+                if p[1] < 0.0 {
+                    for (sa, sb) in [(a, b), (mirrored(a), mirrored(b))] {
+                        let (dy, dz) = (sb[0] - sa[0], sb[1] - sa[1]);
+                        let len = dy.hypot(dz);
+                        let t = [dy / len, dz / len];
+                        let r = seg_atan_t(p, sa, sb, t);
+                        let (ia, ib) = (NodeLog::new(p, imaged(sa)), NodeLog::new(p, imaged(sb)));
+                        let v = seg_atan_nodes(p, sa, sb, t, &ia, &ib);
+                        assert!((r - v).abs() < 1e-13, "{sa:?}->{sb:?} p={p:?}: {r} vs {v}");
+                    }
+                }
             }
         }
     }

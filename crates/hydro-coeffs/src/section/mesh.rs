@@ -2,7 +2,10 @@
 //! influence integrals: the logarithmic parts of the Green function and of its normal derivative,
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
-use super::kernel::{imaged, mirrored, node_log, seg_atan_t, seg_log_t, PairGeometry, Panel};
+use super::kernel::{
+    imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog, PairGeometry,
+    Panel,
+};
 use super::linalg::lu_solve_real;
 use crate::C64;
 use faer::Mat;
@@ -94,10 +97,32 @@ impl Mesh {
         let mut di = vec![0.0; n * nc];
         let mut at = vec![0.0; n * nc];
         let mut pairs = Vec::with_capacity(nc * nc);
+        // Mesh nodes (hull 0..=n, then the lid's); segment j runs from node start(j) to the next.
+        let chain_nodes: Vec<[f64; 2]> = [nodes, lid_nodes]
+            .into_iter()
+            .filter(|c| c.len() >= 2)
+            .flatten()
+            .copied()
+            .collect();
+        let start = |j: usize| if j < n { j } else { j + 1 };
+        // Per row: ln r² and direction to every node, its mirror (y → −y), image (z → −z) and
+        // mirrored image, shared by the two segments meeting at the node.
+        let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
         for i in 0..nc {
             let p = all[i].mid;
+            logs.clear();
+            logs.extend(chain_nodes.iter().map(|&q| {
+                let m = mirrored(q);
+                [
+                    NodeLog::new(p, q),
+                    NodeLog::new(p, m),
+                    NodeLog::new(p, imaged(q)),
+                    NodeLog::new(p, imaged(m)),
+                ]
+            }));
             for j in 0..nc {
                 let s = &all[j];
+                let (na, nb) = (&logs[start(j)], &logs[start(j) + 1]);
                 // The segment, its mirror (y → −y), image (z → −z) and mirrored image share the
                 // length; their tangents follow by sign changes.
                 let (t, len) = (s.t, s.len);
@@ -107,18 +132,22 @@ impl Mesh {
                     PairGeometry::with_tangent(p, s.a, s.b, t, len),
                     PairGeometry::with_tangent(p, ma, mb, tm, len),
                 ]);
-                let self_term = i == j && i < n;
-                let (l0, g0) = seg_log_t(p, s.a, t, len, self_term);
-                let (l1, g1) = seg_log_t(p, ma, tm, len, false);
-                let (m0, h0) = seg_log_t(p, imaged(s.a), [t[0], -t[1]], len, false);
-                let (m1, h1) = seg_log_t(p, imaged(ma), [-t[0], -t[1]], len, false);
+                let (l0, g0) = if i == j && i < n {
+                    seg_log_t(p, s.a, t, len, true)
+                } else {
+                    seg_log_nodes(p, s.a, t, len, &na[0], &nb[0])
+                };
+                let (l1, g1) = seg_log_nodes(p, ma, tm, len, &na[1], &nb[1]);
+                let (m0, h0) = seg_log_nodes(p, imaged(s.a), [t[0], -t[1]], len, &na[2], &nb[2]);
+                let (m1, h1) = seg_log_nodes(p, imaged(ma), [-t[0], -t[1]], len, &na[3], &nb[3]);
                 lr[i * nc + j] = l0 + l1;
                 li[i * nc + j] = m0 + m1;
                 if i < n {
                     let nn = all[i].n;
                     dr[i * nc + j] = nn[0] * (g0[0] + g1[0]) + nn[1] * (g0[1] + g1[1]);
                     di[i * nc + j] = nn[0] * (h0[0] + h1[0]) + nn[1] * (h0[1] + h1[1]);
-                    at[i * nc + j] = seg_atan_t(p, s.a, s.b, t) + seg_atan_t(p, ma, mb, tm);
+                    at[i * nc + j] = seg_atan_nodes(p, s.a, s.b, t, &na[2], &nb[2])
+                        + seg_atan_nodes(p, ma, mb, tm, &na[3], &nb[3]);
                 }
             }
         }
