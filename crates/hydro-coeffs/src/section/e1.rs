@@ -336,6 +336,13 @@ pub(crate) fn g_and_exp(z: C64) -> (C64, C64) {
     })
 }
 
+/// [`g_and_exp`] with `ln Z` supplied by `ln_z` (called at most once, where the series or the
+/// asymptotic branch needs it; `0` for `Z = 0`), for `Z` on the upper side of the cut.
+#[inline]
+pub(crate) fn g_and_exp_given_ln(z: C64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
+    g_and_exp_ln(z, false, ln_z)
+}
+
 /// [`g_and_exp`] to ~1e-13 relative (longer series and Taylor sums), for the closed-form segment
 /// integrals, which take differences of `g` at the two ends of a segment; for `Z` already on
 /// the upper side of the cut, with `ln Z` supplied by

@@ -8,7 +8,7 @@
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
 
-use super::e1::{g_and_exp, g_and_exp_precise_ln, upper};
+use super::e1::{g_and_exp, g_and_exp_given_ln, g_and_exp_precise_ln, upper};
 use crate::C64;
 use std::f64::consts::PI;
 
@@ -224,7 +224,6 @@ pub(crate) fn seg_atan_t(p: [f64; 2], a: [f64; 2], b: [f64; 2], t: [f64; 2]) -> 
 }
 
 /// Gauss–Legendre nodes/weights on [−1, 1].
-const GL1: [(f64, f64); 1] = [(0.0, 2.0)];
 #[allow(clippy::excessive_precision)]
 const GL8: [(f64, f64); 8] = [
     (-0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
@@ -240,13 +239,39 @@ const GL8: [(f64, f64); 8] = [
 /// Wave-part integrand at field point P for source point Q: returns `(H, R_y)`.
 #[inline]
 fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C64, C64) {
+    wave_point_ln(k, ln_k, p, q, want_ry, None)
+}
+
+/// [`wave_point`] with `ln_w` = [`node_log`]`(p, q)` when known (`ln Z = ln K + ln w`, so the
+/// series branch needs no logarithm).
+#[inline]
+fn wave_point_ln(
+    k: f64,
+    ln_k: f64,
+    p: [f64; 2],
+    q: [f64; 2],
+    want_ry: bool,
+    ln_w: Option<C64>,
+) -> (C64, C64) {
     let v = p[1] + q[1];
     let yy = p[0] - q[0];
     let x = yy.abs();
     let kv = k * v;
     let kx = k * x;
     // e^Z = e^{KV}(cos KX + i sin KX)
-    let (g, ez) = g_and_exp(C64::new(kv, kx));
+    let (g, ez) = match ln_w {
+        None => g_and_exp(C64::new(kv, kx)),
+        Some(lw) => {
+            let z = upper(C64::new(kv, kx));
+            g_and_exp_given_ln(z, || {
+                if z.norm_sqr() > 0.0 {
+                    C64::new(lw.re + ln_k, lw.im)
+                } else {
+                    C64::new(0.0, 0.0)
+                }
+            })
+        }
+    };
     let (ecs, esn) = (ez.re, ez.im);
     let h = C64::new(-2.0 * (g.re - ln_k - PI * esn), 2.0 * PI * ecs);
     if !want_ry {
@@ -324,6 +349,13 @@ impl PairGeometry {
         PairGeometry::with_tangent(p, a, b, [dy / len, dz / len], len)
     }
 
+    /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
+    #[inline]
+    pub(crate) fn midpoint(&self) -> [f64; 2] {
+        let s = 0.5 * self.len;
+        [self.a[0] + self.t[0] * s, self.a[1] + self.t[1] * s]
+    }
+
     /// [`PairGeometry::new`] with the segment's unit tangent `t` and length `len` precomputed.
     #[inline]
     pub(crate) fn with_tangent(
@@ -391,7 +423,8 @@ pub(crate) fn seg_wave_reference(
 /// `(∫_S H ds, ∫_S R_y ds)` by the one-point (midpoint) rule when it is accurate enough: P's image
 /// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
 /// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
-/// `None` otherwise: use [`PairGeometry::closed`].
+/// `None` otherwise: use [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, geo.midpoint())`
+/// when precomputed.
 #[inline]
 pub(crate) fn seg_wave_midpoint(
     k: f64,
@@ -399,6 +432,7 @@ pub(crate) fn seg_wave_midpoint(
     p: [f64; 2],
     geo: &PairGeometry,
     want_ry: bool,
+    ln_w: Option<C64>,
 ) -> Option<(C64, C64)> {
     let kl = if k * geo.vmax > -30.0 {
         k * geo.len
@@ -408,11 +442,8 @@ pub(crate) fn seg_wave_midpoint(
     if kl > 0.1 || geo.r1min < 8.0 * geo.len {
         return None;
     }
-    let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
-    add_rule(
-        &GL1, 0.0, geo.len, k, ln_k, p, geo.a, geo.t, want_ry, &mut acc,
-    );
-    Some(acc)
+    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w);
+    Some((h * geo.len, ry * geo.len))
 }
 
 /// The antiderivative of the wave part at one node Q for field point P, with

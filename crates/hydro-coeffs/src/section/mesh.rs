@@ -36,6 +36,13 @@ pub(super) struct Mesh {
     /// Row-major `(N+M) × (nodes)`: `ln w` of (midpoint i, node q) direct and mirrored, the
     /// frequency-independent part of the wave part's `ln Z` ([`Mesh::node_logs`]).
     node_logs: Mutex<Option<Arc<Vec<[C64; 2]>>>>,
+    /// Whether this mesh keeps [`Mesh::midpoint_logs`]: the base level's meshes, which serve
+    /// most of a table's (low) frequencies, where the one-point rule's series branch needs
+    /// `ln Z`; a refined mesh serves a few high frequencies, where that branch is rare.
+    keep_midpoint_logs: bool,
+    /// Row-major like `pairs`: `ln w` of (midpoint i, midpoint of segment j) direct and
+    /// mirrored ([`Mesh::midpoint_logs`]).
+    midpoint_logs: Mutex<Option<Arc<Vec<[C64; 2]>>>>,
 }
 
 impl Mesh {
@@ -77,11 +84,39 @@ impl Mesh {
         logs.clone()
     }
 
+    /// `ln w` of every (row midpoint, segment midpoint, side) pair of the one-point rule, in
+    /// `pairs`' order, computed on the first finite-frequency solve of a base-level mesh and
+    /// shared by the frequencies it serves; `None` for refined meshes.
+    pub(super) fn midpoint_logs(&self) -> Option<Arc<Vec<[C64; 2]>>> {
+        if !self.keep_midpoint_logs {
+            return None;
+        }
+        let mut slot = self.midpoint_logs.lock().unwrap_or_else(|e| e.into_inner());
+        let logs = slot.get_or_insert_with(|| {
+            let nc = self.ncols();
+            let rows = self.hull.iter().chain(&self.lid);
+            let v = rows
+                .enumerate()
+                .flat_map(|(i, row)| {
+                    let p = row.mid;
+                    self.pairs[i * nc..(i + 1) * nc]
+                        .iter()
+                        .map(move |g| [node_log(p, g[0].midpoint()), node_log(p, g[1].midpoint())])
+                })
+                .collect();
+            Arc::new(v)
+        });
+        Some(logs.clone())
+    }
+
     /// Drop the cached `ln w` (memory; recomputed by the next solve that needs them).
     pub(super) fn release_node_logs(&self) {
         *self.node_logs.lock().unwrap_or_else(|e| e.into_inner()) = None;
+        *self.midpoint_logs.lock().unwrap_or_else(|e| e.into_inner()) = None;
     }
 
+    /// The mesh of hull nodes `nodes` (keel → waterline) and lid nodes `lid_nodes`; `infinite`
+    /// for a base-level mesh (also solves ω = ∞, and keeps [`Mesh::midpoint_logs`]).
     pub(super) fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]], infinite: bool) -> Mesh {
         let hull: Vec<Panel> = nodes.windows(2).map(|w| Panel::new(w[0], w[1])).collect();
         let lid: Vec<Panel> = lid_nodes
@@ -163,6 +198,8 @@ impl Mesh {
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
             node_logs: Mutex::new(None),
+            keep_midpoint_logs: infinite,
+            midpoint_logs: Mutex::new(None),
         };
         if infinite {
             mesh.solve_infinite();

@@ -33,6 +33,7 @@ impl Mesh {
         // (Without the lid only the hull nodes, the first n + 1, are used.)
         let nodes = self.nodes();
         let logs = self.node_logs();
+        let mid_logs = self.midpoint_logs();
         let stride = nodes.len();
         let start = |j: usize| if j < n { j } else { j + 1 };
         // Per row: node values of the closed-form wave integrals (direct, mirrored), on first use.
@@ -56,11 +57,18 @@ impl Mesh {
                     let geo = &geos[side];
                     match quad {
                         Quadrature::Reference => seg_wave_reference(k, ln_k, p, geo, hull_row),
-                        Quadrature::Standard => seg_wave_midpoint(k, ln_k, p, geo, hull_row)
-                            .unwrap_or_else(|| {
-                                let (na, nb) = (node(start(j), side), node(start(j) + 1, side));
-                                geo.closed(k, ln_k, p, &na, &nb, hull_row)
-                            }),
+                        Quadrature::Standard => seg_wave_midpoint(
+                            k,
+                            ln_k,
+                            p,
+                            geo,
+                            hull_row,
+                            mid_logs.as_ref().map(|l| l[idx][side]),
+                        )
+                        .unwrap_or_else(|| {
+                            let (na, nb) = (node(start(j), side), node(start(j) + 1, side));
+                            geo.closed(k, ln_k, p, &na, &nb, hull_row)
+                        }),
                     }
                 };
                 let (h0, r0) = wave(0);
