@@ -75,28 +75,44 @@ pub(crate) fn seg_log_t(
     len: f64,
     self_term: bool,
 ) -> (f64, [f64; 2]) {
-    let nu = [t[1], -t[0]];
-    let d = [p[0] - a[0], p[1] - a[1]];
-    let xi = d[0] * t[0] + d[1] * t[1];
-    let h = if self_term {
-        0.0
-    } else {
-        d[0] * nu[0] + d[1] * nu[1]
-    };
-    let ua = -xi;
-    let ub = len - xi;
-    let ra2 = ua * ua + h * h;
-    let rb2 = ub * ub + h * h;
+    let (nu, h, ua, ub) = local_frame(p, a, t, len);
+    let h = if self_term { 0.0 } else { h };
     let theta = if self_term {
         PI
     } else {
         (h * len).atan2(h * h + ua * ub)
     };
-    let ula = if ra2 > 0.0 { 0.5 * ua * ra2.ln() } else { 0.0 };
-    let ulb = if rb2 > 0.0 { 0.5 * ub * rb2.ln() } else { 0.0 };
+    let ln_r2 = [(ua * ua + h * h).ln(), (ub * ub + h * h).ln()];
+    log_integral(t, len, (nu, h, ua, ub), ln_r2, theta)
+}
+
+/// The frame of P relative to the segment from `a` (unit tangent `t`, length `len`): the normal
+/// `ν = (t_z, −t_y)`, P's distance `h` along it and the end abscissae `u_a`, `u_b` from P's foot.
+#[inline]
+fn local_frame(p: [f64; 2], a: [f64; 2], t: [f64; 2], len: f64) -> ([f64; 2], f64, f64, f64) {
+    let nu = [t[1], -t[0]];
+    let d = [p[0] - a[0], p[1] - a[1]];
+    let xi = d[0] * t[0] + d[1] * t[1];
+    (nu, d[0] * nu[0] + d[1] * nu[1], -xi, len - xi)
+}
+
+/// `∫ ln r ds` and its gradient from the `frame` ([`local_frame`]), `ln r²` at both ends (`−∞`
+/// where P is the end) and the subtended angle `θ`.
+#[inline]
+fn log_integral(
+    t: [f64; 2],
+    len: f64,
+    frame: ([f64; 2], f64, f64, f64),
+    [ln_ra2, ln_rb2]: [f64; 2],
+    theta: f64,
+) -> (f64, [f64; 2]) {
+    let (nu, h, ua, ub) = frame;
+    let (fa, fb) = (ln_ra2.is_finite(), ln_rb2.is_finite());
+    let ula = if fa { 0.5 * ua * ln_ra2 } else { 0.0 };
+    let ulb = if fb { 0.5 * ub * ln_rb2 } else { 0.0 };
     let integral = ulb - ula - len + h * theta;
-    let lr = if ra2 > 0.0 && rb2 > 0.0 {
-        0.5 * (ra2 / rb2).ln()
+    let lr = if fa && fb {
+        0.5 * (ln_ra2 - ln_rb2)
     } else {
         0.0
     };
@@ -128,58 +144,34 @@ impl NodeLog {
     }
 }
 
+/// A straight segment as (start, unit tangent, length) [m, –, m].
+pub(crate) type Segment = ([f64; 2], [f64; 2], f64);
+
 /// [`seg_log_t`] (not for the self term) from the node values `na`, `nb` of the segment's ends:
 /// `ln r²` at both ends, and the subtended angle as the difference of the two directions
 /// (wrapped to `(−π, π]`; it equals `atan2(h ℓ, h² + u_a u_b)` to rounding).
 #[inline]
 pub(crate) fn seg_log_nodes(
     p: [f64; 2],
-    a: [f64; 2],
-    t: [f64; 2],
-    len: f64,
-    na: &NodeLog,
-    nb: &NodeLog,
+    (a, t, len): Segment,
+    [na, nb]: [&NodeLog; 2],
 ) -> (f64, [f64; 2]) {
-    let nu = [t[1], -t[0]];
-    let d = [p[0] - a[0], p[1] - a[1]];
-    let xi = d[0] * t[0] + d[1] * t[1];
-    let h = d[0] * nu[0] + d[1] * nu[1];
-    let ua = -xi;
-    let ub = len - xi;
+    let frame = local_frame(p, a, t, len);
     let mut theta = na.phi - nb.phi;
     if theta > PI {
         theta -= 2.0 * PI;
     } else if theta <= -PI {
         theta += 2.0 * PI;
     }
-    let fa = na.ln_r2.is_finite();
-    let fb = nb.ln_r2.is_finite();
-    let ula = if fa { 0.5 * ua * na.ln_r2 } else { 0.0 };
-    let ulb = if fb { 0.5 * ub * nb.ln_r2 } else { 0.0 };
-    let integral = ulb - ula - len + h * theta;
-    let lr = if fa && fb {
-        0.5 * (na.ln_r2 - nb.ln_r2)
-    } else {
-        0.0
-    };
-    (
-        integral,
-        [t[0] * lr + nu[0] * theta, t[1] * lr + nu[1] * theta],
-    )
+    log_integral(t, len, frame, [na.ln_r2, nb.ln_r2], theta)
 }
 
 /// [`seg_atan_t`] from the node values of the IMAGE segment's ends (`z → −z`; `|w|` is the
 /// distance from P to the image node and `arg w` its direction turned by π/2). For field points
 /// below the free surface (hull rows), where `Re w ≥ 0`.
 #[inline]
-pub(crate) fn seg_atan_nodes(
-    p: [f64; 2],
-    a: [f64; 2],
-    b: [f64; 2],
-    t: [f64; 2],
-    ia: &NodeLog,
-    ib: &NodeLog,
-) -> f64 {
+pub(crate) fn seg_atan_nodes(p: [f64; 2], t: [f64; 2], ends: [([f64; 2], &NodeLog); 2]) -> f64 {
+    let [(a, ia), (b, ib)] = ends;
     let c = C64::new(-t[1], -t[0]);
     let f = |q: [f64; 2], n: &NodeLog| -> C64 {
         if !n.ln_r2.is_finite() {
@@ -659,8 +651,8 @@ mod tests {
                     let len = dy.hypot(dz);
                     let t = [dy / len, dz / len];
                     let (l0, g0) = seg_log_t(p, sa, t, len, false);
-                    let (l1, g1) =
-                        seg_log_nodes(p, sa, t, len, &NodeLog::new(p, sa), &NodeLog::new(p, sb));
+                    let ends = [&NodeLog::new(p, sa), &NodeLog::new(p, sb)];
+                    let (l1, g1) = seg_log_nodes(p, (sa, t, len), ends);
                     let e = (l0 - l1)
                         .abs()
                         .max((g0[0] - g1[0]).abs())
@@ -677,7 +669,7 @@ mod tests {
                         let t = [dy / len, dz / len];
                         let r = seg_atan_t(p, sa, sb, t);
                         let (ia, ib) = (NodeLog::new(p, imaged(sa)), NodeLog::new(p, imaged(sb)));
-                        let v = seg_atan_nodes(p, sa, sb, t, &ia, &ib);
+                        let v = seg_atan_nodes(p, t, [(sa, &ia), (sb, &ib)]);
                         assert!((r - v).abs() < 1e-13, "{sa:?}->{sb:?} p={p:?}: {r} vs {v}");
                     }
                 }

@@ -170,19 +170,21 @@ impl Mesh {
                 let (l0, g0) = if i == j && i < n {
                     seg_log_t(p, s.a, t, len, true)
                 } else {
-                    seg_log_nodes(p, s.a, t, len, &na[0], &nb[0])
+                    seg_log_nodes(p, (s.a, t, len), [&na[0], &nb[0]])
                 };
-                let (l1, g1) = seg_log_nodes(p, ma, tm, len, &na[1], &nb[1]);
-                let (m0, h0) = seg_log_nodes(p, imaged(s.a), [t[0], -t[1]], len, &na[2], &nb[2]);
-                let (m1, h1) = seg_log_nodes(p, imaged(ma), [-t[0], -t[1]], len, &na[3], &nb[3]);
+                let (l1, g1) = seg_log_nodes(p, (ma, tm, len), [&na[1], &nb[1]]);
+                let image = (imaged(s.a), [t[0], -t[1]], len);
+                let (m0, h0) = seg_log_nodes(p, image, [&na[2], &nb[2]]);
+                let mirrored_image = (imaged(ma), [-t[0], -t[1]], len);
+                let (m1, h1) = seg_log_nodes(p, mirrored_image, [&na[3], &nb[3]]);
                 lr[i * nc + j] = l0 + l1;
                 li[i * nc + j] = m0 + m1;
                 if i < n {
                     let nn = all[i].n;
                     dr[i * nc + j] = nn[0] * (g0[0] + g1[0]) + nn[1] * (g0[1] + g1[1]);
                     di[i * nc + j] = nn[0] * (h0[0] + h1[0]) + nn[1] * (h0[1] + h1[1]);
-                    at[i * nc + j] = seg_atan_nodes(p, s.a, s.b, t, &na[2], &nb[2])
-                        + seg_atan_nodes(p, ma, mb, tm, &na[3], &nb[3]);
+                    at[i * nc + j] = seg_atan_nodes(p, t, [(s.a, &na[2]), (s.b, &nb[2])])
+                        + seg_atan_nodes(p, tm, [(ma, &na[3]), (mb, &nb[3])]);
                 }
             }
         }
