@@ -1,7 +1,9 @@
 //! Salvesen–Tuck–Faltinsen strip theory with forward speed: heave/pitch coefficients (docs/theory.md §3).
 //!
 //! The hull is cut into its stations. Every station with an immersed part at the design draft gets
-//! one 2-D Frank close-fit solver ([`SectionSolver`]) built once, in [`StripModel::new`]. At each
+//! one 2-D Frank close-fit solver ([`SectionSolver`]) built once, in [`StripModel::new`] (stations
+//! with identical wetted contours, a parallel middle body, share one solver and one frequency
+//! table). At each
 //! encounter frequency every section is solved exactly once and the sectional added mass `a33` and
 //! damping `b33` are integrated over the length (composite Simpson rule on the, possibly uneven,
 //! station spacing, the same rule as the hull's hydrostatics) into the zero-speed moments
