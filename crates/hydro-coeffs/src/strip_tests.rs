@@ -48,3 +48,34 @@ fn contour_properties_of_a_triangle() {
     assert!((area - 1.0).abs() < 1e-14);
     assert!((mz + 1.0 / 3.0).abs() < 1e-14);
 }
+
+#[test]
+fn identical_sections_share_one_solver_and_table() {
+    // The tanker's parallel middle body: 39 immersed stations, 27 distinct wetted contours. A
+    // twin's table is a copy of its first station's, and equals a table built from scratch for
+    // the twin's own contour (the section results depend on nothing else).
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../hulls/tanker.toml");
+    let hull = Hull::from_toml_file(&path).expect("tanker hull");
+    let model = StripModel::new(&hull, &StripOptions::default()).expect("model");
+    let wet: Vec<&Strip> = model.strips.iter().filter(|s| s.solver.is_some()).collect();
+    let distinct = wet.iter().filter(|s| s.twin == s.index).count();
+    assert_eq!((wet.len(), distinct), (39, 27));
+    for s in &wet {
+        let first = &model.strips[s.twin];
+        assert_eq!(s.contour, first.contour);
+        let (a, b) = (s.solver.as_ref().unwrap(), first.solver.as_ref().unwrap());
+        assert!(
+            Arc::ptr_eq(a, b),
+            "station {} shares station {}'s solver",
+            s.index,
+            s.twin
+        );
+    }
+    let tables = model.frequency_tables().expect("tables");
+    let twin = wet.iter().find(|s| s.twin != s.index).expect("a twin");
+    assert_eq!(tables[twin.index], tables[twin.twin]);
+    let own = SectionSolver::new(&twin.contour, &StripOptions::default().solver).unwrap();
+    let fresh =
+        FrequencyTable::build(&own, &twin.contour, hull.rho, hull.g, DEFAULT_TOLERANCE).unwrap();
+    assert_eq!(tables[twin.index], fresh);
+}
