@@ -8,7 +8,7 @@
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
 
-use super::e1::{g_and_exp, g_and_exp_precise_ln, upper};
+use super::e1::{g_and_exp, g_and_exp_given_ln, g_and_exp_precise_ln, upper};
 use crate::C64;
 use std::f64::consts::PI;
 
@@ -75,28 +75,44 @@ pub(crate) fn seg_log_t(
     len: f64,
     self_term: bool,
 ) -> (f64, [f64; 2]) {
-    let nu = [t[1], -t[0]];
-    let d = [p[0] - a[0], p[1] - a[1]];
-    let xi = d[0] * t[0] + d[1] * t[1];
-    let h = if self_term {
-        0.0
-    } else {
-        d[0] * nu[0] + d[1] * nu[1]
-    };
-    let ua = -xi;
-    let ub = len - xi;
-    let ra2 = ua * ua + h * h;
-    let rb2 = ub * ub + h * h;
+    let (nu, h, ua, ub) = local_frame(p, a, t, len);
+    let h = if self_term { 0.0 } else { h };
     let theta = if self_term {
         PI
     } else {
         (h * len).atan2(h * h + ua * ub)
     };
-    let ula = if ra2 > 0.0 { 0.5 * ua * ra2.ln() } else { 0.0 };
-    let ulb = if rb2 > 0.0 { 0.5 * ub * rb2.ln() } else { 0.0 };
+    let ln_r2 = [(ua * ua + h * h).ln(), (ub * ub + h * h).ln()];
+    log_integral(t, len, (nu, h, ua, ub), ln_r2, theta)
+}
+
+/// The frame of P relative to the segment from `a` (unit tangent `t`, length `len`): the normal
+/// `ν = (t_z, −t_y)`, P's distance `h` along it and the end abscissae `u_a`, `u_b` from P's foot.
+#[inline]
+fn local_frame(p: [f64; 2], a: [f64; 2], t: [f64; 2], len: f64) -> ([f64; 2], f64, f64, f64) {
+    let nu = [t[1], -t[0]];
+    let d = [p[0] - a[0], p[1] - a[1]];
+    let xi = d[0] * t[0] + d[1] * t[1];
+    (nu, d[0] * nu[0] + d[1] * nu[1], -xi, len - xi)
+}
+
+/// `∫ ln r ds` and its gradient from the `frame` ([`local_frame`]), `ln r²` at both ends (`−∞`
+/// where P is the end) and the subtended angle `θ`.
+#[inline]
+fn log_integral(
+    t: [f64; 2],
+    len: f64,
+    frame: ([f64; 2], f64, f64, f64),
+    [ln_ra2, ln_rb2]: [f64; 2],
+    theta: f64,
+) -> (f64, [f64; 2]) {
+    let (nu, h, ua, ub) = frame;
+    let (fa, fb) = (ln_ra2.is_finite(), ln_rb2.is_finite());
+    let ula = if fa { 0.5 * ua * ln_ra2 } else { 0.0 };
+    let ulb = if fb { 0.5 * ub * ln_rb2 } else { 0.0 };
     let integral = ulb - ula - len + h * theta;
-    let lr = if ra2 > 0.0 && rb2 > 0.0 {
-        0.5 * (ra2 / rb2).ln()
+    let lr = if fa && fb {
+        0.5 * (ln_ra2 - ln_rb2)
     } else {
         0.0
     };
@@ -104,6 +120,71 @@ pub(crate) fn seg_log_t(
         integral,
         [t[0] * lr + nu[0] * theta, t[1] * lr + nu[1] * theta],
     )
+}
+
+/// `ln |P − Q|²` and the direction `atan2(z_P − z_Q, y_P − y_Q)` of one (field point, node)
+/// pair: what [`seg_log_nodes`] and [`seg_atan_nodes`] take from each end of a segment, so that
+/// adjacent segments share the logarithms and angles of their common node.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct NodeLog {
+    /// `ln |P − Q|²` (`−∞` for `P = Q`).
+    ln_r2: f64,
+    /// `atan2(z_P − z_Q, y_P − y_Q)` \[rad\].
+    phi: f64,
+}
+
+impl NodeLog {
+    #[inline]
+    pub(crate) fn new(p: [f64; 2], q: [f64; 2]) -> NodeLog {
+        let (dy, dz) = (p[0] - q[0], p[1] - q[1]);
+        NodeLog {
+            ln_r2: (dy * dy + dz * dz).ln(),
+            phi: dz.atan2(dy),
+        }
+    }
+}
+
+/// A straight segment as (start, unit tangent, length) [m, –, m].
+pub(crate) type Segment = ([f64; 2], [f64; 2], f64);
+
+/// [`seg_log_t`] (not for the self term) from the node values `na`, `nb` of the segment's ends:
+/// `ln r²` at both ends, and the subtended angle as the difference of the two directions
+/// (wrapped to `(−π, π]`; it equals `atan2(h ℓ, h² + u_a u_b)` to rounding).
+#[inline]
+pub(crate) fn seg_log_nodes(
+    p: [f64; 2],
+    (a, t, len): Segment,
+    [na, nb]: [&NodeLog; 2],
+) -> (f64, [f64; 2]) {
+    let frame = local_frame(p, a, t, len);
+    let mut theta = na.phi - nb.phi;
+    if theta > PI {
+        theta -= 2.0 * PI;
+    } else if theta <= -PI {
+        theta += 2.0 * PI;
+    }
+    log_integral(t, len, frame, [na.ln_r2, nb.ln_r2], theta)
+}
+
+/// [`seg_atan_t`] from the node values of the IMAGE segment's ends (`z → −z`; `|w|` is the
+/// distance from P to the image node and `arg w` its direction turned by π/2). For field points
+/// below the free surface (hull rows), where `Re w ≥ 0`.
+#[inline]
+pub(crate) fn seg_atan_nodes(p: [f64; 2], t: [f64; 2], ends: [([f64; 2], &NodeLog); 2]) -> f64 {
+    let [(a, ia), (b, ib)] = ends;
+    let c = C64::new(-t[1], -t[0]);
+    let f = |q: [f64; 2], n: &NodeLog| -> C64 {
+        if !n.ln_r2.is_finite() {
+            return C64::new(0.0, 0.0);
+        }
+        let w = C64::new(-(p[1] + q[1]), p[0] - q[0]);
+        let mut arg = n.phi + 0.5 * PI;
+        if arg > PI {
+            arg -= 2.0 * PI;
+        }
+        w * C64::new(0.5 * n.ln_r2 - 1.0, arg)
+    };
+    ((f(b, ib) - f(a, ia)) / c).im
 }
 
 /// `∫_a^b atan2(y − η, −(z + ζ)) ds_Q` in closed form, as `Im ∫ Log w ds` with
@@ -118,6 +199,7 @@ pub(crate) fn seg_atan(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
 }
 
 /// [`seg_atan`] with the segment's unit tangent `t` (a → b) precomputed.
+#[cfg(test)]
 #[inline]
 pub(crate) fn seg_atan_t(p: [f64; 2], a: [f64; 2], b: [f64; 2], t: [f64; 2]) -> f64 {
     let c = C64::new(-t[1], -t[0]);
@@ -134,7 +216,6 @@ pub(crate) fn seg_atan_t(p: [f64; 2], a: [f64; 2], b: [f64; 2], t: [f64; 2]) -> 
 }
 
 /// Gauss–Legendre nodes/weights on [−1, 1].
-const GL1: [(f64, f64); 1] = [(0.0, 2.0)];
 #[allow(clippy::excessive_precision)]
 const GL8: [(f64, f64); 8] = [
     (-0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
@@ -150,13 +231,39 @@ const GL8: [(f64, f64); 8] = [
 /// Wave-part integrand at field point P for source point Q: returns `(H, R_y)`.
 #[inline]
 fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C64, C64) {
+    wave_point_ln(k, ln_k, p, q, want_ry, None)
+}
+
+/// [`wave_point`] with `ln_w` = [`node_log`]`(p, q)` when known (`ln Z = ln K + ln w`, so the
+/// series branch needs no logarithm).
+#[inline]
+fn wave_point_ln(
+    k: f64,
+    ln_k: f64,
+    p: [f64; 2],
+    q: [f64; 2],
+    want_ry: bool,
+    ln_w: Option<C64>,
+) -> (C64, C64) {
     let v = p[1] + q[1];
     let yy = p[0] - q[0];
     let x = yy.abs();
     let kv = k * v;
     let kx = k * x;
     // e^Z = e^{KV}(cos KX + i sin KX)
-    let (g, ez) = g_and_exp(C64::new(kv, kx));
+    let (g, ez) = match ln_w {
+        None => g_and_exp(C64::new(kv, kx)),
+        Some(lw) => {
+            let z = upper(C64::new(kv, kx));
+            g_and_exp_given_ln(z, || {
+                if z.norm_sqr() > 0.0 {
+                    C64::new(lw.re + ln_k, lw.im)
+                } else {
+                    C64::new(0.0, 0.0)
+                }
+            })
+        }
+    };
     let (ecs, esn) = (ez.re, ez.im);
     let h = C64::new(-2.0 * (g.re - ln_k - PI * esn), 2.0 * PI * ecs);
     if !want_ry {
@@ -234,6 +341,13 @@ impl PairGeometry {
         PairGeometry::with_tangent(p, a, b, [dy / len, dz / len], len)
     }
 
+    /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
+    #[inline]
+    pub(crate) fn midpoint(&self) -> [f64; 2] {
+        let s = 0.5 * self.len;
+        [self.a[0] + self.t[0] * s, self.a[1] + self.t[1] * s]
+    }
+
     /// [`PairGeometry::new`] with the segment's unit tangent `t` and length `len` precomputed.
     #[inline]
     pub(crate) fn with_tangent(
@@ -301,7 +415,8 @@ pub(crate) fn seg_wave_reference(
 /// `(∫_S H ds, ∫_S R_y ds)` by the one-point (midpoint) rule when it is accurate enough: P's image
 /// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
 /// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
-/// `None` otherwise: use [`PairGeometry::closed`].
+/// `None` otherwise: use [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, geo.midpoint())`
+/// when precomputed.
 #[inline]
 pub(crate) fn seg_wave_midpoint(
     k: f64,
@@ -309,6 +424,7 @@ pub(crate) fn seg_wave_midpoint(
     p: [f64; 2],
     geo: &PairGeometry,
     want_ry: bool,
+    ln_w: Option<C64>,
 ) -> Option<(C64, C64)> {
     let kl = if k * geo.vmax > -30.0 {
         k * geo.len
@@ -318,11 +434,8 @@ pub(crate) fn seg_wave_midpoint(
     if kl > 0.1 || geo.r1min < 8.0 * geo.len {
         return None;
     }
-    let mut acc = (C64::new(0.0, 0.0), C64::new(0.0, 0.0));
-    add_rule(
-        &GL1, 0.0, geo.len, k, ln_k, p, geo.a, geo.t, want_ry, &mut acc,
-    );
-    Some(acc)
+    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w);
+    Some((h * geo.len, ry * geo.len))
 }
 
 /// The antiderivative of the wave part at one node Q for field point P, with
@@ -501,6 +614,65 @@ mod tests {
                 let er = (rc - rr).norm() / (rr.norm() + k * len);
                 println!("k={k} p={p:?}: H {hc} vs {hr} ({eh:.1e}), Ry {rc} vs {rr} ({er:.1e})");
                 assert!(eh < 1e-7 && er < 1e-7, "k={k} {a:?}->{b:?} p={p:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn node_shared_logs_match_segment_logs() {
+        // Field points below, on and level with the segments, segments on the free surface (lid)
+        // and the centreline, collinear pairs (p on the segment's line outside it), and the
+        // mirrored / image / mirrored-image segments as the mesh forms them.
+        let segments = [
+            ([0.3, -0.5], [0.6, -0.2]),
+            ([0.0, -1.0], [0.4, -1.0]),
+            ([0.2, 0.0], [0.5, 0.0]),
+            ([0.6, -0.3], [0.6, 0.0]),
+        ];
+        let points = [
+            [1.0, -0.7],
+            [0.45, -0.35],
+            [0.2, -1.0],
+            [0.8, -1.0],
+            [0.35, 0.0],
+            [0.6, -0.15],
+            [0.1, -0.05],
+            [-0.3, -2.0],
+        ];
+        for (a, b) in segments {
+            for p in points {
+                for (sa, sb) in [
+                    (a, b),
+                    (mirrored(a), mirrored(b)),
+                    (imaged(a), imaged(b)),
+                    (imaged(mirrored(a)), imaged(mirrored(b))),
+                ] {
+                    let (dy, dz) = (sb[0] - sa[0], sb[1] - sa[1]);
+                    let len = dy.hypot(dz);
+                    let t = [dy / len, dz / len];
+                    let (l0, g0) = seg_log_t(p, sa, t, len, false);
+                    let ends = [&NodeLog::new(p, sa), &NodeLog::new(p, sb)];
+                    let (l1, g1) = seg_log_nodes(p, (sa, t, len), ends);
+                    let e = (l0 - l1)
+                        .abs()
+                        .max((g0[0] - g1[0]).abs())
+                        .max((g0[1] - g1[1]).abs());
+                    assert!(
+                        e < 1e-13,
+                        "{sa:?}->{sb:?} p={p:?}: {l0} {g0:?} vs {l1} {g1:?}"
+                    );
+                }
+                if p[1] < 0.0 {
+                    for (sa, sb) in [(a, b), (mirrored(a), mirrored(b))] {
+                        let (dy, dz) = (sb[0] - sa[0], sb[1] - sa[1]);
+                        let len = dy.hypot(dz);
+                        let t = [dy / len, dz / len];
+                        let r = seg_atan_t(p, sa, sb, t);
+                        let (ia, ib) = (NodeLog::new(p, imaged(sa)), NodeLog::new(p, imaged(sb)));
+                        let v = seg_atan_nodes(p, t, [(sa, &ia), (sb, &ib)]);
+                        assert!((r - v).abs() < 1e-13, "{sa:?}->{sb:?} p={p:?}: {r} vs {v}");
+                    }
+                }
             }
         }
     }

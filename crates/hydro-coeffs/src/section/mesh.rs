@@ -2,7 +2,10 @@
 //! influence integrals: the logarithmic parts of the Green function and of its normal derivative,
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
-use super::kernel::{imaged, mirrored, node_log, seg_atan_t, seg_log_t, PairGeometry, Panel};
+use super::kernel::{
+    imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog, PairGeometry,
+    Panel,
+};
 use super::linalg::lu_solve_real;
 use crate::C64;
 use faer::Mat;
@@ -33,6 +36,13 @@ pub(super) struct Mesh {
     /// Row-major `(N+M) × (nodes)`: `ln w` of (midpoint i, node q) direct and mirrored, the
     /// frequency-independent part of the wave part's `ln Z` ([`Mesh::node_logs`]).
     node_logs: Mutex<Option<Arc<Vec<[C64; 2]>>>>,
+    /// Whether this mesh keeps [`Mesh::midpoint_logs`]: the base level's meshes, which serve
+    /// most of a table's (low) frequencies, where the one-point rule's series branch needs
+    /// `ln Z`; a refined mesh serves a few high frequencies, where that branch is rare.
+    keep_midpoint_logs: bool,
+    /// Row-major like `pairs`: `ln w` of (midpoint i, midpoint of segment j) direct and
+    /// mirrored ([`Mesh::midpoint_logs`]).
+    midpoint_logs: Mutex<Option<Arc<Vec<[C64; 2]>>>>,
 }
 
 impl Mesh {
@@ -74,11 +84,39 @@ impl Mesh {
         logs.clone()
     }
 
+    /// `ln w` of every (row midpoint, segment midpoint, side) pair of the one-point rule, in
+    /// `pairs`' order, computed on the first finite-frequency solve of a base-level mesh and
+    /// shared by the frequencies it serves; `None` for refined meshes.
+    pub(super) fn midpoint_logs(&self) -> Option<Arc<Vec<[C64; 2]>>> {
+        if !self.keep_midpoint_logs {
+            return None;
+        }
+        let mut slot = self.midpoint_logs.lock().unwrap_or_else(|e| e.into_inner());
+        let logs = slot.get_or_insert_with(|| {
+            let nc = self.ncols();
+            let rows = self.hull.iter().chain(&self.lid);
+            let v = rows
+                .enumerate()
+                .flat_map(|(i, row)| {
+                    let p = row.mid;
+                    self.pairs[i * nc..(i + 1) * nc]
+                        .iter()
+                        .map(move |g| [node_log(p, g[0].midpoint()), node_log(p, g[1].midpoint())])
+                })
+                .collect();
+            Arc::new(v)
+        });
+        Some(logs.clone())
+    }
+
     /// Drop the cached `ln w` (memory; recomputed by the next solve that needs them).
     pub(super) fn release_node_logs(&self) {
         *self.node_logs.lock().unwrap_or_else(|e| e.into_inner()) = None;
+        *self.midpoint_logs.lock().unwrap_or_else(|e| e.into_inner()) = None;
     }
 
+    /// The mesh of hull nodes `nodes` (keel → waterline) and lid nodes `lid_nodes`; `infinite`
+    /// for a base-level mesh (also solves ω = ∞, and keeps [`Mesh::midpoint_logs`]).
     pub(super) fn new(nodes: &[[f64; 2]], lid_nodes: &[[f64; 2]], infinite: bool) -> Mesh {
         let hull: Vec<Panel> = nodes.windows(2).map(|w| Panel::new(w[0], w[1])).collect();
         let lid: Vec<Panel> = lid_nodes
@@ -94,10 +132,32 @@ impl Mesh {
         let mut di = vec![0.0; n * nc];
         let mut at = vec![0.0; n * nc];
         let mut pairs = Vec::with_capacity(nc * nc);
+        // Mesh nodes (hull 0..=n, then the lid's); segment j runs from node start(j) to the next.
+        let chain_nodes: Vec<[f64; 2]> = [nodes, lid_nodes]
+            .into_iter()
+            .filter(|c| c.len() >= 2)
+            .flatten()
+            .copied()
+            .collect();
+        let start = |j: usize| if j < n { j } else { j + 1 };
+        // Per row: ln r² and direction to every node, its mirror (y → −y), image (z → −z) and
+        // mirrored image, shared by the two segments meeting at the node.
+        let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
         for i in 0..nc {
             let p = all[i].mid;
+            logs.clear();
+            logs.extend(chain_nodes.iter().map(|&q| {
+                let m = mirrored(q);
+                [
+                    NodeLog::new(p, q),
+                    NodeLog::new(p, m),
+                    NodeLog::new(p, imaged(q)),
+                    NodeLog::new(p, imaged(m)),
+                ]
+            }));
             for j in 0..nc {
                 let s = &all[j];
+                let (na, nb) = (&logs[start(j)], &logs[start(j) + 1]);
                 // The segment, its mirror (y → −y), image (z → −z) and mirrored image share the
                 // length; their tangents follow by sign changes.
                 let (t, len) = (s.t, s.len);
@@ -107,18 +167,24 @@ impl Mesh {
                     PairGeometry::with_tangent(p, s.a, s.b, t, len),
                     PairGeometry::with_tangent(p, ma, mb, tm, len),
                 ]);
-                let self_term = i == j && i < n;
-                let (l0, g0) = seg_log_t(p, s.a, t, len, self_term);
-                let (l1, g1) = seg_log_t(p, ma, tm, len, false);
-                let (m0, h0) = seg_log_t(p, imaged(s.a), [t[0], -t[1]], len, false);
-                let (m1, h1) = seg_log_t(p, imaged(ma), [-t[0], -t[1]], len, false);
+                let (l0, g0) = if i == j && i < n {
+                    seg_log_t(p, s.a, t, len, true)
+                } else {
+                    seg_log_nodes(p, (s.a, t, len), [&na[0], &nb[0]])
+                };
+                let (l1, g1) = seg_log_nodes(p, (ma, tm, len), [&na[1], &nb[1]]);
+                let image = (imaged(s.a), [t[0], -t[1]], len);
+                let (m0, h0) = seg_log_nodes(p, image, [&na[2], &nb[2]]);
+                let mirrored_image = (imaged(ma), [-t[0], -t[1]], len);
+                let (m1, h1) = seg_log_nodes(p, mirrored_image, [&na[3], &nb[3]]);
                 lr[i * nc + j] = l0 + l1;
                 li[i * nc + j] = m0 + m1;
                 if i < n {
                     let nn = all[i].n;
                     dr[i * nc + j] = nn[0] * (g0[0] + g1[0]) + nn[1] * (g0[1] + g1[1]);
                     di[i * nc + j] = nn[0] * (h0[0] + h1[0]) + nn[1] * (h0[1] + h1[1]);
-                    at[i * nc + j] = seg_atan_t(p, s.a, s.b, t) + seg_atan_t(p, ma, mb, tm);
+                    at[i * nc + j] = seg_atan_nodes(p, t, [(s.a, &na[2]), (s.b, &nb[2])])
+                        + seg_atan_nodes(p, tm, [(ma, &na[3]), (mb, &nb[3])]);
                 }
             }
         }
@@ -134,6 +200,8 @@ impl Mesh {
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
             node_logs: Mutex::new(None),
+            keep_midpoint_logs: infinite,
+            midpoint_logs: Mutex::new(None),
         };
         if infinite {
             mesh.solve_infinite();
