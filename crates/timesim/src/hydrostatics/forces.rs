@@ -122,6 +122,14 @@ impl WettedSurface {
                 let q = |slot: usize| phases.station(slot)[0];
                 return single.force(self, (heave, pitch), q, rotors[0], factor);
             }
+            // Several components in Variant F on shared Hermite grids (module `sea`).
+            let sea = tables
+                .filter(|tb| dynamic && tb.matches(phase.components))
+                .and_then(|tb| tb.sea.as_ref());
+            if let Some(sea) = sea {
+                let q = |slot: usize| phases.station(slot);
+                return sea.force(self, (heave, pitch), q, rotors, factor);
+            }
             let components = if dynamic { phase.components } else { &[] };
             return self.force_with(
                 (heave, pitch, variant),

@@ -13,6 +13,7 @@
 //! cancellation); the partial segment up to `z_c` is added in closed form at run time, never
 //! interpolated (docs/theory.md §7.4: interpolating `T_k` errs by `(kΔz)²/8`, amplified for short waves).
 
+use super::sea::SeaGrid;
 use super::single::SinglePieces;
 use super::tables::{SectionTable, Segment};
 use super::{HydrostaticsError, WettedSurface};
@@ -97,7 +98,7 @@ fn scaled_foot(section: &SectionTable, k: f64, j: usize) -> f64 {
 /// `e^{k(z_c − z*)} [e^{−kd} Ŝ + ∫_{z0}^{z_c} e^{−k(z_c − z)} B dz]`, `d = z_c − z0`; the first
 /// factor is 1 unless the immersion is clamped at the deck (`z* > z_c`).
 #[inline]
-fn decay_integral(
+pub(super) fn decay_integral(
     section: &SectionTable,
     j: usize,
     z_c: f64,
@@ -151,7 +152,7 @@ struct Cells {
 /// `B = 2(y0 + s(z − z0))` is linear, so `E' = B − kE`, `E'' = B' − kE'`, `E''' = −kE''`: hence
 /// `E''(z) = E''(z0) e^{−k(z − z0)}` and `|E''''| ≤ k² |E''(z0)|`; the Hermite remainder is at
 /// most `h⁴ max|E''''| / 384`.
-fn hermite_cells(seg: &Segment, k: f64, e0: f64, tol: f64) -> (usize, f64) {
+pub(super) fn hermite_cells(seg: &Segment, k: f64, e0: f64, tol: f64) -> (usize, f64) {
     let d = seg.z1 - seg.z0;
     let e2 = 2.0 * seg.slope - k * (2.0 * seg.y0 - k * e0);
     let m4 = k * k * e2.abs();
@@ -196,6 +197,8 @@ pub struct IncidentPressureTables {
     bound: f64,
     /// The step loop's pieces when there is one Hermite-tabulated component (module `single`).
     pub(super) single: Option<SinglePieces>,
+    /// The shared Hermite grids of several components (module `sea`).
+    pub(super) sea: Option<SeaGrid>,
 }
 
 impl IncidentPressureTables {
@@ -217,13 +220,24 @@ impl IncidentPressureTables {
     /// The largest interpolation error bound of the Hermite tables, `h⁴ max|E''''| / 384` over all
     /// cells \[m²\] (0 without Hermite components).
     pub fn error_bound(&self) -> f64 {
-        self.bound
+        self.sea.as_ref().map_or(self.bound, |sea| sea.bound)
+    }
+
+    /// Bytes held by the Hermite node tables (memory diagnostics).
+    pub fn hermite_bytes(&self) -> usize {
+        let sea = self.sea.as_ref().map_or(0, SeaGrid::doubles);
+        8 * sea + 16 * self.nodes.len()
     }
 
     /// How many components are looked up by Hermite interpolation (the others by the closed
-    /// form): 1 for a single component within the node budget, else 0.
+    /// form): all of them when their grid fits the node budget (one component: 2¹⁵ nodes of its
+    /// own cells; several: 16 MiB of shared grids), else 0.
     pub fn hermite_components(&self) -> usize {
-        usize::from(self.hermite)
+        if self.sea.is_some() {
+            self.wavenumbers.len()
+        } else {
+            usize::from(self.hermite)
+        }
     }
 
     /// `E_k = e^{−k z*} T_k(z_c)` of component `n` at station slot `slot`, segment `j` of
@@ -240,6 +254,9 @@ impl IncidentPressureTables {
         let (slot, j) = place;
         let index = n * self.stride + self.offsets[slot] + j;
         let k = self.wavenumbers[n];
+        if let Some(sea) = &self.sea {
+            return sea.decay(n, place, z_c, z_star);
+        }
         if !self.hermite {
             return decay_integral(section, j, z_c, z_star, k, self.scaled[index]);
         }
@@ -356,7 +373,20 @@ impl WettedSurface {
                 &nodes[c.first as usize..=(c.first + c.count) as usize]
             })
         });
+        let sea = if wavenumbers.len() > 1 {
+            SeaGrid::new(
+                self,
+                wavenumbers,
+                &offsets,
+                stride,
+                &scaled,
+                HERMITE_TOLERANCE,
+            )
+        } else {
+            None
+        };
         Ok(IncidentPressureTables {
+            sea,
             wavenumbers: wavenumbers.to_vec(),
             offsets,
             stride,

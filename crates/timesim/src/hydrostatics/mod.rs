@@ -71,6 +71,7 @@ use thiserror::Error;
 mod forces;
 mod incident;
 mod phases;
+mod sea;
 mod single;
 mod tables;
 
