@@ -333,3 +333,59 @@ fn same_seed_is_bit_identical() {
         a.heave.len()
     );
 }
+
+#[test]
+fn nonlinear_sea_tables_match_the_closed_form_histories() {
+    // Variant F's step-loop tables for a 200-component sea (shared per-station grids, module
+    // `hydrostatics::sea`) against the same run with every integral in closed form and every
+    // elevation by `cos` (no tables, no phasors): 120 s of the tanker in the benchmark sea (the
+    // reference costs ~0.2 s per simulated second).
+    use shipsim::timesim::hydrostatics::PressureVariant;
+    use shipsim::timesim::ship::WettedRestoring;
+    let s = ship("tanker");
+    let prepared = sea(s, 1, HydrostaticsMode::Nonlinear, 120.0)
+        .prepare(s)
+        .unwrap();
+    let mut exact = sea(s, 1, HydrostaticsMode::Nonlinear, 120.0)
+        .prepare(s)
+        .unwrap();
+    exact.model.restoring = Box::new(WettedRestoring::new(
+        s.surface().clone(),
+        PressureVariant::FroudeKrylov,
+    ));
+    let skip = 0.0;
+    let run = |p: &shipsim::timesim::PreparedRun| {
+        let mut rec = SeaStateRecorder::new(
+            p.wave.clone(),
+            p.options.ramp_time,
+            BowPoint::of_hull(s.hull()),
+            skip,
+        )
+        .with_records();
+        let t = std::time::Instant::now();
+        p.run(&mut [&mut rec as &mut dyn Observer]).unwrap();
+        (rec, t.elapsed())
+    };
+    let ((fast, t_fast), (slow, t_slow)) = (run(&prepared), run(&exact));
+    let worst = |a: &[f64], b: &[f64]| {
+        let peak = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        a.iter()
+            .zip(b)
+            .fold(0.0f64, |m, (x, y)| m.max((x - y).abs()))
+            / peak
+    };
+    let (dh, dp) = (
+        worst(&slow.heave, &fast.heave),
+        worst(&slow.pitch, &fast.pitch),
+    );
+    println!(
+        "tanker 120 s JONSWAP nonlinear F: tables vs closed form, max |difference| / peak: heave {dh:.2e}, pitch {dp:.2e} ({} samples); run {t_fast:.2?} vs {t_slow:.2?}",
+        fast.heave.len()
+    );
+    assert_eq!(fast.heave.len(), slow.heave.len());
+    // Each force differs by ≤ ~1e-12 of the displacement (the tables' design bound, see the
+    // hydrostatics_hermite tests; the phasors add ~1e-13), and the damped, forced motion responds
+    // in proportion (measured 2e-14 of the peak over 300 s): 1e-10 leaves a margin of 100 over
+    // the design bound and fails for any real error in the tables.
+    assert!(dh < 1e-10 && dp < 1e-10, "heave {dh:e}, pitch {dp:e}");
+}

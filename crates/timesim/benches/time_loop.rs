@@ -5,7 +5,9 @@
 //! 30-minute simulated run (CI-sized); before that, one full 3 h run (216,000 steps) is timed
 //! once and its ratio printed, the figure quoted in the closing note. A second group runs the
 //! tanker (hulls/tanker.toml, strip theory + kernels built once outside the timing) with the
-//! nonlinear wetted-surface hydrostatics (41 stations per RK4 stage) for 30 simulated minutes.
+//! nonlinear wetted-surface hydrostatics (41 stations per RK4 stage) for 30 simulated minutes,
+//! and a third the tanker in the benchmark sea (JONSWAP Hs 5 m, Tp 12 s, 200 components,
+//! Variant F) for 300 simulated seconds.
 
 use std::hint::black_box;
 use std::time::Instant;
@@ -99,6 +101,32 @@ fn bench(c: &mut Criterion) {
     g.sample_size(10);
     g.bench_function("tanker_nonlinear_1800s", |b| {
         b.iter(|| black_box(prepared.run(&mut []).unwrap().heave.positive_peak))
+    });
+    g.finish();
+
+    // Nonlinear tanker run in the benchmark sea: JONSWAP Hs 5 m, Tp 12 s, 200
+    // components, Variant F (41 stations × 200 components per RK4 stage).
+    let sea = timesim::Simulation::new(timesim::WaveSpec::Irregular {
+        spectrum: timesim::Spectrum::jonswap(5.0, 12.0, 3.3),
+        options: timesim::IrregularOptions::default(),
+    })
+    .with_speed(hull.speed)
+    .with_duration(300.0)
+    .prepare(&ship)
+    .unwrap();
+    let t = Instant::now();
+    black_box(sea.run(&mut []).unwrap());
+    let wall = t.elapsed().as_secs_f64();
+    eprintln!(
+        "tanker nonlinear JONSWAP 200 components, 300 s at dt {:.4} s ({} steps): {wall:.3} s wall → {:.0} simulated s per wall s",
+        sea.options.dt,
+        sea.options.steps,
+        300.0 / wall
+    );
+    let mut g = c.benchmark_group("time_loop_irregular");
+    g.sample_size(10);
+    g.bench_function("tanker_nonlinear_jonswap200_300s", |b| {
+        b.iter(|| black_box(sea.run(&mut []).unwrap().heave.positive_peak))
     });
     g.finish();
 }

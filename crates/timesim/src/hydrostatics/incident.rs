@@ -176,9 +176,11 @@ pub(super) fn hermite_cells(seg: &Segment, k: f64, e0: f64, tol: f64) -> (usize,
 ///   on cell boundaries); the error bound per station is [`HERMITE_TOLERANCE`] of its full area.
 ///
 /// The Hermite cells are built for a single component (a regular wave) whose grid fits a budget
-/// of 2¹⁵ nodes; several components (a sea state) use the closed form, which is faster there than
-/// tables that do not stay in the cache. Built once per run ([`WettedSurface::incident_pressure_tables`]); a
-/// force evaluation looks them up by index without allocating.
+/// of 2¹⁵ nodes. Several components (a sea state) share per-station grids instead (module `sea`:
+/// `E_n` at the cell feet, completed by its exact Taylor series, the same design bound), within
+/// 16 MiB; beyond that the closed form serves. Built once per run
+/// ([`WettedSurface::incident_pressure_tables`]); a force evaluation looks them up by index
+/// without allocating.
 #[derive(Debug, Clone, PartialEq)]
 pub struct IncidentPressureTables {
     wavenumbers: Vec<f64>,
@@ -310,9 +312,9 @@ impl WettedSurface {
             }
         }
         // Hermite cells for a single component (a regular wave) within the node budget. A sea of
-        // many components keeps the closed form: its tables would not stay in the cache, and a
-        // miss per station and component costs more than the closed form (measured with 200
-        // JONSWAP components: 1.45× slower, 13 MB more).
+        // many components uses the shared grids of module `sea` instead (per-component cells
+        // would not stay in the cache: measured with 200 JONSWAP components 1.45× slower than the
+        // closed form, 13 MB more).
         let plan: Vec<(usize, f64)> = if wavenumbers.len() == 1 {
             (0..stride)
                 .map(|index| {
@@ -415,8 +417,8 @@ impl WettedSurface {
     }
 
     /// As [`WettedSurface::decay_integral`] for component `n` of `tables` (built on this surface),
-    /// looked up as the force evaluation does: Hermite interpolation, or the closed form for a
-    /// component outside the node budget. `None` for an unknown station or component.
+    /// looked up as the force evaluation does: Hermite interpolation (one component), the shared
+    /// grids (several, module `sea`), or the closed form for tables outside the budget. `None` for an unknown station or component.
     pub fn tabulated_decay_integral(
         &self,
         tables: &IncidentPressureTables,

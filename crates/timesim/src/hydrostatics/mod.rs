@@ -41,8 +41,13 @@
 //! from the keel, completed in closed form inside the segment; for a single regular wave also
 //! `E_k` itself on a uniform grid inside each segment with cubic Hermite interpolation (values and
 //! the analytic slope `dE_k/dz* = B − k E_k`), the cells sized from a bound of the interpolation
-//! error ([`HERMITE_TOLERANCE`] of the section area), so a lookup needs no `exp` or series. The
-//! exact closed form remains the reference ([`WettedSurface::restoring_force`]).
+//! error ([`HERMITE_TOLERANCE`] of the section area), so a lookup needs no `exp` or series; for
+//! a sea of several components one grid per station shared by each band of components, storing
+//! `E_n` at the cell feet over the components (struct of arrays) and completing it by its exact
+//! Taylor series `E + E'd + E''d² ψ(kd)` (derivatives from `E' = B − kE`, universal `ψ`
+//! coefficients, the same error bound), so the step loop finds the cell once per station and
+//! sums all components in one vectorised loop. The exact closed form remains the reference
+//! ([`WettedSurface::restoring_force`]).
 //!
 //! # Clipping
 //! * `z*` at or below the keel (emergence): the section contributes nothing (`a_s = q_s = b_w = 0`);

@@ -41,7 +41,8 @@ use super::{HydrostaticForce, WettedSurface};
 const LANES: usize = 4;
 /// At most this many bands of components.
 const MAX_BANDS: usize = 4;
-/// Terms of the series `ψ(x) = Σ_j (−x)^j/(j + 2)!` (module docs).
+/// Terms of the series `ψ(x) = Σ_j (−x)^j/(j + 2)!` (module docs; [`psi_series`] is written
+/// for 8).
 const TERMS: usize = 8;
 /// `(p + 2)!` for `p` = [`TERMS`]: the truncation bound's denominator.
 const TRUNCATION_FACTORIAL: f64 = 3_628_800.0;
@@ -62,14 +63,16 @@ const fn psi() -> [f64; TERMS] {
     c
 }
 
-/// `ψ(x)` by Horner over [`TERMS`] terms.
+/// `ψ(x)` over [`TERMS`] = 8 terms by Estrin's scheme (pairs, then `x²`, then `x⁴`: a short
+/// dependency chain for the vector loop; the AVX build performs the same operations).
 #[inline(always)]
 fn psi_series(x: f64) -> f64 {
-    let mut acc = PSI[TERMS - 1];
-    for j in (0..TERMS - 1).rev() {
-        acc = acc * x + PSI[j];
-    }
-    acc
+    let c = PSI;
+    let x2 = x * x;
+    let x4 = x2 * x2;
+    let q0 = (c[0] + c[1] * x) + x2 * (c[2] + c[3] * x);
+    let q1 = (c[4] + c[5] * x) + x2 * (c[6] + c[7] * x);
+    q0 + x4 * q1
 }
 
 /// `E''(z0)` of segment `seg` for wavenumber `k` and foot value `e0`: `B' − k(B − kE)`.
@@ -413,10 +416,7 @@ fn slot_of(i: usize, len: usize) -> usize {
 /// holding `v[c + PERM[l]]`.
 #[inline(always)]
 fn unpack(v: &[C64], c: usize) -> ([f64; LANES], [f64; LANES]) {
-    (
-        PERM.map(|p| v[c + p].re),
-        PERM.map(|p| v[c + p].im),
-    )
+    (PERM.map(|p| v[c + p].re), PERM.map(|p| v[c + p].im))
 }
 
 /// `Re Σ_n q_n r_n` in [`LANES`] lanes combined in a fixed order.
@@ -496,7 +496,7 @@ mod avx {
 
     use num_complex::Complex64 as C64;
 
-    use super::{combine, tail_dynamic, tail_elevation, At, LANES, PSI, TERMS};
+    use super::{combine, tail_dynamic, tail_elevation, At, LANES, PSI};
 
     /// Real and imaginary parts of `v[c..c + 4]` in the lane order `PERM`.
     #[inline]
@@ -544,18 +544,19 @@ mod avx {
         let len = k.len();
         let full = len - len % LANES;
         let (vd, vd2) = (_mm256_set1_pd(at.d), _mm256_set1_pd(at.d2));
-        let (vb, vb1) = (
-            _mm256_set1_pd(at.breadth),
-            _mm256_set1_pd(at.breadth_slope),
-        );
+        let (vb, vb1) = (_mm256_set1_pd(at.breadth), _mm256_set1_pd(at.breadth_slope));
         let mut acc = _mm256_setzero_pd();
         for c in (0..full).step_by(LANES) {
             let kk = load(k, c);
             let x = _mm256_mul_pd(kk, vd);
-            let mut psi = _mm256_set1_pd(PSI[TERMS - 1]);
-            for j in (0..TERMS - 1).rev() {
-                psi = _mm256_add_pd(_mm256_mul_pd(psi, x), _mm256_set1_pd(PSI[j]));
-            }
+            // `psi_series`'s Estrin scheme, same operations.
+            let coef = |j: usize| _mm256_set1_pd(PSI[j]);
+            let pair = |j: usize| _mm256_add_pd(coef(j), _mm256_mul_pd(coef(j + 1), x));
+            let x2 = _mm256_mul_pd(x, x);
+            let x4 = _mm256_mul_pd(x2, x2);
+            let q0 = _mm256_add_pd(pair(0), _mm256_mul_pd(x2, pair(2)));
+            let q1 = _mm256_add_pd(pair(4), _mm256_mul_pd(x2, pair(6)));
+            let psi = _mm256_add_pd(q0, _mm256_mul_pd(x4, q1));
             let e0 = load(row, c);
             // The operations of `series`, in its order.
             let e1 = _mm256_sub_pd(vb, _mm256_mul_pd(kk, e0));
