@@ -322,11 +322,32 @@ impl SeaGrid {
         rotors: &[C64],
         factor: f64,
     ) -> HydrostaticForce {
-        self.force_lanes(surface, pose, q, rotors, factor)
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx") {
+            // SAFETY: the CPU reports AVX.
+            return unsafe { self.force_avx(surface, pose, q, rotors, factor) };
+        }
+        self.force_lanes::<false>(surface, pose, q, rotors, factor)
     }
 
+    /// [`SeaGrid::force_lanes`] compiled for AVX, with the AVX lane sums inlined.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    fn force_avx<'q>(
+        &self,
+        surface: &WettedSurface,
+        pose: (f64, f64),
+        q: impl Fn(usize) -> &'q [C64],
+        rotors: &[C64],
+        factor: f64,
+    ) -> HydrostaticForce {
+        self.force_lanes::<true>(surface, pose, q, rotors, factor)
+    }
+
+    /// The force, with the AVX lane sums (`AVX`, only where the CPU has AVX) or the portable ones
+    /// (the same bits).
     #[inline(always)]
-    fn force_lanes<'q>(
+    fn force_lanes<'q, const AVX: bool>(
         &self,
         surface: &WettedSurface,
         (heave, pitch): (f64, f64),
@@ -340,7 +361,7 @@ impl SeaGrid {
         let rs = &rotors[..n];
         for (slot, s) in surface.sections.iter().enumerate() {
             let qs = &q(slot)[..n];
-            let zeta = factor * elevation_lanes(qs, rs);
+            let zeta = factor * elevation_lanes::<AVX>(qs, rs);
             let z_star = zeta - (heave - s.x * pitch);
             if !z_star.is_finite() {
                 non_finite += 1;
@@ -378,7 +399,7 @@ impl SeaGrid {
                     }
                     sum
                 } else {
-                    dynamic_lanes(&at, row, qb, rb, kb)
+                    dynamic_lanes::<AVX>(&at, row, qb, rb, kb)
                 };
             }
             let f = a - factor * dynamic;
@@ -420,11 +441,12 @@ fn unpack(v: &[C64], c: usize) -> ([f64; LANES], [f64; LANES]) {
 }
 
 /// `Re Σ_n q_n r_n` in [`LANES`] lanes combined in a fixed order.
+/// `AVX`: the AVX build (only set where the CPU has AVX, [`SeaGrid::force`]).
 #[inline(always)]
-fn elevation_lanes(q: &[C64], r: &[C64]) -> f64 {
+fn elevation_lanes<const AVX: bool>(q: &[C64], r: &[C64]) -> f64 {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU reports AVX.
+    if AVX {
+        // SAFETY: `AVX` is set only where the CPU reports AVX.
         return unsafe { avx::elevation(q, r) };
     }
     let len = q.len();
@@ -454,11 +476,12 @@ fn tail_elevation(q: &[C64], r: &[C64]) -> f64 {
 
 /// `Σ_n k_n Re(q_n r_n) E_n` with `E_n` the series (module docs) from the cell row `row`
 /// (storage order) at `at`, `k` in storage order, in [`LANES`] lanes combined in a fixed order.
+/// `AVX` as for [`elevation_lanes`].
 #[inline(always)]
-fn dynamic_lanes(at: &At, row: &[f64], q: &[C64], r: &[C64], k: &[f64]) -> f64 {
+fn dynamic_lanes<const AVX: bool>(at: &At, row: &[f64], q: &[C64], r: &[C64], k: &[f64]) -> f64 {
     #[cfg(target_arch = "x86_64")]
-    if std::arch::is_x86_feature_detected!("avx") {
-        // SAFETY: the CPU reports AVX.
+    if AVX {
+        // SAFETY: `AVX` is set only where the CPU reports AVX.
         return unsafe { avx::dynamic(at, row, q, r, k) };
     }
     let len = k.len();
@@ -526,6 +549,7 @@ mod avx {
         out
     }
 
+    #[inline]
     #[target_feature(enable = "avx")]
     pub(super) fn elevation(q: &[C64], r: &[C64]) -> f64 {
         let len = q.len().min(r.len());
@@ -539,6 +563,7 @@ mod avx {
         combine(lanes(acc)) + tail_elevation(&q[full..len], &r[full..len])
     }
 
+    #[inline]
     #[target_feature(enable = "avx")]
     pub(super) fn dynamic(at: &At, row: &[f64], q: &[C64], r: &[C64], k: &[f64]) -> f64 {
         let len = k.len();
@@ -641,4 +666,56 @@ fn split(n: usize, cost: impl Fn(usize, usize) -> usize) -> Vec<usize> {
     bounds.push(0);
     bounds.reverse();
     bounds
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wave::{IrregularOptions, IrregularWave, Spectrum};
+
+    #[test]
+    fn portable_and_avx_sums_give_the_same_bits() {
+        // The module's determinism claim: the portable lane sums and the AVX build agree to the
+        // last bit (same operations, same order), at poses that also immerse the deck and emerge
+        // the ends.
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../hulls/tanker.toml");
+        let hull = hydro_coeffs::hull::Hull::from_toml_file(&path).unwrap();
+        let ws = WettedSurface::new(&hull, 0.0).unwrap();
+        let sea = IrregularWave::new(
+            Spectrum::jonswap(5.0, 12.0, 3.3),
+            3.0,
+            9.81,
+            IrregularOptions {
+                components: 203, // a partial last group of lanes
+                ..IrregularOptions::default()
+            },
+        )
+        .unwrap();
+        let ks: Vec<f64> = sea.components.iter().map(|c| c.wavenumber).collect();
+        let tables = ws.incident_pressure_tables(&ks).unwrap();
+        let grid = tables.sea.as_ref().expect("within budget");
+        let phases = ws.station_phases(&sea.components);
+        let q = |slot: usize| phases.station(slot);
+        let mut checked = 0;
+        for i in 0..50 {
+            let t = i as f64 * 1.7;
+            let rotors: Vec<C64> = sea
+                .components
+                .iter()
+                .map(|c| C64::from_polar(1.0, c.omega_e * t))
+                .collect();
+            let pose = (8.0 * (0.3 * t).sin(), 0.08 * (0.2 * t).cos());
+            let portable = grid.force_lanes::<false>(&ws, pose, q, &rotors, 1.0);
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx") {
+                // SAFETY: the CPU reports AVX.
+                let avx = unsafe { grid.force_avx(&ws, pose, q, &rotors, 1.0) };
+                assert_eq!(portable.heave.to_bits(), avx.heave.to_bits(), "t = {t}");
+                assert_eq!(portable.pitch.to_bits(), avx.pitch.to_bits(), "t = {t}");
+                checked += 1;
+            }
+            assert!(portable.heave.is_finite());
+        }
+        println!("portable vs AVX: {checked} poses bit-identical");
+    }
 }
