@@ -44,6 +44,15 @@ fn sea(ship: &ShipModel, seed: u64, hydrostatics: HydrostaticsMode, duration: f6
 fn record(ship: &ShipModel, sim: &Simulation) -> (SeaStateRecorder, std::time::Duration) {
     let prepared = sim.prepare(ship).unwrap();
     let skip = 3.0 * prepared.options.ramp_time;
+    record_prepared(ship, &prepared, skip)
+}
+
+/// Run `prepared` and record after `skip` seconds.
+fn record_prepared(
+    ship: &ShipModel,
+    prepared: &shipsim::timesim::PreparedRun,
+    skip: f64,
+) -> (SeaStateRecorder, std::time::Duration) {
     let mut rec = SeaStateRecorder::new(
         prepared.wave.clone(),
         prepared.options.ramp_time,
@@ -353,20 +362,10 @@ fn nonlinear_sea_tables_match_the_closed_form_histories() {
         s.surface().clone(),
         PressureVariant::FroudeKrylov,
     ));
-    let skip = 0.0;
-    let run = |p: &shipsim::timesim::PreparedRun| {
-        let mut rec = SeaStateRecorder::new(
-            p.wave.clone(),
-            p.options.ramp_time,
-            BowPoint::of_hull(s.hull()),
-            skip,
-        )
-        .with_records();
-        let t = std::time::Instant::now();
-        p.run(&mut [&mut rec as &mut dyn Observer]).unwrap();
-        (rec, t.elapsed())
-    };
-    let ((fast, t_fast), (slow, t_slow)) = (run(&prepared), run(&exact));
+    let ((fast, t_fast), (slow, t_slow)) = (
+        record_prepared(s, &prepared, 0.0),
+        record_prepared(s, &exact, 0.0),
+    );
     let worst = |a: &[f64], b: &[f64]| {
         let peak = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         a.iter()

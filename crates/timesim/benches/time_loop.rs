@@ -63,6 +63,29 @@ fn run(model: &CumminsModel, wave: &Wave, seconds: f64) -> f64 {
     simulate(model, wave, &opts, &mut []).unwrap().heave.mean
 }
 
+/// One run of `prepared` (`seconds` simulated) timed and its ratio printed.
+fn time_once(label: &str, prepared: &timesim::PreparedRun, seconds: f64) {
+    let t = Instant::now();
+    black_box(prepared.run(&mut []).unwrap());
+    let wall = t.elapsed().as_secs_f64();
+    eprintln!(
+        "{label}, {seconds} s at dt {:.4} s ({} steps): {wall:.3} s wall → {:.0} simulated s per wall s",
+        prepared.options.dt,
+        prepared.options.steps,
+        seconds / wall
+    );
+}
+
+/// A criterion group `group` of 10 samples timing runs of `prepared` as `name`.
+fn group(c: &mut Criterion, group: &str, name: &str, prepared: &timesim::PreparedRun) {
+    let mut g = c.benchmark_group(group);
+    g.sample_size(10);
+    g.bench_function(name, |b| {
+        b.iter(|| black_box(prepared.run(&mut []).unwrap().heave.positive_peak))
+    });
+    g.finish();
+}
+
 fn bench(c: &mut Criterion) {
     let (m, w) = (model(), wave());
     let t = Instant::now();
@@ -88,21 +111,13 @@ fn bench(c: &mut Criterion) {
         .with_duration(1800.0)
         .prepare(&ship)
         .unwrap();
-    let t = Instant::now();
-    black_box(prepared.run(&mut []).unwrap());
-    let wall = t.elapsed().as_secs_f64();
-    eprintln!(
-        "tanker nonlinear λ/L 1.4, 1800 s at dt {:.4} s ({} steps): {wall:.3} s wall → {:.0} simulated s per wall s",
-        prepared.options.dt,
-        prepared.options.steps,
-        1800.0 / wall
+    time_once("tanker nonlinear λ/L 1.4", &prepared, 1800.0);
+    group(
+        c,
+        "time_loop_nonlinear",
+        "tanker_nonlinear_1800s",
+        &prepared,
     );
-    let mut g = c.benchmark_group("time_loop_nonlinear");
-    g.sample_size(10);
-    g.bench_function("tanker_nonlinear_1800s", |b| {
-        b.iter(|| black_box(prepared.run(&mut []).unwrap().heave.positive_peak))
-    });
-    g.finish();
 
     // Nonlinear tanker run in the benchmark sea: JONSWAP Hs 5 m, Tp 12 s, 200
     // components, Variant F (41 stations × 200 components per RK4 stage).
@@ -114,21 +129,13 @@ fn bench(c: &mut Criterion) {
     .with_duration(300.0)
     .prepare(&ship)
     .unwrap();
-    let t = Instant::now();
-    black_box(sea.run(&mut []).unwrap());
-    let wall = t.elapsed().as_secs_f64();
-    eprintln!(
-        "tanker nonlinear JONSWAP 200 components, 300 s at dt {:.4} s ({} steps): {wall:.3} s wall → {:.0} simulated s per wall s",
-        sea.options.dt,
-        sea.options.steps,
-        300.0 / wall
+    time_once("tanker nonlinear JONSWAP 200 components", &sea, 300.0);
+    group(
+        c,
+        "time_loop_irregular",
+        "tanker_nonlinear_jonswap200_300s",
+        &sea,
     );
-    let mut g = c.benchmark_group("time_loop_irregular");
-    g.sample_size(10);
-    g.bench_function("tanker_nonlinear_jonswap200_300s", |b| {
-        b.iter(|| black_box(sea.run(&mut []).unwrap().heave.positive_peak))
-    });
-    g.finish();
 }
 
 criterion_group!(benches, bench);

@@ -5,6 +5,7 @@ use hydro_coeffs::C64;
 
 use super::incident::decay_integral_untabulated;
 use super::phases::elevation;
+use super::sea::Eval;
 use super::tables::SectionTable;
 use super::{
     HydrostaticForce, HydrostaticsError, IncidentPressureTables, PressureVariant, StationPhases,
@@ -127,8 +128,13 @@ impl WettedSurface {
                 .filter(|tb| dynamic && tb.matches(phase.components))
                 .and_then(|tb| tb.sea.as_ref());
             if let Some(sea) = sea {
-                let q = |slot: usize| phases.station(slot);
-                return sea.force(self, (heave, pitch), q, rotors, factor);
+                return sea.force(Eval {
+                    surface: self,
+                    pose: (heave, pitch),
+                    q: |slot: usize| phases.station(slot),
+                    rotors,
+                    factor,
+                });
             }
             let components = if dynamic { phase.components } else { &[] };
             return self.force_with(

@@ -264,6 +264,36 @@ pub fn quadrature_weights(xs: &[f64], rule: LongitudinalRule) -> Vec<f64> {
     }
 }
 
+/// The clipping events of one force evaluation, counted station by station (module docs,
+/// "Clipping"): `[emerged, deck immersed, non-finite]`.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Clipping(pub(super) [u32; 3]);
+
+impl Clipping {
+    /// The immersion to integrate to for the unclamped immersion `z_star` of a station with keel
+    /// and deck `(z_keel, z_deck)`, wet at rest or not and with or without area (`flags`), and
+    /// whether it was clamped at the deck; `None` (counted) when the station carries nothing.
+    #[inline(always)]
+    pub(super) fn clip(
+        &mut self,
+        z_star: f64,
+        (z_keel, z_deck): (f64, f64),
+        (wet_at_rest, has_area): (bool, bool),
+    ) -> Option<(f64, bool)> {
+        if !z_star.is_finite() {
+            self.0[2] += 1;
+            return None;
+        }
+        if z_star <= z_keel {
+            self.0[0] += u32::from(wet_at_rest);
+            return None;
+        }
+        let above = z_star > z_deck;
+        self.0[1] += u32::from(above && has_area);
+        Some((if above { z_deck } else { z_star }, above))
+    }
+}
+
 /// Result of one hydrostatic force evaluation. Forces act on the ship, heave positive up, pitch
 /// moment positive bow down, about O; they include the weight.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

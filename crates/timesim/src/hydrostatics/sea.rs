@@ -35,7 +35,7 @@ use num_complex::Complex64 as C64;
 
 use super::incident::decay_integral;
 use super::tables::{SectionTable, Segment};
-use super::{HydrostaticForce, WettedSurface};
+use super::{Clipping, HydrostaticForce, WettedSurface};
 
 /// Lanes of the sums over components (fixed: the results do not depend on the SIMD width).
 const LANES: usize = 4;
@@ -140,6 +140,20 @@ impl Band {
     fn len(&self) -> usize {
         self.end - self.start
     }
+}
+
+/// One force evaluation of [`SeaGrid::force`].
+pub(super) struct Eval<'a, Q> {
+    /// The hull tables the grid was built on.
+    pub(super) surface: &'a WettedSurface,
+    /// Heave \[m\] and pitch \[rad\].
+    pub(super) pose: (f64, f64),
+    /// Station slot → the spatial phases `a_n e^{i(k_n x_s + ε_n)}` of the components.
+    pub(super) q: Q,
+    /// `e^{iω_{e,n} t}` of the components.
+    pub(super) rotors: &'a [C64],
+    /// The ramp factor [–].
+    pub(super) factor: f64,
 }
 
 /// Variant F's tables for many components on shared grids (module docs).
@@ -310,73 +324,53 @@ impl SeaGrid {
         }
     }
 
-    /// Variant F's force at heave `heave` \[m\] and pitch `pitch` \[rad\] for the components with
-    /// station phases `q(slot)` (`a_n e^{i(k_n x_s + ε_n)}`), rotors `rotors` (`e^{iω_{e,n} t}`)
-    /// and ramp factor `factor`; as the general evaluation in `forces` (to the tables' bound).
+    /// Variant F's force for `eval` (pose, station phases, rotors, ramp factor); as the general
+    /// evaluation in `forces` (to the tables' bound).
     #[inline]
-    pub(super) fn force<'q>(
+    pub(super) fn force<'q, Q: Fn(usize) -> &'q [C64]>(
         &self,
-        surface: &WettedSurface,
-        pose: (f64, f64),
-        q: impl Fn(usize) -> &'q [C64],
-        rotors: &[C64],
-        factor: f64,
+        eval: Eval<'_, Q>,
     ) -> HydrostaticForce {
         #[cfg(target_arch = "x86_64")]
         if std::arch::is_x86_feature_detected!("avx") {
             // SAFETY: the CPU reports AVX.
-            return unsafe { self.force_avx(surface, pose, q, rotors, factor) };
+            return unsafe { self.force_avx(eval) };
         }
-        self.force_lanes::<false>(surface, pose, q, rotors, factor)
+        self.force_lanes::<false, Q>(eval)
     }
 
     /// [`SeaGrid::force_lanes`] compiled for AVX, with the AVX lane sums inlined.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx")]
-    fn force_avx<'q>(
-        &self,
-        surface: &WettedSurface,
-        pose: (f64, f64),
-        q: impl Fn(usize) -> &'q [C64],
-        rotors: &[C64],
-        factor: f64,
-    ) -> HydrostaticForce {
-        self.force_lanes::<true>(surface, pose, q, rotors, factor)
+    fn force_avx<'q, Q: Fn(usize) -> &'q [C64]>(&self, eval: Eval<'_, Q>) -> HydrostaticForce {
+        self.force_lanes::<true, Q>(eval)
     }
 
     /// The force, with the AVX lane sums (`AVX`, only where the CPU has AVX) or the portable ones
     /// (the same bits).
     #[inline(always)]
-    fn force_lanes<'q, const AVX: bool>(
+    fn force_lanes<'q, const AVX: bool, Q: Fn(usize) -> &'q [C64]>(
         &self,
-        surface: &WettedSurface,
-        (heave, pitch): (f64, f64),
-        q: impl Fn(usize) -> &'q [C64],
-        rotors: &[C64],
-        factor: f64,
+        eval: Eval<'_, Q>,
     ) -> HydrostaticForce {
+        let Eval {
+            surface,
+            pose: (heave, pitch),
+            q,
+            rotors,
+            factor,
+        } = eval;
         let mut sums = [0.0f64; 4];
-        let (mut emerged, mut deck, mut non_finite) = (0u32, 0u32, 0u32);
+        let mut clipping = Clipping::default();
         let n = self.wavenumbers.len();
         let rs = &rotors[..n];
         for (slot, s) in surface.sections.iter().enumerate() {
             let qs = &q(slot)[..n];
             let zeta = factor * elevation_lanes::<AVX>(qs, rs);
             let z_star = zeta - (heave - s.x * pitch);
-            if !z_star.is_finite() {
-                non_finite += 1;
+            let flags = (s.still.0 > 0.0, s.has_area);
+            let Some((z, above)) = clipping.clip(z_star, (s.z_keel, s.z_deck), flags) else {
                 continue;
-            }
-            if z_star <= s.z_keel {
-                emerged += u32::from(s.still.0 > 0.0);
-                continue;
-            }
-            let above = z_star > s.z_deck;
-            let z = if above {
-                deck += u32::from(s.has_area);
-                s.z_deck
-            } else {
-                z_star
             };
             let j = s.segment_at(z);
             let (a, m, _) = s.evaluate_in(j, z);
@@ -408,7 +402,7 @@ impl SeaGrid {
             sums[2] += s.weight * m;
             sums[3] += s.weight * a;
         }
-        surface.total(pitch, sums, [emerged, deck, non_finite])
+        surface.total(pitch, sums, clipping.0)
     }
 }
 
@@ -626,17 +620,11 @@ fn split(n: usize, cost: impl Fn(usize, usize) -> usize) -> Vec<usize> {
     let mut cand: Vec<usize> = (0..n).step_by(LANES).collect();
     cand.push(n);
     let m = cand.len();
-    let mut memo = vec![vec![usize::MAX; m]; m];
-    let mut c = |i: usize, j: usize| {
-        if memo[i][j] == usize::MAX {
-            memo[i][j] = cost(cand[i], cand[j]);
-        }
-        memo[i][j]
-    };
+    let c = |i: usize, j: usize| cost(cand[i], cand[j]);
     // best[b][j]: least cost of cand[0]..cand[j] in b + 1 bands, and the previous boundary.
     let mut best = vec![vec![(usize::MAX, 0usize); m]; MAX_BANDS];
-    for j in 1..m {
-        best[0][j] = (c(0, j), 0);
+    for (j, first) in best[0].iter_mut().enumerate().skip(1) {
+        *first = (c(0, j), 0);
     }
     for b in 1..MAX_BANDS {
         for j in 1..m {
@@ -705,11 +693,18 @@ mod tests {
                 .map(|c| C64::from_polar(1.0, c.omega_e * t))
                 .collect();
             let pose = (8.0 * (0.3 * t).sin(), 0.08 * (0.2 * t).cos());
-            let portable = grid.force_lanes::<false>(&ws, pose, q, &rotors, 1.0);
+            let eval = || Eval {
+                surface: &ws,
+                pose,
+                q,
+                rotors: &rotors,
+                factor: 1.0,
+            };
+            let portable = grid.force_lanes::<false, _>(eval());
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx") {
                 // SAFETY: the CPU reports AVX.
-                let avx = unsafe { grid.force_avx(&ws, pose, q, &rotors, 1.0) };
+                let avx = unsafe { grid.force_avx(eval()) };
                 assert_eq!(portable.heave.to_bits(), avx.heave.to_bits(), "t = {t}");
                 assert_eq!(portable.pitch.to_bits(), avx.pitch.to_bits(), "t = {t}");
                 checked += 1;

@@ -13,7 +13,7 @@ use std::sync::atomic::{AtomicU32, Ordering};
 use num_complex::Complex64 as C64;
 
 use super::tables::SectionTable;
-use super::{HydrostaticForce, IncidentPressureTables, WettedSurface};
+use super::{Clipping, HydrostaticForce, IncidentPressureTables, WettedSurface};
 
 /// One piece `z0 < z ≤ z1` of a station: `p(t) = Σ c_i tⁱ`, `t = (z − z0)/h`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -153,25 +153,15 @@ impl SinglePieces {
     ) -> HydrostaticForce {
         let k = self.wavenumber;
         let mut sums = [0.0f64; 4];
-        let (mut emerged, mut deck, mut non_finite) = (0u32, 0u32, 0u32);
+        let mut clipping = Clipping::default();
         for (slot, s) in self.stations.iter().enumerate() {
             let qs = q(slot);
             let zeta = factor * (qs.re * rotor.re - qs.im * rotor.im);
             let z_star = zeta - (heave - s.x * pitch);
-            if !z_star.is_finite() {
-                non_finite += 1;
+            let limits = (s.z_keel, s.z_deck);
+            let Some((z, above)) = clipping.clip(z_star, limits, (s.wet_at_rest, s.has_area))
+            else {
                 continue;
-            }
-            if z_star <= s.z_keel {
-                emerged += u32::from(s.wet_at_rest);
-                continue;
-            }
-            let above = z_star > s.z_deck;
-            let z = if above {
-                deck += u32::from(s.has_area);
-                s.z_deck
-            } else {
-                z_star
             };
             // The piece z0 < z ≤ z1 (they partition the station from keel to deck).
             let hint = &self.hints[slot];
@@ -198,7 +188,7 @@ impl SinglePieces {
             sums[2] += s.weight * m;
             sums[3] += s.weight * a;
         }
-        surface.total(pitch, sums, [emerged, deck, non_finite])
+        surface.total(pitch, sums, clipping.0)
     }
 }
 

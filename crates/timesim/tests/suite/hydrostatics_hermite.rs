@@ -96,6 +96,51 @@ fn hermite_decay_integral_matches_the_closed_form() {
     }
 }
 
+/// The step loop's evaluation (phasors and the tables of `components`) against the closed form at
+/// the poses `(t, heave, pitch)` of `poses`: the worst relative error (heave over ρg∇, pitch over
+/// ρg∇L, volume over ∇) and the emerged and deck-immersed station counts (equal in both).
+fn fast_vs_exact(
+    ws: &WettedSurface,
+    lpp: f64,
+    components: &[timesim::wave::WaveComponent],
+    poses: impl Iterator<Item = (f64, f64, f64)>,
+) -> (f64, u32, u32) {
+    let wave = Components(components.to_vec());
+    let ks: Vec<f64> = components.iter().map(|c| c.wavenumber).collect();
+    let tables = ws.incident_pressure_tables(&ks).unwrap();
+    let phases = ws.station_phases(components);
+    let (mut worst, mut emerged, mut deck) = (0.0f64, 0, 0);
+    for (t, x3, x5) in poses {
+        let rotors: Vec<C64> = components
+            .iter()
+            .map(|c| C64::from_polar(1.0, c.omega_e * t))
+            .collect();
+        let phase = WavePhase {
+            components,
+            rotors: &rotors,
+            factor: 1.0,
+        };
+        let lookup = Lookup::Phased {
+            tables: Some(&tables),
+            phases: &phases,
+            phase: &phase,
+        };
+        let variant = PressureVariant::FroudeKrylov;
+        let fast = ws.restoring_force_at(Pose::new(x3, x5, &wave, t), variant, lookup);
+        let exact = ws.restoring_force(x3, x5, &wave, t, variant);
+        assert_eq!(fast.emerged_sections, exact.emerged_sections);
+        assert_eq!(fast.deck_immersed_sections, exact.deck_immersed_sections);
+        emerged += fast.emerged_sections;
+        deck += fast.deck_immersed_sections;
+        let scale = RHO * G * ws.displaced_volume();
+        let e = (fast.heave - exact.heave).abs() / scale
+            + (fast.pitch - exact.pitch).abs() / (scale * lpp)
+            + (fast.wetted_volume - exact.wetted_volume).abs() / ws.displaced_volume();
+        worst = worst.max(e);
+    }
+    (worst, emerged, deck)
+}
+
 #[test]
 fn single_wave_fast_path_matches_the_exact_force() {
     // The step loop's evaluation (one regular wave, phasors and piece tables) against the
@@ -108,36 +153,14 @@ fn single_wave_fast_path_matches_the_exact_force() {
             let k = 2.0 * PI / (ratio * lpp);
             let omega_e = (G * k).sqrt() + 0.3;
             let components = [component(0.04 * ratio * lpp, k, omega_e, 0.3)];
-            let wave = Components(components.to_vec());
-            let tables = ws.incident_pressure_tables(&[k]).unwrap();
-            let phases = ws.station_phases(&components);
-            for i in 0..400 {
+            let poses = (0..400).map(|i| {
                 let t = i as f64 * 0.37;
-                let (x3, x5) = (5.0 * (0.3 * t).sin(), 0.05 * (0.21 * t).cos());
-                let rotor = [C64::from_polar(1.0, omega_e * t)];
-                let phase = WavePhase {
-                    components: &components,
-                    rotors: &rotor,
-                    factor: 1.0,
-                };
-                let lookup = Lookup::Phased {
-                    tables: Some(&tables),
-                    phases: &phases,
-                    phase: &phase,
-                };
-                let variant = PressureVariant::FroudeKrylov;
-                let fast = ws.restoring_force_at(Pose::new(x3, x5, &wave, t), variant, lookup);
-                let exact = ws.restoring_force(x3, x5, &wave, t, variant);
-                assert_eq!(fast.emerged_sections, exact.emerged_sections);
-                assert_eq!(fast.deck_immersed_sections, exact.deck_immersed_sections);
-                emerged += fast.emerged_sections;
-                deck += fast.deck_immersed_sections;
-                let scale = RHO * G * ws.displaced_volume();
-                let e = (fast.heave - exact.heave).abs() / scale
-                    + (fast.pitch - exact.pitch).abs() / (scale * lpp)
-                    + (fast.wetted_volume - exact.wetted_volume).abs() / ws.displaced_volume();
-                worst = worst.max(e);
-            }
+                (t, 5.0 * (0.3 * t).sin(), 0.05 * (0.21 * t).cos())
+            });
+            let (w, e, d) = fast_vs_exact(&ws, lpp, &components, poses);
+            worst = worst.max(w);
+            emerged += e;
+            deck += d;
         }
         println!("{name}: fast path vs exact force, worst relative error {worst:.2e}; emerged {emerged}, deck {deck}");
         assert!(
@@ -239,41 +262,11 @@ fn sea_grid_fast_path_matches_the_exact_force() {
     for name in ["tanker", "containership"] {
         let (ws, lpp) = surface(name);
         let components = jonswap(3.0, 11);
-        let wave = Components(components.clone());
-        let ks: Vec<f64> = components.iter().map(|c| c.wavenumber).collect();
-        let tables = ws.incident_pressure_tables(&ks).unwrap();
-        let phases = ws.station_phases(&components);
-        let (mut worst, mut emerged, mut deck) = (0.0f64, 0, 0);
-        for i in 0..200 {
+        let poses = (0..200).map(|i| {
             let t = i as f64 * 0.93;
-            let (x3, x5) = (6.0 * (0.3 * t).sin(), 0.06 * (0.21 * t).cos());
-            let rotors: Vec<C64> = components
-                .iter()
-                .map(|c| C64::from_polar(1.0, c.omega_e * t))
-                .collect();
-            let phase = WavePhase {
-                components: &components,
-                rotors: &rotors,
-                factor: 1.0,
-            };
-            let lookup = Lookup::Phased {
-                tables: Some(&tables),
-                phases: &phases,
-                phase: &phase,
-            };
-            let variant = PressureVariant::FroudeKrylov;
-            let fast = ws.restoring_force_at(Pose::new(x3, x5, &wave, t), variant, lookup);
-            let exact = ws.restoring_force(x3, x5, &wave, t, variant);
-            assert_eq!(fast.emerged_sections, exact.emerged_sections);
-            assert_eq!(fast.deck_immersed_sections, exact.deck_immersed_sections);
-            emerged += fast.emerged_sections;
-            deck += fast.deck_immersed_sections;
-            let scale = RHO * G * ws.displaced_volume();
-            let e = (fast.heave - exact.heave).abs() / scale
-                + (fast.pitch - exact.pitch).abs() / (scale * lpp)
-                + (fast.wetted_volume - exact.wetted_volume).abs() / ws.displaced_volume();
-            worst = worst.max(e);
-        }
+            (t, 6.0 * (0.3 * t).sin(), 0.06 * (0.21 * t).cos())
+        });
+        let (worst, emerged, deck) = fast_vs_exact(&ws, lpp, &components, poses);
         println!("{name}: sea fast path vs exact force, worst relative error {worst:.2e}; emerged {emerged}, deck {deck}");
         assert!(
             emerged > 0 && deck > 0,
