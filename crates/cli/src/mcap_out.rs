@@ -540,6 +540,8 @@ struct WaveProbes {
     wave: timesim::Wave,
     ramp_time: f64,
     x: [f64; 2],
+    /// The elevations at `x` by rotation (built in `begin`, once the step is known).
+    points: Option<timesim::phasor::PointWaves<2>>,
 }
 
 /// What an interrupted run left: the completed file and how far it got.
@@ -615,6 +617,7 @@ impl McapObserver {
             wave,
             ramp_time,
             x: [midship_x, bow_x],
+            points: None,
         });
         self
     }
@@ -660,6 +663,10 @@ impl McapObserver {
 impl timesim::Observer for McapObserver {
     fn begin(&mut self, info: &timesim::RunInfo) -> Result<(), timesim::ObserverError> {
         self.steps_planned = info.steps;
+        if let Some(p) = self.probes.as_mut() {
+            let points = timesim::phasor::PointWaves::new(p.wave.components(), p.x, info.dt);
+            p.points = Some(points);
+        }
         if let Some(signal) = crate::signals::received() {
             self.interrupted = Some(InterruptedFile {
                 signal,
@@ -708,11 +715,14 @@ impl timesim::Observer for McapObserver {
         if let Some(signal) = crate::signals::received() {
             return Err(self.complete_interrupted(signal));
         }
-        let [wave_midship, wave_bow] = match &self.probes {
+        let [wave_midship, wave_bow] = match &mut self.probes {
             Some(p) => {
                 use timesim::WaveField as _;
                 let f = timesim::wave::ramp_factor(p.ramp_time, s.time);
-                p.x.map(|x| f * p.wave.elevation(x, s.time))
+                match p.points.as_mut() {
+                    Some(points) => points.elevations(s.step, s.time).map(|z| f * z),
+                    None => p.x.map(|x| f * p.wave.elevation(x, s.time)),
+                }
             }
             None => [0.0; 2],
         };

@@ -133,9 +133,108 @@ impl PhasorClock {
     }
 }
 
+/// The incident wave's elevation at a few fixed points `x_p` [m from O], sampled once per time
+/// step by an observer, by rotation: `ζ(x_p, t) = Re Σ_n a_n e^{i(k_n x_p + ε_n)} e^{iω_{e,n} t}`
+/// (no ramp) with `e^{iω_{e,n} t}` advanced by the full-step rotor `e^{iω_{e,n} Δt}` between
+/// consecutive steps and re-evaluated directly every [`RENORMALISE_EVERY`] steps or after a gap,
+/// so the drift bound of the module docs holds (≤ 5·256·ε ≈ 2.8e-13 of each amplitude).
+#[derive(Debug, Clone)]
+pub struct PointWaves<const P: usize> {
+    omega: Vec<f64>,
+    /// Per component the spatial phases of the points.
+    q: Vec<[C64; P]>,
+    step_rotor: Vec<C64>,
+    now: Vec<C64>,
+    /// The step `now` belongs to.
+    last: Option<usize>,
+}
+
+impl<const P: usize> PointWaves<P> {
+    /// For the components `components`, the points `points` [m from O] and the step `dt` \[s\].
+    pub fn new(components: &[WaveComponent], points: [f64; P], dt: f64) -> Self {
+        PointWaves {
+            omega: components.iter().map(|c| c.omega_e).collect(),
+            q: components
+                .iter()
+                .map(|c| points.map(|x| C64::from_polar(c.amplitude, c.wavenumber * x + c.phase)))
+                .collect(),
+            step_rotor: components.iter().map(|c| exact(c.omega_e, dt)).collect(),
+            now: vec![C64::new(1.0, 0.0); components.len()],
+            last: None,
+        }
+    }
+
+    /// The elevations \[m\] at the points at step `step`, time `t = step·Δt` \[s\]
+    /// (allocation-free).
+    pub fn elevations(&mut self, step: usize, t: f64) -> [f64; P] {
+        let rotate =
+            self.last.is_some_and(|l| l + 1 == step) && !step.is_multiple_of(RENORMALISE_EVERY);
+        if rotate {
+            for (p, &r) in self.now.iter_mut().zip(&self.step_rotor) {
+                *p *= r;
+            }
+        } else if self.last != Some(step) {
+            for (p, &w) in self.now.iter_mut().zip(&self.omega) {
+                *p = exact(w, t);
+            }
+        }
+        self.last = Some(step);
+        let mut out = [0.0; P];
+        for (q, r) in self.q.iter().zip(&self.now) {
+            for (o, q) in out.iter_mut().zip(q) {
+                *o += q.re * r.re - q.im * r.im;
+            }
+        }
+        out
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn point_waves_track_direct_evaluation() {
+        // 200 components at two points over 3 h of 0.093 s steps (observed every step, with
+        // one gap): against the direct sum of cosines at every step. Bound: the rotation's
+        // 2.8e-13 per unit amplitude (module docs) plus the direct evaluation's own argument
+        // rounding, 2·(ulp(ω t) + ω ulp(t) + ulp(k x)) per unit amplitude, summed over the
+        // components.
+        let components: Vec<WaveComponent> = (0..200)
+            .map(|i| {
+                let w = 0.26 + 1.3 * i as f64 / 199.0;
+                WaveComponent {
+                    amplitude: 0.1 + 0.01 * (i % 7) as f64,
+                    omega0: w,
+                    wavenumber: w * w / 9.81,
+                    omega_e: w + 0.1 * w * w,
+                    phase: 0.37 * i as f64,
+                }
+            })
+            .collect();
+        let dt = 0.093;
+        let points = [121.5, -3.0];
+        let mut waves = PointWaves::new(&components, points, dt);
+        let ulp = |x: f64| f64::EPSILON * x.abs();
+        let mut worst: f64 = 0.0;
+        for step in (1..116_000usize).filter(|&s| s != 500) {
+            let t = step as f64 * dt;
+            let got = waves.elevations(step, t);
+            for (p, &x) in points.iter().enumerate() {
+                let direct: f64 = components.iter().map(|c| c.elevation(x, t)).sum();
+                let bound: f64 = components
+                    .iter()
+                    .map(|c| {
+                        let arg = ulp(c.omega_e * t) + c.omega_e * ulp(t) + ulp(c.wavenumber * x);
+                        c.amplitude * (2.8e-13 + 2.0 * arg)
+                    })
+                    .sum();
+                worst = worst.max((got[p] - direct).abs() / bound);
+            }
+        }
+        println!("point waves vs direct cosines over 3 h: worst |difference| / bound {worst:.2}");
+        assert!(worst <= 1.0, "{worst}");
+    }
 
     #[test]
     fn rotation_tracks_direct_evaluation() {

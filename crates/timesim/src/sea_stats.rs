@@ -29,6 +29,7 @@ use num_complex::Complex64 as C64;
 use thiserror::Error;
 
 use crate::observe::{Observer, ObserverError, RunInfo, StepSample};
+use crate::phasor::PointWaves;
 use crate::response_table::ResponseTable;
 use crate::sea_stream::{RecordAccumulator, WelchAccumulator};
 use crate::wave::{ramp_factor, Spectrum, Wave, WaveField};
@@ -333,6 +334,8 @@ pub struct SeaStateRecorder {
     ramp_time: f64,
     bow: BowPoint,
     skip: f64,
+    /// The wave at the bow and midship by rotation (built in `begin`, once the step is known).
+    points: Option<PointWaves<2>>,
     dt: f64,
     keep_records: bool,
     spectrum_segment: Option<usize>,
@@ -381,6 +384,7 @@ impl SeaStateRecorder {
             ramp_time,
             bow,
             skip,
+            points: None,
             dt: 0.0,
             keep_records: false,
             spectrum_segment: None,
@@ -470,6 +474,8 @@ impl SeaStateRecorder {
 impl Observer for SeaStateRecorder {
     fn begin(&mut self, info: &RunInfo) -> Result<(), ObserverError> {
         self.dt = info.dt;
+        let points = [self.bow.x, self.bow.midship_x];
+        self.points = Some(PointWaves::new(self.wave.components(), points, info.dt));
         let n = ((info.duration - self.skip) / info.dt).max(0.0) as usize + 1;
         // A few turning points per cycle of ≥ 2 s at the sampling step (more are taken).
         let turning = (n as f64 * info.dt.min(1.0) / 0.5) as usize + 64;
@@ -505,8 +511,12 @@ impl Observer for SeaStateRecorder {
     fn observe(&mut self, s: &StepSample) -> Result<ControlFlow<()>, ObserverError> {
         if s.time > self.skip {
             let f = ramp_factor(self.ramp_time, s.time);
-            let zb = f * self.wave.elevation(self.bow.x, s.time);
-            let zm = f * self.wave.elevation(self.bow.midship_x, s.time);
+            let [zb, zm] = match self.points.as_mut() {
+                Some(points) => points.elevations(s.step, s.time).map(|z| f * z),
+                None => {
+                    [self.bow.x, self.bow.midship_x].map(|x| f * self.wave.elevation(x, s.time))
+                }
+            };
             let r = zb - (s.heave - self.bow.x * s.pitch);
             let values = [s.heave, s.pitch, r, zm, zb];
             for (acc, v) in self.streams.iter_mut().zip(values) {
