@@ -20,6 +20,7 @@ use crate::integrate::{InitialCondition, Integrator};
 use crate::kernels::{RadiationKernels, OMEGA_MAX_NONDIM};
 use crate::model::{CumminsModel, ExcitationComponent, LinearRestoring, Restoring};
 use crate::observe::{Observer, RunInfo, Summary};
+use crate::phasor::PointWaves;
 use crate::response_table::{ResponseTable, DEFAULT_POINTS};
 use crate::ship::{ShipModel, WettedRestoring};
 use crate::state_space::{FitReport, RadiationModel, StateSpaceRadiation};
@@ -168,10 +169,18 @@ pub fn simulate(
     let (mut em_prev, mut dk_prev) = (false, false);
     let mut stopped_at_step = None;
     let mut guard = options.guard;
+    // The wave at the end stations by rotation (no `cos` per component and step).
+    let mut ends = guard.map(|g| PointWaves::new(wave.components(), [g.bow.x, g.stern.x], dt));
     for _ in 0..options.steps {
         let s = integ.step()?;
-        if let Some(g) = &mut guard {
-            g.step(&s, wave, ramp_factor(options.ramp_time, s.time))?;
+        if let (Some(g), Some(ends)) = (&mut guard, &mut ends) {
+            let ramp = ramp_factor(options.ramp_time, s.time);
+            let zeta = if ramp == 0.0 {
+                [0.0; 2]
+            } else {
+                ends.elevations(s.step, s.time).map(|z| ramp * z)
+            };
+            g.step_with(&s, zeta)?;
         }
         let (em, dk) = (s.emerged_sections > 0, s.deck_immersed_sections > 0);
         em_steps += em as usize;

@@ -113,13 +113,22 @@ impl RunGuard {
         wave: &dyn WaveField,
         ramp: f64,
     ) -> Result<(), SimError> {
-        self.bounds.check(s)?;
-        for end in [&mut self.bow, &mut self.stern] {
-            let zeta = if ramp == 0.0 {
+        let zeta = [self.bow.x, self.stern.x].map(|x| {
+            if ramp == 0.0 {
                 0.0
             } else {
-                ramp * wave.elevation(end.x, s.time)
-            };
+                ramp * wave.elevation(x, s.time)
+            }
+        });
+        self.step_with(s, zeta)
+    }
+
+    /// As [`RunGuard::step`] with the (ramped) wave elevations `[bow, stern]` \[m\] at the end
+    /// stations given (e.g. by rotation, [`crate::phasor::PointWaves`]).
+    #[inline]
+    pub fn step_with(&mut self, s: &StepSample, zeta: [f64; 2]) -> Result<(), SimError> {
+        self.bounds.check(s)?;
+        for (end, zeta) in [&mut self.bow, &mut self.stern].into_iter().zip(zeta) {
             end.record(s.heave, s.pitch, zeta);
         }
         Ok(())
