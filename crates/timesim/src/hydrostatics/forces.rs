@@ -5,6 +5,7 @@ use hydro_coeffs::C64;
 
 use super::incident::decay_integral_untabulated;
 use super::phases::elevation;
+use super::sea::Eval;
 use super::tables::SectionTable;
 use super::{
     HydrostaticForce, HydrostaticsError, IncidentPressureTables, PressureVariant, StationPhases,
@@ -121,6 +122,19 @@ impl WettedSurface {
             if let Some(single) = single {
                 let q = |slot: usize| phases.station(slot)[0];
                 return single.force(self, (heave, pitch), q, rotors[0], factor);
+            }
+            // Several components in Variant F on shared Hermite grids (module `sea`).
+            let sea = tables
+                .filter(|tb| dynamic && tb.matches(phase.components))
+                .and_then(|tb| tb.sea.as_ref());
+            if let Some(sea) = sea {
+                return sea.force(Eval {
+                    surface: self,
+                    pose: (heave, pitch),
+                    q: |slot: usize| phases.station(slot),
+                    rotors,
+                    factor,
+                });
             }
             let components = if dynamic { phase.components } else { &[] };
             return self.force_with(

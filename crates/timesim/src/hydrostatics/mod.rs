@@ -41,8 +41,13 @@
 //! from the keel, completed in closed form inside the segment; for a single regular wave also
 //! `E_k` itself on a uniform grid inside each segment with cubic Hermite interpolation (values and
 //! the analytic slope `dE_k/dz* = B − k E_k`), the cells sized from a bound of the interpolation
-//! error ([`HERMITE_TOLERANCE`] of the section area), so a lookup needs no `exp` or series. The
-//! exact closed form remains the reference ([`WettedSurface::restoring_force`]).
+//! error ([`HERMITE_TOLERANCE`] of the section area), so a lookup needs no `exp` or series; for
+//! a sea of several components one grid per station shared by each band of components, storing
+//! `E_n` at the cell feet over the components (struct of arrays) and completing it by its exact
+//! Taylor series `E + E'd + E''d² ψ(kd)` (derivatives from `E' = B − kE`, universal `ψ`
+//! coefficients, the same error bound), so the step loop finds the cell once per station and
+//! sums all components in one vectorised loop. The exact closed form remains the reference
+//! ([`WettedSurface::restoring_force`]).
 //!
 //! # Clipping
 //! * `z*` at or below the keel (emergence): the section contributes nothing (`a_s = q_s = b_w = 0`);
@@ -71,6 +76,7 @@ use thiserror::Error;
 mod forces;
 mod incident;
 mod phases;
+mod sea;
 mod single;
 mod tables;
 
@@ -255,6 +261,36 @@ pub fn quadrature_weights(xs: &[f64], rule: LongitudinalRule) -> Vec<f64> {
         }
         // The hull module's rule, so that C equals `Hull::hydrostatics` to round-off.
         LongitudinalRule::Simpson => hydro_coeffs::hull::simpson_weights(xs),
+    }
+}
+
+/// The clipping events of one force evaluation, counted station by station (module docs,
+/// "Clipping"): `[emerged, deck immersed, non-finite]`.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct Clipping(pub(super) [u32; 3]);
+
+impl Clipping {
+    /// The immersion to integrate to for the unclamped immersion `z_star` of a station with keel
+    /// and deck `(z_keel, z_deck)`, wet at rest or not and with or without area (`flags`), and
+    /// whether it was clamped at the deck; `None` (counted) when the station carries nothing.
+    #[inline(always)]
+    pub(super) fn clip(
+        &mut self,
+        z_star: f64,
+        (z_keel, z_deck): (f64, f64),
+        (wet_at_rest, has_area): (bool, bool),
+    ) -> Option<(f64, bool)> {
+        if !z_star.is_finite() {
+            self.0[2] += 1;
+            return None;
+        }
+        if z_star <= z_keel {
+            self.0[0] += u32::from(wet_at_rest);
+            return None;
+        }
+        let above = z_star > z_deck;
+        self.0[1] += u32::from(above && has_area);
+        Some((if above { z_deck } else { z_star }, above))
     }
 }
 
