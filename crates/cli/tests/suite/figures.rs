@@ -17,6 +17,19 @@ fn assert_png(path: &std::path::Path) {
 }
 
 /// `hull transform` through the CLI writes exactly the shipped real-form containership.
+/// `shipsim plot MCAP --out PNG` succeeds, prints `expect` and writes a PNG.
+fn plot_ok(mcap: &std::path::Path, png: &std::path::Path, expect: &str) {
+    let run = shipsim(&[
+        "plot",
+        mcap.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ])
+    .ok();
+    assert!(run.stdout.contains(expect), "{}", run.stdout);
+    assert_png(png);
+}
+
 #[test]
 fn hull_transform_reproduces_the_shipped_file() {
     let dir = tempfile::tempdir().unwrap();
@@ -93,15 +106,7 @@ fn coeffs_kernels_and_simulate_plots() {
     .ok();
     assert_png(&png);
     let png = p("m.png");
-    let run = shipsim(&[
-        "plot",
-        mcap.to_str().unwrap(),
-        "--out",
-        png.to_str().unwrap(),
-    ])
-    .ok();
-    assert!(run.stdout.contains("samples"), "{}", run.stdout);
-    assert_png(&png);
+    plot_ok(&mcap, &png, "samples");
     // Bad input: not an MCAP file, a bad extension, a non-positive window (exit 2).
     shipsim(&["plot", &b, "--out", png.to_str().unwrap()])
         .fails_with(2, &["not a shipsim MCAP run"]);
@@ -189,15 +194,7 @@ fn plot_reads_legacy_json_and_checks_the_ros1_schema() {
         },
     );
     let png = dir.path().join("legacy.png");
-    let run = shipsim(&[
-        "plot",
-        legacy.to_str().unwrap(),
-        "--out",
-        png.to_str().unwrap(),
-    ])
-    .ok();
-    assert!(run.stdout.contains("300 samples"), "{}", run.stdout);
-    assert_png(&png);
+    plot_ok(&legacy, &png, "300 samples");
     // A ros1 /state without `time`.
     let bad = dir.path().join("bad.mcap");
     state_file(
