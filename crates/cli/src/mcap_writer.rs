@@ -335,16 +335,14 @@ impl<W: Write> ChunkedMcapWriter<W> {
             )));
         }
         let offset = self.chunk.len() as u64;
-        let mut header = [0u8; MESSAGE_HEADER_LEN];
-        header[0] = op::MESSAGE;
-        header[1..9]
-            .copy_from_slice(&((MESSAGE_HEADER_LEN - 9 + payload.len()) as u64).to_le_bytes());
-        header[9..11].copy_from_slice(&channel_id.to_le_bytes());
-        header[11..15].copy_from_slice(&sequence.to_le_bytes());
-        header[15..23].copy_from_slice(&log_time.to_le_bytes());
-        header[23..31].copy_from_slice(&publish_time.to_le_bytes());
-        self.chunk.extend_from_slice(&header);
-        self.chunk.extend_from_slice(payload);
+        let chunk = &mut self.chunk;
+        chunk.push(op::MESSAGE);
+        chunk.u64((MESSAGE_HEADER_LEN - 9 + payload.len()) as u64);
+        chunk.u16(channel_id);
+        chunk.u32(sequence);
+        chunk.u64(log_time);
+        chunk.u64(publish_time);
+        chunk.extend_from_slice(payload);
         self.message_indexes[index].push((log_time, offset));
         self.message_counts[index] += 1;
         self.chunk_times = Some(span(self.chunk_times, log_time));

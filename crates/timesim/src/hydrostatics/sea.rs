@@ -1,18 +1,19 @@
 //! The step loop's path for Variant F in a sea of many wave components (docs/theory.md §7.4): per
-//! station one grid of Hermite cells shared by a band of components, so that, once the immersion
-//! `z*` is known, the cell is found once per station and band and a straight loop over the
-//! band's components evaluates every `E_n` by four multiply-adds, without `exp` or series.
+//! station one grid of cells shared by a band of components, so that, once the immersion `z*` is
+//! known, the cell is found once per station and band and a straight loop over the band's
+//! components evaluates every `E_n` from its value at the cell foot by an exact Taylor form (a
+//! few multiply-adds and one short polynomial, no `exp` below the deck).
 //!
 //! # Layout and accuracy
 //! On one straight offset segment `B` is linear, so `E_n' = B − k_n E_n` and
 //! `E_n^{(m)} = (−k_n)^{m−2} E_n''` for `m ≥ 2` (module `incident`): from a cell foot `z_f` the
 //! Taylor series is exact and universal,
 //! `E_n(z_f + d) = E_n + E_n' d + E_n'' d² ψ(k_n d)`, `ψ(x) = (e^{−x} − 1 + x)/x² = Σ_j (−x)^j/(j + 2)!`,
-//! with `E_n, E_n', E_n''` at `z_f`. The tables store these three values per cell foot and
-//! component; `ψ` is summed by Horner over its first [`TERMS`] terms (the same coefficients for
-//! every component, no `exp`). The series alternates with decreasing terms for `x < 3`, so the
-//! truncation errs by at most `x^p/(p + 2)!` (`p` = [`TERMS`]); `|E_n''|` only decays upwards in
-//! the segment (`E'' ∝ e^{−k z}`), so with cells of height `h` component `n` errs by at most
+//! with `E_n, E_n', E_n''` at `z_f` (only `E_n` is stored, see below); `ψ` is summed over its
+//! first [`TERMS`] terms (the same coefficients for every component, no `exp`). The series
+//! alternates with decreasing terms for `x < 3`, so the truncation errs by at most
+//! `x^p/(p + 2)!` (`p` = [`TERMS`]); `|E_n''|` only decays upwards in the segment
+//! (`E'' ∝ e^{−k z}`), so with cells of height `h` component `n` errs by at most
 //! `|E_n''(z0)| h² (k_n h)^p / (p + 2)!`, `z0` the segment foot. Each segment is cut into the
 //! fewest equal cells that keep this below [`super::HERMITE_TOLERANCE`] of the station's full area
 //! for every component of a band (the kinks of the offsets stay on cell boundaries) and
@@ -386,7 +387,7 @@ impl SeaGrid {
                     // Deck immersed (rare): each E_n times e^{−k_n (z* − z_deck)}.
                     let mut sum = 0.0;
                     for i in 0..len {
-                        let c = slot_of(i, len);
+                        let c = position(i, len); // PERM is self-inverse: the component at position i
                         let e = series(row[i], kb[i], &at);
                         let zn = qb[c].re * rb[c].re - qb[c].im * rb[c].im;
                         sum += kb[i] * zn * e * (kb[i] * (z - z_star)).exp();
@@ -419,12 +420,6 @@ fn position(c: usize, len: usize) -> usize {
     } else {
         c
     }
-}
-
-/// The component at storage position `i` of a band of `len` (`PERM` is self-inverse).
-#[inline(always)]
-fn slot_of(i: usize, len: usize) -> usize {
-    position(i, len)
 }
 
 /// Real and imaginary parts of the group of four complex numbers at `v[c..c + 4]`, lane `l`
