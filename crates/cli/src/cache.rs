@@ -3,13 +3,17 @@
 //!
 //! * Key: a 64-bit FNV-1a hash of the program version (crate version, git revision, and the
 //!   executable's size and modification time), the hull file's exact bytes, the parsed hull and
-//!   every option that changes the model (the strip options, the table's tolerance and range). Editing
-//!   one byte of the hull, or changing an option, gives another key, hence a rebuild.
+//!   every option that changes the model (the strip options, the table's tolerance and range,
+//!   and the encounter-frequency band of a band-limited model, `StripOptions::band`, which the
+//!   frequency-domain commands `rao` and `coeffs` set). Editing one byte of the hull, or changing
+//!   an option or the band, gives another key, hence a rebuild; a band-limited entry is never
+//!   read for a full-range model (the time-domain commands) nor a full-range one for a
+//!   band-limited model.
 //! * Location: `--cache-dir`, else `$SHIPSIM_CACHE_DIR`, else `$XDG_CACHE_HOME/shipsim`, else
 //!   `$HOME/.cache/shipsim`; `--no-cache` (or `SHIPSIM_NO_CACHE=1`) bypasses it.
 //! * Entry `model-<key>.bin`: a first line `shipsim-model-cache 2 <key> <checksum>` and a binary
 //!   payload (the key, then each station's table in [`FrequencyTable::encode`]'s form, bit-exact
-//!   `f64`s); the checksum (a word-wise FNV-1a of the payload), the key and the structure of every
+//!   `f64`s, tagged full-range or band-limited); the checksum (a word-wise FNV-1a of the payload), the key and the structure of every
 //!   table are verified on reading, and the tables must fit the hull's stations. A stale, truncated or corrupt entry is never trusted:
 //!   it is rebuilt and replaced.
 //! * Writing: to a unique temporary file in the same directory, then an atomic rename, so
@@ -25,7 +29,7 @@ use std::path::{Path, PathBuf};
 
 use hydro_coeffs::hull::Hull;
 use hydro_coeffs::section::{
-    FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING,
+    FrequencyBand, FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING,
 };
 use hydro_coeffs::strip::{StripModel, StripOptions};
 
@@ -164,7 +168,8 @@ fn entry_path(dir: &Path, key: u64) -> PathBuf {
 }
 
 /// The payload: the key, the number of stations, then per station a tag byte (0: no table,
-/// 1: a table) and the table in [`FrequencyTable::encode`]'s binary form.
+/// 1: a full-range table, 2: a band-limited table) and the table in [`FrequencyTable::encode`]'s
+/// binary form.
 fn encode_payload(key: u64, tables: &[Option<FrequencyTable>]) -> Vec<u8> {
     let mut out = Vec::new();
     out.extend_from_slice(&key.to_le_bytes());
@@ -173,7 +178,7 @@ fn encode_payload(key: u64, tables: &[Option<FrequencyTable>]) -> Vec<u8> {
         match t {
             None => out.push(0),
             Some(t) => {
-                out.push(1);
+                out.push(if t.band().is_some() { 2 } else { 1 });
                 t.encode(&mut out);
             }
         }
@@ -198,6 +203,10 @@ fn decode_payload(key: u64, mut b: &[u8]) -> Result<Vec<Option<FrequencyTable>>,
         tables.push(match tag {
             0 => None,
             1 => Some(FrequencyTable::decode(&mut b).ok_or(format!("table {i} is damaged"))?),
+            2 => Some(
+                FrequencyTable::decode_band_limited(&mut b)
+                    .ok_or(format!("table {i} is damaged"))?,
+            ),
             _ => return Err(format!("table {i}: bad tag {tag}")),
         });
     }
@@ -284,19 +293,21 @@ pub fn strip_model(
 }
 
 /// [`strip_model`] for a command's hull arguments (`--cache-dir`, `--no-cache`), with a warning
-/// on standard error (unless `--quiet`) when the cache could not be used.
+/// on standard error (unless `--quiet`) when the cache could not be used. `band`: the
+/// encounter-frequency band of a frequency-domain command (band-limited tables,
+/// `StripOptions::band`), `None` for the full-range model the time domain needs.
 pub fn cached_strip_model(
     hull: &Hull,
     source: &crate::input::HullSource,
     args: &crate::cli::ShipArgs,
+    band: Option<FrequencyBand>,
 ) -> Result<StripModel, hydro_coeffs::strip::StripError> {
     let policy = CachePolicy::resolve(args.cache_dir.as_deref(), args.no_cache);
-    let (model, _, warning) = strip_model(
-        hull,
-        source.text.as_bytes(),
-        &StripOptions::default(),
-        &policy,
-    )?;
+    let options = StripOptions {
+        band,
+        ..StripOptions::default()
+    };
+    let (model, _, warning) = strip_model(hull, source.text.as_bytes(), &options, &policy)?;
     if let Some(w) = warning {
         crate::ui::warn(&w);
     }

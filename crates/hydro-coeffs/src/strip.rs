@@ -28,7 +28,7 @@
 
 use crate::hull::{simpson_weights, Hull};
 use crate::section::{
-    FrequencyTable, SectionError, SectionSolver, SolverOptions, DEFAULT_TOLERANCE,
+    FrequencyBand, FrequencyTable, SectionError, SectionSolver, SolverOptions, DEFAULT_TOLERANCE,
 };
 use crate::C64;
 use nalgebra::Matrix2;
@@ -139,6 +139,13 @@ pub struct StripOptions {
     /// frequencies with error control, and every speed, wavelength and frequency grid is
     /// interpolated from it). For checking the interpolation; much slower for many frequencies.
     pub direct_solves: bool,
+    /// Encounter-frequency band [rad/s] of a frequency-domain run that knows its frequencies in
+    /// advance: the tables are then band-limited ([`FrequencyTable::build_band_limited`]), far
+    /// cheaper than the full range, and every section is solved directly at a frequency outside
+    /// the band (never extrapolated). Default `None`: full-range tables, `ξ` from
+    /// [`MIN_XI`](crate::section::MIN_XI) to `ω = ∞`, as the time domain (kernels, simulations)
+    /// needs.
+    pub band: Option<FrequencyBand>,
 }
 
 /// One strip: a station of the hull at the design draft.
@@ -196,6 +203,8 @@ pub struct StripModel {
     volume: f64,
     added_mass_inf: [f64; 3],
     direct_solves: bool,
+    /// Band of the tables (`None`: full range), from [`StripOptions::band`].
+    band: Option<FrequencyBand>,
     /// Per strip, its frequency table (`None` for dry strips), built on first use.
     tables: OnceLock<Result<Vec<Option<FrequencyTable>>, StripError>>,
 }
@@ -335,7 +344,7 @@ impl StripModel {
             });
         }
         if let Some(t) = &tables {
-            check_tables_fit(hull, &strips, t)?;
+            check_tables_fit(hull, &strips, t, options.band)?;
         }
         let rho = hull.rho;
         let mut added_mass_inf = [0.0; 3];
@@ -382,6 +391,7 @@ impl StripModel {
             volume: hs.volume,
             added_mass_inf,
             direct_solves: options.direct_solves,
+            band: options.band,
             tables: match tables {
                 Some(t) => OnceLock::from(Ok(t)),
                 None => OnceLock::new(),
@@ -465,7 +475,8 @@ impl StripModel {
     }
 
     /// The strips' frequency tables (`None` for dry strips), built on first use: every section
-    /// in parallel on the rayon pool, so call this before entering a parallel loop.
+    /// in parallel on the rayon pool, so call this before entering a parallel loop. Full-range
+    /// tables, or band-limited ones when [`StripOptions::band`] is set.
     ///
     /// # Errors
     /// A section solve failure while tabulating.
@@ -481,13 +492,22 @@ impl StripModel {
             jobs.sort_by(|a, b| table_cost_rank(b).total_cmp(&table_cost_rank(a)));
             let built = largest_first(&jobs, |s| {
                 let solver = s.solver.as_deref().expect("jobs have a solver");
-                FrequencyTable::build(solver, &s.contour, rho, g, DEFAULT_TOLERANCE).map_err(
-                    |source| StripError::Section {
-                        station: s.index,
-                        x: s.x + self.origin_x,
-                        source,
-                    },
-                )
+                match &self.band {
+                    None => FrequencyTable::build(solver, &s.contour, rho, g, DEFAULT_TOLERANCE),
+                    Some(band) => FrequencyTable::build_band_limited(
+                        solver,
+                        &s.contour,
+                        rho,
+                        g,
+                        DEFAULT_TOLERANCE,
+                        band,
+                    ),
+                }
+                .map_err(|source| StripError::Section {
+                    station: s.index,
+                    x: s.x + self.origin_x,
+                    source,
+                })
             });
             let mut by_strip: Vec<Option<FrequencyTable>> = vec![None; self.strips.len()];
             for (s, t) in jobs.iter().zip(built) {
@@ -513,7 +533,8 @@ impl StripModel {
     /// # Errors
     /// Those of [`StripModel::new`], and [`StripError::NoWettedHull`] when the tables do not
     /// fit the hull's stations (count, dry stations, or a waterline beam differing from the
-    /// table's).
+    /// table's) or the options' band ([`StripOptions::band`]: a band-limited table never serves
+    /// a full-range model, nor a full-range table a band-limited one).
     pub fn with_frequency_tables(
         hull: &Hull,
         options: &StripOptions,
@@ -533,7 +554,8 @@ impl StripModel {
 
     /// Sectional coefficients of every strip at `omega_e`, and the diffraction integrals for wave
     /// number `k` when given: interpolated from the frequency tables (solved directly with
-    /// `direct_solves`, or below a table's lowest frequency). `parallel` spreads the sections over
+    /// `direct_solves`, below a table's lowest frequency, or outside the band of band-limited
+    /// tables). `parallel` spreads the sections over
     /// the rayon pool (used when a single frequency is asked for).
     pub(crate) fn solve_sections(
         &self,

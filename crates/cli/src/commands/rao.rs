@@ -1,6 +1,7 @@
 //! `shipsim rao`: frequency-domain heave and pitch transfer functions in head waves.
 
 use crate::cli::RaoArgs;
+use hydro_coeffs::waves::{encounter_frequency, WaveFrequency};
 use crate::commands::ship::Ship;
 use crate::config;
 use crate::error::{Classify, CliResult};
@@ -25,8 +26,18 @@ pub fn run(args: &RaoArgs) -> CliResult<String> {
         crate::files::check_output("plot", p, &[&args.ship.hull])?;
         ImageFormat::from_path("plot", p)?;
     }
+    // Band-limited tables over exactly the encounter frequencies of this run (docs/theory.md
+    // §2.8): ω_e = ω0 + ω0²U/g, as `frequency_response` computes them.
     let ship = Ship::load_checked(&args.ship, |hull, speed| {
-        crate::limits::frequency_domain_wavelengths("lambda", hull, speed, &lambdas)
+        crate::limits::frequency_domain_wavelengths("lambda", hull, speed, &lambdas)?;
+        let omega_e: Vec<f64> = lambdas
+            .iter()
+            .map(|&l| {
+                let w0 = WaveFrequency::LengthRatio(l).omega0(hull.lpp, hull.g);
+                encounter_frequency(w0, speed, hull.g)
+            })
+            .collect();
+        Ship::encounter_band(&omega_e)
     })?;
     let omega0: Vec<f64> = lambdas.iter().map(|&l| ship.omega0(l)).collect();
     let responses = ship

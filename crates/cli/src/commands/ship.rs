@@ -1,6 +1,7 @@
 //! Shared set-up of the hull-based commands: load the hull, resolve the speed, build the strip model.
 
 use hydro_coeffs::hull::Hull;
+use hydro_coeffs::section::FrequencyBand;
 use hydro_coeffs::strip::StripModel;
 use hydro_coeffs::waves::WaveFrequency;
 
@@ -21,27 +22,39 @@ pub struct Ship {
 }
 
 impl Ship {
-    /// Loads the hull (bad input on any file problem) and builds the strip model.
+    /// Loads the hull (bad input on any file problem) and builds the full-range strip model.
     pub fn load(args: &ShipArgs) -> CliResult<Ship> {
-        Self::load_checked(args, |_, _| Ok(()))
+        Self::load_checked(args, |_, _| Ok(None))
     }
 
     /// As [`Ship::load`], running `check(hull, speed)` before the model is built (so that a
-    /// rejected request costs no section solve).
+    /// rejected request costs no section solve). `check` returns the encounter-frequency band
+    /// the command will ask for, if it knows it: the model is then band-limited (cheaper
+    /// tables; a frequency outside the band is solved directly, see
+    /// [`StripOptions::band`](hydro_coeffs::strip::StripOptions::band)).
     pub fn load_checked(
         args: &ShipArgs,
-        check: impl FnOnce(&Hull, f64) -> CliResult<()>,
+        check: impl FnOnce(&Hull, f64) -> CliResult<Option<FrequencyBand>>,
     ) -> CliResult<Ship> {
         let (hull, source) = load_hull("hull", &args.hull)?;
         let speed = config::speed(args.speed_knots, hull.speed)?;
-        check(&hull, speed)?;
-        let strip = crate::cache::cached_strip_model(&hull, &source, args)
+        let band = check(&hull, speed)?;
+        let strip = crate::cache::cached_strip_model(&hull, &source, args, band)
             .input_err(|| format!("{}: strip-theory model of the hull", source.label()))?;
         Ok(Ship {
             source,
             strip,
             speed,
         })
+    }
+
+    /// The band-limited model's band for a command that will ask for exactly the encounter
+    /// frequencies `omega_e` [rad/s]: [`FrequencyBand::covering`] them (rounded outwards to its
+    /// grid, so nearby runs share a cache entry).
+    pub fn encounter_band(omega_e: &[f64]) -> CliResult<Option<FrequencyBand>> {
+        FrequencyBand::covering(omega_e)
+            .map(Some)
+            .input_err(|| "encounter frequencies".to_string())
     }
 
     /// The hull.

@@ -73,9 +73,11 @@ mod linalg;
 mod mesh;
 mod refine;
 mod solve;
+mod band;
 mod table;
 
 pub use e1::exp_e1;
+pub use band::FrequencyBand;
 pub use table::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING};
 
 use crate::C64;

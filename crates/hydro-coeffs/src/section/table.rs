@@ -39,7 +39,7 @@
 //! `(z_i, w_i)` with `∮ψ3 n3 e^{kz} ds = Σ w_i e^{k z_i}` (one term per hull panel of the
 //! Richardson pair), nodes on the same mesh sharing their `z_i`.
 
-use super::{SectionError, SectionSolver};
+use super::{FrequencyBand, SectionError, SectionSolver};
 use crate::excitation::froude_krylov_section;
 use crate::C64;
 use serde::{Deserialize, Serialize};
@@ -94,6 +94,124 @@ pub struct FrequencyTable {
     error_estimate: f64,
     /// Number of section solves spent on the table.
     solves: usize,
+    /// `None` for the full-range table; the band and its ends for a band-limited one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    band: Option<BandLimits>,
+}
+
+/// What a band-limited table answers for (see [`FrequencyTable::build_band_limited`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+struct BandLimits {
+    /// The requested band: queries outside it are refused.
+    band: FrequencyBand,
+    /// Whether the last node is `ω = ∞` (the band reaches the asymptotic branch, so the table
+    /// ends like the full-range one); otherwise the last node is the upper stencil margin.
+    open_top: bool,
+    /// `a33(ω = ∞)` [kg/m] (the last node's when `open_top`).
+    a33_inf: f64,
+}
+
+/// How the lattice of a table is laid out: the nodes, and which intervals get error control.
+struct Lattice {
+    /// Initial node abscissae `v`, ascending (the last `ln ξ_c` when `open_top`).
+    nodes: Vec<f64>,
+    /// Intervals `[v_j, v_{j+1}]` with `refine_from ≤ v_j` and `v_{j+1} ≤ refine_to` are
+    /// bisected on their error; the others are stencil margins.
+    refine_from: f64,
+    refine_to: f64,
+    open_top: bool,
+}
+
+/// Narrowest band in `v` a band-limited table covers (a single frequency is widened to this,
+/// ±5 % in `ξ`), so that its lattice spacing and stencil stay well conditioned.
+const MIN_BAND_WIDTH: f64 = 0.1;
+
+/// Largest factor in `ξ` between a band-limited table's upper band end and its upper margin
+/// node (about the node spacing the error control leaves near `ξ ≈ 5–10` on ship sections).
+const TOP_MARGIN: f64 = 1.5;
+
+impl Lattice {
+    /// The full-range lattice: `MIN_XI` to `ω = ∞`, spacing ≈ [`LATTICE_STEP`], every interval
+    /// refined.
+    fn full() -> Lattice {
+        let v_lo = v_of_xi(MIN_XI);
+        let v_hi = TAIL_XI.ln();
+        let intervals = ((v_hi - v_lo) / LATTICE_STEP).ceil() as usize;
+        let h = (v_hi - v_lo) / intervals as f64;
+        let nodes = (0..=intervals)
+            .map(|j| {
+                if j == intervals {
+                    v_hi
+                } else {
+                    v_lo + h * j as f64
+                }
+            })
+            .collect();
+        Lattice {
+            nodes,
+            refine_from: v_lo,
+            refine_to: v_hi,
+            open_top: true,
+        }
+    }
+
+    /// The lattice of `band` for a section of half-beam `half_beam` [m]: the band in `v`
+    /// (clamped below at `MIN_XI`), spacing ≤ [`LATTICE_STEP`] (at least two intervals), plus
+    /// one margin node a spacing beyond each end (above, at most a factor [`TOP_MARGIN`] in `ξ`),
+    /// so that the four-point stencils of the band's end intervals are centred as inside. When the upper margin would pass `MAX_XI` the
+    /// band reaches the asymptotic branch and the lattice ends at `ω = ∞` as the full one
+    /// (`open_top`); when the lower band end is within half a spacing of `MIN_XI`, the lattice
+    /// starts there, as the full one.
+    fn band(band: &FrequencyBand, half_beam: f64, g: f64) -> Lattice {
+        let v_min = v_of_xi(MIN_XI);
+        let v_inf = TAIL_XI.ln();
+        let v_of_omega = |w: f64| {
+            let xi = w * w * half_beam / g;
+            if xi.is_finite() {
+                v_of_xi(xi).min(v_inf)
+            } else {
+                v_inf
+            }
+        };
+        let mut lo = v_of_omega(band.lo()).max(v_min);
+        let mut hi = v_of_omega(band.hi()).max(lo);
+        if hi - lo < MIN_BAND_WIDTH {
+            let c = 0.5 * (lo + hi);
+            lo = (c - 0.5 * MIN_BAND_WIDTH).max(v_min);
+            hi = (lo + MIN_BAND_WIDTH).min(v_inf);
+        }
+        let spacing = |lo: f64, hi: f64| {
+            let n = ((hi - lo) / LATTICE_STEP).ceil().max(2.0);
+            (n as usize, (hi - lo) / n)
+        };
+        let (mut n, mut h) = spacing(lo, hi);
+        // The upper margin: a spacing, but at most a factor TOP_MARGIN in ξ (near ω = ∞ a step
+        // in v is a large factor in ξ, and the solves there are the costliest).
+        let top = (hi + h).min(v_of_xi(TOP_MARGIN * xi_of_v(hi)));
+        let open_top = hi >= v_inf || top >= v_of_xi(MAX_XI);
+        if open_top {
+            hi = v_inf;
+            (n, h) = spacing(lo, hi);
+        }
+        if lo - v_min < 0.5 * h {
+            lo = v_min;
+            (n, h) = spacing(lo, hi);
+        }
+        let mut nodes = Vec::with_capacity(n + 3);
+        if lo > v_min {
+            nodes.push((lo - h).max(v_min));
+        }
+        nodes.extend((0..=n).map(|j| if j == n { hi } else { lo + h * j as f64 }));
+        if !open_top {
+            nodes.push(top);
+        }
+        Lattice {
+            nodes,
+            refine_from: lo,
+            refine_to: hi,
+            open_top,
+        }
+    }
 }
 
 struct Node {
@@ -158,7 +276,13 @@ fn predict_damping(v: &[f64], b33: &[f64], xi: f64) -> f64 {
         };
         return b1 * (xi / x1).powf(-fitted.max(0.5));
     }
-    let (s, l) = stencil(&v[..n - 1], v_of_xi(xi));
+    interpolate_damping(&v[..n - 1], b33, v_of_xi(xi))
+}
+
+/// `b33` at abscissa `x` by the four-point interpolant over the nodes `v` (all solved), in
+/// `ln b33` where the stencil's damping is positive.
+fn interpolate_damping(v: &[f64], b33: &[f64], x: f64) -> f64 {
+    let (s, l) = stencil(v, x);
     if b33[s..s + 4].iter().all(|&b| b > 0.0) {
         // In ln b33: positive, and exact for the exponential decay e^{−2KT} of deep sections,
         // where a linear interpolant would overshoot below zero.
@@ -190,6 +314,42 @@ impl FrequencyTable {
         g: f64,
         tolerance: f64,
     ) -> Result<Option<FrequencyTable>, SectionError> {
+        Self::build_with(solver, contour, rho, g, tolerance, None)
+    }
+
+    /// [`FrequencyTable::build`] for the encounter frequencies of `band` only (docs/theory.md
+    /// §2.8, "Band-limited tables"): the lattice covers the band mapped to this section's `ξ`
+    /// plus one lattice spacing of stencil margin beyond each end, and only the intervals inside
+    /// the band are bisected, with the same tolerance and error measures as the full table.
+    /// There is no forced bisection towards `ω = ∞` unless the band itself reaches the
+    /// asymptotic branch (its upper margin above [`MAX_XI`]: then the table ends at `ω = ∞` as
+    /// the full one). Below [`MIN_XI`] the band is clamped as the full table is.
+    ///
+    /// [`FrequencyTable::interpolate`] and [`FrequencyTable::diffraction_integral`] return
+    /// `None` for every frequency outside the band (never an extrapolation); the strip model
+    /// then solves that section directly.
+    ///
+    /// # Errors
+    /// Those of [`FrequencyTable::build`].
+    pub fn build_band_limited(
+        solver: &SectionSolver,
+        contour: &[[f64; 2]],
+        rho: f64,
+        g: f64,
+        tolerance: f64,
+        band: &FrequencyBand,
+    ) -> Result<Option<FrequencyTable>, SectionError> {
+        Self::build_with(solver, contour, rho, g, tolerance, Some(band))
+    }
+
+    fn build_with(
+        solver: &SectionSolver,
+        contour: &[[f64; 2]],
+        rho: f64,
+        g: f64,
+        tolerance: f64,
+        band: Option<&FrequencyBand>,
+    ) -> Result<Option<FrequencyTable>, SectionError> {
         if !(tolerance.is_finite() && tolerance > 0.0) {
             return Err(SectionError::InvalidOption {
                 field: "tolerance",
@@ -201,8 +361,11 @@ impl FrequencyTable {
         if half_beam.is_nan() || half_beam <= 0.0 || solver.draft() <= 0.0 {
             return Ok(None);
         }
+        let lattice = match band {
+            None => Lattice::full(),
+            Some(b) => Lattice::band(b, half_beam, g),
+        };
         let omega_of_v = |v: f64| (xi_of_v(v) * g / half_beam).sqrt();
-        let v_lo = v_of_xi(MIN_XI);
         let v_hi = TAIL_XI.ln();
         let mut solves = 0usize;
         let mut solve = |v: f64| -> Result<Node, SectionError> {
@@ -224,24 +387,39 @@ impl FrequencyTable {
                 w,
             })
         };
-        let intervals = ((v_hi - v_lo) / LATTICE_STEP).ceil() as usize;
-        let h = (v_hi - v_lo) / intervals as f64;
         let mut nodes: Vec<Node> = Vec::new();
-        for j in 0..=intervals {
-            let v = if j == intervals {
-                v_hi
-            } else {
-                v_lo + h * j as f64
-            };
+        for &v in &lattice.nodes {
             nodes.push(solve(v)?);
         }
         let long_wave_force = froude_krylov_section(contour, 0.0).abs();
-        let scale_a = nodes.iter().map(|n| n.a33.abs()).fold(0.0, f64::max);
+        let a33_inf = match (band, lattice.open_top) {
+            (Some(_), false) => Some(solver.added_mass_inf(rho)),
+            _ => None,
+        };
+        // A band-limited table measures a33 against the same scale as the full table, whose
+        // lattice has the ends ξ = MIN_XI (where ship sections have their largest a33, growing
+        // like ln ξ as ξ → 0) and ω = ∞: solved here if the lattice lacks them (the first is a
+        // coarse-mesh solve, the second known to the solver).
+        let low_end = match nodes.first() {
+            Some(n) if band.is_some() && n.v > v_of_xi(MIN_XI) => {
+                Some(solve(v_of_xi(MIN_XI))?.a33)
+            }
+            _ => None,
+        };
+        let scale_a = nodes
+            .iter()
+            .map(|n| n.a33.abs())
+            .chain(a33_inf.map(f64::abs))
+            .chain(low_end.map(f64::abs))
+            .fold(0.0, f64::max);
         let mut scale_b = nodes.iter().map(|n| n.b33).fold(0.0, f64::max);
         let mut error_estimate = 0.0f64;
         // Work list of intervals (left v, right v, depth).
-        let mut work: Vec<(f64, f64, usize)> =
-            nodes.windows(2).map(|w| (w[0].v, w[1].v, 0)).collect();
+        let mut work: Vec<(f64, f64, usize)> = nodes
+            .windows(2)
+            .filter(|w| w[0].v >= lattice.refine_from && w[1].v <= lattice.refine_to)
+            .map(|w| (w[0].v, w[1].v, 0))
+            .collect();
         while let Some((a, b, depth)) = work.pop() {
             let m = 0.5 * (a + b);
             if xi_of_v(m) > MAX_XI || depth >= MAX_DEPTH {
@@ -253,11 +431,12 @@ impl FrequencyTable {
             let omega = omega_of_v(m);
             let kk = omega * omega / g;
             let pa: f64 = (0..4).map(|q| l[q] * nodes[s + q].a33).sum();
-            let pb = predict_damping(
-                &vs,
-                &nodes.iter().map(|n| n.b33).collect::<Vec<_>>(),
-                xi_of_v(m),
-            );
+            let b33s: Vec<f64> = nodes.iter().map(|n| n.b33).collect();
+            let pb = if lattice.open_top {
+                predict_damping(&vs, &b33s, xi_of_v(m))
+            } else {
+                interpolate_damping(&vs, &b33s, m)
+            };
             scale_b = scale_b.max(new.b33);
             let ea = ((pa - new.a33) / scale_a).abs();
             let eb = ((pb - new.b33) / scale_b.max(omega * scale_a)).abs();
@@ -281,7 +460,7 @@ impl FrequencyTable {
             // section's peak (wall-sided sections, b33 ~ e^{−2KT}) the extrapolation cannot
             // matter, and that interval is bisected on its error like any other.
             let damping_significant = new_b33 > NEGLIGIBLE_DAMPING * scale_b;
-            if err > tolerance || (b >= v_hi && damping_significant) {
+            if err > tolerance || (lattice.open_top && b >= v_hi && damping_significant) {
                 work.push((a, m, depth + 1));
                 work.push((m, b, depth + 1));
             } else {
@@ -317,12 +496,18 @@ impl FrequencyTable {
             weight_im,
             error_estimate,
             solves,
+            band: band.map(|&band| BandLimits {
+                band,
+                open_top: lattice.open_top,
+                a33_inf: a33_inf.unwrap_or_else(|| nodes.last().map_or(0.0, |n| n.a33)),
+            }),
         }))
     }
 
     /// Append the table to `out` in a compact binary form (little-endian `f64`/`u64`; read back
-    /// bit for bit by [`FrequencyTable::decode`]): for the model cache, much faster to read than
-    /// a text encoding.
+    /// bit for bit by [`FrequencyTable::decode`], or [`FrequencyTable::decode_band_limited`] for
+    /// a band-limited table, whose encoding is followed by its band): for the model cache, much
+    /// faster to read than a text encoding.
     pub fn encode(&self, out: &mut Vec<u8>) {
         let f = |out: &mut Vec<u8>, x: f64| out.extend_from_slice(&x.to_le_bytes());
         let u = |out: &mut Vec<u8>, x: usize| out.extend_from_slice(&(x as u64).to_le_bytes());
@@ -343,12 +528,29 @@ impl FrequencyTable {
             u(out, list.len());
             list.iter().for_each(|v| fs(out, v));
         }
+        if let Some(b) = &self.band {
+            f(out, b.band.lo());
+            f(out, b.band.hi());
+            u(out, usize::from(b.open_top));
+            f(out, b.a33_inf);
+        }
     }
 
-    /// Read a table written by [`FrequencyTable::encode`] from the front of `bytes`, advancing
-    /// it. `None` when the bytes end early or do not describe a consistent table (node counts,
-    /// depth-list indices and lengths, ascending nodes): a damaged entry is never trusted.
+    /// Read a full-range table written by [`FrequencyTable::encode`] from the front of `bytes`,
+    /// advancing it. `None` when the bytes end early or do not describe a consistent table
+    /// (node counts, depth-list indices and lengths, ascending nodes): a damaged entry is never
+    /// trusted.
     pub fn decode(bytes: &mut &[u8]) -> Option<FrequencyTable> {
+        Self::decode_with(bytes, false)
+    }
+
+    /// [`FrequencyTable::decode`] for a band-limited table (whose encoding ends with its band;
+    /// the caller keeps track of which kind it stored). `None` also for an inconsistent band.
+    pub fn decode_band_limited(bytes: &mut &[u8]) -> Option<FrequencyTable> {
+        Self::decode_with(bytes, true)
+    }
+
+    fn decode_with(bytes: &mut &[u8], band_limited: bool) -> Option<FrequencyTable> {
         fn word(b: &mut &[u8]) -> Option<[u8; 8]> {
             let (head, rest) = b.split_first_chunk::<8>()?;
             *b = rest;
@@ -376,6 +578,7 @@ impl FrequencyTable {
             depths: Vec::new(),
             weight_re: Vec::new(),
             weight_im: Vec::new(),
+            band: None,
         };
         t.depth_set = (0..u(bytes)?)
             .map(|_| usize::try_from(u64::from_le_bytes(word(bytes)?)).ok())
@@ -383,6 +586,19 @@ impl FrequencyTable {
         t.depths = lists(bytes)?;
         t.weight_re = lists(bytes)?;
         t.weight_im = lists(bytes)?;
+        if band_limited {
+            let (lo, hi) = (f(bytes)?, f(bytes)?);
+            let open_top = match u64::from_le_bytes(word(bytes)?) {
+                0 => false,
+                1 => true,
+                _ => return None,
+            };
+            t.band = Some(BandLimits {
+                band: FrequencyBand::new(lo, hi).ok()?,
+                open_top,
+                a33_inf: f(bytes)?,
+            });
+        }
         let n = t.v.len();
         let consistent = n >= 4
             && [t.a33.len(), t.b33.len(), t.depth_set.len()]
@@ -396,14 +612,37 @@ impl FrequencyTable {
                 })
             })
             && t.half_beam > 0.0
-            && t.g > 0.0;
+            && t.g > 0.0
+            && t.band.is_none_or(|b| b.a33_inf.is_finite());
         consistent.then_some(t)
     }
 
     /// Lowest frequency [rad/s] the table covers; below it [`FrequencyTable::interpolate`]
     /// returns `None`.
     pub fn min_omega(&self) -> f64 {
-        (xi_of_v(self.v[0]) * self.g / self.half_beam).sqrt()
+        let lowest = (xi_of_v(self.v[0]) * self.g / self.half_beam).sqrt();
+        match &self.band {
+            Some(b) => lowest.max(b.band.lo()),
+            None => lowest,
+        }
+    }
+
+    /// Highest frequency [rad/s] the table covers: `f64::INFINITY` for the full-range table,
+    /// the band's upper end for a band-limited one (above it [`FrequencyTable::interpolate`]
+    /// returns `None`).
+    pub fn max_omega(&self) -> f64 {
+        self.band.map_or(f64::INFINITY, |b| b.band.hi())
+    }
+
+    /// The band of a band-limited table ([`FrequencyTable::build_band_limited`]); `None` for
+    /// the full-range table.
+    pub fn band(&self) -> Option<FrequencyBand> {
+        self.band.map(|b| b.band)
+    }
+
+    /// Whether the last node is `ω = ∞` (always for the full-range table).
+    fn open_top(&self) -> bool {
+        self.band.is_none_or(|b| b.open_top)
     }
 
     /// The section's waterline half-beam `b/2` \[m\] (the table's frequency scale).
@@ -411,13 +650,16 @@ impl FrequencyTable {
         self.half_beam
     }
 
-    /// The node frequencies [rad/s], ascending, the last one `f64::INFINITY`.
+    /// The node frequencies [rad/s], ascending, the last one `f64::INFINITY` (for a
+    /// band-limited table whose band stays below the asymptotic branch, all finite: the last is
+    /// the upper stencil margin).
     pub fn frequencies(&self) -> Vec<f64> {
         let hi = *self.v.last().unwrap_or(&0.0);
+        let open_top = self.open_top();
         self.v
             .iter()
             .map(|&v| {
-                if v >= hi {
+                if open_top && v >= hi {
                     f64::INFINITY
                 } else {
                     (xi_of_v(v) * self.g / self.half_beam).sqrt()
@@ -439,7 +681,10 @@ impl FrequencyTable {
     /// `a33(ω = ∞)` [kg/m], the table's last node (the `ψ = 0` free-surface limit, as
     /// [`SectionSolver::added_mass_inf`]).
     pub fn added_mass_inf(&self) -> f64 {
-        self.a33.last().copied().unwrap_or(0.0)
+        match &self.band {
+            Some(b) => b.a33_inf,
+            None => self.a33.last().copied().unwrap_or(0.0),
+        }
     }
 
     /// Section solves spent on building the table.
@@ -453,14 +698,20 @@ impl FrequencyTable {
     }
 
     /// `(a33 [kg/m], b33 [kg/(m·s)])` at `omega` [rad/s, > 0, may be ∞]; `None` below
-    /// [`FrequencyTable::min_omega`] and for a non-positive or NaN `omega`. Above the highest
-    /// solved frequency `b33` decays as a power law (exponent from the two highest solved nodes,
-    /// at least `ω^{−3}`) to 0 at ω = ∞.
+    /// [`FrequencyTable::min_omega`], above [`FrequencyTable::max_omega`] (a band-limited
+    /// table) and for a non-positive or NaN `omega`. Above the highest solved frequency `b33`
+    /// decays as a power law (exponent from the two highest solved nodes, at least `ξ^{−1/2}`, i.e. `ω^{−1}`)
+    /// to 0 at ω = ∞.
     pub fn interpolate(&self, omega: f64) -> Option<(f64, f64)> {
         let (s, l) = self.weights(omega)?;
         let a = (0..4).map(|q| l[q] * self.a33[s + q]).sum();
         let xi = omega * omega * self.half_beam / self.g;
-        Some((a, predict_damping(&self.v, &self.b33, xi)))
+        let b = if self.open_top() {
+            predict_damping(&self.v, &self.b33, xi)
+        } else {
+            interpolate_damping(&self.v, &self.b33, v_of_xi(xi))
+        };
+        Some((a, b))
     }
 
     /// The diffraction integral `∮ψ3(ω) n3 e^{kz} ds` over the full contour \[m²\] at frequency
@@ -492,6 +743,9 @@ impl FrequencyTable {
 
     fn weights(&self, omega: f64) -> Option<(usize, [f64; 4])> {
         if omega.is_nan() || omega <= 0.0 {
+            return None;
+        }
+        if self.band.is_some_and(|b| !b.band.contains(omega)) {
             return None;
         }
         let v = if omega.is_infinite() {

@@ -5,7 +5,7 @@
 
 use super::{Strip, StripError};
 use crate::hull::Hull;
-use crate::section::FrequencyTable;
+use crate::section::{FrequencyBand, FrequencyTable};
 
 /// Point every strip whose wetted contour equals (bit for bit) an earlier strip's at that strip:
 /// same solver (so its meshes are built once) and `twin` = the earlier strip's index. The
@@ -64,11 +64,13 @@ pub(super) fn largest_first<T: Sync, R: Send>(jobs: &[T], f: impl Fn(&T) -> R + 
 }
 
 /// Whether cached frequency tables fit the model's stations (count, dry stations, waterline
-/// beams); [`StripError::NoWettedHull`] naming the first misfit otherwise.
+/// beams) and its band (`None`: full-range tables); [`StripError::NoWettedHull`] naming the
+/// first misfit otherwise.
 pub(super) fn check_tables_fit(
     hull: &Hull,
     strips: &[Strip],
     tables: &[Option<FrequencyTable>],
+    band: Option<FrequencyBand>,
 ) -> Result<(), StripError> {
     let mismatch = |message: String| StripError::NoWettedHull {
         hull: hull.name.clone(),
@@ -79,6 +81,12 @@ pub(super) fn check_tables_fit(
             "{} tables for {} stations",
             tables.len(),
             strips.len()
+        )));
+    }
+    if let Some(i) = tables.iter().position(|t| t.as_ref().is_some_and(|t| t.band() != band)) {
+        return Err(mismatch(format!(
+            "station {i}: table band {:?}, model band {band:?}",
+            tables[i].as_ref().and_then(FrequencyTable::band)
         )));
     }
     for (s, t) in strips.iter().zip(tables) {

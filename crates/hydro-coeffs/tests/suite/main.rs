@@ -15,4 +15,5 @@ mod section_e1;
 mod section_forms;
 mod section_input;
 mod section_semicircle;
+mod section_band;
 mod section_table;
