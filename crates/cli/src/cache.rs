@@ -340,5 +340,48 @@ mod tests {
         let heavier = Hull::new(heavier, "heavier").unwrap();
         assert_ne!(key(&bytes, &heavier, &StripOptions::default()), base);
         assert_eq!(key(&bytes, &hull, &StripOptions::default()), base);
+        // The band of a band-limited model (rao, coeffs), and each of its ends.
+        let banded = |lo: f64, hi: f64| StripOptions {
+            band: Some(FrequencyBand::new(lo, hi).unwrap()),
+            ..StripOptions::default()
+        };
+        let band_key = key(&bytes, &hull, &banded(0.5, 2.0));
+        assert_ne!(band_key, base);
+        assert_ne!(key(&bytes, &hull, &banded(0.5, 2.5)), band_key);
+        assert_ne!(key(&bytes, &hull, &banded(0.4, 2.0)), band_key);
+        assert_eq!(key(&bytes, &hull, &banded(0.5, 2.0)), band_key);
+    }
+
+    #[test]
+    fn band_limited_entry_never_serves_a_full_range_model() {
+        // Even stored under the full-range model's key (a collision, or a tampered entry), the
+        // band-limited tables are refused (they do not fit the model's band) and rebuilt; the
+        // band entry itself is a hit for the band model only.
+        let dir = tempfile::tempdir().unwrap();
+        let hull_path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../hulls/s175.toml");
+        let bytes = fs::read(&hull_path).unwrap();
+        let hull = Hull::from_toml_file(&hull_path).unwrap();
+        let banded = StripOptions {
+            band: Some(FrequencyBand::new(0.8, 1.2).unwrap()),
+            ..StripOptions::default()
+        };
+        let policy = CachePolicy::Dir(dir.path().to_path_buf());
+        let (m, outcome, _) = strip_model(&hull, &bytes, &banded, &policy).unwrap();
+        assert_eq!(outcome, CacheOutcome::Built);
+        let band_tables = m.frequency_tables().unwrap().to_vec();
+        let (_, outcome, _) = strip_model(&hull, &bytes, &banded, &policy).unwrap();
+        assert_eq!(outcome, CacheOutcome::Hit);
+        let full = StripOptions::default();
+        write_entry(dir.path(), key(&bytes, &hull, &full), &band_tables).unwrap();
+        let (m, outcome, _) = strip_model(&hull, &bytes, &full, &policy).unwrap();
+        assert_eq!(outcome, CacheOutcome::Rebuilt);
+        assert!(m
+            .frequency_tables()
+            .unwrap()
+            .iter()
+            .flatten()
+            .all(|t| t.band().is_none()));
+        let (_, outcome, _) = strip_model(&hull, &bytes, &full, &policy).unwrap();
+        assert_eq!(outcome, CacheOutcome::Hit);
     }
 }

@@ -1,12 +1,12 @@
 //! `shipsim rao`: frequency-domain heave and pitch transfer functions in head waves.
 
 use crate::cli::RaoArgs;
-use hydro_coeffs::waves::{encounter_frequency, WaveFrequency};
 use crate::commands::ship::Ship;
 use crate::config;
 use crate::error::{Classify, CliResult};
 use crate::output::Table;
 use crate::plot::{self, colors, Curve, ImageFormat, Marker, Panel, Panels};
+use hydro_coeffs::waves::{encounter_frequency, WaveFrequency};
 
 /// CSV columns of `shipsim rao`, exactly.
 pub const RAO_COLUMNS: [&str; 7] = [

@@ -51,7 +51,8 @@ impl TimeDomainShip {
         args: &ShipArgs,
     ) -> CliResult<Self> {
         let label = || format!("{}: preparing the time-domain model", source.label());
-        let strip = crate::cache::cached_strip_model(hull, &source, args, None).runtime_err(label)?;
+        let strip =
+            crate::cache::cached_strip_model(hull, &source, args, None).runtime_err(label)?;
         let model = ShipModel::from_strip(strip).runtime_err(label)?;
         Ok(TimeDomainShip {
             model,

@@ -152,3 +152,33 @@ fn concurrent_runs_on_an_empty_cache() {
     .ok();
     assert_eq!(c.stdout.as_bytes(), a.stdout.as_slice());
 }
+
+#[test]
+fn frequency_domain_and_time_domain_runs_keep_separate_entries() {
+    // `rao` builds band-limited tables over its encounter frequencies, `kernels` (time domain)
+    // full-range ones: two entries, neither read by the other command; each command's second
+    // run is a hit that reproduces its output and adds no entry.
+    let (_tmp, hull, cache) = setup("band");
+    let run = |cmd: &[&str]| {
+        let mut args = cmd.to_vec();
+        args.extend(["--hull", hull.to_str().unwrap()]);
+        args.extend(["--cache-dir", cache.to_str().unwrap()]);
+        shipsim(&args).ok().stdout
+    };
+    let rao = ["rao", "--lambda", "0.5:2.5:5"];
+    let kernels = ["kernels"];
+    let first_rao = run(&rao);
+    assert_eq!(entries(&cache).len(), 1);
+    let first_kernels = run(&kernels);
+    assert_eq!(
+        entries(&cache).len(),
+        2,
+        "kernels reused the rao (band) entry"
+    );
+    assert_eq!(run(&rao), first_rao);
+    assert_eq!(run(&kernels), first_kernels);
+    assert_eq!(entries(&cache).len(), 2);
+    // Another wavelength range (another band) is another entry.
+    run(&["rao", "--lambda", "0.3:1.0:3"]);
+    assert_eq!(entries(&cache).len(), 3);
+}

@@ -66,6 +66,7 @@
 //! is extrapolated as `2·c(N) − c(N/2)`, where the `N/2` mesh is every other node of the `N` mesh
 //! (corners are kept because each corner-delimited piece has an even number of panels).
 
+mod band;
 mod e1;
 mod geometry;
 mod kernel;
@@ -73,11 +74,10 @@ mod linalg;
 mod mesh;
 mod refine;
 mod solve;
-mod band;
 mod table;
 
-pub use e1::exp_e1;
 pub use band::FrequencyBand;
+pub use e1::exp_e1;
 pub use table::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING};
 
 use crate::C64;

@@ -401,9 +401,7 @@ impl FrequencyTable {
         // like ln ξ as ξ → 0) and ω = ∞: solved here if the lattice lacks them (the first is a
         // coarse-mesh solve, the second known to the solver).
         let low_end = match nodes.first() {
-            Some(n) if band.is_some() && n.v > v_of_xi(MIN_XI) => {
-                Some(solve(v_of_xi(MIN_XI))?.a33)
-            }
+            Some(n) if band.is_some() && n.v > v_of_xi(MIN_XI) => Some(solve(v_of_xi(MIN_XI))?.a33),
             _ => None,
         };
         let scale_a = nodes

@@ -83,7 +83,10 @@ pub(super) fn check_tables_fit(
             strips.len()
         )));
     }
-    if let Some(i) = tables.iter().position(|t| t.as_ref().is_some_and(|t| t.band() != band)) {
+    if let Some(i) = tables
+        .iter()
+        .position(|t| t.as_ref().is_some_and(|t| t.band() != band))
+    {
         return Err(mismatch(format!(
             "station {i}: table band {:?}, model band {band:?}",
             tables[i].as_ref().and_then(FrequencyTable::band)

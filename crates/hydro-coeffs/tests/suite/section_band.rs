@@ -1,12 +1,13 @@
-//! Band-limited frequency tables (`FrequencyTable::build_band_limited`, `StripOptions::band`)
-//! against the full-range table inside the band, refusal outside it, and the strip model's
-//! fallback to direct solves there.
+//! Band-limited frequency tables (`FrequencyTable::build_band_limited`, `StripOptions::band`):
+//! against the full-range table and direct solves inside the band, refusal outside it, the
+//! strip model's direct solve there, and the binary form.
 
 use hydro_coeffs::excitation::froude_krylov_section;
 use hydro_coeffs::hull::Hull;
 use hydro_coeffs::section::{
     FrequencyBand, FrequencyTable, SectionSolver, SolverOptions, DEFAULT_TOLERANCE,
 };
+use hydro_coeffs::strip::{StripModel, StripOptions};
 use std::path::Path;
 
 const RHO: f64 = 1025.0;
@@ -17,54 +18,237 @@ fn hull(name: &str) -> Hull {
     Hull::from_toml_file(&path).expect("hull file")
 }
 
-#[test]
-fn band_diagnostics() {
-    let band = FrequencyBand::covering(&[0.355, 2.315]).unwrap();
-    let h = hull("s175");
-    let (mut sf, mut sb) = (0, 0);
-    for (i, st) in h.stations.iter().enumerate() {
-        let c = st.wetted_contour(h.draft);
-        let s = SectionSolver::new(&c, &SolverOptions::default()).unwrap();
-        let Some(full) = FrequencyTable::build(&s, &c, RHO, G, DEFAULT_TOLERANCE).unwrap() else {
-            continue;
-        };
-        let t0 = std::time::Instant::now();
-        let b = FrequencyTable::build_band_limited(&s, &c, RHO, G, DEFAULT_TOLERANCE, &band)
+/// The S-175 `rao` run of the issue: λ/L 0.3–3.0 at 20 kn, ω_e 0.355–2.315 rad/s.
+fn s175_band() -> FrequencyBand {
+    FrequencyBand::covering(&[0.355, 2.315]).unwrap()
+}
+
+fn tables(
+    hull: &Hull,
+    station: usize,
+    band: &FrequencyBand,
+) -> (SectionSolver, Vec<[f64; 2]>, FrequencyTable, FrequencyTable) {
+    let contour = hull.stations[station].wetted_contour(hull.draft);
+    let solver = SectionSolver::new(&contour, &SolverOptions::default()).unwrap();
+    let full = FrequencyTable::build(&solver, &contour, RHO, G, DEFAULT_TOLERANCE)
+        .unwrap()
+        .expect("wetted");
+    let banded =
+        FrequencyTable::build_band_limited(&solver, &contour, RHO, G, DEFAULT_TOLERANCE, band)
             .unwrap()
-            .unwrap();
-        let hb = full.half_beam();
-        let xi = |w: f64| w * w * hb / G;
-        println!(
-            "{:.3}s st {i:2} hb {hb:5.2} full {:3} solves {:2} nodes | band {:3} solves {:2} nodes xi {:?}",
-            t0.elapsed().as_secs_f64(),
-            full.solves(),
-            full.len(),
-            b.solves(),
-            b.len(),
-            b.frequencies().iter().map(|&w| (xi(w) * 1000.0).round() / 1000.0).collect::<Vec<_>>()
-        );
-        let (blo, bhi) = (b.frequencies()[0], *b.frequencies().last().unwrap());
-        println!("   full in band span: {:?}", full.frequencies().iter().filter(|&&w| w >= blo && w <= bhi).map(|&w| (xi(w) * 1000.0).round() / 1000.0).collect::<Vec<_>>());
-        sf += full.solves();
-        sb += b.solves();
-    }
-    println!("total {sf} {sb}");
-    let _ = froude_krylov_section;
+            .expect("wetted");
+    (solver, contour, full, banded)
 }
 
 #[test]
-fn solve_cost_diagnostics() {
-    let h = hull("s175");
-    let c = h.stations[12].wetted_contour(h.draft);
-    let s = SectionSolver::new(&c, &SolverOptions::default()).unwrap();
-    let hb = 0.5 * s.beam();
-    for xi in [0.001, 0.01, 0.05, 0.16, 0.3, 0.6, 1.0, 2.0, 3.0, 5.0, 7.3, 11.0, 16.0, 25.0] {
-        let w = (xi * G / hb).sqrt();
-        s.solve(w, RHO, G).unwrap();
-        let t0 = std::time::Instant::now();
-        for _ in 0..5 {
-            s.solve(w, RHO, G).unwrap();
+fn band_table_matches_full_table_and_direct_solves_inside_the_band() {
+    // Off-node frequencies across the band, ends included, on a stern, midship and bow section
+    // of the S-175 and the tanker's midship and a bow section. Errors in the table's own
+    // measures (module docs of section::table): a33 against the section's max|a33| (the full
+    // table's nodes), b33 against max(peak b33, ω·max|a33|), the diffraction integral at k = K
+    // and K/4 as a force against the long-wave force. Each table accepts an interval when the
+    // midpoint error is below DEFAULT_TOLERANCE = 1e-3; the estimate at a midpoint is not a
+    // bound everywhere in the interval and two tables each within it can differ by twice it:
+    // hence 3e-3, the bound of the full table's own test against direct solves.
+    let band = s175_band();
+    let omegas: Vec<f64> = (0..=40)
+        .map(|i| band.lo() * (band.hi() / band.lo()).powf(i as f64 / 40.0))
+        .collect();
+    for (name, stations) in [("s175", &[1usize, 12, 21][..]), ("tanker", &[20, 37][..])] {
+        let h = hull(name);
+        for &station in stations {
+            let (solver, contour, full, banded) = tables(&h, station, &band);
+            let scale_a = full
+                .frequencies()
+                .iter()
+                .map(|&w| full.interpolate(w).unwrap().0.abs())
+                .fold(0.0, f64::max);
+            let b_peak = full
+                .frequencies()
+                .iter()
+                .map(|&w| full.interpolate(w).unwrap().1)
+                .fold(0.0, f64::max);
+            let f0 = froude_krylov_section(&contour, 0.0).abs();
+            let (mut vs_full, mut vs_direct) = ([0.0f64; 3], [0.0f64; 3]);
+            for &w in &omegas {
+                let (a, b) = banded.interpolate(w).expect("inside the band");
+                let (af, bf) = full.interpolate(w).unwrap();
+                let direct = solver.solve(w, RHO, G).unwrap();
+                let sb = b_peak.max(w * scale_a);
+                let kk = w * w / G;
+                let (mut df, mut dd) = (0.0f64, 0.0f64);
+                for k in [kk, 0.25 * kk] {
+                    let t = banded.diffraction_integral(w, k).unwrap();
+                    let tf = full.diffraction_integral(w, k).unwrap();
+                    let d = direct.contour_integral(|_, z, _, nz| (nz * (k * z).exp()).into());
+                    df = df.max((t - tf).norm() * (kk * k).sqrt() / f0);
+                    dd = dd.max((t - d).norm() * (kk * k).sqrt() / f0);
+                }
+                for (e, v) in
+                    vs_full
+                        .iter_mut()
+                        .zip([(a - af).abs() / scale_a, (b - bf).abs() / sb, df])
+                {
+                    *e = e.max(v);
+                }
+                for (e, v) in vs_direct.iter_mut().zip([
+                    (a - direct.added_mass).abs() / scale_a,
+                    (b - direct.damping).abs() / sb,
+                    dd,
+                ]) {
+                    *e = e.max(v);
+                }
+            }
+            println!(
+                "{name} station {station}: band table {} solves (full {}); vs full a33 {:.1e} \
+                 b33 {:.1e} diffraction {:.1e}; vs direct {:.1e} {:.1e} {:.1e}",
+                banded.solves(),
+                full.solves(),
+                vs_full[0],
+                vs_full[1],
+                vs_full[2],
+                vs_direct[0],
+                vs_direct[1],
+                vs_direct[2]
+            );
+            assert!(
+                vs_full.iter().chain(&vs_direct).all(|&e| e < 3e-3),
+                "{name} station {station}"
+            );
+            assert!(banded.solves() < full.solves(), "{name} station {station}");
         }
-        println!("xi {xi:6.3}: {:.2} ms", t0.elapsed().as_secs_f64() * 200.0);
     }
+}
+
+#[test]
+fn band_table_refuses_frequencies_outside_the_band() {
+    let h = hull("s175");
+    let band = s175_band();
+    let (_, _, _, t) = tables(&h, 12, &band);
+    assert_eq!(t.band(), Some(band));
+    assert_eq!((t.min_omega(), t.max_omega()), (band.lo(), band.hi()));
+    for w in [band.lo(), 1.0, band.hi()] {
+        assert!(t.interpolate(w).is_some() && t.diffraction_integral(w, 0.1).is_some());
+    }
+    // Just outside either end, far outside, ω = ∞: None, never an extrapolation (the margin
+    // nodes beyond the ends are there for the stencil only).
+    let below = band.lo() * (1.0 - 1e-12);
+    let above = band.hi() * (1.0 + 1e-12);
+    for w in [below, above, 0.01, 10.0, f64::INFINITY] {
+        assert!(t.interpolate(w).is_none(), "ω = {w}");
+        assert!(t.diffraction_integral(w, 0.1).is_none(), "ω = {w}");
+    }
+    // This band stays below the asymptotic branch: all nodes finite, a33∞ still exact.
+    assert!(t.frequencies().iter().all(|w| w.is_finite()));
+    let solver = SectionSolver::new(
+        &h.stations[12].wetted_contour(h.draft),
+        &SolverOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(t.added_mass_inf(), solver.added_mass_inf(RHO));
+    // The full-range table has no band and covers ω = ∞.
+    let (_, _, full, _) = tables(&h, 12, &band);
+    assert_eq!((full.band(), full.max_omega()), (None, f64::INFINITY));
+}
+
+#[test]
+fn band_reaching_the_asymptotic_branch_ends_at_infinity() {
+    // A band up to ω = ∞ (or past ξ = MAX_XI) keeps the full table's high-frequency end: the
+    // ω = ∞ node and the tail, identical nodes there.
+    let h = hull("s175");
+    let band = FrequencyBand::new(1.0, f64::INFINITY).unwrap();
+    let (solver, _, full, t) = tables(&h, 12, &band);
+    let (a, b) = t.interpolate(f64::INFINITY).unwrap();
+    assert_eq!((a, b), (full.added_mass_inf(), 0.0));
+    assert!((a - solver.added_mass_inf(RHO)).abs() < 1e-9 * a.abs());
+    assert!(t.interpolate(0.99).is_none() && t.interpolate(30.0).is_some());
+    assert_eq!(t.frequencies().last(), Some(&f64::INFINITY));
+    assert!(t.solves() < full.solves());
+}
+
+#[test]
+fn band_table_binary_form_round_trips() {
+    let h = hull("s175");
+    let (_, _, _, t) = tables(&h, 12, &s175_band());
+    let mut bytes = Vec::new();
+    t.encode(&mut bytes);
+    let mut rest = &bytes[..];
+    assert_eq!(
+        FrequencyTable::decode_band_limited(&mut rest).as_ref(),
+        Some(&t)
+    );
+    assert!(rest.is_empty());
+    for cut in [bytes.len() - 8, bytes.len() - 1] {
+        assert!(FrequencyTable::decode_band_limited(&mut &bytes[..cut]).is_none());
+    }
+    // Read as a full-range table, it is not the band-limited table (the band trailer is left).
+    let mut rest = &bytes[..];
+    let as_full = FrequencyTable::decode(&mut rest).unwrap();
+    assert_eq!((as_full.band(), rest.len()), (None, 32));
+}
+
+#[test]
+fn strip_model_solves_directly_outside_its_band() {
+    // Inside the band the coefficients come from the band-limited tables (within the table
+    // tolerance of a solve per frequency: 3e-3 of the largest coefficient, as above); outside
+    // it every section is solved directly, exactly as with `direct_solves`.
+    let h = hull("s175");
+    let band = s175_band();
+    let banded = StripModel::new(
+        &h,
+        &StripOptions {
+            band: Some(band),
+            ..StripOptions::default()
+        },
+    )
+    .unwrap();
+    let direct = StripModel::new(
+        &h,
+        &StripOptions {
+            direct_solves: true,
+            ..StripOptions::default()
+        },
+    )
+    .unwrap();
+    let u = 10.0;
+    for w in [0.2, 3.0] {
+        assert_eq!(
+            banded.coefficients(w, u).unwrap(),
+            direct.coefficients(w, u).unwrap(),
+            "ω_e = {w} outside the band"
+        );
+    }
+    for w in [band.lo(), 0.8, 1.7, band.hi()] {
+        let (a, b) = banded.coefficients(w, u).unwrap();
+        let (ad, bd) = direct.coefficients(w, u).unwrap();
+        let ea = (a - ad).abs().max() / ad.abs().max();
+        let eb = (b - bd).abs().max() / bd.abs().max();
+        assert!(ea < 3e-3 && eb < 3e-3, "ω_e = {w}: {ea:.1e} {eb:.1e}");
+    }
+    assert!(banded
+        .frequency_tables()
+        .unwrap()
+        .iter()
+        .flatten()
+        .all(|t| t.band() == Some(band)));
+}
+
+#[test]
+fn band_tables_do_not_fit_a_full_range_model() {
+    // Tables are checked against the model's band when given back (the model cache's path):
+    // band-limited tables never serve a full-range model, nor full-range tables a band model.
+    let h = hull("s175");
+    let band = StripOptions {
+        band: Some(s175_band()),
+        ..StripOptions::default()
+    };
+    let banded = StripModel::new(&h, &band).unwrap();
+    let band_tables = banded.frequency_tables().unwrap().to_vec();
+    let err = StripModel::with_frequency_tables(&h, &StripOptions::default(), band_tables.clone())
+        .unwrap_err();
+    assert!(err.to_string().contains("band"), "{err}");
+    assert!(StripModel::with_frequency_tables(&h, &band, band_tables).is_ok());
+    let full = StripModel::new(&h, &StripOptions::default()).unwrap();
+    let full_tables = full.frequency_tables().unwrap().to_vec();
+    assert!(StripModel::with_frequency_tables(&h, &band, full_tables).is_err());
 }
