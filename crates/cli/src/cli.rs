@@ -174,7 +174,9 @@ pub struct ShipArgs {
     pub speed_knots: Option<f64>,
     /// Directory of the model cache (default `$SHIPSIM_CACHE_DIR`, else
     /// `$XDG_CACHE_HOME/shipsim`, else `~/.cache/shipsim`). The cache keeps every section solve
-    /// of a hull, keyed by the hull file's content, the model options and the program version.
+    /// of a hull, keyed by the hull file's content, the model options and the program version;
+    /// `rao` and `coeffs` tabulate only the band of their encounter frequencies, one entry per
+    /// band.
     #[arg(long, value_name = "DIR")]
     pub cache_dir: Option<PathBuf>,
     /// Build the model without reading or writing the cache (also `SHIPSIM_NO_CACHE=1`).

@@ -35,6 +35,21 @@
 //! Below `MIN_XI` (waves more than ~10 ship lengths long for ship sections) the table is not used;
 //! callers solve directly (cheap: coarsest mesh level).
 //!
+//! # Band-limited tables
+//! [`FrequencyTable::build_band_limited`] tabulates only an encounter-frequency band
+//! [`FrequencyBand`] `[ω_lo, ω_hi]` [rad/s] (a frequency-domain run that knows its frequencies;
+//! docs/theory.md §2.8, "Band-limited tables"), mapped per section to `ξ = ω² (b/2)/g`: a lattice
+//! over the band (spacing ≤ [`LATTICE_STEP`], at least two intervals) plus one stencil-margin
+//! node beyond each end (a spacing below, at most a factor 1.5 in `ξ` above), so that the
+//! four-point stencils at the band's ends are centred as inside. Only the intervals inside the
+//! band are bisected, with the same tolerance and error measures (the `a33` scale includes
+//! `a33` at `MIN_XI` and `a33∞`, the full lattice's ends); there is no forced bisection towards
+//! `ω = ∞` and `b33` is interpolated, never extrapolated. A band whose upper margin would pass
+//! [`MAX_XI`] ends at `ω = ∞` like the full table (same tail rule); one whose lower end is within
+//! half a spacing of `MIN_XI` starts there. Outside the band (ends included in it) the table
+//! answers `None`, never an extrapolation: the strip model then solves the section directly.
+//! The full-range table ([`FrequencyTable::build`]) is unchanged, bit for bit.
+//!
 //! The diffraction integral needs `ψ3` for any wave number `k ≤ K`; each node keeps the terms
 //! `(z_i, w_i)` with `∮ψ3 n3 e^{kz} ds = Σ w_i e^{k z_i}` (one term per hull panel of the
 //! Richardson pair), nodes on the same mesh sharing their `z_i`.
