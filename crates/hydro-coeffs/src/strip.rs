@@ -144,7 +144,8 @@ pub struct StripOptions {
     /// cheaper than the full range, and every section is solved directly at a frequency outside
     /// the band (never extrapolated). Default `None`: full-range tables, `ξ` from
     /// [`MIN_XI`](crate::section::MIN_XI) to `ω = ∞`, as the time domain (kernels, simulations)
-    /// needs.
+    /// needs (a band-limited model there would solve every kernel frequency outside the band
+    /// directly: correct, but slow). Part of the model cache key.
     pub band: Option<FrequencyBand>,
 }
 

@@ -173,10 +173,11 @@ impl Lattice {
     /// The lattice of `band` for a section of half-beam `half_beam` [m]: the band in `v`
     /// (clamped below at `MIN_XI`), spacing ≤ [`LATTICE_STEP`] (at least two intervals), plus
     /// one margin node a spacing beyond each end (above, at most a factor [`TOP_MARGIN`] in `ξ`),
-    /// so that the four-point stencils of the band's end intervals are centred as inside. When the upper margin would pass `MAX_XI` the
-    /// band reaches the asymptotic branch and the lattice ends at `ω = ∞` as the full one
-    /// (`open_top`); when the lower band end is within half a spacing of `MIN_XI`, the lattice
-    /// starts there, as the full one.
+    /// so that the four-point stencils of the band's end intervals are centred as inside; when
+    /// the lower band end is within half a spacing of `MIN_XI`, the lattice starts there. When
+    /// the upper margin would pass `MAX_XI` the band reaches the asymptotic branch: then the
+    /// lattice is the full one from the full lattice's node below the band's lower end (the
+    /// margin) up to `ω = ∞` (`open_top`), so that it costs no more than the full table there.
     fn band(band: &FrequencyBand, half_beam: f64, g: f64) -> Lattice {
         let v_min = v_of_xi(MIN_XI);
         let v_inf = TAIL_XI.ln();
@@ -199,32 +200,35 @@ impl Lattice {
             let n = ((hi - lo) / LATTICE_STEP).ceil().max(2.0);
             (n as usize, (hi - lo) / n)
         };
-        let (mut n, mut h) = spacing(lo, hi);
+        let (_, h) = spacing(lo, hi);
         // The upper margin: a spacing, but at most a factor TOP_MARGIN in ξ (near ω = ∞ a step
         // in v is a large factor in ξ, and the solves there are the costliest).
         let top = (hi + h).min(v_of_xi(TOP_MARGIN * xi_of_v(hi)));
-        let open_top = hi >= v_inf || top >= v_of_xi(MAX_XI);
-        if open_top {
-            hi = v_inf;
-            (n, h) = spacing(lo, hi);
+        if hi >= v_inf || top >= v_of_xi(MAX_XI) {
+            // The band reaches the asymptotic branch: the full lattice from the node below the
+            // band's lower end (its interval a margin), so that the high-frequency end, where
+            // the solves are costliest, is solved at the full table's nodes and costs no more.
+            let mut full = Lattice::full();
+            let first = full.nodes.iter().rposition(|&v| v <= lo).unwrap_or(0);
+            full.refine_from = full.nodes[first];
+            full.nodes.drain(..first.saturating_sub(1));
+            return full;
         }
         if lo - v_min < 0.5 * h {
             lo = v_min;
-            (n, h) = spacing(lo, hi);
         }
+        let (n, h) = spacing(lo, hi);
         let mut nodes = Vec::with_capacity(n + 3);
         if lo > v_min {
             nodes.push((lo - h).max(v_min));
         }
         nodes.extend((0..=n).map(|j| if j == n { hi } else { lo + h * j as f64 }));
-        if !open_top {
-            nodes.push(top);
-        }
+        nodes.push(top);
         Lattice {
             nodes,
             refine_from: lo,
             refine_to: hi,
-            open_top,
+            open_top: false,
         }
     }
 }
