@@ -45,7 +45,8 @@
 //! band are bisected, with the same tolerance and error measures (the `a33` scale includes
 //! `a33` at `MIN_XI` and `a33∞`, the full lattice's ends); there is no forced bisection towards
 //! `ω = ∞` and `b33` is interpolated, never extrapolated. A band whose upper margin would pass
-//! [`MAX_XI`] ends at `ω = ∞` like the full table (same tail rule); one whose lower end is within
+//! [`MAX_XI`] ends at `ω = ∞` on the full table's lattice from the lattice node below the band
+//! (same nodes and tail rule there, so never costlier); one whose lower end is within
 //! half a spacing of `MIN_XI` starts there. Outside the band (ends included in it) the table
 //! answers `None`, never an extrapolation: the strip model then solves the section directly.
 //! The full-range table ([`FrequencyTable::build`]) is unchanged, bit for bit.
@@ -211,7 +212,9 @@ impl Lattice {
             let mut full = Lattice::full();
             let first = full.nodes.iter().rposition(|&v| v <= lo).unwrap_or(0);
             full.refine_from = full.nodes[first];
-            full.nodes.drain(..first.saturating_sub(1));
+            // Keep the four nodes a stencil needs (a band just below ω = ∞).
+            let drop = first.saturating_sub(1).min(full.nodes.len() - 4);
+            full.nodes.drain(..drop);
             return full;
         }
         if lo - v_min < 0.5 * h {

@@ -164,6 +164,25 @@ fn band_reaching_the_asymptotic_branch_ends_at_infinity() {
     assert!(t.interpolate(0.99).is_none() && t.interpolate(30.0).is_some());
     assert_eq!(t.frequencies().last(), Some(&f64::INFINITY));
     assert!(t.solves() < full.solves());
+    // Bands far up the asymptotic branch (the CLI accepts λ/L = 1e-9) or a single frequency
+    // still give a usable table.
+    let c = [[0.0, -1.0], [1.0, -1.0], [1.0, 0.0]];
+    let box_solver = SectionSolver::new(&c, &SolverOptions::default()).unwrap();
+    for (lo, hi) in [
+        (1e10, 2e10),
+        (1e300, f64::INFINITY),
+        (1e-300, 1e-300),
+        (2.0, 2.0),
+    ] {
+        let band = FrequencyBand::new(lo, hi).unwrap();
+        let t = FrequencyTable::build_band_limited(&box_solver, &c, RHO, G, 1e-3, &band)
+            .unwrap()
+            .unwrap();
+        if lo > 1e-3 {
+            let (a, b) = t.interpolate(lo).expect("inside the band");
+            assert!(a.is_finite() && b.is_finite() && b >= 0.0, "[{lo}, {hi}]");
+        }
+    }
 }
 
 #[test]
