@@ -221,14 +221,7 @@ fn strip_model_solves_directly_outside_its_band() {
         },
     )
     .unwrap();
-    let direct = StripModel::new(
-        &h,
-        &StripOptions {
-            direct_solves: true,
-            ..StripOptions::default()
-        },
-    )
-    .unwrap();
+    let direct = crate::support::direct_solve_model(&h);
     let u = 10.0;
     for w in [0.2, 3.0] {
         assert_eq!(

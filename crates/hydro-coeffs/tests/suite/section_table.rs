@@ -129,14 +129,7 @@ fn rao_with_table_matches_direct_solves() {
     // interpolation tolerance, for the amplification of coefficient errors near the resonance.
     let hull = s175();
     let table = StripModel::new(&hull, &StripOptions::default()).unwrap();
-    let direct = StripModel::new(
-        &hull,
-        &StripOptions {
-            direct_solves: true,
-            ..StripOptions::default()
-        },
-    )
-    .unwrap();
+    let direct = crate::support::direct_solve_model(&hull);
     let omegas: Vec<f64> = (0..12)
         .map(|i| {
             let lambda = hull.lpp * (0.4 + 2.6 * i as f64 / 11.0);

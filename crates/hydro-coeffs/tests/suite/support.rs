@@ -9,3 +9,13 @@ pub fn validation(name: &str) -> PathBuf {
         .join("../../validation")
         .join(name)
 }
+
+/// The strip model of `hull` solving every section at every frequency
+/// (`StripOptions::direct_solves`): the reference the frequency tables are checked against.
+pub fn direct_solve_model(hull: &hydro_coeffs::hull::Hull) -> hydro_coeffs::strip::StripModel {
+    let options = hydro_coeffs::strip::StripOptions {
+        direct_solves: true,
+        ..Default::default()
+    };
+    hydro_coeffs::strip::StripModel::new(hull, &options).expect("strip model")
+}
