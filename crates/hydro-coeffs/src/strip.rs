@@ -149,6 +149,42 @@ pub struct StripOptions {
     pub band: Option<FrequencyBand>,
 }
 
+impl StripOptions {
+    /// The band for a frequency-domain run of `hull` that asks for exactly the encounter
+    /// frequencies `omega_e` [rad/s]: [`FrequencyBand::covering`] them (its ends rounded
+    /// outwards to the grid `2^{j/4}` rad/s, so that nearby runs share tables and cache
+    /// entries), or `None` (full-range tables) when that band reaches the asymptotic branch on
+    /// the hull's widest section at the design draft
+    /// ([`FrequencyBand::reaches_asymptotic_branch`]): the band-limited tables would then save
+    /// only the low-frequency solves, while the full-range tables are shared, through the model
+    /// cache, with every run of the hull (other speeds and wavelengths, the time domain).
+    ///
+    /// # Errors
+    /// [`StripError::InvalidFrequency`] for an empty list or a frequency that is NaN or ≤ 0.
+    pub fn band_for(hull: &Hull, omega_e: &[f64]) -> Result<Option<FrequencyBand>, StripError> {
+        let band = FrequencyBand::covering(omega_e).map_err(|_| {
+            let (index, value) = omega_e
+                .iter()
+                .copied()
+                .enumerate()
+                .find(|&(_, w)| w.is_nan() || w <= 0.0)
+                .unwrap_or((0, f64::NAN));
+            StripError::InvalidFrequency {
+                name: "omega_e",
+                index,
+                value,
+                reason: "band of an empty list or of a frequency <= 0",
+            }
+        })?;
+        let widest = hull
+            .stations
+            .iter()
+            .filter_map(|s| s.wetted_contour(hull.draft).last().map(|p| p[0]))
+            .fold(0.0, f64::max);
+        Ok((!band.reaches_asymptotic_branch(widest, hull.g)).then_some(band))
+    }
+}
+
 /// One strip: a station of the hull at the design draft.
 #[derive(Debug)]
 pub(crate) struct Strip {

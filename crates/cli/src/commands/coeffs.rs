@@ -26,7 +26,7 @@ pub fn run(args: &CoeffsArgs) -> CliResult<String> {
         let beyond: Vec<f64> = omegas.iter().copied().filter(|&w| w > omega_a).collect();
         limits::asymptotic_warning("omega", "ω_e", &beyond, omegas.len(), omega_a);
         // Band-limited tables over exactly the asked encounter frequencies.
-        Ship::encounter_band(&omegas)
+        Ship::encounter_band(hull, &omegas)
     })?;
     let mut table = Table::new(&COEFFS_COLUMNS);
     let mut damping = Vec::with_capacity(omegas.len());

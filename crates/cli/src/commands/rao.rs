@@ -37,7 +37,7 @@ pub fn run(args: &RaoArgs) -> CliResult<String> {
                 encounter_frequency(w0, speed, hull.g)
             })
             .collect();
-        Ship::encounter_band(&omega_e)
+        Ship::encounter_band(hull, &omega_e)
     })?;
     let omega0: Vec<f64> = lambdas.iter().map(|&l| ship.omega0(l)).collect();
     let responses = ship

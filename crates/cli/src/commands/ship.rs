@@ -48,12 +48,12 @@ impl Ship {
         })
     }
 
-    /// The band-limited model's band for a command that will ask for exactly the encounter
-    /// frequencies `omega_e` [rad/s]: [`FrequencyBand::covering`] them (rounded outwards to its
-    /// grid, so nearby runs share a cache entry).
-    pub fn encounter_band(omega_e: &[f64]) -> CliResult<Option<FrequencyBand>> {
-        FrequencyBand::covering(omega_e)
-            .map(Some)
+    /// The band-limited model's band for a command on `hull` that will ask for exactly the
+    /// encounter frequencies `omega_e` [rad/s]:
+    /// [`StripOptions::band_for`](hydro_coeffs::strip::StripOptions::band_for) (`None`, the
+    /// full-range model, when the band reaches the asymptotic branch).
+    pub fn encounter_band(hull: &Hull, omega_e: &[f64]) -> CliResult<Option<FrequencyBand>> {
+        hydro_coeffs::strip::StripOptions::band_for(hull, omega_e)
             .input_err(|| "encounter frequencies".to_string())
     }
 

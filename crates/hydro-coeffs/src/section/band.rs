@@ -98,6 +98,15 @@ impl FrequencyBand {
         self.hi
     }
 
+    /// Whether a band-limited table of this band for a section of waterline half-beam
+    /// `half_beam` [m] (gravity `g` [m/s²]) reaches the high-frequency asymptotic branch: its
+    /// upper stencil margin would pass `ξ = MAX_XI`, so the table ends at `ω = ∞` on the full
+    /// table's lattice and saves only the solves below the band. On a hull's widest section
+    /// this says that band-limiting saves little (see `StripOptions::band_for`).
+    pub fn reaches_asymptotic_branch(&self, half_beam: f64, g: f64) -> bool {
+        super::table::band_reaches_infinity(self, half_beam, g)
+    }
+
     /// Whether `omega` [rad/s] lies in the band (ends included).
     pub fn contains(&self, omega: f64) -> bool {
         omega >= self.lo && omega <= self.hi

@@ -236,6 +236,13 @@ impl Lattice {
     }
 }
 
+/// Whether a table of `band` for a section of half-beam `half_beam` [m] would reach the
+/// asymptotic branch, i.e. end at `ω = ∞` on the full lattice (see
+/// [`FrequencyBand::reaches_asymptotic_branch`]).
+pub(super) fn band_reaches_infinity(band: &FrequencyBand, half_beam: f64, g: f64) -> bool {
+    Lattice::band(band, half_beam, g).open_top
+}
+
 struct Node {
     v: f64,
     a33: f64,

@@ -264,3 +264,24 @@ fn band_tables_do_not_fit_a_full_range_model() {
     let full_tables = full.frequency_tables().unwrap().to_vec();
     assert!(StripModel::with_frequency_tables(&h, &band, full_tables).is_err());
 }
+
+#[test]
+fn band_for_a_run_is_full_range_where_it_reaches_the_asymptotic_branch() {
+    // The S-175 run of the issue (ω_e 0.355–2.315 rad/s, ξ ≤ 7.3 on the widest section) is
+    // band-limited; the peer case at 5 kn (ω_e up to 5.7 rad/s, ξ ≈ 40 on the widest section)
+    // would end at ω = ∞ on most sections and takes the full-range tables.
+    let h = hull("s175");
+    assert_eq!(
+        StripOptions::band_for(&h, &[0.355, 1.0, 2.315]).unwrap(),
+        Some(s175_band())
+    );
+    assert_eq!(StripOptions::band_for(&h, &[0.108, 5.73]).unwrap(), None);
+    assert!(StripOptions::band_for(&h, &[]).is_err());
+    assert!(StripOptions::band_for(&h, &[1.0, -1.0]).is_err());
+    // The rule is the table's own: the widest section's band table ends at ω = ∞ exactly then.
+    let widest = 0.5 * 25.4;
+    assert!(!s175_band().reaches_asymptotic_branch(widest, G));
+    assert!(FrequencyBand::covering(&[0.108, 5.73])
+        .unwrap()
+        .reaches_asymptotic_branch(widest, G));
+}
