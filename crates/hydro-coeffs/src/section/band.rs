@@ -99,7 +99,7 @@ impl FrequencyBand {
     }
 
     /// Whether a band-limited table of this band for a section of waterline half-beam
-    /// `half_beam` [m] (gravity `g` [m/s²]) reaches the high-frequency asymptotic branch: its
+    /// `half_beam` \[m\] (gravity `g` \[m/s²\]) reaches the high-frequency asymptotic branch: its
     /// upper stencil margin would pass `ξ = MAX_XI`, so the table ends at `ω = ∞` on the full
     /// table's lattice and saves only the solves below the band. On a hull's widest section
     /// this says that band-limiting saves little (see `StripOptions::band_for`).
