@@ -149,15 +149,24 @@ pub struct StripOptions {
     pub band: Option<FrequencyBand>,
 }
 
+/// Highest `ξ = K b/2` that the top of a frequency-domain run's band may reach on the hull's
+/// widest section for [`StripOptions::band_for`] to band-limit the tables. Measured on the
+/// S-175 (one thread): the run (ω_e ≤ 2.38 rad/s, ξ = 7.3) builds band tables in 0.39 s
+/// against 1.26 s for the full range; the peer case at 0 kn (ω_e ≤ 3.2 rad/s, ξ ≈ 13) in 0.7 s
+/// against 1.3 s, so that a sequence of runs at several speeds sharing one cache paid the band
+/// entry and then the full one (2.0 s against 1.3 s for the full entry alone).
+pub const BAND_TOP_XI: f64 = 10.0;
+
 impl StripOptions {
     /// The band for a frequency-domain run of `hull` that asks for exactly the encounter
     /// frequencies `omega_e` [rad/s]: [`FrequencyBand::covering`] them (its ends rounded
     /// outwards to the grid `2^{j/4}` rad/s, so that nearby runs share tables and cache
-    /// entries), or `None` (full-range tables) when that band reaches the asymptotic branch on
-    /// the hull's widest section at the design draft
-    /// ([`FrequencyBand::reaches_asymptotic_branch`]): the band-limited tables would then save
-    /// only the low-frequency solves, while the full-range tables are shared, through the model
-    /// cache, with every run of the hull (other speeds and wavelengths, the time domain).
+    /// entries), or `None` (full-range tables) when that band's top reaches `ξ = K b/2` above
+    /// [`BAND_TOP_XI`] on the hull's widest section at the design draft, or the asymptotic
+    /// branch ([`FrequencyBand::reaches_asymptotic_branch`]): the band-limited tables would then
+    /// save little (the high-frequency solves, on refined meshes, cost most of a full table),
+    /// while the full-range tables are shared, through the model cache, with every run of the
+    /// hull (other speeds and wavelengths, the time domain).
     ///
     /// # Errors
     /// [`StripError::InvalidFrequency`] for an empty list or a frequency that is NaN or ≤ 0.
@@ -181,7 +190,11 @@ impl StripOptions {
             .iter()
             .filter_map(|s| s.wetted_contour(hull.draft).last().map(|p| p[0]))
             .fold(0.0, f64::max);
-        Ok((!band.reaches_asymptotic_branch(widest, hull.g)).then_some(band))
+        let top_xi = band.hi() * band.hi() * widest / hull.g;
+        Ok(
+            (top_xi <= BAND_TOP_XI && !band.reaches_asymptotic_branch(widest, hull.g))
+                .then_some(band),
+        )
     }
 }
 

@@ -276,6 +276,9 @@ fn band_for_a_run_is_full_range_where_it_reaches_the_asymptotic_branch() {
         Some(s175_band())
     );
     assert_eq!(StripOptions::band_for(&h, &[0.108, 5.73]).unwrap(), None);
+    // The peer case at 0 kn (ω_e up to 3.15 rad/s, ξ ≈ 13 > BAND_TOP_XI on the widest
+    // section) takes the full-range tables too, which the other speeds share.
+    assert_eq!(StripOptions::band_for(&h, &[0.108, 3.15]).unwrap(), None);
     assert!(StripOptions::band_for(&h, &[]).is_err());
     assert!(StripOptions::band_for(&h, &[1.0, -1.0]).is_err());
     // The rule is the table's own: the widest section's band table ends at ω = ∞ exactly then.
