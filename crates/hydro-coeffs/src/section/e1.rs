@@ -62,18 +62,22 @@ fn g_series_tol(z: C64, tol2: f64) -> C64 {
 /// `(g(Z), e^Z)` by the power series.
 #[inline]
 fn g_series_exp(z: C64, tol2: f64) -> (C64, C64) {
-    g_series_exp_ln(z, tol2, || {
+    let ez = z.exp();
+    let g = g_series_given(z, ez, tol2, || {
         if z.norm_sqr() > 0.0 {
             upper(z).ln()
         } else {
             C64::new(0.0, 0.0)
         }
-    })
+    });
+    (g, ez)
 }
 
-/// [`g_series_exp`] with `ln Z` supplied by `ln_z` (called once; `0` for `Z = 0`).
+/// `g(Z)` by the power series, with `ez = e^Z` given and `ln Z` supplied by `ln_z` (called
+/// once; `0` for `Z = 0`). For `|Z|² < 1e-6` the factor `1 − e^Z` comes from its own series in
+/// `Z`, not from `ez` (no cancellation).
 #[inline]
-fn g_series_exp_ln(z: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
+fn g_series_given(z: C64, ez: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> C64 {
     // S = Σ_{n≥1} (−Z)^n / (n·n!)
     let mz = -z;
     let mut term = mz; // (−Z)^n / n!
@@ -88,7 +92,6 @@ fn g_series_exp_ln(z: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> (C64, C64) 
             break;
         }
     }
-    let ez = z.exp();
     let lnz = ln_z();
     // e^Z (−γ − ln Z − S) + ln Z = −e^Z (γ + S) + ln Z (1 − e^Z)
     let one_minus_ez = if z.norm_sqr() < 1e-6 {
@@ -97,7 +100,7 @@ fn g_series_exp_ln(z: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> (C64, C64) 
     } else {
         C64::new(1.0, 0.0) - ez
     };
-    (-ez * (sum + EULER_GAMMA) + lnz * one_minus_ez, ez)
+    -ez * (sum + EULER_GAMMA) + lnz * one_minus_ez
 }
 
 /// Asymptotic series for `f(Z) = e^Z E1(Z)`, |Z| ≥ ~30.
@@ -322,45 +325,49 @@ pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
     g_and_exp(z).0
 }
 
-/// `(g(Z), e^Z)`: the kernel needs both, and the series computes `e^Z` anyway. Green-function
-/// accuracy (~1e-10 relative), for point quadrature.
+/// `(g(Z), e^Z)`, Green-function accuracy (~1e-10 relative), for point quadrature.
+#[cfg(test)]
 #[inline]
-pub(crate) fn g_and_exp(z: C64) -> (C64, C64) {
+fn g_and_exp(z: C64) -> (C64, C64) {
     let z = upper(z);
-    g_and_exp_ln(z, false, || {
+    let ez = z.exp();
+    let g = g_given_exp_ln(z, ez, false, || {
         if z.norm_sqr() > 0.0 {
             z.ln()
         } else {
             C64::new(0.0, 0.0)
         }
-    })
+    });
+    (g, ez)
 }
 
-/// [`g_and_exp`] with `ln Z` supplied by `ln_z` (called at most once, where the series or the
-/// asymptotic branch needs it; `0` for `Z = 0`), for `Z` on the upper side of the cut.
+/// `g(Z)` to Green-function accuracy (as [`g_and_exp`]) with `ez = e^Z` given (the assembly
+/// forms it from per-point factors, see the `kernel` module docs) and `ln Z` supplied by `ln_z`
+/// (called at most once, where the series or the asymptotic branch needs it; `0` for `Z = 0`),
+/// for `Z` on the upper side of the cut.
 #[inline]
-pub(crate) fn g_and_exp_given_ln(z: C64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
-    g_and_exp_ln(z, false, ln_z)
+pub(crate) fn g_given_exp(z: C64, ez: C64, ln_z: impl FnOnce() -> C64) -> C64 {
+    g_given_exp_ln(z, ez, false, ln_z)
 }
 
-/// [`g_and_exp`] to ~1e-13 relative (longer series and Taylor sums), for the closed-form segment
-/// integrals, which take differences of `g` at the two ends of a segment; for `Z` already on
-/// the upper side of the cut, with `ln Z` supplied by
-/// `ln_z` (called at most once, where the series or the asymptotic branch needs it; `0` for
-/// `Z = 0`): the kernel passes `ln K + ln w` with the frequency-independent `ln w`,
-/// `Z = K w`, precomputed per mesh.
+/// [`g_given_exp`] to ~1e-13 relative (longer series and Taylor sums), for the closed-form
+/// segment integrals, which take differences of `g` at the two ends of a segment; the kernel
+/// passes `ln Z = ln K + ln w` with the frequency-independent `ln w`, `Z = K w`, precomputed
+/// per mesh.
 #[inline]
-pub(crate) fn g_and_exp_precise_ln(z: C64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
-    g_and_exp_ln(z, true, ln_z)
+pub(crate) fn g_precise_given_exp(z: C64, ez: C64, ln_z: impl FnOnce() -> C64) -> C64 {
+    g_given_exp_ln(z, ez, true, ln_z)
 }
 
+/// `g(Z)` with `e^Z` given as `ez` (used by the series branch only; the Taylor and asymptotic
+/// branches need no exponential).
 #[inline]
-fn g_and_exp_ln(z: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
+fn g_given_exp_ln(z: C64, ez: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> C64 {
     let r2 = z.norm_sqr();
     if r2 < SERIES_RADIUS * SERIES_RADIUS {
-        return g_series_exp_ln(z, if precise { 1e-32 } else { 1e-21 }, ln_z);
+        return g_series_given(z, ez, if precise { 1e-32 } else { 1e-21 }, ln_z);
     }
-    let g = match locate(z) {
+    match locate(z) {
         Some((k, d)) => {
             let t = table();
             let r = r2.sqrt();
@@ -376,8 +383,7 @@ fn g_and_exp_ln(z: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> (C64, C64)
             taylor_g(t.g[k], &t.ga[t.ga_start[k]..t.ga_start[k + 1]], d, terms)
         }
         None => f_asymptotic(z) + ln_z(),
-    };
-    (g, z.exp())
+    }
 }
 
 #[cfg(test)]

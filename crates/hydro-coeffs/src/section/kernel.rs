@@ -8,7 +8,7 @@
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
 
-use super::e1::{g_and_exp, g_and_exp_given_ln, g_and_exp_precise_ln, upper};
+use super::e1::{g_given_exp, g_precise_given_exp, upper};
 use crate::C64;
 use std::f64::consts::PI;
 
@@ -228,14 +228,66 @@ const GL8: [(f64, f64); 8] = [
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
 ];
 
+/// `e^{K(z + iy)}` of a point `[y, z]` [m] (`z ≤ 0`, so no overflow) at wavenumber `k` [1/m]:
+/// the per-point factor of the wave part's `e^Z` ([`pair_exp`]).
+#[inline]
+pub(crate) fn exp_factor(k: f64, p: [f64; 2]) -> C64 {
+    let (re, im) = (k * p[1], k * p[0]);
+    // The rounding errors of the two products (exact by fused multiply-add) as a first-order
+    // correction, `e^δ = 1 + δ` to ~δ² ≈ 1e-26: the phase `K·y` reaches a few thousand radians
+    // at high K, where its rounding alone would cost ~1e-13 of e^Z.
+    let (d_re, d_im) = (k.mul_add(p[1], -re), k.mul_add(p[0], -im));
+    C64::new(re, im).exp() * C64::new(1.0 + d_re, d_im)
+}
+
+/// `e^Z` for `Z = K(z_P + z_Q + i|y_P − y_Q|)` from the factors `ep`, `eq` of P and Q
+/// ([`exp_factor`]) and `yy = y_P − y_Q`: `e^{K z_P} e^{K z_Q} e^{±iK(y_P − y_Q)}`, the sign
+/// making the phase `K|y_P − y_Q|`. (A mirrored point `[−y, z]` has the factor `conj(e)`.) Equal
+/// to `Z.exp()` up to rounding; where a factor underflows to 0, so does the product.
+#[inline]
+pub(crate) fn pair_exp(ep: C64, eq: C64, yy: f64) -> C64 {
+    if yy >= 0.0 {
+        ep * eq.conj()
+    } else {
+        ep.conj() * eq
+    }
+}
+
+/// `a + b` as an unevaluated sum `(s, e)`, exactly (Knuth's two-sum).
+#[cfg(test)]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `k·(s + e)` as `(hi, lo)` to ~1e-32 relative.
+#[cfg(test)]
+fn scaled(k: f64, (s, e): (f64, f64)) -> (f64, f64) {
+    let hi = k * s;
+    (hi, k.mul_add(s, -hi) + k * e)
+}
+
+/// `e^Z`, `Z = K(z_P + z_Q + i|y_P − y_Q|)`, with the argument carried to ~1e-32 (double
+/// double) and only the final `exp`/`sincos` rounded: the reference for both ways of
+/// forming `e^Z` in the assembly.
+#[cfg(test)]
+pub(crate) fn accurate_exp(k: f64, p: [f64; 2], q: [f64; 2]) -> C64 {
+    let (vh, vl) = scaled(k, two_sum(p[1], q[1]));
+    let (d, e) = two_sum(p[0], -q[0]);
+    let (xh, xl) = scaled(k, if d < 0.0 { (-d, -e) } else { (d, e) });
+    C64::new(vh, xh).exp() * C64::new(1.0 + vl, xl)
+}
+
 /// Wave-part integrand at field point P for source point Q: returns `(H, R_y)`.
 #[inline]
 fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C64, C64) {
-    wave_point_ln(k, ln_k, p, q, want_ry, None)
+    wave_point_ln(k, ln_k, p, q, want_ry, None, None)
 }
 
 /// [`wave_point`] with `ln_w` = [`node_log`]`(p, q)` when known (`ln Z = ln K + ln w`, so the
-/// series branch needs no logarithm).
+/// series branch needs no logarithm) and `ez = e^Z` when known (the assembly forms it by
+/// [`pair_exp`]: one complex product instead of `exp` and `sincos`).
 #[inline]
 fn wave_point_ln(
     k: f64,
@@ -244,6 +296,7 @@ fn wave_point_ln(
     q: [f64; 2],
     want_ry: bool,
     ln_w: Option<C64>,
+    ez: Option<C64>,
 ) -> (C64, C64) {
     let v = p[1] + q[1];
     let yy = p[0] - q[0];
@@ -251,19 +304,13 @@ fn wave_point_ln(
     let kv = k * v;
     let kx = k * x;
     // e^Z = e^{KV}(cos KX + i sin KX)
-    let (g, ez) = match ln_w {
-        None => g_and_exp(C64::new(kv, kx)),
-        Some(lw) => {
-            let z = upper(C64::new(kv, kx));
-            g_and_exp_given_ln(z, || {
-                if z.norm_sqr() > 0.0 {
-                    C64::new(lw.re + ln_k, lw.im)
-                } else {
-                    C64::new(0.0, 0.0)
-                }
-            })
-        }
-    };
+    let z = upper(C64::new(kv, kx));
+    let ez = ez.unwrap_or_else(|| z.exp());
+    let g = g_given_exp(z, ez, || match ln_w {
+        _ if z.norm_sqr() == 0.0 => C64::new(0.0, 0.0),
+        Some(lw) => C64::new(lw.re + ln_k, lw.im),
+        None => z.ln(),
+    });
     let (ecs, esn) = (ez.re, ez.im);
     let h = C64::new(-2.0 * (g.re - ln_k - PI * esn), 2.0 * PI * ecs);
     if !want_ry {
@@ -416,7 +463,8 @@ pub(crate) fn seg_wave_reference(
 /// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
 /// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
 /// `None` otherwise: use [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, geo.midpoint())`
-/// when precomputed.
+/// when precomputed; `ez` gives `e^Z` for `p` and `geo.midpoint()` when known (called only if
+/// the rule applies).
 #[inline]
 pub(crate) fn seg_wave_midpoint(
     k: f64,
@@ -425,6 +473,7 @@ pub(crate) fn seg_wave_midpoint(
     geo: &PairGeometry,
     want_ry: bool,
     ln_w: Option<C64>,
+    ez: impl FnOnce() -> Option<C64>,
 ) -> Option<(C64, C64)> {
     let kl = if k * geo.vmax > -30.0 {
         k * geo.len
@@ -434,7 +483,7 @@ pub(crate) fn seg_wave_midpoint(
     if kl > 0.1 || geo.r1min < 8.0 * geo.len {
         return None;
     }
-    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w);
+    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w, ez());
     Some((h * geo.len, ry * geo.len))
 }
 
@@ -456,15 +505,29 @@ impl NodeValue {
     #[inline]
     pub(crate) fn new(k: f64, p: [f64; 2], q: [f64; 2]) -> NodeValue {
         let yy = p[0] - q[0];
-        node_value_at(k, p[1] + q[1], yy, None)
+        node_value_at(k, p[1] + q[1], yy, None, None)
     }
 
     /// [`NodeValue::new`] with `ln_k = ln k` and `ln_w` = [`node_log`]`(p, q)` given (both
-    /// frequency-independent parts of `ln Z` precomputed: `ln Z = ln K + ln w`).
+    /// frequency-independent parts of `ln Z` precomputed: `ln Z = ln K + ln w`), and `ez = e^Z`
+    /// if known (the assembly forms it by [`pair_exp`]; computed here otherwise).
     #[inline]
-    pub(crate) fn with_log(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], ln_w: C64) -> NodeValue {
+    pub(crate) fn with_log(
+        k: f64,
+        ln_k: f64,
+        p: [f64; 2],
+        q: [f64; 2],
+        ln_w: C64,
+        ez: Option<C64>,
+    ) -> NodeValue {
         let yy = p[0] - q[0];
-        node_value_at(k, p[1] + q[1], yy, Some(C64::new(ln_w.re + ln_k, ln_w.im)))
+        node_value_at(
+            k,
+            p[1] + q[1],
+            yy,
+            Some(C64::new(ln_w.re + ln_k, ln_w.im)),
+            ez,
+        )
     }
 }
 
@@ -480,17 +543,18 @@ pub(crate) fn node_log(p: [f64; 2], q: [f64; 2]) -> C64 {
     }
 }
 
-/// Node value at `Z = K(v + i|yy|)`; `ln_z` = `ln Z` when known (computed here otherwise).
-/// `ln Z` enters twice (`g` and `Z ln Z`) and is evaluated at most once.
+/// Node value at `Z = K(v + i|yy|)`; `ln_z` = `ln Z` and `ez` = `e^Z` when known (computed
+/// here otherwise). `ln Z` enters twice (`g` and `Z ln Z`) and is evaluated at most once.
 #[inline]
-fn node_value_at(k: f64, v: f64, yy: f64, ln_z: Option<C64>) -> NodeValue {
+fn node_value_at(k: f64, v: f64, yy: f64, ln_z: Option<C64>, ez: Option<C64>) -> NodeValue {
     let z = C64::new(k * v, k * yy.abs());
+    let e = ez.unwrap_or_else(|| upper(z).exp());
     if z.norm_sqr() == 0.0 {
-        let (g, e) = g_and_exp_precise_ln(z, || C64::new(0.0, 0.0));
+        let g = g_precise_given_exp(z, e, || C64::new(0.0, 0.0));
         return NodeValue { g, e, yy };
     }
     let lz = ln_z.unwrap_or_else(|| upper(z).ln());
-    let (g, e) = g_and_exp_precise_ln(upper(z), || lz);
+    let g = g_precise_given_exp(upper(z), e, || lz);
     NodeValue {
         g: g + (z * lz - z),
         e,
@@ -537,7 +601,9 @@ impl PairGeometry {
         if na.yy * nb.yy < 0.0 && t[0] != 0.0 {
             // y_P − y_Q(s) = na.yy − t_y s vanishes at s*.
             let s = (na.yy / t[0]).clamp(0.0, len);
-            let mid = node_value_at(k, p[1] + a[1] + t[1] * s, 0.0, None);
+            // On the cut Z = K·v is real: e^Z = e^{Kv} (what `Z.exp()` gives, without sincos).
+            let v = p[1] + a[1] + t[1] * s;
+            let mid = node_value_at(k, v, 0.0, None, Some(C64::new((k * v).exp(), 0.0)));
             piece(na, &mid, s);
             piece(&mid, nb, len - s);
         } else {
@@ -560,6 +626,45 @@ pub(crate) fn imaged(a: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn separable_exp_is_as_accurate_as_per_pair_exp() {
+        // Points and nodes of a deep, wide half section and its lid (y up to 24 m, z to −11 m),
+        // mirrored nodes too, at K from 1e-4 to 300 (phases K·y to 7200 rad): the separable
+        // product must stay within a few ulp of the accurate value (it is the more accurate of
+        // the two; the per-pair exp rounds K(z_P + z_Q) and K|y_P − y_Q|).
+        let mut pts = Vec::new();
+        for i in 0..=40 {
+            let u = i as f64 / 40.0;
+            pts.push([24.0 * u.sqrt(), -11.0 * (1.0 - u * u)]);
+            pts.push([24.0 * u, 0.0]);
+        }
+        pts.push([24.0 - 1e-9, -1e-10]);
+        let (mut worst_sep, mut worst_pair) = (0.0f64, 0.0f64);
+        for k in [1e-4, 0.03, 0.7, 5.0, 40.0, 300.0] {
+            let f: Vec<C64> = pts.iter().map(|&p| exp_factor(k, p)).collect();
+            for (i, &p) in pts.iter().enumerate() {
+                for (j, &q) in pts.iter().enumerate() {
+                    for (qq, eq) in [(q, f[j]), (mirrored(q), f[j].conj())] {
+                        let exact = accurate_exp(k, p, qq);
+                        if exact.norm() < 1e-290 {
+                            continue;
+                        }
+                        let yy = p[0] - qq[0];
+                        let sep = pair_exp(f[i], eq, yy);
+                        let pair = upper(C64::new(k * (p[1] + qq[1]), k * yy.abs())).exp();
+                        worst_sep = worst_sep.max((sep - exact).norm() / exact.norm());
+                        worst_pair = worst_pair.max((pair - exact).norm() / exact.norm());
+                    }
+                }
+            }
+        }
+        println!("e^Z vs accurate: separable {worst_sep:.1e}, per pair {worst_pair:.1e}");
+        // 8 ulp: two exp/sincos evaluations (≤ 1 ulp each per component), the correction and
+        // the complex product.
+        assert!(worst_sep < 8.0 * f64::EPSILON, "separable {worst_sep:.1e}");
+        assert!(worst_sep <= worst_pair);
+    }
 
     fn pot(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> C64 {
         let (l0, _) = seg_log(p, a, b, false);

@@ -3,17 +3,47 @@
 //! and the reciprocal-condition estimate (THEORY §2.2–2.7).
 
 use super::kernel::{
-    mirrored, seg_wave_midpoint, seg_wave_reference, NodeValue, Panel, Quadrature,
+    exp_factor, mirrored, pair_exp, seg_wave_midpoint, seg_wave_reference, NodeValue, Panel,
+    Quadrature,
 };
 use super::linalg::lu_solve_complex;
 use super::mesh::Mesh;
 use crate::C64;
 use faer::Mat;
 
+/// How the assembly obtains the wave part's `e^Z` for each (point, node) pair.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum ExpSource {
+    /// From per-point factors `e^{K(z + iy)}` ([`exp_factor`]), computed once per frequency for
+    /// the collocation points, the mesh nodes and the segment midpoints: one complex product per
+    /// pair instead of `exp` and `sincos`.
+    Separable,
+    /// `Z.exp()` per pair (as before the separable form; for tests).
+    #[cfg(test)]
+    PerPair,
+    /// Per pair with the argument `Z` carried in double-double (the accuracy reference for
+    /// tests).
+    #[cfg(test)]
+    Accurate,
+}
+
 impl Mesh {
     /// Finite-frequency solve on this mesh. Returns (ψ on hull midpoints, Σψ n3 ℓ (half), C (far
     /// field), reciprocal condition estimate).
     pub(super) fn solve(&self, k: f64, with_lid: bool, quad: Quadrature) -> MeshSolution {
+        let (a, spot) = self.assemble(k, with_lid, quad, ExpSource::Separable);
+        self.solve_assembled(k, a, spot)
+    }
+
+    /// The influence matrix (collocation rows: hull then lid, columns: hull then lid panels)
+    /// and the potential influence at the hull midpoints (`n × dim`), at wavenumber `k`.
+    pub(super) fn assemble(
+        &self,
+        k: f64,
+        with_lid: bool,
+        quad: Quadrature,
+        exp: ExpSource,
+    ) -> (Mat<C64>, Mat<C64>) {
         let n = self.hull.len();
         let nc_all = self.ncols();
         let m = if with_lid { self.lid.len() } else { 0 };
@@ -36,6 +66,26 @@ impl Mesh {
         let mid_logs = self.midpoint_logs();
         let stride = nodes.len();
         let start = |j: usize| if j < n { j } else { j + 1 };
+        // Per-point factors e^{K(z + iy)} of e^Z: rows (collocation points), nodes and segment
+        // midpoints (the one-point rule's source points; a mirrored point has the conjugate).
+        let e_rows: Vec<C64> = (0..dim).map(|i| exp_factor(k, all(i).mid)).collect();
+        let e_nodes: Vec<C64> = nodes.iter().map(|&q| exp_factor(k, q)).collect();
+        // Segment j's midpoint is the same in every row of `pairs`; row 0 holds it.
+        let e_mids: Vec<C64> = self.pairs[..dim]
+            .iter()
+            .map(|g| exp_factor(k, g[0].midpoint()))
+            .collect();
+        let side_factor = |e: C64, side: usize| if side == 0 { e } else { e.conj() };
+        // e^Z of row i's point p and source point q, whose (side-adjusted) factor is `eq`.
+        let pair_e = |i: usize, p: [f64; 2], q: [f64; 2], eq: C64| -> Option<C64> {
+            match exp {
+                ExpSource::Separable => Some(pair_exp(e_rows[i], eq, p[0] - q[0])),
+                #[cfg(test)]
+                ExpSource::PerPair => None,
+                #[cfg(test)]
+                ExpSource::Accurate => Some(super::kernel::accurate_exp(k, p, q)),
+            }
+        };
         // Per row: node values of the closed-form wave integrals (direct, mirrored), on first use.
         let mut cache: Vec<[Option<NodeValue>; 2]> = vec![[None, None]; nodes.len()];
         for i in 0..dim {
@@ -47,7 +97,8 @@ impl Mesh {
                 *cache[q_index][side].get_or_insert_with(|| {
                     let x = nodes[q_index];
                     let q = if side == 0 { x } else { mirrored(x) };
-                    NodeValue::with_log(k, ln_k, p, q, logs[i * stride + q_index][side])
+                    let ez = pair_e(i, p, q, side_factor(e_nodes[q_index], side));
+                    NodeValue::with_log(k, ln_k, p, q, logs[i * stride + q_index][side], ez)
                 })
             };
             for j in 0..dim {
@@ -64,6 +115,7 @@ impl Mesh {
                             geo,
                             hull_row,
                             mid_logs.as_ref().map(|l| l[idx][side]),
+                            || pair_e(i, p, geo.midpoint(), side_factor(e_mids[j], side)),
                         )
                         .unwrap_or_else(|| {
                             let (na, nb) = (node(start(j), side), node(start(j) + 1, side));
@@ -94,6 +146,13 @@ impl Mesh {
                 }
             }
         }
+        (a, spot)
+    }
+
+    /// Solve the assembled system ([`Mesh::assemble`]) and form the results.
+    fn solve_assembled(&self, k: f64, mut a: Mat<C64>, spot: Mat<C64>) -> MeshSolution {
+        let n = self.hull.len();
+        let dim = a.nrows();
         let mut rhs = Mat::<C64>::zeros(dim, 1);
         for i in 0..n {
             rhs[(i, 0)] = C64::new(self.hull[i].n[1], 0.0);
@@ -149,4 +208,143 @@ pub(super) struct MeshSolution {
     pub(super) half_sum: C64,
     pub(super) far: C64,
     pub(super) rcond: f64,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::section::{Kind, SectionSolver, SolverOptions};
+
+    /// Largest difference `|a_ij − b_ij| / max_j |b_ij|` of two matrices (relative to the row's
+    /// scale: single entries of far pairs are small differences of larger terms).
+    fn max_rel(a: &Mat<C64>, b: &Mat<C64>) -> f64 {
+        let mut worst = 0.0f64;
+        for i in 0..b.nrows() {
+            let scale = (0..b.ncols()).map(|j| b[(i, j)].norm()).fold(0.0, f64::max);
+            for j in 0..b.ncols() {
+                worst = worst.max((a[(i, j)] - b[(i, j)]).norm() / scale);
+            }
+        }
+        worst
+    }
+
+    /// Relative differences of two assemblies and their solutions: (matrix, potential rows,
+    /// `Σψ n3 ℓ`, far-field amplitude).
+    fn compare(mesh: &Mesh, k: f64, lid: bool, x: ExpSource, y: ExpSource) -> [f64; 4] {
+        let q = Quadrature::Standard;
+        let (a, s) = mesh.assemble(k, lid, q, x);
+        let (ar, sr) = mesh.assemble(k, lid, q, y);
+        let (ea, es) = (max_rel(&a, &ar), max_rel(&s, &sr));
+        let sol = mesh.solve_assembled(k, a, s);
+        let sol_ref = mesh.solve_assembled(k, ar, sr);
+        let rel = |u: C64, v: C64| (u - v).norm() / v.norm();
+        [
+            ea,
+            es,
+            rel(sol.half_sum, sol_ref.half_sum),
+            rel(sol.far, sol_ref.far),
+        ]
+    }
+
+    fn show(v: [f64; 4]) -> String {
+        format!("[{:.1e}, {:.1e}, {:.1e}, {:.1e}]", v[0], v[1], v[2], v[3])
+    }
+
+    fn semicircle(r: f64, n: usize) -> Vec<[f64; 2]> {
+        (0..=n)
+            .map(|q| {
+                let th = std::f64::consts::FRAC_PI_2 * q as f64 / n as f64;
+                [r * th.sin(), -r * th.cos()]
+            })
+            .collect()
+    }
+
+    /// A full midship-like section: flat bottom, bilge radius 3 m, vertical side (half beam
+    /// 24 m, draft 11 m), the corners of the form kept as nodes.
+    fn midship() -> Vec<[f64; 2]> {
+        let mut c = vec![[0.0, -11.0], [21.0, -11.0]];
+        for q in 1..8 {
+            let th = std::f64::consts::FRAC_PI_2 * q as f64 / 8.0;
+            c.push([21.0 + 3.0 * th.sin(), -8.0 - 3.0 * th.cos()]);
+        }
+        c.extend([[24.0, -8.0], [24.0, 0.0]]);
+        c
+    }
+
+    #[test]
+    fn separable_exp_assembly_matches_per_pair_exp() {
+        // Three ways of forming e^Z in the same assembly: the separable product (production),
+        // one exp per pair (before), and one exp per pair of the double-double argument
+        // (accuracy reference). Observed (release, this machine), worst over the cases below:
+        // * matrix rows: separable vs reference 1.4e-15, per pair vs reference 2.6e-13 (the
+        //   per-pair exp rounds K(z_P + z_Q) and K|y_P − y_Q|, phases up to ~5000 rad at the
+        //   refined lid; see `separable_exp_is_as_accurate_as_per_pair_exp`);
+        // * potential rows at ξ = 1e-3: separable vs per pair 1.3e-12. e^Z ≈ 1 there and both
+        //   forms carry ~1 ulp of it; the closed-form integrals divide the difference of e^Z at a
+        //   panel's ends by K (K·ℓ down to ~4e-5), which the module docs put at ~1e-12;
+        // * Σψ n3 ℓ (a33): 1.5e-14;
+        // * far field: 1.5e-11 of a small amplitude at refined lid levels, where the system's
+        //   reciprocal condition is ~1e-4 (a 1e-15 change of the matrix moves it by ~1e-11;
+        //   the per-pair form is as far from the reference).
+        // Tolerances: a factor 2–5 above these.
+        let sections = [
+            (semicircle(1.0, 40), 32),
+            (vec![[0.0, -0.6], [1.0, -0.6], [1.0, 0.0]], 24),
+            (midship(), 48),
+        ];
+        let (mut worst_ref, mut worst_old) = ([0.0f64; 4], [0.0f64; 4]);
+        for (contour, segments) in sections {
+            let options = SolverOptions {
+                segments,
+                ..SolverOptions::default()
+            };
+            let solver = SectionSolver::new(&contour, &options).unwrap();
+            let Kind::Wetted(lazy) = &solver.kind else {
+                panic!("wetted section expected");
+            };
+            let wet = lazy.get();
+            let b2 = solver.beam() / 2.0;
+            // ξ = K·b/2 at the lowest table point (series branch, one-point rule), mid, and the
+            // top of refined levels 1, 3 and 6.
+            let mut ks = vec![1e-3 / b2, 0.4 / b2, 3.0 / b2];
+            for level in [1, 3, 6] {
+                ks.push(0.9 * 0.25 * (1u64 << level) as f64 / wet.corner_len);
+            }
+            for k in ks {
+                let level = wet.level_for(k);
+                let lvl = wet.level(level, true);
+                for mesh in [Some(&lvl.fine), lvl.coarse.as_ref()].into_iter().flatten() {
+                    for lid in [true, false] {
+                        let sep = ExpSource::Separable;
+                        let vs_ref = compare(mesh, k, lid, sep, ExpSource::Accurate);
+                        let vs_old = compare(mesh, k, lid, sep, ExpSource::PerPair);
+                        println!(
+                            "N={} K={k:.3e} level {level} lid {lid}: separable vs reference {}, \
+                             vs per pair {}",
+                            mesh.hull.len(),
+                            show(vs_ref),
+                            show(vs_old)
+                        );
+                        for q in 0..4 {
+                            worst_ref[q] = worst_ref[q].max(vs_ref[q]);
+                            worst_old[q] = worst_old[q].max(vs_old[q]);
+                        }
+                    }
+                }
+            }
+        }
+        println!(
+            "worst (matrix, potential, Σψn3ℓ, far field): separable vs reference {}, vs per pair {}",
+            show(worst_ref),
+            show(worst_old)
+        );
+        assert!(
+            worst_ref[0] < 1e-14,
+            "matrix vs reference {}",
+            show(worst_ref)
+        );
+        for (e, tol) in worst_old.into_iter().zip([1e-12, 5e-12, 1e-13, 5e-11]) {
+            assert!(e < tol, "vs per pair {}", show(worst_old));
+        }
+    }
 }
