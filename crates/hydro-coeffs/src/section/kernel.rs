@@ -142,6 +142,27 @@ impl NodeLog {
             phi: dz.atan2(dy),
         }
     }
+
+    /// [`node_log`]`(p, q)` from this pair's values for P and the IMAGE of Q
+    /// (`NodeLog::new(p, imaged(q))`, which the mesh computes anyway): with
+    /// `w = v + i|yy|`, `v = z_P + z_Q ≤ 0`, `yy = y_P − y_Q`, `ln|w| = ln r²/2` and
+    /// `arg w = π/2 − φ` (`yy ≥ 0`) or `3π/2 + φ` (`yy < 0`), `φ = atan2(v, yy)`: no logarithm
+    /// or arctangent of its own (equal to `node_log` to rounding, ~4e-16 in `arg w`).
+    #[inline]
+    pub(crate) fn wave_log(&self, p: [f64; 2], q: [f64; 2]) -> C64 {
+        if !self.ln_r2.is_finite() {
+            return C64::new(0.0, 0.0); // w = 0
+        }
+        let (v, yy) = (p[1] + q[1], p[0] - q[0]);
+        let arg = if yy >= 0.0 {
+            0.5 * PI - self.phi
+        } else if v < 0.0 {
+            1.5 * PI + self.phi
+        } else {
+            0.5 * PI // v = 0: w = i|yy|
+        };
+        C64::new(0.5 * self.ln_r2, arg)
+    }
 }
 
 /// A straight segment as (start, unit tangent, length) [m, –, m].
@@ -626,6 +647,32 @@ pub(crate) fn imaged(a: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn wave_log_from_image_node_matches_node_log() {
+        // Field points below and on the free surface, nodes on the hull, the lid and the
+        // centreline, level with and directly above/below each other (yy = 0, v = 0), mirrored.
+        let pts = [
+            [0.0, -1.0],
+            [0.3, -0.5],
+            [0.6, -0.2],
+            [0.6, 0.0],
+            [0.45, 0.0],
+            [0.0, 0.0],
+            [1.2, -0.01],
+            [1e-9, -3.0],
+        ];
+        for p in pts {
+            for x in pts {
+                for q in [x, mirrored(x)] {
+                    let a = NodeLog::new(p, imaged(q)).wave_log(p, q);
+                    let b = node_log(p, q);
+                    // ln|w| and arg w ∈ [π/2, π] to a few ulp of π.
+                    assert!((a - b).norm() < 2e-15, "p={p:?} q={q:?}: {a} vs {b}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn separable_exp_is_as_accurate_as_per_pair_exp() {

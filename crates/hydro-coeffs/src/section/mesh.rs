@@ -63,9 +63,11 @@ impl Mesh {
         nodes
     }
 
-    /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, computed on
-    /// the first finite-frequency solve and shared by all the frequencies this mesh serves
-    /// (until [`Mesh::release_node_logs`]).
+    /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, shared by
+    /// all the frequencies this mesh serves: formed by [`Mesh::new`] from the image-node
+    /// logarithms and angles it computes anyway ([`NodeLog::wave_log`]); after
+    /// [`Mesh::release_node_logs`] recomputed (the same way, so to the same bits) by the next
+    /// solve.
     pub(super) fn node_logs(&self) -> Arc<Vec<[C64; 2]>> {
         let mut slot = self.node_logs.lock().unwrap_or_else(|e| e.into_inner());
         let logs = slot.get_or_insert_with(|| {
@@ -73,11 +75,13 @@ impl Mesh {
             let mut v = Vec::with_capacity(self.ncols() * nodes.len());
             for row in self.hull.iter().chain(&self.lid) {
                 let p = row.mid;
-                v.extend(
-                    nodes
-                        .iter()
-                        .map(|&q| [node_log(p, q), node_log(p, mirrored(q))]),
-                );
+                v.extend(nodes.iter().map(|&q| {
+                    let m = mirrored(q);
+                    [
+                        NodeLog::new(p, imaged(q)).wave_log(p, q),
+                        NodeLog::new(p, imaged(m)).wave_log(p, m),
+                    ]
+                }));
             }
             Arc::new(v)
         });
@@ -143,6 +147,9 @@ impl Mesh {
         // Per row: ln r² and direction to every node, its mirror (y → −y), image (z → −z) and
         // mirrored image, shared by the two segments meeting at the node.
         let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
+        // The wave part's frequency-independent `ln w` from the image-node values (see
+        // `Mesh::node_logs`).
+        let mut wave_logs: Vec<[C64; 2]> = Vec::with_capacity(nc * chain_nodes.len());
         for i in 0..nc {
             let p = all[i].mid;
             logs.clear();
@@ -155,6 +162,12 @@ impl Mesh {
                     NodeLog::new(p, imaged(m)),
                 ]
             }));
+            wave_logs.extend(
+                chain_nodes
+                    .iter()
+                    .zip(&logs)
+                    .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
+            );
             for j in 0..nc {
                 let s = &all[j];
                 let (na, nb) = (&logs[start(j)], &logs[start(j) + 1]);
@@ -199,7 +212,7 @@ impl Mesh {
             pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
-            node_logs: Mutex::new(None),
+            node_logs: Mutex::new(Some(Arc::new(wave_logs))),
             keep_midpoint_logs: infinite,
             midpoint_logs: Mutex::new(None),
         };

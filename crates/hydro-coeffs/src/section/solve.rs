@@ -213,7 +213,7 @@ pub(super) struct MeshSolution {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::section::{Kind, SectionSolver, SolverOptions};
+    use crate::section::{Kind, SectionSolver, SolverOptions, MAX_XI, MIN_XI};
 
     /// Largest difference `|a_ij − b_ij| / max_j |b_ij|` of two matrices (relative to the row's
     /// scale: single entries of far pairs are small differences of larger terms).
@@ -283,9 +283,11 @@ mod tests {
         //   forms carry ~1 ulp of it; the closed-form integrals divide the difference of e^Z at a
         //   panel's ends by K (K·ℓ down to ~4e-5), which the module docs put at ~1e-12;
         // * Σψ n3 ℓ (a33): 1.5e-14;
-        // * far field: 1.5e-11 of a small amplitude at refined lid levels, where the system's
-        //   reciprocal condition is ~1e-4 (a 1e-15 change of the matrix moves it by ~1e-11;
-        //   the per-pair form is as far from the reference).
+        // * far field within the tables' range ξ ≤ MAX_XI: 4.6e-12 (semicircle at ξ = 30, refined
+        //   level 4, with the lid: the lid system's reciprocal condition falls with frequency).
+        //   Beyond it (refined level 6, ξ up to 420) it is a small residual amplitude of a
+        //   system whose reciprocal condition is ~1e-4: a 1e-15 change of the matrix moves it by
+        //   ~1e-11 (the per-pair form is as far from the reference), so it is not checked there.
         // Tolerances: a factor 2–5 above these.
         let sections = [
             (semicircle(1.0, 40), 32),
@@ -304,9 +306,9 @@ mod tests {
             };
             let wet = lazy.get();
             let b2 = solver.beam() / 2.0;
-            // ξ = K·b/2 at the lowest table point (series branch, one-point rule), mid, and the
-            // top of refined levels 1, 3 and 6.
-            let mut ks = vec![1e-3 / b2, 0.4 / b2, 3.0 / b2];
+            // ξ = K·b/2 at the lowest and highest table points (the low end: series branch,
+            // one-point rule), mid, and the top of refined levels 1, 3 and 6.
+            let mut ks = vec![MIN_XI / b2, 0.4 / b2, 3.0 / b2, MAX_XI / b2];
             for level in [1, 3, 6] {
                 ks.push(0.9 * 0.25 * (1u64 << level) as f64 / wet.corner_len);
             }
@@ -325,7 +327,8 @@ mod tests {
                             show(vs_ref),
                             show(vs_old)
                         );
-                        for q in 0..4 {
+                        let checked = if k * b2 <= MAX_XI { 4 } else { 3 };
+                        for q in 0..checked {
                             worst_ref[q] = worst_ref[q].max(vs_ref[q]);
                             worst_old[q] = worst_old[q].max(vs_old[q]);
                         }
@@ -343,7 +346,7 @@ mod tests {
             "matrix vs reference {}",
             show(worst_ref)
         );
-        for (e, tol) in worst_old.into_iter().zip([1e-12, 5e-12, 1e-13, 5e-11]) {
+        for (e, tol) in worst_old.into_iter().zip([1e-12, 5e-12, 1e-13, 2e-11]) {
             assert!(e < tol, "vs per pair {}", show(worst_old));
         }
     }
