@@ -155,15 +155,36 @@ fn taylor_f(f0: C64, w: C64, d: C64, terms: usize) -> C64 {
 const G_TERMS: usize = 16;
 
 /// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m=0}^{terms} a_m d^m` with the node's stored
-/// `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!` (Horner: one complex multiply-add per term).
+/// `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!`. The polynomial is split into its even and odd
+/// parts, `E(d²) + d·O(d²)`, two independent Horner chains in `d²` (one complex multiply-add
+/// per term, as one chain in `d`, but half the dependent latency; `|d| ≤ H/√2`, so the
+/// rounding is that of Horner's rule).
 #[inline]
 fn taylor_g(g0: C64, a: &[C64], d: C64, terms: usize) -> C64 {
     let terms = terms.min(a.len() - 1);
-    let mut sum = a[terms];
-    for m in (0..terms).rev() {
-        sum = sum * d + a[m];
+    let d2 = d * d;
+    // Highest even and odd indices ≤ terms.
+    let (top_e, top_o) = if terms % 2 == 0 {
+        (terms, terms.saturating_sub(1))
+    } else {
+        (terms - 1, terms)
+    };
+    let mut even = a[top_e];
+    let mut m = top_e;
+    while m >= 2 {
+        m -= 2;
+        even = even * d2 + a[m];
     }
-    g0 + d * sum
+    if terms == 0 {
+        return g0 + d * even;
+    }
+    let mut odd = a[top_o];
+    let mut m = top_o;
+    while m >= 3 {
+        m -= 2;
+        odd = odd * d2 + a[m];
+    }
+    g0 + d * (even + d * odd)
 }
 
 struct Table {
