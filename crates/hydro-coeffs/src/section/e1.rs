@@ -85,7 +85,8 @@ fn g_series_given(z: C64, ez: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> C64
     let mut n = 1usize;
     loop {
         n += 1;
-        term = term * mz * INV[n];
+        // `mz·(1/n)` does not depend on the previous term: one complex product on the chain.
+        term *= mz * INV[n];
         let add = term * INV[n];
         sum += add;
         if add.norm_sqr() < tol2 * sum.norm_sqr().max(1e-300) || n > 80 {
@@ -113,7 +114,8 @@ fn f_asymptotic(z: C64) -> C64 {
     let mut prev = term.norm_sqr();
     loop {
         n += 1.0;
-        term = -term * w * n;
+        // `−n·w` does not depend on the previous term: one complex product on the chain.
+        term *= w * -n;
         let t2 = term.norm_sqr();
         if t2 > prev {
             break; // optimal truncation reached
