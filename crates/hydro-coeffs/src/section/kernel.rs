@@ -435,7 +435,13 @@ impl PairGeometry {
             t,
             len,
             sfoot,
-            r1min: (pi[0] - foot[0]).hypot(pi[1] - foot[1]),
+            // √(Δy² + Δz²) rather than `hypot` (several times dearer, and computed for every
+            // pair of every mesh): no overflow for hull coordinates, within an ulp of it, and
+            // used only for the one-point rule's threshold.
+            r1min: {
+                let (dy, dz) = (pi[0] - foot[0], pi[1] - foot[1]);
+                (dy * dy + dz * dz).sqrt()
+            },
             vmax: p[1] + a[1].max(b[1]),
         }
     }
