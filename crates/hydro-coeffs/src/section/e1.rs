@@ -14,6 +14,11 @@
 //!
 //! Internally the kernel uses `g(Z) = e^Z E1(Z) + ln Z`, which is finite at `Z = 0` (`g(0) = −γ`)
 //! and removes the logarithmic cancellation between `Re e^Z E1` and `ln r1` near the free surface.
+//! The kernel's entry points ([`g_given_exp`], [`g_precise_given_exp`]) take `e^Z` (which the
+//! series branch needs, `g = −e^Z(γ + S) + ln Z (1 − e^Z)`) and `ln Z` from the caller, who forms
+//! both from per-mesh and per-point parts (see the `kernel` module docs); for `|Z|² < 1e-6` the
+//! factor `1 − e^Z` comes from its own series in `Z`, not from the given `e^Z`. The Taylor and
+//! asymptotic branches need neither.
 
 use crate::C64;
 use std::sync::OnceLock;

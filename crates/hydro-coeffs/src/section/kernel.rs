@@ -7,6 +7,17 @@
 //! `∂H/∂y = 2K·atan2(Y, −V) + R_y`, where `R_y` is continuous and vanishes at `r1 → 0`. What is
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
+//!
+//! Cost structure of the assembly (`Mesh::assemble`): every (collocation point P, node or
+//! segment midpoint Q) pair and its mirror image needs `g(Z)` and `e^Z` at
+//! `Z = K(z_P + z_Q + i|y_P − y_Q|)`. The frequency-independent part of `ln Z` (`ln w`,
+//! `Z = K w`) is formed once per mesh ([`NodeLog::wave_log`], [`node_log`]), and `e^Z` is
+//! separable: `e^Z = e_P·conj(e_Q)` (`y_P ≥ y_Q`) or `conj(e_P)·e_Q`, with the per-point factors
+//! `e = e^{K(z + iy)}` ([`exp_factor`], `z ≤ 0`) computed once per frequency; a mirrored point
+//! has the factor `conj(e)` ([`pair_exp`]). So the pair loop has no `exp`, `sincos` or `ln`;
+//! the factors carry the rounding of `K·z`, `K·y` as a first-order correction and are within a
+//! few ulp of `e^Z` at the exact argument, closer than one `exp` per pair of the rounded `Z`
+//! (whose phase reaches thousands of radians at high frequency).
 
 use super::e1::{g_given_exp, g_precise_given_exp, upper};
 use crate::C64;

@@ -11,7 +11,11 @@
 //! * Green function `G = ln r − ln r1 − 2F + 2πi e^{KV} cos KX` (docs/theory.md §2.2, `e^{+iωt}`,
 //!   outgoing waves), `K = ω²/g`. The logarithms, and the two non-smooth parts of `∇H`, are
 //!   integrated in closed form; the bounded wave part by Gauss–Legendre (graded near the free
-//!   surface). `e^Z E1(Z)` comes from [`exp_e1`] (series / Taylor table / asymptotic).
+//!   surface). `e^Z E1(Z)` comes from [`exp_e1`]'s methods (series / Taylor table / asymptotic);
+//!   in the assembly the exponential `e^Z` of each (point, node) pair is the product of
+//!   per-point factors `e^{K(z + iy)}` computed once per frequency, and the frequency-independent
+//!   part of `ln Z` is formed once per mesh, so the O(N²) pair loop calls no `exp`, `sincos` or
+//!   `ln` (results as with one `exp` per pair, to rounding).
 //! * The complex dense system is solved by LU with partial pivoting (faer, `Par::Seq`; callers
 //!   parallelise over sections and frequencies).
 //! * `a33 = −ρ Re ∮ ψ3 n3 ds`, both halves (docs/theory.md §2.4). The radiated-wave amplitude ratio
