@@ -171,7 +171,7 @@ fn taylor_g(g0: C64, a: &[C64], d: C64, terms: usize) -> C64 {
     let terms = terms.min(a.len() - 1);
     let d2 = d * d;
     // Highest even and odd indices ≤ terms.
-    let (top_e, top_o) = if terms % 2 == 0 {
+    let (top_e, top_o) = if terms.is_multiple_of(2) {
         (terms, terms.saturating_sub(1))
     } else {
         (terms - 1, terms)

@@ -546,26 +546,13 @@ impl NodeValue {
         node_value_at(k, p[1] + q[1], yy, None, None)
     }
 
-    /// [`NodeValue::new`] with `ln_k = ln k` and `ln_w` = [`node_log`]`(p, q)` given (both
-    /// frequency-independent parts of `ln Z` precomputed: `ln Z = ln K + ln w`), and `ez = e^Z`
-    /// if known (the assembly forms it by [`pair_exp`]; computed here otherwise).
+    /// [`NodeValue::new`] with `ln_z = ln Z` given (the assembly adds `ln K` to the
+    /// precomputed, frequency-independent `ln w` = [`node_log`]`(p, q)`), and `ez = e^Z` if
+    /// known (the assembly forms it by [`pair_exp`]; computed here otherwise).
     #[inline]
-    pub(crate) fn with_log(
-        k: f64,
-        ln_k: f64,
-        p: [f64; 2],
-        q: [f64; 2],
-        ln_w: C64,
-        ez: Option<C64>,
-    ) -> NodeValue {
+    pub(crate) fn with_log(k: f64, p: [f64; 2], q: [f64; 2], ln_z: C64, ez: Option<C64>) -> Self {
         let yy = p[0] - q[0];
-        node_value_at(
-            k,
-            p[1] + q[1],
-            yy,
-            Some(C64::new(ln_w.re + ln_k, ln_w.im)),
-            ez,
-        )
+        node_value_at(k, p[1] + q[1], yy, Some(ln_z), ez)
     }
 }
 

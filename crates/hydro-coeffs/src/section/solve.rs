@@ -98,7 +98,9 @@ impl Mesh {
                     let x = nodes[q_index];
                     let q = if side == 0 { x } else { mirrored(x) };
                     let ez = pair_e(i, p, q, side_factor(e_nodes[q_index], side));
-                    NodeValue::with_log(k, ln_k, p, q, logs[i * stride + q_index][side], ez)
+                    let ln_w = logs[i * stride + q_index][side];
+                    let ln_z = C64::new(ln_w.re + ln_k, ln_w.im);
+                    NodeValue::with_log(k, p, q, ln_z, ez)
                 })
             };
             for j in 0..dim {
@@ -250,24 +252,21 @@ mod tests {
         format!("[{:.1e}, {:.1e}, {:.1e}, {:.1e}]", v[0], v[1], v[2], v[3])
     }
 
-    fn semicircle(r: f64, n: usize) -> Vec<[f64; 2]> {
-        (0..=n)
-            .map(|q| {
-                let th = std::f64::consts::FRAC_PI_2 * q as f64 / n as f64;
-                [r * th.sin(), -r * th.cos()]
-            })
+    /// Points `q = lo..=hi` of a quarter circle of radius `r` about `centre`, `n` steps from
+    /// the bottom (`θ = 0`) to the side (`θ = π/2`).
+    fn quarter_arc(centre: [f64; 2], r: f64, n: usize, lo: usize, hi: usize) -> Vec<[f64; 2]> {
+        let at = |q: usize| std::f64::consts::FRAC_PI_2 * q as f64 / n as f64;
+        (lo..=hi)
+            .map(|q| [centre[0] + r * at(q).sin(), centre[1] - r * at(q).cos()])
             .collect()
     }
 
     /// A full midship-like section: flat bottom, bilge radius 3 m, vertical side (half beam
     /// 24 m, draft 11 m), the corners of the form kept as nodes.
     fn midship() -> Vec<[f64; 2]> {
-        let mut c = vec![[0.0, -11.0], [21.0, -11.0]];
-        for q in 1..8 {
-            let th = std::f64::consts::FRAC_PI_2 * q as f64 / 8.0;
-            c.push([21.0 + 3.0 * th.sin(), -8.0 - 3.0 * th.cos()]);
-        }
-        c.extend([[24.0, -8.0], [24.0, 0.0]]);
+        let mut c = vec![[0.0, -11.0]];
+        c.extend(quarter_arc([21.0, -8.0], 3.0, 8, 0, 8));
+        c.push([24.0, 0.0]);
         c
     }
 
@@ -290,7 +289,7 @@ mod tests {
         //   ~1e-11 (the per-pair form is as far from the reference), so it is not checked there.
         // Tolerances: a factor 2–5 above these.
         let sections = [
-            (semicircle(1.0, 40), 32),
+            (quarter_arc([0.0, 0.0], 1.0, 40, 0, 40), 32),
             (vec![[0.0, -0.6], [1.0, -0.6], [1.0, 0.0]], 24),
             (midship(), 48),
         ];
