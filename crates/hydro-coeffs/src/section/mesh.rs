@@ -64,10 +64,11 @@ impl Mesh {
     }
 
     /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, shared by
-    /// all the frequencies this mesh serves: formed by [`Mesh::new`] from the image-node
-    /// logarithms and angles it computes anyway ([`NodeLog::wave_log`]); after
-    /// [`Mesh::release_node_logs`] recomputed (the same way, so to the same bits) by the next
-    /// solve.
+    /// all the frequencies this mesh serves. A refined mesh (built right before its first solve)
+    /// has them from [`Mesh::new`], formed from the image-node logarithms and angles it computes
+    /// anyway ([`NodeLog::wave_log`]); a base-level mesh, which may be built long before a
+    /// finite-frequency solve (`ω = ∞`), computes them the same way (so to the same bits) on
+    /// the first one, as after [`Mesh::release_node_logs`].
     pub(super) fn node_logs(&self) -> Arc<Vec<[C64; 2]>> {
         let mut slot = self.node_logs.lock().unwrap_or_else(|e| e.into_inner());
         let logs = slot.get_or_insert_with(|| {
@@ -148,7 +149,7 @@ impl Mesh {
         // mirrored image, shared by the two segments meeting at the node.
         let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
         // The wave part's frequency-independent `ln w` from the image-node values (see
-        // `Mesh::node_logs`).
+        // `Mesh::node_logs`; kept for refined meshes only).
         let mut wave_logs: Vec<[C64; 2]> = Vec::with_capacity(nc * chain_nodes.len());
         for i in 0..nc {
             let p = all[i].mid;
@@ -212,7 +213,7 @@ impl Mesh {
             pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
-            node_logs: Mutex::new(Some(Arc::new(wave_logs))),
+            node_logs: Mutex::new((!infinite).then(|| Arc::new(wave_logs))),
             keep_midpoint_logs: infinite,
             midpoint_logs: Mutex::new(None),
         };
