@@ -420,6 +420,13 @@ impl PairGeometry {
         PairGeometry::with_tangent(p, a, b, [dy / len, dz / len], len)
     }
 
+    /// Whether P's image is at least 8 segment lengths away, the frequency-independent condition
+    /// of the one-point rule ([`seg_wave_midpoint`]).
+    #[inline]
+    pub(crate) fn far(&self) -> bool {
+        self.r1min >= 8.0 * self.len
+    }
+
     /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
     #[inline]
     pub(crate) fn midpoint(&self) -> [f64; 2] {
@@ -518,7 +525,7 @@ pub(crate) fn seg_wave_midpoint(
     } else {
         0.0
     };
-    if kl > 0.1 || geo.r1min < 8.0 * geo.len {
+    if kl > 0.1 || !geo.far() {
         return None;
     }
     let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w, ez());

@@ -91,7 +91,8 @@ impl Mesh {
 
     /// `ln w` of every (row midpoint, segment midpoint, side) pair of the one-point rule, in
     /// `pairs`' order, computed on the first finite-frequency solve of a base-level mesh and
-    /// shared by the frequencies it serves; `None` for refined meshes.
+    /// shared by the frequencies it serves (`0` for the near pairs, which never use the rule,
+    /// [`PairGeometry::far`]); `None` for refined meshes.
     pub(super) fn midpoint_logs(&self) -> Option<Arc<Vec<[C64; 2]>>> {
         if !self.keep_midpoint_logs {
             return None;
@@ -104,9 +105,15 @@ impl Mesh {
                 .enumerate()
                 .flat_map(|(i, row)| {
                     let p = row.mid;
-                    self.pairs[i * nc..(i + 1) * nc]
-                        .iter()
-                        .map(move |g| [node_log(p, g[0].midpoint()), node_log(p, g[1].midpoint())])
+                    self.pairs[i * nc..(i + 1) * nc].iter().map(move |g| {
+                        g.map(|s| {
+                            if s.far() {
+                                node_log(p, s.midpoint())
+                            } else {
+                                C64::new(0.0, 0.0)
+                            }
+                        })
+                    })
                 })
                 .collect();
             Arc::new(v)
