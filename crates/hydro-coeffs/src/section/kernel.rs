@@ -154,6 +154,23 @@ impl NodeLog {
         }
     }
 
+    /// The values for P and the image of Q from those for P and Q (`self`), for P on the free
+    /// surface (`z_P = +0`) and `q_z` = Q's `z`: `P − image(Q) = (Δy, −Δz)`, so the same `ln r²`
+    /// and the opposite angle (`atan2` is odd in its first argument), except for Q on the
+    /// surface too, where both differences are `(Δy, +0)`. Equal to
+    /// `NodeLog::new(p, imaged(q))`.
+    #[inline]
+    pub(crate) fn reflected(self, q_z: f64) -> NodeLog {
+        if q_z == 0.0 {
+            self
+        } else {
+            NodeLog {
+                ln_r2: self.ln_r2,
+                phi: -self.phi,
+            }
+        }
+    }
+
     /// [`node_log`]`(p, q)` from this pair's values for P and the IMAGE of Q
     /// (`NodeLog::new(p, imaged(q))`, which the mesh computes anyway): with
     /// `w = v + i|yy|`, `v = z_P + z_Q ≤ 0`, `yy = y_P − y_Q`, `ln|w| = ln r²/2` and
@@ -658,6 +675,29 @@ pub(crate) fn imaged(a: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn reflected_node_log_is_the_image_node_log() {
+        // P on the free surface (lid midpoints), Q below it, on it, on the centreline, mirrored,
+        // left and right of P: the reflection must give the image values to the bit.
+        for p in [[0.3, 0.0], [0.0, 0.0], [1.7, 0.0]] {
+            for q in [
+                [0.3, -0.5],
+                [0.6, 0.0],
+                [0.0, -2.0],
+                [-0.6, 0.0],
+                [2.0, -1e-17],
+                [0.3, 0.0],
+            ] {
+                let (a, b) = (
+                    NodeLog::new(p, q).reflected(q[1]),
+                    NodeLog::new(p, imaged(q)),
+                );
+                assert_eq!(a.ln_r2.to_bits(), b.ln_r2.to_bits(), "p={p:?} q={q:?}");
+                assert_eq!(a.phi.to_bits(), b.phi.to_bits(), "p={p:?} q={q:?}");
+            }
+        }
+    }
 
     #[test]
     fn wave_log_from_image_node_matches_node_log() {

@@ -161,14 +161,22 @@ impl Mesh {
         for i in 0..nc {
             let p = all[i].mid;
             logs.clear();
+            // A lid row's point is on z = +0, where P − image(Q) is P − Q reflected in z: the
+            // image values follow from the direct ones ([`NodeLog::reflected`]).
+            let on_surface = i >= n && p[1].to_bits() == 0;
             logs.extend(chain_nodes.iter().map(|&q| {
                 let m = mirrored(q);
-                [
-                    NodeLog::new(p, q),
-                    NodeLog::new(p, m),
-                    NodeLog::new(p, imaged(q)),
-                    NodeLog::new(p, imaged(m)),
-                ]
+                let (d, dm) = (NodeLog::new(p, q), NodeLog::new(p, m));
+                if on_surface {
+                    [d, dm, d.reflected(q[1]), dm.reflected(q[1])]
+                } else {
+                    [
+                        d,
+                        dm,
+                        NodeLog::new(p, imaged(q)),
+                        NodeLog::new(p, imaged(m)),
+                    ]
+                }
             }));
             wave_logs.extend(
                 chain_nodes
