@@ -14,6 +14,11 @@
 //!
 //! Internally the kernel uses `g(Z) = e^Z E1(Z) + ln Z`, which is finite at `Z = 0` (`g(0) = −γ`)
 //! and removes the logarithmic cancellation between `Re e^Z E1` and `ln r1` near the free surface.
+//! The kernel's entry points ([`g_given_exp`], [`g_precise_given_exp`]) take `e^Z` (which the
+//! series branch needs, `g = −e^Z(γ + S) + ln Z (1 − e^Z)`) and `ln Z` from the caller, who forms
+//! both from per-mesh and per-point parts (see the `kernel` module docs); for `|Z|² < 1e-6` the
+//! factor `1 − e^Z` comes from its own series in `Z`, not from the given `e^Z`. The Taylor and
+//! asymptotic branches need neither.
 
 use crate::C64;
 use std::sync::OnceLock;
@@ -62,18 +67,22 @@ fn g_series_tol(z: C64, tol2: f64) -> C64 {
 /// `(g(Z), e^Z)` by the power series.
 #[inline]
 fn g_series_exp(z: C64, tol2: f64) -> (C64, C64) {
-    g_series_exp_ln(z, tol2, || {
+    let ez = z.exp();
+    let g = g_series_given(z, ez, tol2, || {
         if z.norm_sqr() > 0.0 {
             upper(z).ln()
         } else {
             C64::new(0.0, 0.0)
         }
-    })
+    });
+    (g, ez)
 }
 
-/// [`g_series_exp`] with `ln Z` supplied by `ln_z` (called once; `0` for `Z = 0`).
+/// `g(Z)` by the power series, with `ez = e^Z` given and `ln Z` supplied by `ln_z` (called
+/// once; `0` for `Z = 0`). For `|Z|² < 1e-6` the factor `1 − e^Z` comes from its own series in
+/// `Z`, not from `ez` (no cancellation).
 #[inline]
-fn g_series_exp_ln(z: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
+fn g_series_given(z: C64, ez: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> C64 {
     // S = Σ_{n≥1} (−Z)^n / (n·n!)
     let mz = -z;
     let mut term = mz; // (−Z)^n / n!
@@ -81,14 +90,14 @@ fn g_series_exp_ln(z: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> (C64, C64) 
     let mut n = 1usize;
     loop {
         n += 1;
-        term = term * mz * INV[n];
+        // `mz·(1/n)` does not depend on the previous term: one complex product on the chain.
+        term *= mz * INV[n];
         let add = term * INV[n];
         sum += add;
         if add.norm_sqr() < tol2 * sum.norm_sqr().max(1e-300) || n > 80 {
             break;
         }
     }
-    let ez = z.exp();
     let lnz = ln_z();
     // e^Z (−γ − ln Z − S) + ln Z = −e^Z (γ + S) + ln Z (1 − e^Z)
     let one_minus_ez = if z.norm_sqr() < 1e-6 {
@@ -97,7 +106,7 @@ fn g_series_exp_ln(z: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> (C64, C64) 
     } else {
         C64::new(1.0, 0.0) - ez
     };
-    (-ez * (sum + EULER_GAMMA) + lnz * one_minus_ez, ez)
+    -ez * (sum + EULER_GAMMA) + lnz * one_minus_ez
 }
 
 /// Asymptotic series for `f(Z) = e^Z E1(Z)`, |Z| ≥ ~30.
@@ -110,7 +119,8 @@ fn f_asymptotic(z: C64) -> C64 {
     let mut prev = term.norm_sqr();
     loop {
         n += 1.0;
-        term = -term * w * n;
+        // `−n·w` does not depend on the previous term: one complex product on the chain.
+        term *= w * -n;
         let t2 = term.norm_sqr();
         if t2 > prev {
             break; // optimal truncation reached
@@ -152,15 +162,36 @@ fn taylor_f(f0: C64, w: C64, d: C64, terms: usize) -> C64 {
 const G_TERMS: usize = 16;
 
 /// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m=0}^{terms} a_m d^m` with the node's stored
-/// `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!` (Horner: one complex multiply-add per term).
+/// `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!`. The polynomial is split into its even and odd
+/// parts, `E(d²) + d·O(d²)`, two independent Horner chains in `d²` (one complex multiply-add
+/// per term, as one chain in `d`, but half the dependent latency; `|d| ≤ H/√2`, so the
+/// rounding is that of Horner's rule).
 #[inline]
 fn taylor_g(g0: C64, a: &[C64], d: C64, terms: usize) -> C64 {
     let terms = terms.min(a.len() - 1);
-    let mut sum = a[terms];
-    for m in (0..terms).rev() {
-        sum = sum * d + a[m];
+    let d2 = d * d;
+    // Highest even and odd indices ≤ terms.
+    let (top_e, top_o) = if terms.is_multiple_of(2) {
+        (terms, terms.saturating_sub(1))
+    } else {
+        (terms - 1, terms)
+    };
+    let mut even = a[top_e];
+    let mut m = top_e;
+    while m >= 2 {
+        m -= 2;
+        even = even * d2 + a[m];
     }
-    g0 + d * sum
+    if terms == 0 {
+        return g0 + d * even;
+    }
+    let mut odd = a[top_o];
+    let mut m = top_o;
+    while m >= 3 {
+        m -= 2;
+        odd = odd * d2 + a[m];
+    }
+    g0 + d * (even + d * odd)
 }
 
 struct Table {
@@ -322,45 +353,49 @@ pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
     g_and_exp(z).0
 }
 
-/// `(g(Z), e^Z)`: the kernel needs both, and the series computes `e^Z` anyway. Green-function
-/// accuracy (~1e-10 relative), for point quadrature.
+/// `(g(Z), e^Z)`, Green-function accuracy (~1e-10 relative), for point quadrature.
+#[cfg(test)]
 #[inline]
-pub(crate) fn g_and_exp(z: C64) -> (C64, C64) {
+fn g_and_exp(z: C64) -> (C64, C64) {
     let z = upper(z);
-    g_and_exp_ln(z, false, || {
+    let ez = z.exp();
+    let g = g_given_exp_ln(z, ez, false, || {
         if z.norm_sqr() > 0.0 {
             z.ln()
         } else {
             C64::new(0.0, 0.0)
         }
-    })
+    });
+    (g, ez)
 }
 
-/// [`g_and_exp`] with `ln Z` supplied by `ln_z` (called at most once, where the series or the
-/// asymptotic branch needs it; `0` for `Z = 0`), for `Z` on the upper side of the cut.
+/// `g(Z)` to Green-function accuracy (as [`g_and_exp`]) with `ez = e^Z` given (the assembly
+/// forms it from per-point factors, see the `kernel` module docs) and `ln Z` supplied by `ln_z`
+/// (called at most once, where the series or the asymptotic branch needs it; `0` for `Z = 0`),
+/// for `Z` on the upper side of the cut.
 #[inline]
-pub(crate) fn g_and_exp_given_ln(z: C64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
-    g_and_exp_ln(z, false, ln_z)
+pub(crate) fn g_given_exp(z: C64, ez: C64, ln_z: impl FnOnce() -> C64) -> C64 {
+    g_given_exp_ln(z, ez, false, ln_z)
 }
 
-/// [`g_and_exp`] to ~1e-13 relative (longer series and Taylor sums), for the closed-form segment
-/// integrals, which take differences of `g` at the two ends of a segment; for `Z` already on
-/// the upper side of the cut, with `ln Z` supplied by
-/// `ln_z` (called at most once, where the series or the asymptotic branch needs it; `0` for
-/// `Z = 0`): the kernel passes `ln K + ln w` with the frequency-independent `ln w`,
-/// `Z = K w`, precomputed per mesh.
+/// [`g_given_exp`] to ~1e-13 relative (longer series and Taylor sums), for the closed-form
+/// segment integrals, which take differences of `g` at the two ends of a segment; the kernel
+/// passes `ln Z = ln K + ln w` with the frequency-independent `ln w`, `Z = K w`, precomputed
+/// per mesh.
 #[inline]
-pub(crate) fn g_and_exp_precise_ln(z: C64, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
-    g_and_exp_ln(z, true, ln_z)
+pub(crate) fn g_precise_given_exp(z: C64, ez: C64, ln_z: impl FnOnce() -> C64) -> C64 {
+    g_given_exp_ln(z, ez, true, ln_z)
 }
 
+/// `g(Z)` with `e^Z` given as `ez` (used by the series branch only; the Taylor and asymptotic
+/// branches need no exponential).
 #[inline]
-fn g_and_exp_ln(z: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> (C64, C64) {
+fn g_given_exp_ln(z: C64, ez: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> C64 {
     let r2 = z.norm_sqr();
     if r2 < SERIES_RADIUS * SERIES_RADIUS {
-        return g_series_exp_ln(z, if precise { 1e-32 } else { 1e-21 }, ln_z);
+        return g_series_given(z, ez, if precise { 1e-32 } else { 1e-21 }, ln_z);
     }
-    let g = match locate(z) {
+    match locate(z) {
         Some((k, d)) => {
             let t = table();
             let r = r2.sqrt();
@@ -376,8 +411,7 @@ fn g_and_exp_ln(z: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> (C64, C64)
             taylor_g(t.g[k], &t.ga[t.ga_start[k]..t.ga_start[k + 1]], d, terms)
         }
         None => f_asymptotic(z) + ln_z(),
-    };
-    (g, z.exp())
+    }
 }
 
 #[cfg(test)]

@@ -7,8 +7,19 @@
 //! `∂H/∂y = 2K·atan2(Y, −V) + R_y`, where `R_y` is continuous and vanishes at `r1 → 0`. What is
 //! left for quadrature (`H`, `R_y`) is continuous everywhere, including at the waterline corner
 //! where a hull panel meets the interior lid, so a graded composite Gauss rule suffices there.
+//!
+//! Cost structure of the assembly (`Mesh::assemble`): every (collocation point P, node or
+//! segment midpoint Q) pair and its mirror image needs `g(Z)` and `e^Z` at
+//! `Z = K(z_P + z_Q + i|y_P − y_Q|)`. The frequency-independent part of `ln Z` (`ln w`,
+//! `Z = K w`) is formed once per mesh ([`NodeLog::wave_log`], [`node_log`]), and `e^Z` is
+//! separable: `e^Z = e_P·conj(e_Q)` (`y_P ≥ y_Q`) or `conj(e_P)·e_Q`, with the per-point factors
+//! `e = e^{K(z + iy)}` ([`exp_factor`], `z ≤ 0`) computed once per frequency; a mirrored point
+//! has the factor `conj(e)` ([`pair_exp`]). So the pair loop has no `exp`, `sincos` or `ln`;
+//! the factors carry the rounding of `K·z`, `K·y` as a first-order correction and are within a
+//! few ulp of `e^Z` at the exact argument, closer than one `exp` per pair of the rounded `Z`
+//! (whose phase reaches thousands of radians at high frequency).
 
-use super::e1::{g_and_exp, g_and_exp_given_ln, g_and_exp_precise_ln, upper};
+use super::e1::{g_given_exp, g_precise_given_exp, upper};
 use crate::C64;
 use std::f64::consts::PI;
 
@@ -142,6 +153,44 @@ impl NodeLog {
             phi: dz.atan2(dy),
         }
     }
+
+    /// The values for P and the image of Q from those for P and Q (`self`), for P on the free
+    /// surface (`z_P = +0`) and `q_z` = Q's `z`: `P − image(Q) = (Δy, −Δz)`, so the same `ln r²`
+    /// and the opposite angle (`atan2` is odd in its first argument), except for Q on the
+    /// surface too, where both differences are `(Δy, +0)`. Equal to
+    /// `NodeLog::new(p, imaged(q))`.
+    #[inline]
+    pub(crate) fn reflected(self, q_z: f64) -> NodeLog {
+        if q_z == 0.0 {
+            self
+        } else {
+            NodeLog {
+                ln_r2: self.ln_r2,
+                phi: -self.phi,
+            }
+        }
+    }
+
+    /// [`node_log`]`(p, q)` from this pair's values for P and the IMAGE of Q
+    /// (`NodeLog::new(p, imaged(q))`, which the mesh computes anyway): with
+    /// `w = v + i|yy|`, `v = z_P + z_Q ≤ 0`, `yy = y_P − y_Q`, `ln|w| = ln r²/2` and
+    /// `arg w = π/2 − φ` (`yy ≥ 0`) or `3π/2 + φ` (`yy < 0`), `φ = atan2(v, yy)`: no logarithm
+    /// or arctangent of its own (equal to `node_log` to rounding, ~4e-16 in `arg w`).
+    #[inline]
+    pub(crate) fn wave_log(&self, p: [f64; 2], q: [f64; 2]) -> C64 {
+        if !self.ln_r2.is_finite() {
+            return C64::new(0.0, 0.0); // w = 0
+        }
+        let (v, yy) = (p[1] + q[1], p[0] - q[0]);
+        let arg = if yy >= 0.0 {
+            0.5 * PI - self.phi
+        } else if v < 0.0 {
+            1.5 * PI + self.phi
+        } else {
+            0.5 * PI // v = 0: w = i|yy|
+        };
+        C64::new(0.5 * self.ln_r2, arg)
+    }
 }
 
 /// A straight segment as (start, unit tangent, length) [m, –, m].
@@ -228,14 +277,66 @@ const GL8: [(f64, f64); 8] = [
     (0.960_289_856_497_536_3, 0.101_228_536_290_376_3),
 ];
 
+/// `e^{K(z + iy)}` of a point `[y, z]` [m] (`z ≤ 0`, so no overflow) at wavenumber `k` [1/m]:
+/// the per-point factor of the wave part's `e^Z` ([`pair_exp`]).
+#[inline]
+pub(crate) fn exp_factor(k: f64, p: [f64; 2]) -> C64 {
+    let (re, im) = (k * p[1], k * p[0]);
+    // The rounding errors of the two products (exact by fused multiply-add) as a first-order
+    // correction, `e^δ = 1 + δ` to ~δ² ≈ 1e-26: the phase `K·y` reaches a few thousand radians
+    // at high K, where its rounding alone would cost ~1e-13 of e^Z.
+    let (d_re, d_im) = (k.mul_add(p[1], -re), k.mul_add(p[0], -im));
+    C64::new(re, im).exp() * C64::new(1.0 + d_re, d_im)
+}
+
+/// `e^Z` for `Z = K(z_P + z_Q + i|y_P − y_Q|)` from the factors `ep`, `eq` of P and Q
+/// ([`exp_factor`]) and `yy = y_P − y_Q`: `e^{K z_P} e^{K z_Q} e^{±iK(y_P − y_Q)}`, the sign
+/// making the phase `K|y_P − y_Q|`. (A mirrored point `[−y, z]` has the factor `conj(e)`.) Equal
+/// to `Z.exp()` up to rounding; where a factor underflows to 0, so does the product.
+#[inline]
+pub(crate) fn pair_exp(ep: C64, eq: C64, yy: f64) -> C64 {
+    if yy >= 0.0 {
+        ep * eq.conj()
+    } else {
+        ep.conj() * eq
+    }
+}
+
+/// `a + b` as an unevaluated sum `(s, e)`, exactly (Knuth's two-sum).
+#[cfg(test)]
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    (s, (a - (s - bb)) + (b - bb))
+}
+
+/// `k·(s + e)` as `(hi, lo)` to ~1e-32 relative.
+#[cfg(test)]
+fn scaled(k: f64, (s, e): (f64, f64)) -> (f64, f64) {
+    let hi = k * s;
+    (hi, k.mul_add(s, -hi) + k * e)
+}
+
+/// `e^Z`, `Z = K(z_P + z_Q + i|y_P − y_Q|)`, with the argument carried to ~1e-32 (double
+/// double) and only the final `exp`/`sincos` rounded: the reference for both ways of
+/// forming `e^Z` in the assembly.
+#[cfg(test)]
+pub(crate) fn accurate_exp(k: f64, p: [f64; 2], q: [f64; 2]) -> C64 {
+    let (vh, vl) = scaled(k, two_sum(p[1], q[1]));
+    let (d, e) = two_sum(p[0], -q[0]);
+    let (xh, xl) = scaled(k, if d < 0.0 { (-d, -e) } else { (d, e) });
+    C64::new(vh, xh).exp() * C64::new(1.0 + vl, xl)
+}
+
 /// Wave-part integrand at field point P for source point Q: returns `(H, R_y)`.
 #[inline]
 fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C64, C64) {
-    wave_point_ln(k, ln_k, p, q, want_ry, None)
+    wave_point_ln(k, ln_k, p, q, want_ry, None, None)
 }
 
 /// [`wave_point`] with `ln_w` = [`node_log`]`(p, q)` when known (`ln Z = ln K + ln w`, so the
-/// series branch needs no logarithm).
+/// series branch needs no logarithm) and `ez = e^Z` when known (the assembly forms it by
+/// [`pair_exp`]: one complex product instead of `exp` and `sincos`).
 #[inline]
 fn wave_point_ln(
     k: f64,
@@ -244,6 +345,7 @@ fn wave_point_ln(
     q: [f64; 2],
     want_ry: bool,
     ln_w: Option<C64>,
+    ez: Option<C64>,
 ) -> (C64, C64) {
     let v = p[1] + q[1];
     let yy = p[0] - q[0];
@@ -251,19 +353,13 @@ fn wave_point_ln(
     let kv = k * v;
     let kx = k * x;
     // e^Z = e^{KV}(cos KX + i sin KX)
-    let (g, ez) = match ln_w {
-        None => g_and_exp(C64::new(kv, kx)),
-        Some(lw) => {
-            let z = upper(C64::new(kv, kx));
-            g_and_exp_given_ln(z, || {
-                if z.norm_sqr() > 0.0 {
-                    C64::new(lw.re + ln_k, lw.im)
-                } else {
-                    C64::new(0.0, 0.0)
-                }
-            })
-        }
-    };
+    let z = upper(C64::new(kv, kx));
+    let ez = ez.unwrap_or_else(|| z.exp());
+    let g = g_given_exp(z, ez, || match ln_w {
+        _ if z.norm_sqr() == 0.0 => C64::new(0.0, 0.0),
+        Some(lw) => C64::new(lw.re + ln_k, lw.im),
+        None => z.ln(),
+    });
     let (ecs, esn) = (ez.re, ez.im);
     let h = C64::new(-2.0 * (g.re - ln_k - PI * esn), 2.0 * PI * ecs);
     if !want_ry {
@@ -341,6 +437,13 @@ impl PairGeometry {
         PairGeometry::with_tangent(p, a, b, [dy / len, dz / len], len)
     }
 
+    /// Whether P's image is at least 8 segment lengths away, the frequency-independent condition
+    /// of the one-point rule ([`seg_wave_midpoint`]).
+    #[inline]
+    pub(crate) fn far(&self) -> bool {
+        self.r1min >= 8.0 * self.len
+    }
+
     /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
     #[inline]
     pub(crate) fn midpoint(&self) -> [f64; 2] {
@@ -367,7 +470,13 @@ impl PairGeometry {
             t,
             len,
             sfoot,
-            r1min: (pi[0] - foot[0]).hypot(pi[1] - foot[1]),
+            // √(Δy² + Δz²) rather than `hypot` (several times dearer, and computed for every
+            // pair of every mesh): no overflow for hull coordinates, within an ulp of it, and
+            // used only for the one-point rule's threshold.
+            r1min: {
+                let (dy, dz) = (pi[0] - foot[0], pi[1] - foot[1]);
+                (dy * dy + dz * dz).sqrt()
+            },
             vmax: p[1] + a[1].max(b[1]),
         }
     }
@@ -416,7 +525,8 @@ pub(crate) fn seg_wave_reference(
 /// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
 /// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
 /// `None` otherwise: use [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, geo.midpoint())`
-/// when precomputed.
+/// when precomputed; `ez` gives `e^Z` for `p` and `geo.midpoint()` when known (called only if
+/// the rule applies).
 #[inline]
 pub(crate) fn seg_wave_midpoint(
     k: f64,
@@ -425,16 +535,17 @@ pub(crate) fn seg_wave_midpoint(
     geo: &PairGeometry,
     want_ry: bool,
     ln_w: Option<C64>,
+    ez: impl FnOnce() -> Option<C64>,
 ) -> Option<(C64, C64)> {
     let kl = if k * geo.vmax > -30.0 {
         k * geo.len
     } else {
         0.0
     };
-    if kl > 0.1 || geo.r1min < 8.0 * geo.len {
+    if kl > 0.1 || !geo.far() {
         return None;
     }
-    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w);
+    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w, ez());
     Some((h * geo.len, ry * geo.len))
 }
 
@@ -456,15 +567,16 @@ impl NodeValue {
     #[inline]
     pub(crate) fn new(k: f64, p: [f64; 2], q: [f64; 2]) -> NodeValue {
         let yy = p[0] - q[0];
-        node_value_at(k, p[1] + q[1], yy, None)
+        node_value_at(k, p[1] + q[1], yy, None, None)
     }
 
-    /// [`NodeValue::new`] with `ln_k = ln k` and `ln_w` = [`node_log`]`(p, q)` given (both
-    /// frequency-independent parts of `ln Z` precomputed: `ln Z = ln K + ln w`).
+    /// [`NodeValue::new`] with `ln_z = ln Z` given (the assembly adds `ln K` to the
+    /// precomputed, frequency-independent `ln w` = [`node_log`]`(p, q)`), and `ez = e^Z` if
+    /// known (the assembly forms it by [`pair_exp`]; computed here otherwise).
     #[inline]
-    pub(crate) fn with_log(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], ln_w: C64) -> NodeValue {
+    pub(crate) fn with_log(k: f64, p: [f64; 2], q: [f64; 2], ln_z: C64, ez: Option<C64>) -> Self {
         let yy = p[0] - q[0];
-        node_value_at(k, p[1] + q[1], yy, Some(C64::new(ln_w.re + ln_k, ln_w.im)))
+        node_value_at(k, p[1] + q[1], yy, Some(ln_z), ez)
     }
 }
 
@@ -480,17 +592,18 @@ pub(crate) fn node_log(p: [f64; 2], q: [f64; 2]) -> C64 {
     }
 }
 
-/// Node value at `Z = K(v + i|yy|)`; `ln_z` = `ln Z` when known (computed here otherwise).
-/// `ln Z` enters twice (`g` and `Z ln Z`) and is evaluated at most once.
+/// Node value at `Z = K(v + i|yy|)`; `ln_z` = `ln Z` and `ez` = `e^Z` when known (computed
+/// here otherwise). `ln Z` enters twice (`g` and `Z ln Z`) and is evaluated at most once.
 #[inline]
-fn node_value_at(k: f64, v: f64, yy: f64, ln_z: Option<C64>) -> NodeValue {
+fn node_value_at(k: f64, v: f64, yy: f64, ln_z: Option<C64>, ez: Option<C64>) -> NodeValue {
     let z = C64::new(k * v, k * yy.abs());
+    let e = ez.unwrap_or_else(|| upper(z).exp());
     if z.norm_sqr() == 0.0 {
-        let (g, e) = g_and_exp_precise_ln(z, || C64::new(0.0, 0.0));
+        let g = g_precise_given_exp(z, e, || C64::new(0.0, 0.0));
         return NodeValue { g, e, yy };
     }
     let lz = ln_z.unwrap_or_else(|| upper(z).ln());
-    let (g, e) = g_and_exp_precise_ln(upper(z), || lz);
+    let g = g_precise_given_exp(upper(z), e, || lz);
     NodeValue {
         g: g + (z * lz - z),
         e,
@@ -537,7 +650,9 @@ impl PairGeometry {
         if na.yy * nb.yy < 0.0 && t[0] != 0.0 {
             // y_P − y_Q(s) = na.yy − t_y s vanishes at s*.
             let s = (na.yy / t[0]).clamp(0.0, len);
-            let mid = node_value_at(k, p[1] + a[1] + t[1] * s, 0.0, None);
+            // On the cut Z = K·v is real: e^Z = e^{Kv} (what `Z.exp()` gives, without sincos).
+            let v = p[1] + a[1] + t[1] * s;
+            let mid = node_value_at(k, v, 0.0, None, Some(C64::new((k * v).exp(), 0.0)));
             piece(na, &mid, s);
             piece(&mid, nb, len - s);
         } else {
@@ -560,6 +675,94 @@ pub(crate) fn imaged(a: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn reflected_node_log_is_the_image_node_log() {
+        // P on the free surface (lid midpoints), Q below it, on it, on the centreline, mirrored,
+        // left and right of P: the reflection must give the image values to the bit.
+        for p in [[0.3, 0.0], [0.0, 0.0], [1.7, 0.0]] {
+            for q in [
+                [0.3, -0.5],
+                [0.6, 0.0],
+                [0.0, -2.0],
+                [-0.6, 0.0],
+                [2.0, -1e-17],
+                [0.3, 0.0],
+            ] {
+                let (a, b) = (
+                    NodeLog::new(p, q).reflected(q[1]),
+                    NodeLog::new(p, imaged(q)),
+                );
+                assert_eq!(a.ln_r2.to_bits(), b.ln_r2.to_bits(), "p={p:?} q={q:?}");
+                assert_eq!(a.phi.to_bits(), b.phi.to_bits(), "p={p:?} q={q:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn wave_log_from_image_node_matches_node_log() {
+        // Field points below and on the free surface, nodes on the hull, the lid and the
+        // centreline, level with and directly above/below each other (yy = 0, v = 0), mirrored.
+        let pts = [
+            [0.0, -1.0],
+            [0.3, -0.5],
+            [0.6, -0.2],
+            [0.6, 0.0],
+            [0.45, 0.0],
+            [0.0, 0.0],
+            [1.2, -0.01],
+            [1e-9, -3.0],
+        ];
+        for p in pts {
+            for x in pts {
+                for q in [x, mirrored(x)] {
+                    let a = NodeLog::new(p, imaged(q)).wave_log(p, q);
+                    let b = node_log(p, q);
+                    // ln|w| and arg w ∈ [π/2, π] to a few ulp of π.
+                    assert!((a - b).norm() < 2e-15, "p={p:?} q={q:?}: {a} vs {b}");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn separable_exp_is_as_accurate_as_per_pair_exp() {
+        // Points and nodes of a deep, wide half section and its lid (y up to 24 m, z to −11 m),
+        // mirrored nodes too, at K from 1e-4 to 300 (phases K·y to 7200 rad): the separable
+        // product must stay within a few ulp of the accurate value (it is the more accurate of
+        // the two; the per-pair exp rounds K(z_P + z_Q) and K|y_P − y_Q|).
+        let mut pts = Vec::new();
+        for i in 0..=40 {
+            let u = i as f64 / 40.0;
+            pts.push([24.0 * u.sqrt(), -11.0 * (1.0 - u * u)]);
+            pts.push([24.0 * u, 0.0]);
+        }
+        pts.push([24.0 - 1e-9, -1e-10]);
+        let (mut worst_sep, mut worst_pair) = (0.0f64, 0.0f64);
+        for k in [1e-4, 0.03, 0.7, 5.0, 40.0, 300.0] {
+            let f: Vec<C64> = pts.iter().map(|&p| exp_factor(k, p)).collect();
+            for (i, &p) in pts.iter().enumerate() {
+                for (j, &q) in pts.iter().enumerate() {
+                    for (qq, eq) in [(q, f[j]), (mirrored(q), f[j].conj())] {
+                        let exact = accurate_exp(k, p, qq);
+                        if exact.norm() < 1e-290 {
+                            continue;
+                        }
+                        let yy = p[0] - qq[0];
+                        let sep = pair_exp(f[i], eq, yy);
+                        let pair = upper(C64::new(k * (p[1] + qq[1]), k * yy.abs())).exp();
+                        worst_sep = worst_sep.max((sep - exact).norm() / exact.norm());
+                        worst_pair = worst_pair.max((pair - exact).norm() / exact.norm());
+                    }
+                }
+            }
+        }
+        println!("e^Z vs accurate: separable {worst_sep:.1e}, per pair {worst_pair:.1e}");
+        // 8 ulp: two exp/sincos evaluations (≤ 1 ulp each per component), the correction and
+        // the complex product.
+        assert!(worst_sep < 8.0 * f64::EPSILON, "separable {worst_sep:.1e}");
+        assert!(worst_sep <= worst_pair);
+    }
 
     fn pot(k: f64, p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> C64 {
         let (l0, _) = seg_log(p, a, b, false);

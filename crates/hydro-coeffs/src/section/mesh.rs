@@ -63,9 +63,12 @@ impl Mesh {
         nodes
     }
 
-    /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, computed on
-    /// the first finite-frequency solve and shared by all the frequencies this mesh serves
-    /// (until [`Mesh::release_node_logs`]).
+    /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, shared by
+    /// all the frequencies this mesh serves. A refined mesh (built right before its first solve)
+    /// has them from [`Mesh::new`], formed from the image-node logarithms and angles it computes
+    /// anyway ([`NodeLog::wave_log`]); a base-level mesh, which may be built long before a
+    /// finite-frequency solve (`ω = ∞`), computes them the same way (so to the same bits) on
+    /// the first one, as after [`Mesh::release_node_logs`].
     pub(super) fn node_logs(&self) -> Arc<Vec<[C64; 2]>> {
         let mut slot = self.node_logs.lock().unwrap_or_else(|e| e.into_inner());
         let logs = slot.get_or_insert_with(|| {
@@ -73,11 +76,13 @@ impl Mesh {
             let mut v = Vec::with_capacity(self.ncols() * nodes.len());
             for row in self.hull.iter().chain(&self.lid) {
                 let p = row.mid;
-                v.extend(
-                    nodes
-                        .iter()
-                        .map(|&q| [node_log(p, q), node_log(p, mirrored(q))]),
-                );
+                v.extend(nodes.iter().map(|&q| {
+                    let m = mirrored(q);
+                    [
+                        NodeLog::new(p, imaged(q)).wave_log(p, q),
+                        NodeLog::new(p, imaged(m)).wave_log(p, m),
+                    ]
+                }));
             }
             Arc::new(v)
         });
@@ -86,7 +91,8 @@ impl Mesh {
 
     /// `ln w` of every (row midpoint, segment midpoint, side) pair of the one-point rule, in
     /// `pairs`' order, computed on the first finite-frequency solve of a base-level mesh and
-    /// shared by the frequencies it serves; `None` for refined meshes.
+    /// shared by the frequencies it serves (`0` for the near pairs, which never use the rule,
+    /// [`PairGeometry::far`]); `None` for refined meshes.
     pub(super) fn midpoint_logs(&self) -> Option<Arc<Vec<[C64; 2]>>> {
         if !self.keep_midpoint_logs {
             return None;
@@ -99,9 +105,15 @@ impl Mesh {
                 .enumerate()
                 .flat_map(|(i, row)| {
                     let p = row.mid;
-                    self.pairs[i * nc..(i + 1) * nc]
-                        .iter()
-                        .map(move |g| [node_log(p, g[0].midpoint()), node_log(p, g[1].midpoint())])
+                    self.pairs[i * nc..(i + 1) * nc].iter().map(move |g| {
+                        g.map(|s| {
+                            if s.far() {
+                                node_log(p, s.midpoint())
+                            } else {
+                                C64::new(0.0, 0.0)
+                            }
+                        })
+                    })
                 })
                 .collect();
             Arc::new(v)
@@ -143,18 +155,35 @@ impl Mesh {
         // Per row: ln r² and direction to every node, its mirror (y → −y), image (z → −z) and
         // mirrored image, shared by the two segments meeting at the node.
         let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
+        // The wave part's frequency-independent `ln w` from the image-node values (see
+        // `Mesh::node_logs`; kept for refined meshes only).
+        let mut wave_logs: Vec<[C64; 2]> = Vec::with_capacity(nc * chain_nodes.len());
         for i in 0..nc {
             let p = all[i].mid;
             logs.clear();
+            // A lid row's point is on z = +0, where P − image(Q) is P − Q reflected in z: the
+            // image values follow from the direct ones ([`NodeLog::reflected`]).
+            let on_surface = i >= n && p[1].to_bits() == 0;
             logs.extend(chain_nodes.iter().map(|&q| {
                 let m = mirrored(q);
-                [
-                    NodeLog::new(p, q),
-                    NodeLog::new(p, m),
-                    NodeLog::new(p, imaged(q)),
-                    NodeLog::new(p, imaged(m)),
-                ]
+                let (d, dm) = (NodeLog::new(p, q), NodeLog::new(p, m));
+                if on_surface {
+                    [d, dm, d.reflected(q[1]), dm.reflected(q[1])]
+                } else {
+                    [
+                        d,
+                        dm,
+                        NodeLog::new(p, imaged(q)),
+                        NodeLog::new(p, imaged(m)),
+                    ]
+                }
             }));
+            wave_logs.extend(
+                chain_nodes
+                    .iter()
+                    .zip(&logs)
+                    .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
+            );
             for j in 0..nc {
                 let s = &all[j];
                 let (na, nb) = (&logs[start(j)], &logs[start(j) + 1]);
@@ -199,7 +228,7 @@ impl Mesh {
             pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
-            node_logs: Mutex::new(None),
+            node_logs: Mutex::new((!infinite).then(|| Arc::new(wave_logs))),
             keep_midpoint_logs: infinite,
             midpoint_logs: Mutex::new(None),
         };
