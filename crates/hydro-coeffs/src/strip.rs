@@ -397,14 +397,23 @@ impl StripModel {
             check_tables_fit(hull, &strips, t, options.band)?;
         }
         let rho = hull.rho;
-        let mut added_mass_inf = [0.0; 3];
-        for (i, s) in strips.iter().enumerate() {
-            if let Some(solver) = &s.solver {
-                let a = match &tables {
+        // Per-strip a33∞ in parallel: without cached tables each first call meshes its section
+        // (re-panelling, the base meshes and the ω = ∞ solve), the only section work before the
+        // tables are built. Summed below in station order (deterministic).
+        let strip_inf: Vec<Option<f64>> = strips
+            .par_iter()
+            .enumerate()
+            .map(|(i, s)| {
+                s.solver.as_ref().map(|solver| match &tables {
                     // The table's ω = ∞ node holds this same a33∞ (no meshing needed).
                     Some(t) => t[i].as_ref().map_or(0.0, FrequencyTable::added_mass_inf),
                     None => solver.added_mass_inf(rho),
-                };
+                })
+            })
+            .collect();
+        let mut added_mass_inf = [0.0; 3];
+        for (s, a) in strips.iter().zip(strip_inf) {
+            if let Some(a) = a {
                 if !a.is_finite() {
                     return Err(StripError::NonFinite {
                         quantity: "a33_inf",
