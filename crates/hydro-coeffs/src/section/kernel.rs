@@ -427,7 +427,47 @@ pub(crate) struct PairGeometry {
     vmax: f64,
 }
 
+/// The per-pair part of a [`PairGeometry`] (what depends on both the field point and the
+/// segment), stored per mesh: the segment's own data (start, tangent, length) are the panel's, so
+/// a mesh keeps 32 bytes per (point, segment) pair instead of the full geometry's 128.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PairFoot {
+    sfoot: f64,
+    r1min: f64,
+}
+
 impl PairGeometry {
+    /// The per-pair part, to be stored ([`PairGeometry::from_foot`] rebuilds the geometry).
+    #[inline]
+    pub(crate) fn foot(&self) -> PairFoot {
+        PairFoot {
+            sfoot: self.sfoot,
+            r1min: self.r1min,
+        }
+    }
+
+    /// The geometry of field point `p` and the segment `a → b` (unit tangent `t`, length `len`)
+    /// from its stored per-pair part `foot` (of [`PairGeometry::with_tangent`] with the same
+    /// arguments: identical values).
+    #[inline]
+    pub(crate) fn from_foot(
+        p: [f64; 2],
+        a: [f64; 2],
+        b: [f64; 2],
+        t: [f64; 2],
+        len: f64,
+        foot: PairFoot,
+    ) -> PairGeometry {
+        PairGeometry {
+            a,
+            t,
+            len,
+            sfoot: foot.sfoot,
+            r1min: foot.r1min,
+            vmax: p[1] + a[1].max(b[1]),
+        }
+    }
+
     /// Geometry of field point `p` and segment `a → b`.
     #[cfg(test)]
     pub(crate) fn new(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> PairGeometry {

@@ -3,8 +3,8 @@
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
 use super::kernel::{
-    imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog, PairGeometry,
-    Panel,
+    imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog, PairFoot,
+    PairGeometry, Panel,
 };
 use super::linalg::lu_solve_real;
 use crate::C64;
@@ -28,7 +28,7 @@ pub(super) struct Mesh {
     pub(super) at: Vec<f64>,
     /// Row-major `(N+M) × (N+M)`: wave-part quadrature geometry of (midpoint i, segment j) and
     /// (midpoint i, mirrored segment j).
-    pub(super) pairs: Vec<[PairGeometry; 2]>,
+    pub(super) pairs: Vec<[PairFoot; 2]>,
     /// `a33∞/ρ` [m²] for this mesh.
     pub(super) a33_inf_per_rho: f64,
     /// ψ∞ at the hull midpoints [m].
@@ -46,6 +46,28 @@ pub(super) struct Mesh {
 }
 
 impl Mesh {
+    /// The wave-part geometry of row `i`'s collocation point and segment `j` (`side` 0) or its
+    /// mirror image (`side` 1), rebuilt from the stored per-pair part.
+    #[inline]
+    pub(super) fn pair(&self, i: usize, j: usize, side: usize) -> PairGeometry {
+        let n = self.hull.len();
+        let panel = |k: usize| {
+            if k < n {
+                &self.hull[k]
+            } else {
+                &self.lid[k - n]
+            }
+        };
+        let (p, s) = (panel(i).mid, panel(j));
+        let foot = self.pairs[i * self.ncols() + j][side];
+        if side == 0 {
+            PairGeometry::from_foot(p, s.a, s.b, s.t, s.len, foot)
+        } else {
+            let (ma, mb) = (mirrored(s.a), mirrored(s.b));
+            PairGeometry::from_foot(p, ma, mb, [-s.t[0], s.t[1]], s.len, foot)
+        }
+    }
+
     pub(super) fn ncols(&self) -> usize {
         self.hull.len() + self.lid.len()
     }
@@ -105,8 +127,9 @@ impl Mesh {
                 .enumerate()
                 .flat_map(|(i, row)| {
                     let p = row.mid;
-                    self.pairs[i * nc..(i + 1) * nc].iter().map(move |g| {
-                        g.map(|s| {
+                    (0..nc).map(move |j| {
+                        [0, 1].map(|side| {
+                            let s = self.pair(i, j, side);
                             if s.far() {
                                 node_log(p, s.midpoint())
                             } else {
@@ -193,8 +216,8 @@ impl Mesh {
                 let (ma, mb) = (mirrored(s.a), mirrored(s.b));
                 let tm = [-t[0], t[1]];
                 pairs.push([
-                    PairGeometry::with_tangent(p, s.a, s.b, t, len),
-                    PairGeometry::with_tangent(p, ma, mb, tm, len),
+                    PairGeometry::with_tangent(p, s.a, s.b, t, len).foot(),
+                    PairGeometry::with_tangent(p, ma, mb, tm, len).foot(),
                 ]);
                 let (l0, g0) = if i == j && i < n {
                     seg_log_t(p, s.a, t, len, true)

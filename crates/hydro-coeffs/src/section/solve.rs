@@ -71,9 +71,8 @@ impl Mesh {
         let e_rows: Vec<C64> = (0..dim).map(|i| exp_factor(k, all(i).mid)).collect();
         let e_nodes: Vec<C64> = nodes.iter().map(|&q| exp_factor(k, q)).collect();
         // Segment j's midpoint is the same in every row of `pairs`; row 0 holds it.
-        let e_mids: Vec<C64> = self.pairs[..dim]
-            .iter()
-            .map(|g| exp_factor(k, g[0].midpoint()))
+        let e_mids: Vec<C64> = (0..dim)
+            .map(|j| exp_factor(k, self.pair(0, j, 0).midpoint()))
             .collect();
         let side_factor = |e: C64, side: usize| if side == 0 { e } else { e.conj() };
         // e^Z of row i's point p and source point q, whose (side-adjusted) factor is `eq`.
@@ -105,9 +104,8 @@ impl Mesh {
             };
             for j in 0..dim {
                 let idx = i * nc_all + j;
-                let geos = &self.pairs[idx];
                 let mut wave = |side: usize| -> (C64, C64) {
-                    let geo = &geos[side];
+                    let geo = &self.pair(i, j, side);
                     match quad {
                         Quadrature::Reference => seg_wave_reference(k, ln_k, p, geo, hull_row),
                         Quadrature::Standard => seg_wave_midpoint(
