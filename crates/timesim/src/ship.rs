@@ -262,10 +262,10 @@ impl ShipModel {
         // result downstream) are bit-for-bit reproducible whatever the caller's thread count. The
         // transforms take milliseconds, so nothing is lost.
         let generate = || RadiationKernels::from_moments(&self.moments, speed, &options);
-        let result = match single_thread_pool() {
+        let result = SINGLE_THREAD_POOL.with(|pool| match pool {
             Some(pool) => pool.install(generate),
             None => generate(),
-        };
+        });
         Ok(result?)
     }
 }
@@ -335,9 +335,11 @@ pub fn trim_unreliable_damping(moments: &mut RadiationMoments) -> Option<f64> {
     moments.omega.last().copied()
 }
 
-/// A shared one-thread rayon pool for reproducible reductions (None if it cannot be built).
-fn single_thread_pool() -> Option<&'static rayon::ThreadPool> {
-    static POOL: std::sync::OnceLock<Option<rayon::ThreadPool>> = std::sync::OnceLock::new();
-    POOL.get_or_init(|| rayon::ThreadPoolBuilder::new().num_threads(1).build().ok())
-        .as_ref()
+thread_local! {
+    /// A one-thread rayon pool per calling thread for reproducible reductions (None if it cannot
+    /// be built): per thread, so that the runs of a parallel sweep, each generating its kernels
+    /// at its own time step, do not queue for one shared pool (they did: a 30-point sweep ran
+    /// its kernel generations one after another).
+    static SINGLE_THREAD_POOL: Option<rayon::ThreadPool> =
+        rayon::ThreadPoolBuilder::new().num_threads(1).build().ok();
 }
