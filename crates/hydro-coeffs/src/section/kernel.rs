@@ -446,16 +446,14 @@ impl PairGeometry {
         }
     }
 
-    /// The geometry of field point `p` and the segment `a → b` (unit tangent `t`, length `len`)
+    /// The geometry of field point `p` and the segment `[a, b]` (unit tangent `t`, length `len`)
     /// from its stored per-pair part `foot` (of [`PairGeometry::with_tangent`] with the same
     /// arguments: identical values).
     #[inline]
     pub(crate) fn from_foot(
         p: [f64; 2],
-        a: [f64; 2],
-        b: [f64; 2],
-        t: [f64; 2],
-        len: f64,
+        [a, b]: [[f64; 2]; 2],
+        (t, len): ([f64; 2], f64),
         foot: PairFoot,
     ) -> PairGeometry {
         PairGeometry {

@@ -61,10 +61,10 @@ impl Mesh {
         let (p, s) = (panel(i).mid, panel(j));
         let foot = self.pairs[i * self.ncols() + j][side];
         if side == 0 {
-            PairGeometry::from_foot(p, s.a, s.b, s.t, s.len, foot)
+            PairGeometry::from_foot(p, [s.a, s.b], (s.t, s.len), foot)
         } else {
             let (ma, mb) = (mirrored(s.a), mirrored(s.b));
-            PairGeometry::from_foot(p, ma, mb, [-s.t[0], s.t[1]], s.len, foot)
+            PairGeometry::from_foot(p, [ma, mb], ([-s.t[0], s.t[1]], s.len), foot)
         }
     }
 
