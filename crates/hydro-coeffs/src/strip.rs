@@ -162,8 +162,8 @@ impl StripOptions {
     /// frequencies `omega_e` [rad/s]: [`FrequencyBand::covering`] them (its ends rounded
     /// outwards to the grid `2^{j/4}` rad/s, so that nearby runs share tables and cache
     /// entries), or `None` (full-range tables) when that band's top reaches `ξ = K b/2` above
-    /// [`BAND_TOP_XI`] on the hull's widest section at the design draft, or the asymptotic
-    /// branch ([`FrequencyBand::reaches_asymptotic_branch`]): the band-limited tables would then
+    /// [`BAND_TOP_XI`] on the hull's widest section at the design draft (which also keeps it off
+    /// the asymptotic branch, [`FrequencyBand::reaches_asymptotic_branch`]): the band-limited tables would then
     /// save little (the high-frequency solves, on refined meshes, cost most of a full table),
     /// while the full-range tables are shared, through the model cache, with every run of the
     /// hull (other speeds and wavelengths, the time domain).
@@ -190,11 +190,10 @@ impl StripOptions {
             .iter()
             .filter_map(|s| s.wetted_contour(hull.draft).last().map(|p| p[0]))
             .fold(0.0, f64::max);
+        // ξ ≤ BAND_TOP_XI keeps the table's upper margin (at most a factor 1.5 in ξ) below
+        // MAX_XI, so such a band never reaches the asymptotic branch on any section.
         let top_xi = band.hi() * band.hi() * widest / hull.g;
-        Ok(
-            (top_xi <= BAND_TOP_XI && !band.reaches_asymptotic_branch(widest, hull.g))
-                .then_some(band),
-        )
+        Ok((top_xi <= BAND_TOP_XI).then_some(band))
     }
 }
 

@@ -180,7 +180,8 @@ impl Mesh {
         let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
         // The wave part's frequency-independent `ln w` from the image-node values (see
         // `Mesh::node_logs`; kept for refined meshes only).
-        let mut wave_logs: Vec<[C64; 2]> = Vec::with_capacity(nc * chain_nodes.len());
+        let mut wave_logs: Vec<[C64; 2]> =
+            Vec::with_capacity(if infinite { 0 } else { nc * chain_nodes.len() });
         for i in 0..nc {
             let p = all[i].mid;
             logs.clear();
@@ -201,12 +202,14 @@ impl Mesh {
                     ]
                 }
             }));
-            wave_logs.extend(
-                chain_nodes
-                    .iter()
-                    .zip(&logs)
-                    .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
-            );
+            if !infinite {
+                wave_logs.extend(
+                    chain_nodes
+                        .iter()
+                        .zip(&logs)
+                        .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
+                );
+            }
             for j in 0..nc {
                 let s = &all[j];
                 let (na, nb) = (&logs[start(j)], &logs[start(j) + 1]);

@@ -160,6 +160,7 @@ fn band_reaching_the_asymptotic_branch_ends_at_infinity() {
     let (solver, _, full, t) = tables(&h, 12, &band);
     let (a, b) = t.interpolate(f64::INFINITY).unwrap();
     assert_eq!((a, b), (full.added_mass_inf(), 0.0));
+    // The table's ω = ∞ node is the solver's own ω = ∞ solve: equal but for rounding.
     assert!((a - solver.added_mass_inf(RHO)).abs() < 1e-9 * a.abs());
     assert!(t.interpolate(0.99).is_none() && t.interpolate(30.0).is_some());
     assert_eq!(t.frequencies().last(), Some(&f64::INFINITY));
