@@ -517,6 +517,29 @@ impl SectionSolver {
     /// Solve the heave radiation problem at frequency `omega` [rad/s] (> 0, or `f64::INFINITY`
     /// for the `ψ = 0` limit), water density `rho` [kg/m³] and gravity `g` [m/s²].
     pub fn solve(&self, omega: f64, rho: f64, g: f64) -> Result<SectionSolution, SectionError> {
+        self.solve_with(omega, rho, g, false)
+    }
+
+    /// [`SectionSolver::solve`] on the coarse mesh of the Richardson pair alone (about a fifth
+    /// of the pair's cost, without the extrapolation: first-order accurate, ~1 % at
+    /// `segments = 32`); the pair's solve when there is no pair (Richardson off). For estimates
+    /// that need no more, such as an error scale.
+    pub(crate) fn solve_coarse(
+        &self,
+        omega: f64,
+        rho: f64,
+        g: f64,
+    ) -> Result<SectionSolution, SectionError> {
+        self.solve_with(omega, rho, g, true)
+    }
+
+    fn solve_with(
+        &self,
+        omega: f64,
+        rho: f64,
+        g: f64,
+        coarse_only: bool,
+    ) -> Result<SectionSolution, SectionError> {
         if omega.is_nan() || omega <= 0.0 {
             return Err(SectionError::InvalidParameter {
                 field: "omega",
@@ -576,7 +599,10 @@ impl SectionSolver {
         }
         let lid = self.options.irregular_frequency_removal;
         let lvl = wet.level(wet.level_for(k), self.options.richardson);
-        let (fine, coarse) = (&lvl.fine, &lvl.coarse);
+        let (fine, coarse) = match (&lvl.coarse, coarse_only) {
+            (Some(c), true) => (c, &None),
+            _ => (&lvl.fine, &lvl.coarse),
+        };
         let sf = fine.solve(k, lid, self.quadrature);
         let sc = coarse.as_ref().map(|c| c.solve(k, lid, self.quadrature));
         // a33 and the pressure-integral damping from ψ; the radiated-wave amplitude from the

@@ -142,8 +142,10 @@ struct Lattice {
 /// ±5 % in `ξ`), so that its lattice spacing and stencil stay well conditioned.
 const MIN_BAND_WIDTH: f64 = 0.1;
 
-/// Largest factor in `ξ` between a band-limited table's upper band end and its upper margin
-/// node (about the node spacing the error control leaves near `ξ ≈ 5–10` on ship sections).
+/// Largest factor in `ξ` between a band-limited table's upper band end and where an upper
+/// stencil margin would be (about the node spacing the error control leaves near `ξ ≈ 5–10` on
+/// ship sections): a band whose top is within this factor of `MAX_XI` reaches the asymptotic
+/// branch.
 const TOP_MARGIN: f64 = 1.5;
 
 impl Lattice {
@@ -172,13 +174,17 @@ impl Lattice {
     }
 
     /// The lattice of `band` for a section of half-beam `half_beam` [m]: the band in `v`
-    /// (clamped below at `MIN_XI`), spacing ≤ [`LATTICE_STEP`] (at least two intervals), plus
-    /// one margin node a spacing beyond each end (above, at most a factor [`TOP_MARGIN`] in `ξ`),
-    /// so that the four-point stencils of the band's end intervals are centred as inside; when
-    /// the lower band end is within half a spacing of `MIN_XI`, the lattice starts there. When
-    /// the upper margin would pass `MAX_XI` the band reaches the asymptotic branch: then the
-    /// lattice is the full one from the full lattice's node below the band's lower end (the
-    /// margin) up to `ω = ∞` (`open_top`), so that it costs no more than the full table there.
+    /// (clamped below at `MIN_XI`), spacing ≤ [`LATTICE_STEP`] (at least two intervals, three
+    /// without the lower margin), plus one margin node a spacing below the lower end, so that
+    /// the four-point stencils there are centred as inside; when the lower band end is within
+    /// half a spacing of `MIN_XI`, the lattice starts there. The lattice ends at the band's
+    /// upper end: a margin node above it would be the table's costliest solve (the refined
+    /// meshes), and the error control of the top interval, on its one-sided stencil, costs
+    /// less (measured on the S-175 and tanker runs). When the band's top, or a node a spacing
+    /// (at most a factor [`TOP_MARGIN`] in `ξ`) above it, would pass `MAX_XI`, the band reaches
+    /// the asymptotic branch: then the lattice is the full one from the full lattice's node
+    /// below the band's lower end (the margin) up to `ω = ∞` (`open_top`), so that it costs no
+    /// more than the full table there.
     fn band(band: &FrequencyBand, half_beam: f64, g: f64) -> Lattice {
         let v_min = v_of_xi(MIN_XI);
         let v_inf = TAIL_XI.ln();
@@ -202,8 +208,9 @@ impl Lattice {
             (n as usize, (hi - lo) / n)
         };
         let (_, h) = spacing(lo, hi);
-        // The upper margin: a spacing, but at most a factor TOP_MARGIN in ξ (near ω = ∞ a step
-        // in v is a large factor in ξ, and the solves there are the costliest).
+        // Where an upper stencil margin would be: a spacing, but at most a factor TOP_MARGIN in
+        // ξ (near ω = ∞ a step in v is a large factor in ξ). Not solved; it only decides whether
+        // the band reaches the asymptotic branch.
         let top = (hi + h).min(v_of_xi(TOP_MARGIN * xi_of_v(hi)));
         if hi >= v_inf || top >= v_of_xi(MAX_XI) {
             // The band reaches the asymptotic branch: the full lattice from the node below the
@@ -220,13 +227,16 @@ impl Lattice {
         if lo - v_min < 0.5 * h {
             lo = v_min;
         }
-        let (n, h) = spacing(lo, hi);
-        let mut nodes = Vec::with_capacity(n + 3);
+        let (mut n, mut h) = spacing(lo, hi);
+        if lo <= v_min && n < 3 {
+            // No lower margin: three intervals, so that the lattice holds a four-point stencil.
+            (n, h) = (3, (hi - lo) / 3.0);
+        }
+        let mut nodes = Vec::with_capacity(n + 2);
         if lo > v_min {
             nodes.push((lo - h).max(v_min));
         }
         nodes.extend((0..=n).map(|j| if j == n { hi } else { lo + h * j as f64 }));
-        nodes.push(top);
         Lattice {
             nodes,
             refine_from: lo,
@@ -272,15 +282,7 @@ fn stencil(v: &[f64], x: f64) -> (usize, [f64; 4]) {
         None => n - 2,
     };
     let s = i.saturating_sub(1).min(n - 4);
-    let mut l = [1.0; 4];
-    for (a, la) in l.iter_mut().enumerate() {
-        for b in 0..4 {
-            if a != b {
-                *la *= (x - v[s + b]) / (v[s + a] - v[s + b]);
-            }
-        }
-    }
-    (s, l)
+    (s, lagrange(v, s, x))
 }
 
 /// `b33` at `xi` from nodes `(v, b33)` (the last one ω = ∞): the four-point interpolant of
@@ -319,6 +321,68 @@ fn interpolate_damping(v: &[f64], b33: &[f64], x: f64) -> f64 {
     } else {
         (0..4).map(|q| l[q] * b33[s + q]).sum::<f64>().max(0.0)
     }
+}
+
+/// What the interpolant of a stencil predicts at a bisection midpoint: `a33`, `b33` and the
+/// diffraction integral at `k = K` and `K/4` (the error control's quantities).
+struct Prediction {
+    a33: f64,
+    b33: f64,
+    diffraction: [C64; 2],
+}
+
+/// The error control's scales at a midpoint (see the module docs): `a33`, `b33`, and the
+/// diffraction integral at `k = K`, `K/4` (each compared against the larger of its scale and
+/// the value).
+struct ErrorScales {
+    a33: f64,
+    b33: f64,
+    diffraction: [f64; 2],
+}
+
+impl Prediction {
+    /// The four-point interpolant on `nodes[s..s + 4]` (abscissae `v`) at `x`, wave number `kk`
+    /// = K; `b33` as [`interpolate_damping`] does.
+    fn at(nodes: &[Node], v: &[f64], s: usize, x: f64, kk: f64) -> Prediction {
+        let l = lagrange(v, s, x);
+        let st = &nodes[s..s + 4];
+        let b: Vec<f64> = st.iter().map(|n| n.b33).collect();
+        Prediction {
+            a33: (0..4).map(|q| l[q] * st[q].a33).sum(),
+            b33: if b.iter().all(|&x| x > 0.0) {
+                (0..4).map(|q| l[q] * b[q].ln()).sum::<f64>().exp()
+            } else {
+                (0..4).map(|q| l[q] * b[q]).sum::<f64>().max(0.0)
+            },
+            diffraction: [kk, 0.25 * kk]
+                .map(|k| (0..4).map(|q| l[q] * exp_sum(&st[q].z, &st[q].w, k)).sum()),
+        }
+    }
+
+    /// The largest difference from `other` in the error control's measures.
+    fn error(&self, other: &Prediction, scales: &ErrorScales) -> f64 {
+        let mut e = ((self.a33 - other.a33) / scales.a33)
+            .abs()
+            .max(((self.b33 - other.b33) / scales.b33).abs());
+        for j in 0..2 {
+            let d = self.diffraction[j];
+            e = e.max((d - other.diffraction[j]).norm() / scales.diffraction[j].max(d.norm()));
+        }
+        e
+    }
+}
+
+/// Four-point Lagrange weights at `x` on the nodes `v[s..s + 4]`.
+fn lagrange(v: &[f64], s: usize, x: f64) -> [f64; 4] {
+    let mut l = [1.0; 4];
+    for (a, la) in l.iter_mut().enumerate() {
+        for b in 0..4 {
+            if a != b {
+                *la *= (x - v[s + b]) / (v[s + a] - v[s + b]);
+            }
+        }
+    }
+    l
 }
 
 fn exp_sum(z: &[f64], w: &[C64], k: f64) -> C64 {
@@ -429,8 +493,17 @@ impl FrequencyTable {
         // lattice has the ends ξ = MIN_XI (where ship sections have their largest a33, growing
         // like ln ξ as ξ → 0) and ω = ∞: solved here if the lattice lacks them (the first is a
         // coarse-mesh solve, the second known to the solver).
+        let mut scale_solves = 0usize;
         let low_end = match nodes.first() {
-            Some(n) if band.is_some() && n.v > v_of_xi(MIN_XI) => Some(solve(v_of_xi(MIN_XI))?.a33),
+            Some(n) if band.is_some() && n.v > v_of_xi(MIN_XI) => {
+                // A scale only: the coarse mesh alone (~1 % from the pair, a fifth of its cost).
+                scale_solves += 1;
+                Some(
+                    solver
+                        .solve_coarse(omega_of_v(v_of_xi(MIN_XI)), rho, g)?
+                        .added_mass,
+                )
+            }
             _ => None,
         };
         let scale_a = nodes
@@ -454,9 +527,36 @@ impl FrequencyTable {
             }
             let vs: Vec<f64> = nodes.iter().map(|n| n.v).collect();
             let (s, l) = stencil(&vs, m);
-            let new = solve(m)?;
             let omega = omega_of_v(m);
             let kk = omega * omega / g;
+            if band.is_some() && !lattice.open_top {
+                // Cheaper evidence first (band-limited tables below the asymptotic branch): the
+                // centred four-point interpolant at the midpoint against the two stencils
+                // shifted by one node. For a smooth function on even spacing either shifted
+                // interpolant errs by 5/3 of the centred one and with the opposite sign, so the
+                // difference is about 8/3 of the centred interpolant's own error: below the
+                // tolerance, the interval is accepted without solving its midpoint. Only where
+                // both shifted stencils exist and the centred one is centred on the interval
+                // (a one-sided test was seen to accept a 3.7e-3 damping error at the end of a
+                // lattice); otherwise, and whenever the test fails, the midpoint is solved.
+                let i = nodes.partition_point(|n| n.v < a);
+                if s + 1 == i && i >= 2 && i + 3 < nodes.len() {
+                    let scales = ErrorScales {
+                        a33: scale_a,
+                        b33: scale_b.max(omega * scale_a),
+                        diffraction: [kk, 0.25 * kk].map(|k| long_wave_force / (kk * k).sqrt()),
+                    };
+                    let centred = Prediction::at(&nodes, &vs, s, m, kk);
+                    let e = [s - 1, s + 1]
+                        .map(|s0| centred.error(&Prediction::at(&nodes, &vs, s0, m, kk), &scales));
+                    let e = e[0].max(e[1]);
+                    if e <= tolerance {
+                        error_estimate = error_estimate.max(e);
+                        continue;
+                    }
+                }
+            }
+            let new = solve(m)?;
             let pa: f64 = (0..4).map(|q| l[q] * nodes[s + q].a33).sum();
             let b33s: Vec<f64> = nodes.iter().map(|n| n.b33).collect();
             let pb = if lattice.open_top {
@@ -522,7 +622,7 @@ impl FrequencyTable {
             weight_re,
             weight_im,
             error_estimate,
-            solves,
+            solves: solves + scale_solves,
             band: band.map(|&band| BandLimits {
                 band,
                 open_top: lattice.open_top,
