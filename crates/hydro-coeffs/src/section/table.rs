@@ -529,18 +529,19 @@ impl FrequencyTable {
             let (s, l) = stencil(&vs, m);
             let omega = omega_of_v(m);
             let kk = omega * omega / g;
-            if band.is_some() && !lattice.open_top {
-                // Cheaper evidence first (band-limited tables below the asymptotic branch): the
-                // centred four-point interpolant at the midpoint against the two stencils
-                // shifted by one node. For a smooth function on even spacing either shifted
-                // interpolant errs by 5/3 of the centred one and with the opposite sign, so the
-                // difference is about 8/3 of the centred interpolant's own error: below the
-                // tolerance, the interval is accepted without solving its midpoint. Only where
-                // both shifted stencils exist and the centred one is centred on the interval
-                // (a one-sided test was seen to accept a 3.7e-3 damping error at the end of a
-                // lattice); otherwise, and whenever the test fails, the midpoint is solved.
+            {
+                // Cheaper evidence first: the centred four-point interpolant at the midpoint
+                // against the two stencils shifted by one node. For a smooth function on even
+                // spacing either shifted interpolant errs by 5/3 of the centred one and with the
+                // opposite sign, so the difference is about 8/3 of the centred interpolant's own
+                // error: below the tolerance, the interval is accepted without solving its
+                // midpoint. Only where both shifted stencils exist, of solved (finite) nodes, and
+                // the centred one is centred on the interval (a one-sided test was seen to accept
+                // a 3.7e-3 damping error at the low end of a lattice); otherwise, and whenever the
+                // test fails, the midpoint is solved and decides as before.
                 let i = nodes.partition_point(|n| n.v < a);
-                if s + 1 == i && i >= 2 && i + 3 < nodes.len() {
+                let finite = nodes.len() - usize::from(lattice.open_top);
+                if s + 1 == i && i >= 2 && i + 3 < finite {
                     let scales = ErrorScales {
                         a33: scale_a,
                         b33: scale_b.max(omega * scale_a),
