@@ -3,8 +3,8 @@
 //!
 //! * Key: a 64-bit FNV-1a hash of the program version (crate version, git revision, and the
 //!   executable's size and modification time), the hull file's exact bytes, the parsed hull and
-//!   every option that changes the model (the strip options, the table's tolerance and range,
-//!   and the encounter-frequency band of a band-limited model, `StripOptions::band`, which the
+//!   every option that changes the model (the strip options, the table's tolerance, range and
+//!   node-placement rules version `TABLE_RULES`, and the encounter-frequency band of a band-limited model, `StripOptions::band`, which the
 //!   frequency-domain commands `rao` and `coeffs` set). Editing one byte of the hull, or changing
 //!   an option or the band, gives another key, hence a rebuild; a band-limited entry is never
 //!   read for a full-range model (the time-domain commands) nor a full-range one for a
@@ -30,6 +30,7 @@ use std::path::{Path, PathBuf};
 use hydro_coeffs::hull::Hull;
 use hydro_coeffs::section::{
     FrequencyBand, FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING,
+    TABLE_RULES,
 };
 use hydro_coeffs::strip::{StripModel, StripOptions};
 
@@ -132,7 +133,7 @@ fn fnv1a(parts: &[&[u8]]) -> u64 {
 pub fn key(hull_bytes: &[u8], hull: &Hull, options: &StripOptions) -> u64 {
     let model = format!(
         "{hull:?} {options:?} tol={DEFAULT_TOLERANCE:e} min_xi={MIN_XI:e} max_xi={MAX_XI:e} \
-         negligible_damping={NEGLIGIBLE_DAMPING:e}"
+         negligible_damping={NEGLIGIBLE_DAMPING:e} table_rules={TABLE_RULES}"
     );
     fnv1a(&[
         env!("CARGO_PKG_VERSION").as_bytes(),

@@ -190,7 +190,7 @@ impl StripOptions {
             .iter()
             .filter_map(|s| s.wetted_contour(hull.draft).last().map(|p| p[0]))
             .fold(0.0, f64::max);
-        // ξ ≤ BAND_TOP_XI keeps the table's upper margin (at most a factor 1.5 in ξ) below
+        // ξ ≤ BAND_TOP_XI keeps the band's top, and a factor 1.5 above it, below
         // MAX_XI, so such a band never reaches the asymptotic branch on any section.
         let top_xi = band.hi() * band.hi() * widest / hull.g;
         Ok((top_xi <= BAND_TOP_XI).then_some(band))

@@ -100,9 +100,10 @@ impl FrequencyBand {
 
     /// Whether a band-limited table of this band for a section of waterline half-beam
     /// `half_beam` \[m\] (gravity `g` \[m/s²\]) reaches the high-frequency asymptotic branch: its
-    /// upper stencil margin would pass `ξ = MAX_XI`, so the table ends at `ω = ∞` on the full
-    /// table's lattice and saves only the solves below the band. On a hull's widest section
-    /// this says that band-limiting saves little (see `StripOptions::band_for`).
+    /// top, or a lattice spacing (at most a factor 1.5 in `ξ`) above it, would pass
+    /// `ξ = MAX_XI`, so the table ends at `ω = ∞` on the full table's lattice and saves only the
+    /// solves below the band. On a hull's widest section this says that band-limiting saves
+    /// little (see `StripOptions::band_for`).
     pub fn reaches_asymptotic_branch(&self, half_beam: f64, g: f64) -> bool {
         super::table::band_reaches_infinity(self, half_beam, g)
     }

@@ -82,7 +82,9 @@ mod table;
 
 pub use band::FrequencyBand;
 pub use e1::exp_e1;
-pub use table::{FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING};
+pub use table::{
+    FrequencyTable, DEFAULT_TOLERANCE, MAX_XI, MIN_XI, NEGLIGIBLE_DAMPING, TABLE_RULES,
+};
 
 use crate::C64;
 use kernel::Quadrature;

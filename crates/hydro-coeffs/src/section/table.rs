@@ -13,8 +13,14 @@
 //! # Error control
 //! An initial lattice of spacing ≈ [`LATTICE_STEP`] in `v` from `ξ` = [`MIN_XI`] to `∞` is solved,
 //! then every interval is bisected: the solution at the midpoint is compared with the four-point
-//! Lagrange interpolant of the current nodes (the interpolant used afterwards). The midpoint is
-//! kept as a node in any case; the two halves are bisected again while the error exceeds
+//! Lagrange interpolant of the current nodes (the interpolant used afterwards). Before solving,
+//! cheaper evidence is tried where it is sound: for an interval with two solved nodes on either
+//! side, the centred interpolant at the midpoint is compared with the two interpolants shifted
+//! by one node (on even spacing each errs by 5/3 of the centred one with the opposite sign, so
+//! the difference overestimates the centred error by about 8/3); when both differences are
+//! within the tolerance in every measure below, the interval is accepted unsolved. Otherwise
+//! the midpoint is solved and kept as a node in any case; the two halves are bisected again
+//! while the error exceeds
 //! `tolerance` × scale, for `a33` (scale: the largest `|a33|` of the section), `b33` (the
 //! larger of the largest `b33` and `ω·max|a33|`, i.e. the error is measured in the sectional
 //! impedance `−ω² a33 + iω b33`) and the diffraction integral `D = ∮ψ3 n3 e^{kz} ds` at `k = K`
@@ -40,16 +46,18 @@
 //! [`FrequencyBand`] `[ω_lo, ω_hi]` [rad/s] (a frequency-domain run that knows its frequencies;
 //! docs/theory.md §2.8, "Band-limited tables"), mapped per section to `ξ = ω² (b/2)/g`: a lattice
 //! over the band (spacing ≤ [`LATTICE_STEP`], at least two intervals) plus one stencil-margin
-//! node beyond each end (a spacing below, at most a factor 1.5 in `ξ` above), so that the
-//! four-point stencils at the band's ends are centred as inside. Only the intervals inside the
-//! band are bisected, with the same tolerance and error measures (the `a33` scale includes
-//! `a33` at `MIN_XI` and `a33∞`, the full lattice's ends); there is no forced bisection towards
-//! `ω = ∞` and `b33` is interpolated, never extrapolated. A band whose upper margin would pass
-//! [`MAX_XI`] ends at `ω = ∞` on the full table's lattice from the lattice node below the band
-//! (same nodes and tail rule there, so never costlier); one whose lower end is within
-//! half a spacing of `MIN_XI` starts there. Outside the band (ends included in it) the table
-//! answers `None`, never an extrapolation: the strip model then solves the section directly.
-//! The full-range table ([`FrequencyTable::build`]) is unchanged, bit for bit.
+//! node a spacing below its lower end, so that the four-point stencils there are centred as
+//! inside. Nothing above the band is solved: an upper margin would be the table's costliest
+//! solve (refined meshes), and the top interval's error control on its one-sided stencil costs
+//! less. Only the intervals inside the band are bisected, with the same tolerance and error
+//! measures (the `a33` scale includes `a33` at `MIN_XI`, from a coarse-mesh solve, which is
+//! all a scale needs, and `a33∞`, the full lattice's ends); there is no forced bisection towards
+//! `ω = ∞` and `b33` is interpolated, never extrapolated. A band whose top, or a node a spacing
+//! (at most a factor 1.5 in `ξ`) above it, would pass [`MAX_XI`] ends at `ω = ∞` on the full
+//! table's lattice from the lattice node below the band (same nodes and tail rule there, so
+//! never costlier); one whose lower end is within half a spacing of `MIN_XI` starts there.
+//! Outside the band (ends included in it) the table answers `None`, never an extrapolation: the
+//! strip model then solves the section directly.
 //!
 //! The diffraction integral needs `ψ3` for any wave number `k ≤ K`; each node keeps the terms
 //! `(z_i, w_i)` with `∮ψ3 n3 e^{kz} ds = Σ w_i e^{k z_i}` (one term per hull panel of the
@@ -83,6 +91,12 @@ pub const NEGLIGIBLE_DAMPING: f64 = 1e-3;
 pub const LATTICE_STEP: f64 = 1.2;
 /// Default relative interpolation tolerance of [`FrequencyTable::build`].
 pub const DEFAULT_TOLERANCE: f64 = 1e-3;
+/// Version of the rules by which [`FrequencyTable::build`] and
+/// [`FrequencyTable::build_band_limited`] place their nodes (lattice, margins, acceptance): part
+/// of the model cache key, so that tables cached under other rules are rebuilt. 2: the
+/// shifted-stencil acceptance before a midpoint solve, no upper stencil margin in band-limited
+/// tables, their `a33` scale at `MIN_XI` from a coarse-mesh solve.
+pub const TABLE_RULES: u32 = 2;
 /// Bisection depth limit per lattice interval (a safeguard; never reached on the shipped hulls).
 const MAX_DEPTH: usize = 8;
 
@@ -121,7 +135,7 @@ struct BandLimits {
     /// The requested band: queries outside it are refused.
     band: FrequencyBand,
     /// Whether the last node is `ω = ∞` (the band reaches the asymptotic branch, so the table
-    /// ends like the full-range one); otherwise the last node is the upper stencil margin.
+    /// ends like the full-range one); otherwise the last node is the band's upper end.
     open_top: bool,
     /// `a33(ω = ∞)` [kg/m] (the last node's when `open_top`).
     a33_inf: f64,
@@ -412,11 +426,12 @@ impl FrequencyTable {
 
     /// [`FrequencyTable::build`] for the encounter frequencies of `band` only (docs/theory.md
     /// §2.8, "Band-limited tables"): the lattice covers the band mapped to this section's `ξ`
-    /// plus one lattice spacing of stencil margin beyond each end, and only the intervals inside
-    /// the band are bisected, with the same tolerance and error measures as the full table.
-    /// There is no forced bisection towards `ω = ∞` unless the band itself reaches the
-    /// asymptotic branch (its upper margin above [`MAX_XI`]: then the table ends at `ω = ∞` as
-    /// the full one). Below [`MIN_XI`] the band is clamped as the full table is.
+    /// plus one lattice spacing of stencil margin below its lower end (none above: nothing above
+    /// the band is solved), and only the intervals inside the band are bisected, with the same
+    /// tolerance and error measures as the full table. There is no forced bisection towards
+    /// `ω = ∞` unless the band itself reaches the asymptotic branch (its top within a spacing or
+    /// a factor 1.5 of [`MAX_XI`]: then the table ends at `ω = ∞` as the full one). Below
+    /// [`MIN_XI`] the band is clamped as the full table is.
     ///
     /// [`FrequencyTable::interpolate`] and [`FrequencyTable::diffraction_integral`] return
     /// `None` for every frequency outside the band (never an extrapolation); the strip model
@@ -780,7 +795,7 @@ impl FrequencyTable {
 
     /// The node frequencies [rad/s], ascending, the last one `f64::INFINITY` (for a
     /// band-limited table whose band stays below the asymptotic branch, all finite: the last is
-    /// the upper stencil margin).
+    /// the band's upper end).
     pub fn frequencies(&self) -> Vec<f64> {
         let hi = *self.v.last().unwrap_or(&0.0);
         let open_top = self.open_top();
@@ -890,5 +905,59 @@ impl FrequencyTable {
             return None;
         }
         Some(stencil(&self.v, v.min(*self.v.last()?)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn node(v: f64, a33: f64, b33: f64) -> Node {
+        Node {
+            v,
+            a33,
+            b33,
+            z: Vec::new(),
+            w: Vec::new(),
+        }
+    }
+
+    #[test]
+    fn shifted_stencils_overestimate_the_centred_error() {
+        // The acceptance before a midpoint solve rests on this: on even spacing, for a smooth
+        // function, the difference between the centred four-point interpolant at the midpoint
+        // and either one-node-shifted interpolant is about 8/3 of the centred interpolant's own
+        // error (the shifted ones err by 5/3 of it, opposite in sign). Checked on e^{v} and
+        // sin v for two spacings; `a33` carries the function, `b33` = e^{v} (interpolated in
+        // ln b33, where e^{v} is linear: no error).
+        for h in [0.4, 0.2] {
+            for f in [f64::exp as fn(f64) -> f64, f64::sin] {
+                let nodes: Vec<Node> = (0..6)
+                    .map(|j| {
+                        let v = 0.3 + h * j as f64;
+                        node(v, f(v), v.exp())
+                    })
+                    .collect();
+                let v: Vec<f64> = nodes.iter().map(|n| n.v).collect();
+                let m = 0.5 * (v[2] + v[3]);
+                let centred = Prediction::at(&nodes, &v, 1, m, 1.0);
+                let scales = ErrorScales {
+                    a33: 1.0,
+                    b33: 1.0,
+                    diffraction: [1.0, 1.0],
+                };
+                let error = (centred.a33 - f(m)).abs();
+                let ratios = [0, 2].map(|s| {
+                    centred.error(&Prediction::at(&nodes, &v, s, m, 1.0), &scales) / error
+                });
+                // 8/3 = 2.67 for a polynomial of degree 4; where the fourth derivative varies
+                // over the stencils (e^{v} at h = 0.4) the two shifts measured 2.2 and 3.3:
+                // each overestimates by at least 2, neither by more than 3.5.
+                assert!(
+                    ratios.iter().all(|r| (2.0..3.5).contains(r)),
+                    "h = {h}: {ratios:?}"
+                );
+            }
+        }
     }
 }

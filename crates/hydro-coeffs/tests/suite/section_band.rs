@@ -140,6 +140,12 @@ fn band_table_refuses_frequencies_outside_the_band() {
     }
     // This band stays below the asymptotic branch: all nodes finite, a33∞ still exact.
     assert!(t.frequencies().iter().all(|w| w.is_finite()));
+    // Nothing above the band is solved (no upper stencil margin: the top node is the band's
+    // upper end, to the rounding of ω → ξ → ω); one margin node lies below its lower end.
+    let nodes = t.frequencies();
+    let top = nodes[nodes.len() - 1];
+    assert!((top / band.hi() - 1.0).abs() < 1e-12, "top node {top}");
+    assert!(nodes[0] < band.lo() && nodes[1] >= band.lo() * (1.0 - 1e-12));
     let solver = SectionSolver::new(
         &h.stations[12].wetted_contour(h.draft),
         &SolverOptions::default(),
