@@ -835,7 +835,9 @@ impl FrequencyTable {
         self.solves
     }
 
-    /// Largest relative interpolation error measured at an accepted bisection midpoint.
+    /// Largest relative interpolation error measured at an accepted bisection midpoint (for an
+    /// interval accepted without a solve, the shifted-stencil estimate, about 8/3 of its error;
+    /// see the module docs).
     pub fn error_estimate(&self) -> f64 {
         self.error_estimate
     }
