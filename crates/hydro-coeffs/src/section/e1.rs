@@ -2,7 +2,11 @@
 //! `f(Z) = e^Z E1(Z)` in the quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` (docs/theory.md §2.2).
 //!
 //! Method (chosen for speed in the Green-function inner loop, ~40–70 ns per call):
-//! * `|Z| < 2`: the power series of A&S 5.1.11, `E1 = −γ − ln Z − Σ (−Z)^n/(n·n!)`.
+//! * `|Z| < 2`: the power series of A&S 5.1.11, `E1 = −γ − ln Z − Σ (−Z)^n/(n·n!)`. The
+//!   kernel's entry points sum it as a fixed polynomial whose degree (3–23) comes from a table
+//!   over quarter octaves of `|Z|²`, bounding the truncation by `1e-17` (segment integrals) or
+//!   `1e-13` (point rule) absolute, in two Horner chains; [`exp_e1`] and the table build keep
+//!   the adaptive sum.
 //! * `2 ≤ |Z|` inside the square `[−R, 0] × [0, R]` (R = 32): a Taylor expansion about the nearest
 //!   node of a 0.25-spaced table. Every derivative follows from the differential equation
 //!   `f′ = f − 1/Z`, i.e. `f^(n) = f^(n−1) + (−1)^n (n−1)!/Z^n`, so the table stores only `f` at the
@@ -79,8 +83,9 @@ fn g_series_exp(z: C64, tol2: f64) -> (C64, C64) {
 }
 
 /// `g(Z)` by the power series, with `ez = e^Z` given and `ln Z` supplied by `ln_z` (called
-/// once; `0` for `Z = 0`). For `|Z|² < 1e-6` the factor `1 − e^Z` comes from its own series in
-/// `Z`, not from `ez` (no cancellation).
+/// once; `0` for `Z = 0`), summed until a term falls below `√tol2` of the sum (any `|Z|`; the
+/// table build and [`exp_e1`] use it up to `|Z|` = 12). For `|Z|² < 1e-6` the factor `1 − e^Z`
+/// comes from its own series in `Z`, not from `ez` (no cancellation).
 #[inline]
 fn g_series_given(z: C64, ez: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> C64 {
     // S = Σ_{n≥1} (−Z)^n / (n·n!)
@@ -98,15 +103,129 @@ fn g_series_given(z: C64, ez: C64, tol2: f64, ln_z: impl FnOnce() -> C64) -> C64
             break;
         }
     }
-    let lnz = ln_z();
-    // e^Z (−γ − ln Z − S) + ln Z = −e^Z (γ + S) + ln Z (1 − e^Z)
+    g_from_series_sum(z, ez, sum, ln_z())
+}
+
+/// `g = e^Z (−γ − ln Z − S) + ln Z = −e^Z (γ + S) + ln Z (1 − e^Z)` from the series sum `s`.
+#[inline]
+fn g_from_series_sum(z: C64, ez: C64, s: C64, lnz: C64) -> C64 {
     let one_minus_ez = if z.norm_sqr() < 1e-6 {
         // 1 − e^Z without cancellation
         -(z + z * z / 2.0 + z * z * z / 6.0 + z * z * z * z / 24.0)
     } else {
         C64::new(1.0, 0.0) - ez
     };
-    -ez * (sum + EULER_GAMMA) + lnz * one_minus_ez
+    -ez * (s + EULER_GAMMA) + lnz * one_minus_ez
+}
+
+/// Highest power of the fixed-degree series ([`series_poly`]).
+const SERIES_MAX: usize = 24;
+
+/// Coefficients `(−1)^n/(n·n!)` of `S(Z) = Σ_{n≥1} (−Z)^n/(n·n!)`, `n = 0..=SERIES_MAX`
+/// (`n = 0`: 0).
+const SERIES_C: [f64; SERIES_MAX + 1] = {
+    let mut c = [0.0; SERIES_MAX + 1];
+    let mut fact = 1.0;
+    let mut n = 1;
+    while n <= SERIES_MAX {
+        fact *= n as f64;
+        let v = 1.0 / (n as f64 * fact);
+        c[n] = if n % 2 == 0 { v } else { -v };
+        n += 1;
+    }
+    c
+};
+
+/// Buckets of `|Z|²` for the series degree: quarter octaves (the exponent and the top two
+/// mantissa bits of `|Z|²`, `bits >> 50`), the last ending at `|Z|² = 4` (`SERIES_RADIUS²`);
+/// everything below the first bucket's lower end (`|Z|² < 2^−22`) falls into it.
+const SERIES_BUCKETS: usize = 96;
+/// `bits >> 50` of the first bucket: the last one, `SERIES_BUCKETS − 1` further on, is
+/// `[3.5, 4)`, `(1023 + 1)·4 + 3`.
+const SERIES_BUCKET0: u64 = 1024 * 4 + 3 - (SERIES_BUCKETS as u64 - 1);
+
+/// `√x` for `x > 0` by Newton's method (for the constant tables; a few ulp).
+const fn const_sqrt(x: f64) -> f64 {
+    let mut r = if x > 1.0 { x } else { 1.0 };
+    let mut i = 0;
+    while i < 80 {
+        r = 0.5 * (r + x / r);
+        i += 1;
+    }
+    r
+}
+
+/// Per bucket of `|Z|²`, the smallest degree `D ≤ SERIES_MAX` whose truncation error
+/// `Σ_{n>D} |Z|^n/(n·n!)` at the bucket's upper end (so anywhere in it) is at most `eps`.
+const fn series_degrees(eps: f64) -> [u8; SERIES_BUCKETS] {
+    let mut out = [0u8; SERIES_BUCKETS];
+    let mut b = 0;
+    while b < SERIES_BUCKETS {
+        let r2 = f64::from_bits((SERIES_BUCKET0 + b as u64 + 1) << 50);
+        let r = const_sqrt(r2) * (1.0 + 1e-12);
+        // t[n] = r^n/(n·n!), n = 1..=60, then the tail from the top.
+        let mut t = [0.0; 61];
+        let (mut pow_fact, mut n) = (1.0, 1);
+        while n <= 60 {
+            pow_fact *= r / n as f64;
+            t[n] = pow_fact / n as f64;
+            n += 1;
+        }
+        let (mut tail, mut d) = (0.0, 60);
+        while d > 1 && tail + t[d] <= eps {
+            tail += t[d];
+            d -= 1;
+        }
+        // Σ_{n>d} t[n] ≤ eps and adding t[d] would exceed it: degree d.
+        assert!(d <= SERIES_MAX, "series degree above SERIES_MAX");
+        out[b] = d as u8;
+        b += 1;
+    }
+    out
+}
+
+/// Truncation bound of the precise series (segment integrals): `1e-17` absolute, against
+/// `|γ + S| ≥ 0.5` in the quarter disc `|Z| < 2` (below a tenth of an ulp of the result).
+const SERIES_EPS_PRECISE: f64 = 1e-17;
+/// Truncation bound of the point-quadrature series: `1e-13` absolute, three orders below the
+/// one-point rule's own error (the earlier adaptive sum stopped at `3e-11` of `|S|`).
+const SERIES_EPS_POINT: f64 = 1e-13;
+const SERIES_DEG_PRECISE: [u8; SERIES_BUCKETS] = series_degrees(SERIES_EPS_PRECISE);
+const SERIES_DEG_POINT: [u8; SERIES_BUCKETS] = series_degrees(SERIES_EPS_POINT);
+
+/// The degree for `|Z|² = r2 < 4` from a [`series_degrees`] table.
+#[inline]
+fn series_degree(r2: f64, table: &[u8; SERIES_BUCKETS]) -> usize {
+    let b = (r2.to_bits() >> 50).saturating_sub(SERIES_BUCKET0) as usize;
+    table[b.min(SERIES_BUCKETS - 1)] as usize
+}
+
+/// `S(Z) = Σ_{n=1}^{deg} (−Z)^n/(n·n!)` (`2 ≤ deg ≤ SERIES_MAX`) as a fixed polynomial split
+/// into even and odd parts, `E(Z²) + Z·O(Z²)`: two independent Horner chains with real
+/// coefficients and no convergence test (the adaptive loop of [`g_series_given`] carries one
+/// complex product and a test per term on a single chain).
+#[inline]
+fn series_poly(z: C64, deg: usize) -> C64 {
+    let c = &SERIES_C;
+    let z2 = z * z;
+    let (top_e, top_o) = if deg.is_multiple_of(2) {
+        (deg, deg - 1)
+    } else {
+        (deg - 1, deg)
+    };
+    let mut even = C64::new(c[top_e], 0.0);
+    let mut m = top_e;
+    while m >= 2 {
+        m -= 2;
+        even = even * z2 + c[m];
+    }
+    let mut odd = C64::new(c[top_o], 0.0);
+    let mut m = top_o;
+    while m >= 3 {
+        m -= 2;
+        odd = odd * z2 + c[m];
+    }
+    even + z * odd
 }
 
 /// Asymptotic series for `f(Z) = e^Z E1(Z)`, |Z| ≥ ~30.
@@ -393,7 +512,13 @@ pub(crate) fn g_precise_given_exp(z: C64, ez: C64, ln_z: impl FnOnce() -> C64) -
 fn g_given_exp_ln(z: C64, ez: C64, precise: bool, ln_z: impl FnOnce() -> C64) -> C64 {
     let r2 = z.norm_sqr();
     if r2 < SERIES_RADIUS * SERIES_RADIUS {
-        return g_series_given(z, ez, if precise { 1e-32 } else { 1e-21 }, ln_z);
+        let table = if precise {
+            &SERIES_DEG_PRECISE
+        } else {
+            &SERIES_DEG_POINT
+        };
+        let s = series_poly(z, series_degree(r2, table));
+        return g_from_series_sum(z, ez, s, ln_z());
     }
     match locate(z) {
         Some((k, d)) => {
@@ -456,5 +581,42 @@ mod fast_tests {
         }
         println!("kernel g vs exact: worst {worst:.1e}");
         assert!(worst < 1e-9);
+    }
+}
+#[cfg(test)]
+mod series_tests {
+    use super::*;
+
+    /// `g` by the fixed-degree series of the kernel path, for `|Z| < 2`.
+    fn g_fixed(z: C64, precise: bool) -> C64 {
+        let lnz = if z.norm_sqr() > 0.0 {
+            z.ln()
+        } else {
+            C64::new(0.0, 0.0)
+        };
+        g_given_exp_ln(z, z.exp(), precise, || lnz)
+    }
+
+    #[test]
+    fn fixed_degree_series_matches_adaptive_sum() {
+        // Dense polar sweep of the quarter disc |Z| < 2 (Re Z ≤ 0, Im Z ≥ 0), radii from 1e-6
+        // to just below 2 on a log scale, both axes included; reference: the adaptive sum run
+        // to 1e-17 of |S| (terms until they stop mattering in double precision).
+        let (mut worst_p, mut worst_f) = (0.0f64, 0.0f64);
+        for i in 0..=400 {
+            let r = 2.0 * (1e-6f64).powf(1.0 - i as f64 / 400.0) * (1.0 - 1e-12);
+            for j in 0..=90 {
+                let th = std::f64::consts::FRAC_PI_2 * (1.0 + j as f64 / 90.0);
+                let z = upper(C64::from_polar(r, th));
+                let lnz = upper(z).ln();
+                let reference = g_series_given(z, z.exp(), 1e-34, || lnz);
+                let scale = reference.norm();
+                worst_p = worst_p.max((g_fixed(z, true) - reference).norm() / scale);
+                worst_f = worst_f.max((g_fixed(z, false) - reference).norm() / scale);
+            }
+        }
+        println!("fixed-degree series vs adaptive: precise {worst_p:.1e}, point {worst_f:.1e}");
+        assert!(worst_p < 1e-15, "precise {worst_p:.1e}");
+        assert!(worst_f < 1e-12, "point {worst_f:.1e}");
     }
 }
