@@ -200,32 +200,12 @@ fn series_degree(r2: f64, table: &[u8; SERIES_BUCKETS]) -> usize {
     table[b.min(SERIES_BUCKETS - 1)] as usize
 }
 
-/// `S(Z) = Σ_{n=1}^{deg} (−Z)^n/(n·n!)` (`2 ≤ deg ≤ SERIES_MAX`) as a fixed polynomial split
-/// into even and odd parts, `E(Z²) + Z·O(Z²)`: two independent Horner chains with real
-/// coefficients and no convergence test (the adaptive loop of [`g_series_given`] carries one
-/// complex product and a test per term on a single chain).
+/// `S(Z) = Σ_{n=1}^{deg} (−Z)^n/(n·n!)` (`2 ≤ deg ≤ SERIES_MAX`) as a fixed polynomial by
+/// [`poly2_real`]: no convergence test, and two independent chains (the adaptive loop of
+/// [`g_series_given`] carries one complex product and a test per term on a single chain).
 #[inline]
 fn series_poly(z: C64, deg: usize) -> C64 {
-    let c = &SERIES_C;
-    let z2 = z * z;
-    let (top_e, top_o) = if deg.is_multiple_of(2) {
-        (deg, deg - 1)
-    } else {
-        (deg - 1, deg)
-    };
-    let mut even = C64::new(c[top_e], 0.0);
-    let mut m = top_e;
-    while m >= 2 {
-        m -= 2;
-        even = even * z2 + c[m];
-    }
-    let mut odd = C64::new(c[top_o], 0.0);
-    let mut m = top_o;
-    while m >= 3 {
-        m -= 2;
-        odd = odd * z2 + c[m];
-    }
-    even + z * odd
+    poly2_real(&SERIES_C[..=deg], z)
 }
 
 /// Asymptotic series for `f(Z) = e^Z E1(Z)`, |Z| ≥ ~30.
@@ -253,6 +233,99 @@ fn f_asymptotic(z: C64) -> C64 {
     sum
 }
 
+/// Highest power of the fixed-degree asymptotic series ([`f_asymptotic_poly`]).
+const ASYM_MAX: usize = 40;
+
+/// Coefficients `(−1)^n n!` of the asymptotic series `f ≈ (1/Z) Σ (−1)^n n!/Z^n`,
+/// `n = 0..=ASYM_MAX`.
+const ASYM_C: [f64; ASYM_MAX + 1] = {
+    let mut c = [0.0; ASYM_MAX + 1];
+    let mut fact = 1.0;
+    let mut n = 0;
+    while n <= ASYM_MAX {
+        if n > 0 {
+            fact *= n as f64;
+        }
+        c[n] = if n % 2 == 0 { fact } else { -fact };
+        n += 1;
+    }
+    c
+};
+
+/// Buckets of `|Z|²` for the asymptotic degree: eighth octaves (`bits >> 49`: the exponent and
+/// the top three mantissa bits) from `|Z|² = 2^9` (below the branch's smallest `|Z|`, 31.875)
+/// to `2^30`; larger `|Z|` fall into the last one.
+const ASYM_BUCKETS: usize = 168;
+/// `bits >> 49` of `2^9`.
+const ASYM_BUCKET0: u64 = (1023 + 9) * 8;
+
+/// Per bucket of `|Z|²`, the degree of the asymptotic series at the bucket's LOWER end `r`:
+/// the first `n` whose term `n!/r^n` (relative to the leading `1/Z`) is below `eps`, or the
+/// optimal truncation `n ≤ r` (terms shrink while `n < |Z|`) if that comes first, as the
+/// adaptive sum [`f_asymptotic`] stops. At larger `|Z|` in the bucket every term is smaller.
+const fn asym_degrees(eps: f64) -> [u8; ASYM_BUCKETS] {
+    let mut out = [0u8; ASYM_BUCKETS];
+    let mut b = 0;
+    while b < ASYM_BUCKETS {
+        let r = const_sqrt(f64::from_bits((ASYM_BUCKET0 + b as u64) << 49)) * (1.0 - 1e-12);
+        let (mut t, mut n) = (1.0, 0);
+        loop {
+            if (n + 1) as f64 > r {
+                break; // the next term would be larger than this one
+            }
+            n += 1;
+            t *= n as f64 / r;
+            if t < eps {
+                break;
+            }
+        }
+        assert!(n <= ASYM_MAX, "asymptotic degree above ASYM_MAX");
+        out[b] = n as u8;
+        b += 1;
+    }
+    out
+}
+
+const ASYM_DEG_PRECISE: [u8; ASYM_BUCKETS] = asym_degrees(SERIES_EPS_PRECISE);
+const ASYM_DEG_POINT: [u8; ASYM_BUCKETS] = asym_degrees(SERIES_EPS_POINT);
+
+/// The asymptotic series of `f(Z) = e^Z E1(Z)` for `|Z|² = r2` beyond the table, at the fixed
+/// degree of its bucket in `table` ([`asym_degrees`]), as `w·P(w)`, `w = 1/Z`, `P` by two
+/// Horner chains in `w²` (even and odd powers) with real coefficients.
+#[inline]
+fn f_asymptotic_poly(z: C64, r2: f64, table: &[u8; ASYM_BUCKETS]) -> C64 {
+    let b = (r2.to_bits() >> 49).saturating_sub(ASYM_BUCKET0) as usize;
+    let deg = (table[b.min(ASYM_BUCKETS - 1)] as usize).max(1);
+    let w = z.inv();
+    w * poly2_real(&ASYM_C[..=deg], w)
+}
+
+/// `Σ_m c_m x^m` (at least two coefficients) split into even and odd parts,
+/// `E(x²) + x·O(x²)`: two independent Horner chains with real coefficients.
+#[inline]
+fn poly2_real(c: &[f64], x: C64) -> C64 {
+    let deg = c.len() - 1;
+    let x2 = x * x;
+    let (top_e, top_o) = if deg.is_multiple_of(2) {
+        (deg, deg - 1)
+    } else {
+        (deg - 1, deg)
+    };
+    let mut even = C64::new(c[top_e], 0.0);
+    let mut m = top_e;
+    while m >= 2 {
+        m -= 2;
+        even = even * x2 + c[m];
+    }
+    let mut odd = C64::new(c[top_o], 0.0);
+    let mut m = top_o;
+    while m >= 3 {
+        m -= 2;
+        odd = odd * x2 + c[m];
+    }
+    even + x * odd
+}
+
 /// Taylor sum `Σ_{m=0}^{terms} c_m d^m·weight(m)` with `c_m = f^(m)(Z0)/m!`, from `f0 = f(Z0)` and
 /// `w = −1/Z0`: `c_m = (c_{m−1} + (−1/Z0)^m)/m` (the ODE `f′ = f − 1/Z`).
 #[inline]
@@ -262,11 +335,10 @@ fn taylor_sum(f0: C64, w: C64, d: C64, terms: usize, weight: impl Fn(f64) -> f64
     let mut dn = C64::new(1.0, 0.0);
     let mut sum = f0;
     for m in 1..=terms {
-        let mf = m as f64;
         p *= w;
-        c = (c + p) / mf;
+        c = (c + p) * INV[m];
         dn *= d;
-        sum += c * dn * weight(mf);
+        sum += c * dn * weight(m as f64);
     }
     sum
 }
@@ -277,17 +349,23 @@ fn taylor_f(f0: C64, w: C64, d: C64, terms: usize) -> C64 {
     taylor_sum(f0, w, d, terms, |_| 1.0)
 }
 
-/// At most this many Taylor coefficients of `g` are kept per table node (`m = 0..G_TERMS`).
-const G_TERMS: usize = 16;
+/// Taylor coefficients of `g` computed per table node to size its truncation
+/// ([`G_EPS_PRECISE`], [`G_EPS_POINT`]); the kept ones are far fewer.
+const G_COEFFS: usize = 24;
+/// Truncation bound of the precise `g` Taylor step (segment integrals), relative to
+/// `max(|g(Z0)|, 1)`, for any `|d| ≤ H/√2`.
+const G_EPS_PRECISE: f64 = 1e-15;
+/// Truncation bound of the point-rule `g` Taylor step, likewise.
+const G_EPS_POINT: f64 = 1e-13;
 
-/// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m=0}^{terms} a_m d^m` with the node's stored
-/// `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!`. The polynomial is split into its even and odd
-/// parts, `E(d²) + d·O(d²)`, two independent Horner chains in `d²` (one complex multiply-add
-/// per term, as one chain in `d`, but half the dependent latency; `|d| ≤ H/√2`, so the
-/// rounding is that of Horner's rule).
+/// Taylor step for `g`: `g(Z0 + d) = g0 + d·Σ_{m=0}^{terms} a_m d^m` with `c = [g0, a_0, …]`,
+/// the node's stored `a_m = c_m/(m+1)`, `c_m = f^(m)(Z0)/m!`. The polynomial is split into its
+/// even and odd parts, `E(d²) + d·O(d²)`, two independent Horner chains in `d²` (one complex
+/// multiply-add per term, as one chain in `d`, but half the dependent latency; `|d| ≤ H/√2`,
+/// so the rounding is that of Horner's rule).
 #[inline]
-fn taylor_g(g0: C64, a: &[C64], d: C64, terms: usize) -> C64 {
-    let terms = terms.min(a.len() - 1);
+fn taylor_g(c: &[C64], d: C64, terms: usize) -> C64 {
+    let (g0, a) = (c[0], &c[1..]);
     let d2 = d * d;
     // Highest even and odd indices ≤ terms.
     let (top_e, top_o) = if terms.is_multiple_of(2) {
@@ -313,28 +391,61 @@ fn taylor_g(g0: C64, a: &[C64], d: C64, terms: usize) -> C64 {
     g0 + d * (even + d * odd)
 }
 
+/// Where a node's `g` Taylor data start in [`Table::gc`], and the highest term index each
+/// evaluation needs there ([`taylor_g`]'s `terms`).
+#[derive(Clone, Copy)]
+struct NodeTerms {
+    start: u32,
+    precise: u8,
+    point: u8,
+}
+
 struct Table {
     /// f at node (ix, iy): Z = (−ix·H, iy·H); index iy·(NX+1)+ix.
     f: Vec<C64>,
-    /// g = f + ln Z at the node (unused entries near the origin hold 0).
-    g: Vec<C64>,
     /// −1/Z0 at the node.
     w: Vec<C64>,
-    /// The `g` Taylor coefficients `a_m = c_m/(m+1)` of all nodes (see [`taylor_g`]), node `k`'s
-    /// at `ga[ga_start[k]..ga_start[k + 1]]`: as many as the precise evaluation needs anywhere
-    /// within `H/√2` of the node (fewer far from the origin).
-    ga: Vec<C64>,
-    ga_start: Vec<usize>,
+    /// Per node, `g(Z0) = f + ln Z0` followed by its Taylor coefficients `a_m = c_m/(m+1)`
+    /// (see [`taylor_g`]), contiguous: as many as the precise evaluation needs anywhere within
+    /// `H/√2` of the node (fewer far from the origin; none for the nodes within 1.5 of the
+    /// origin, which the Taylor branch, `|Z| ≥ 2`, never takes).
+    gc: Vec<C64>,
+    /// Node `k`'s part of `gc` and its term counts.
+    terms: Vec<NodeTerms>,
 }
 
 fn node(ix: usize, iy: usize) -> C64 {
     C64::new(-(ix as f64) * H, iy as f64 * H)
 }
 
+/// For each bound of `eps`, the smallest `T` such that the Taylor terms past `T`,
+/// `Σ_{m>T} |a_m| ρ^{m+1}` at the cell's corner distance `ρ = H/√2`, stay below
+/// `eps·max(|g0|, 1)` (`a` holds [`G_COEFFS`] coefficients, decaying geometrically: the rest
+/// is negligible).
+fn g_terms_needed<const E: usize>(g0: C64, a: &[C64; G_COEFFS], eps: [f64; E]) -> [usize; E] {
+    let rho = H * std::f64::consts::FRAC_1_SQRT_2;
+    let scale = g0.norm_sqr().sqrt().max(1.0);
+    // |a_m| ρ^{m+1}, m = 0..G_COEFFS.
+    let mut sizes = [0.0; G_COEFFS];
+    let mut pw = rho;
+    for (s, c) in sizes.iter_mut().zip(a) {
+        *s = c.norm_sqr().sqrt() * pw;
+        pw *= rho;
+    }
+    eps.map(|e| {
+        let bound = e * scale;
+        let (mut tail, mut t) = (0.0, G_COEFFS - 1);
+        while t > 0 && tail + sizes[t] <= bound {
+            tail += sizes[t];
+            t -= 1;
+        }
+        t
+    })
+}
+
 fn build_table() -> Table {
     let n = (NX + 1) * (NX + 1);
     let mut f = vec![C64::new(0.0, 0.0); n];
-    let mut g = vec![C64::new(0.0, 0.0); n];
     let mut w = vec![C64::new(0.0, 0.0); n];
     let idx = |ix: usize, iy: usize| iy * (NX + 1) + ix;
     // Direct series radius for table values: the series loses ~|Z|/2.3 digits; below 6 it keeps
@@ -363,43 +474,53 @@ fn build_table() -> Table {
             f[k] = fz;
             if r > 0.0 {
                 w[k] = -z.inv();
-                g[k] = fz + upper(z).ln();
             }
         }
     }
     // c_m = (c_{m−1} + (−1/Z0)^m)/m, the ODE f′ = f − 1/Z (as in `taylor_sum`).
-    let (mut ga, mut ga_start) = (Vec::new(), Vec::with_capacity(n + 1));
+    let (mut gc, mut terms) = (Vec::with_capacity(8 * n), Vec::with_capacity(n));
+    let mut a = [C64::new(0.0, 0.0); G_COEFFS];
     for iy in 0..=NX {
         for ix in 0..=NX {
             let k = idx(ix, iy);
-            let reach = (node(ix, iy).norm() - H * std::f64::consts::FRAC_1_SQRT_2).max(0.0);
-            let count = (terms_for(reach) + 1).min(G_TERMS);
-            ga_start.push(ga.len());
-            let (mut c, mut p) = (f[k], C64::new(1.0, 0.0));
-            ga.push(c);
-            for m in 1..count {
-                p *= w[k];
-                c = (c + p) / m as f64;
-                ga.push(c / (m as f64 + 1.0));
+            let z0 = node(ix, iy);
+            let start = u32::try_from(gc.len()).expect("table size");
+            if z0.norm() < 1.5 {
+                gc.extend([C64::new(0.0, 0.0); 2]);
+                terms.push(NodeTerms {
+                    start,
+                    precise: 0,
+                    point: 0,
+                });
+                continue;
             }
+            let g0 = f[k] + upper(z0).ln();
+            let (mut c, mut p) = (f[k], C64::new(1.0, 0.0));
+            a[0] = c;
+            for m in 1..G_COEFFS {
+                p *= w[k];
+                c = (c + p) * INV[m];
+                a[m] = c * INV[m + 1];
+            }
+            let [precise, point] = g_terms_needed(g0, &a, [G_EPS_PRECISE, G_EPS_POINT]);
+            let point = point.min(precise);
+            gc.push(g0);
+            gc.extend_from_slice(&a[..=precise]);
+            terms.push(NodeTerms {
+                start,
+                precise: precise as u8,
+                point: point as u8,
+            });
         }
     }
-    ga_start.push(ga.len());
-    Table {
-        f,
-        g,
-        w,
-        ga,
-        ga_start,
-    }
+    Table { f, w, gc, terms }
 }
 
 /// One accurate Taylor step of length |z1 − z0| = H from z0 (|z0| ≥ ~5).
 fn march(f0: C64, z0: C64, z1: C64) -> C64 {
-    // Two half steps with many terms keep the truncation error far below rounding.
-    let zm = (z0 + z1) * 0.5;
-    let fm = taylor_f(f0, -z0.inv(), zm - z0, 40);
-    taylor_f(fm, -zm.inv(), z1 - zm, 40)
+    // 24 terms: the terms past them, ~(H/|z0|)^25 from the 1/Z-like part and H^25/25! from the
+    // homogeneous e^Z part (H = 0.25, |z0| ≥ 5.75), are below 1e-30, far below rounding.
+    taylor_f(f0, -z0.inv(), z1 - z0, 24)
 }
 
 fn table() -> &'static Table {
@@ -523,19 +644,18 @@ fn g_given_exp_ln(z: C64, ez: C64, precise: bool, ln_z: impl FnOnce() -> C64) ->
     match locate(z) {
         Some((k, d)) => {
             let t = table();
-            let r = r2.sqrt();
-            let terms = if precise {
-                terms_for(r)
-            } else if r < 3.0 {
-                9
-            } else if r < 6.0 {
-                7
-            } else {
-                5
-            };
-            taylor_g(t.g[k], &t.ga[t.ga_start[k]..t.ga_start[k + 1]], d, terms)
+            let nt = t.terms[k];
+            let terms = if precise { nt.precise } else { nt.point } as usize;
+            taylor_g(&t.gc[nt.start as usize..], d, terms)
         }
-        None => f_asymptotic(z) + ln_z(),
+        None => {
+            let table = if precise {
+                &ASYM_DEG_PRECISE
+            } else {
+                &ASYM_DEG_POINT
+            };
+            f_asymptotic_poly(z, r2, table) + ln_z()
+        }
     }
 }
 
@@ -618,5 +738,106 @@ mod series_tests {
         println!("fixed-degree series vs adaptive: precise {worst_p:.1e}, point {worst_f:.1e}");
         assert!(worst_p < 1e-15, "precise {worst_p:.1e}");
         assert!(worst_f < 1e-12, "point {worst_f:.1e}");
+    }
+}
+
+#[cfg(test)]
+mod asymptotic_tests {
+    use super::*;
+
+    #[test]
+    fn fixed_degree_asymptotic_matches_adaptive_sum() {
+        // Beyond the table (|Z| from 31.9 to 1e5, log scale), the quarter plane's angles from the
+        // negative real axis to the imaginary one: the fixed-degree sum against the adaptive one
+        // (optimal truncation or 1e-17). Their difference is the last few terms the adaptive sum
+        // adds inside a bucket (at most ~2e-13 relative just beyond |Z| = 31.9, where the series
+        // itself is only good to ~2e-13) plus rounding.
+        let (mut worst_p, mut worst_f, mut worst_far) = (0.0f64, 0.0f64, 0.0f64);
+        for i in 0..=300 {
+            let r = 31.9 * (1e5f64 / 31.9).powf(i as f64 / 300.0);
+            for j in 0..=90 {
+                let th = std::f64::consts::FRAC_PI_2 * (1.0 + j as f64 / 90.0);
+                let z = upper(C64::from_polar(r, th));
+                let reference = f_asymptotic(z);
+                let e = |t| {
+                    (f_asymptotic_poly(z, z.norm_sqr(), t) - reference).norm() / reference.norm()
+                };
+                let (ep, ef) = (e(&ASYM_DEG_PRECISE), e(&ASYM_DEG_POINT));
+                worst_p = worst_p.max(ep);
+                worst_f = worst_f.max(ef);
+                if r > 45.0 {
+                    worst_far = worst_far.max(ep);
+                }
+            }
+        }
+        println!("fixed-degree asymptotic vs adaptive: precise {worst_p:.1e} (|Z| > 45: {worst_far:.1e}), point {worst_f:.1e}");
+        assert!(worst_p < 3e-13, "precise {worst_p:.1e}");
+        assert!(worst_far < 1e-15, "precise beyond |Z| = 45 {worst_far:.1e}");
+        assert!(worst_f < 3e-13, "point {worst_f:.1e}");
+    }
+}
+
+#[cfg(test)]
+mod table_tests {
+    use super::*;
+
+    #[test]
+    fn sized_taylor_terms() {
+        // The per-node term counts against the earlier fixed rule (precise: `terms_for` of the
+        // point's |Z|; point rule: 9 / 7 / 5 below |Z| = 3 / 6 / beyond), over the nodes the
+        // Taylor branch uses, and the accuracy of both sized steps against `exp_e1 + ln Z` (itself
+        // a 1e-13 Taylor step of f from the same table) at points across each cell.
+        let t = table();
+        let (mut old_p, mut new_p, mut old_f, mut new_f, mut count) = (0, 0, 0, 0, 0);
+        for iy in 0..=NX {
+            for ix in 0..=NX {
+                let r = node(ix, iy).norm();
+                if r < 2.0 {
+                    continue;
+                }
+                let nt = t.terms[iy * (NX + 1) + ix];
+                old_p += terms_for(r);
+                old_f += if r < 3.0 {
+                    9
+                } else if r < 6.0 {
+                    7
+                } else {
+                    5
+                };
+                new_p += nt.precise as usize;
+                new_f += nt.point as usize;
+                count += 1;
+            }
+        }
+        println!(
+            "mean terms per node: precise {:.2} (was {:.2}), point {:.2} (was {:.2})",
+            new_p as f64 / count as f64,
+            old_p as f64 / count as f64,
+            new_f as f64 / count as f64,
+            old_f as f64 / count as f64
+        );
+        let (mut worst_p, mut worst_f) = (0.0f64, 0.0f64);
+        for i in 0..240 {
+            for j in 0..240 {
+                let z = C64::new(-0.1333 * i as f64 - 0.011, 0.1333 * j as f64 + 0.007);
+                if z.norm() < 2.0 || locate(z).is_none() {
+                    continue;
+                }
+                let lnz = z.ln();
+                let reference = exp_e1(z) + lnz;
+                let scale = reference.norm().max(1.0);
+                let p = g_given_exp_ln(z, z.exp(), true, || lnz);
+                let f = g_given_exp_ln(z, z.exp(), false, || lnz);
+                worst_p = worst_p.max((p - reference).norm() / scale);
+                worst_f = worst_f.max((f - reference).norm() / scale);
+            }
+        }
+        println!("sized Taylor steps vs exp_e1 + ln Z: precise {worst_p:.1e}, point {worst_f:.1e}");
+        // Measured 8.7e-16 and 8.9e-14 (the bounds are 1e-15 and 1e-13 of max(|g|, 1) plus the
+        // reference's own error); 3× room.
+        assert!(
+            worst_p < 3e-15 && worst_f < 3e-13,
+            "{worst_p:.1e} {worst_f:.1e}"
+        );
     }
 }

@@ -482,6 +482,18 @@ impl PairGeometry {
         self.r1min >= 8.0 * self.len
     }
 
+    /// Whether the one-point rule ([`seg_wave_midpoint`]) applies at wavenumber `k` [1/m]: P's
+    /// image [`far`](PairGeometry::far) and `K·ℓ ≤ 0.1`, or the wave part dead (`e^{KV} < e^{−30}`).
+    #[inline]
+    pub(crate) fn point_rule(&self, k: f64) -> bool {
+        let kl = if k * self.vmax > -30.0 {
+            k * self.len
+        } else {
+            0.0
+        };
+        kl <= 0.1 && self.far()
+    }
+
     /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
     #[inline]
     pub(crate) fn midpoint(&self) -> [f64; 2] {
@@ -575,12 +587,7 @@ pub(crate) fn seg_wave_midpoint(
     ln_w: Option<C64>,
     ez: impl FnOnce() -> Option<C64>,
 ) -> Option<(C64, C64)> {
-    let kl = if k * geo.vmax > -30.0 {
-        k * geo.len
-    } else {
-        0.0
-    };
-    if kl > 0.1 || !geo.far() {
+    if !geo.point_rule(k) {
         return None;
     }
     let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w, ez());

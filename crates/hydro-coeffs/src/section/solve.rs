@@ -85,22 +85,46 @@ impl Mesh {
                 ExpSource::Accurate => Some(super::kernel::accurate_exp(k, p, q)),
             }
         };
-        // Per row: node values of the closed-form wave integrals (direct, mirrored), on first use.
+        // Per row: node values of the closed-form wave integrals (direct, mirrored).
         let mut cache: Vec<[Option<NodeValue>; 2]> = vec![[None, None]; nodes.len()];
+        let mut needed: Vec<[bool; 2]> = vec![[false, false]; nodes.len()];
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
             let hull_row = i < n;
+            let value = |q_index: usize, side: usize| -> NodeValue {
+                let x = nodes[q_index];
+                let q = if side == 0 { x } else { mirrored(x) };
+                let ez = pair_e(i, p, q, side_factor(e_nodes[q_index], side));
+                let ln_w = logs[i * stride + q_index][side];
+                let ln_z = C64::new(ln_w.re + ln_k, ln_w.im);
+                NodeValue::with_log(k, p, q, ln_z, ez)
+            };
             cache.fill([None, None]);
+            if quad == Quadrature::Standard {
+                // The row's node values all together, before its pairs: independent evaluations
+                // (table look-up, then a polynomial) that the processor overlaps, where one at a
+                // time inside the pair loop it waits for each. Only those of the pairs the
+                // one-point rule does not take.
+                needed.fill([false, false]);
+                for j in 0..dim {
+                    for side in 0..2 {
+                        if !self.pair(i, j, side).point_rule(k) {
+                            needed[start(j)][side] = true;
+                            needed[start(j) + 1][side] = true;
+                        }
+                    }
+                }
+                for (q_index, (slot, need)) in cache.iter_mut().zip(&needed).enumerate() {
+                    for side in 0..2 {
+                        if need[side] {
+                            slot[side] = Some(value(q_index, side));
+                        }
+                    }
+                }
+            }
             let mut node = |q_index: usize, side: usize| -> NodeValue {
-                *cache[q_index][side].get_or_insert_with(|| {
-                    let x = nodes[q_index];
-                    let q = if side == 0 { x } else { mirrored(x) };
-                    let ez = pair_e(i, p, q, side_factor(e_nodes[q_index], side));
-                    let ln_w = logs[i * stride + q_index][side];
-                    let ln_z = C64::new(ln_w.re + ln_k, ln_w.im);
-                    NodeValue::with_log(k, p, q, ln_z, ez)
-                })
+                *cache[q_index][side].get_or_insert_with(|| value(q_index, side))
             };
             for j in 0..dim {
                 let idx = i * nc_all + j;
