@@ -302,7 +302,7 @@ fn f_asymptotic_poly(z: C64, r2: f64, table: &[u8; ASYM_BUCKETS]) -> C64 {
 
 /// `Σ_m c_m x^m` (at least two coefficients) split into even and odd parts,
 /// `E(x²) + x·O(x²)`: two independent Horner chains with real coefficients.
-#[inline]
+#[inline(always)]
 fn poly2_real(c: &[f64], x: C64) -> C64 {
     let deg = c.len() - 1;
     let x2 = x * x;
@@ -363,7 +363,7 @@ const G_EPS_POINT: f64 = 1e-13;
 /// even and odd parts, `E(d²) + d·O(d²)`, two independent Horner chains in `d²` (one complex
 /// multiply-add per term, as one chain in `d`, but half the dependent latency; `|d| ≤ H/√2`,
 /// so the rounding is that of Horner's rule).
-#[inline]
+#[inline(always)]
 fn taylor_g(c: &[C64], d: C64, terms: usize) -> C64 {
     let (g0, a) = (c[0], &c[1..]);
     let d2 = d * d;

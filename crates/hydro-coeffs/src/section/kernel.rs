@@ -639,7 +639,10 @@ pub(crate) fn node_log(p: [f64; 2], q: [f64; 2]) -> C64 {
 
 /// Node value at `Z = K(v + i|yy|)`; `ln_z` = `ln Z` and `ez` = `e^Z` when known (computed
 /// here otherwise). `ln Z` enters twice (`g` and `Z ln Z`) and is evaluated at most once.
-#[inline]
+/// Always inlined (with the Taylor and series polynomials), so that the assembly's loop over a
+/// row's nodes has no calls and the processor overlaps successive evaluations (5% of a
+/// finite-frequency solve).
+#[inline(always)]
 fn node_value_at(k: f64, v: f64, yy: f64, ln_z: Option<C64>, ez: Option<C64>) -> NodeValue {
     let z = C64::new(k * v, k * yy.abs());
     let e = ez.unwrap_or_else(|| upper(z).exp());
