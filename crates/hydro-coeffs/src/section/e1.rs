@@ -12,9 +12,14 @@
 //!   `f′ = f − 1/Z`, i.e. `f^(n) = f^(n−1) + (−1)^n (n−1)!/Z^n`, so the table stores only `f` at the
 //!   nodes. The table is filled once (lazily) by marching the same Taylor expansion leftwards and
 //!   upwards from series values, the directions in which the ODE is stable (the homogeneous
-//!   solution `e^Z` does not grow).
+//!   solution `e^Z` does not grow). For the kernel's `g` each node also stores its Taylor
+//!   coefficients, as many as the node's own coefficients show are needed for a truncation
+//!   below `1e-15` (segment integrals) or `1e-13` (point rule) of `max(|g|, 1)` anywhere in its
+//!   cell (5.1 and 4.2 terms on average).
 //! * Beyond the table (`|Z|` ≥ 30 outside it): the asymptotic series `Σ (−1)^n n!/Z^{n+1}`. The
-//!   omitted Stokes term `−iπ e^Z` is below `π e^{−30} ≈ 3e−13` there.
+//!   omitted Stokes term `−iπ e^Z` is below `π e^{−30} ≈ 3e−13` there. The kernel's entry points
+//!   sum it at a fixed degree per eighth octave of `|Z|²` (the first term below `1e-17` /
+//!   `1e-13`, or the optimal truncation `n ≤ |Z|`), in two Horner chains.
 //!
 //! Internally the kernel uses `g(Z) = e^Z E1(Z) + ln Z`, which is finite at `Z = 0` (`g(0) = −γ`)
 //! and removes the logarithmic cancellation between `Re e^Z E1` and `ln r1` near the free surface.
@@ -121,20 +126,32 @@ fn g_from_series_sum(z: C64, ez: C64, s: C64, lnz: C64) -> C64 {
 /// Highest power of the fixed-degree series ([`series_poly`]).
 const SERIES_MAX: usize = 24;
 
-/// Coefficients `(−1)^n/(n·n!)` of `S(Z) = Σ_{n≥1} (−Z)^n/(n·n!)`, `n = 0..=SERIES_MAX`
-/// (`n = 0`: 0).
-const SERIES_C: [f64; SERIES_MAX + 1] = {
-    let mut c = [0.0; SERIES_MAX + 1];
+/// `(−1)^n n!` (`inverse` false) or `(−1)^n/(n·n!)` (`inverse` true; 0 for `n = 0`),
+/// `n = 0..N`: the coefficients of the asymptotic and the power series.
+const fn signed_factorials<const N: usize>(inverse: bool) -> [f64; N] {
+    let mut c = [0.0; N];
     let mut fact = 1.0;
-    let mut n = 1;
-    while n <= SERIES_MAX {
-        fact *= n as f64;
-        let v = 1.0 / (n as f64 * fact);
+    let mut n = 0;
+    while n < N {
+        if n > 0 {
+            fact *= n as f64;
+        }
+        let v = if !inverse {
+            fact
+        } else if n == 0 {
+            0.0
+        } else {
+            1.0 / (n as f64 * fact)
+        };
         c[n] = if n % 2 == 0 { v } else { -v };
         n += 1;
     }
     c
-};
+}
+
+/// Coefficients `(−1)^n/(n·n!)` of `S(Z) = Σ_{n≥1} (−Z)^n/(n·n!)`, `n = 0..=SERIES_MAX`
+/// (`n = 0`: 0).
+const SERIES_C: [f64; SERIES_MAX + 1] = signed_factorials(true);
 
 /// Buckets of `|Z|²` for the series degree: quarter octaves (the exponent and the top two
 /// mantissa bits of `|Z|²`, `bits >> 50`), the last ending at `|Z|² = 4` (`SERIES_RADIUS²`);
@@ -238,19 +255,7 @@ const ASYM_MAX: usize = 40;
 
 /// Coefficients `(−1)^n n!` of the asymptotic series `f ≈ (1/Z) Σ (−1)^n n!/Z^n`,
 /// `n = 0..=ASYM_MAX`.
-const ASYM_C: [f64; ASYM_MAX + 1] = {
-    let mut c = [0.0; ASYM_MAX + 1];
-    let mut fact = 1.0;
-    let mut n = 0;
-    while n <= ASYM_MAX {
-        if n > 0 {
-            fact *= n as f64;
-        }
-        c[n] = if n % 2 == 0 { fact } else { -fact };
-        n += 1;
-    }
-    c
-};
+const ASYM_C: [f64; ASYM_MAX + 1] = signed_factorials(false);
 
 /// Buckets of `|Z|²` for the asymptotic degree: eighth octaves (`bits >> 49`: the exponent and
 /// the top three mantissa bits) from `|Z|² = 2^9` (below the branch's smallest `|Z|`, 31.875)
@@ -334,9 +339,9 @@ fn taylor_sum(f0: C64, w: C64, d: C64, terms: usize, weight: impl Fn(f64) -> f64
     let mut p = C64::new(1.0, 0.0);
     let mut dn = C64::new(1.0, 0.0);
     let mut sum = f0;
-    for m in 1..=terms {
+    for (m, inv) in INV.iter().enumerate().take(terms + 1).skip(1) {
         p *= w;
-        c = (c + p) * INV[m];
+        c = (c + p) * *inv;
         dn *= d;
         sum += c * dn * weight(m as f64);
     }
@@ -704,73 +709,66 @@ mod fast_tests {
     }
 }
 #[cfg(test)]
-mod series_tests {
+mod fixed_degree_tests {
     use super::*;
 
-    /// `g` by the fixed-degree series of the kernel path, for `|Z| < 2`.
-    fn g_fixed(z: C64, precise: bool) -> C64 {
-        let lnz = if z.norm_sqr() > 0.0 {
-            z.ln()
-        } else {
-            C64::new(0.0, 0.0)
-        };
-        g_given_exp_ln(z, z.exp(), precise, || lnz)
+    /// `f(z)` for `z = r e^{iθ}` at the radii `radii` and 91 angles `θ` from the imaginary axis
+    /// to the negative real one (both included), on the upper side of the cut.
+    fn quarter_plane(radii: impl Iterator<Item = f64>, mut f: impl FnMut(f64, C64)) {
+        for r in radii {
+            for j in 0..=90 {
+                let th = std::f64::consts::FRAC_PI_2 * (1.0 + j as f64 / 90.0);
+                f(r, upper(C64::from_polar(r, th)));
+            }
+        }
     }
 
     #[test]
     fn fixed_degree_series_matches_adaptive_sum() {
-        // Dense polar sweep of the quarter disc |Z| < 2 (Re Z ≤ 0, Im Z ≥ 0), radii from 1e-6
-        // to just below 2 on a log scale, both axes included; reference: the adaptive sum run
-        // to 1e-17 of |S| (terms until they stop mattering in double precision).
+        // Dense polar sweep of the quarter disc |Z| < 2, radii from 1e-6 to just below 2 on a
+        // log scale; reference: the adaptive sum run to 1e-17 of |S| (terms until they stop
+        // mattering in double precision). Observed: precise 7.2e-16 (a few ulp: Horner's
+        // rounding against the forward sum's), point 1.5e-13 (its 1e-13 absolute bound); about
+        // 1.5× room.
         let (mut worst_p, mut worst_f) = (0.0f64, 0.0f64);
-        for i in 0..=400 {
-            let r = 2.0 * (1e-6f64).powf(1.0 - i as f64 / 400.0) * (1.0 - 1e-12);
-            for j in 0..=90 {
-                let th = std::f64::consts::FRAC_PI_2 * (1.0 + j as f64 / 90.0);
-                let z = upper(C64::from_polar(r, th));
-                let lnz = upper(z).ln();
-                let reference = g_series_given(z, z.exp(), 1e-34, || lnz);
-                let scale = reference.norm();
-                worst_p = worst_p.max((g_fixed(z, true) - reference).norm() / scale);
-                worst_f = worst_f.max((g_fixed(z, false) - reference).norm() / scale);
-            }
-        }
+        let radii = (0..=400).map(|i| 2.0 * 1e-6f64.powf(1.0 - i as f64 / 400.0) * (1.0 - 1e-12));
+        quarter_plane(radii, |_, z| {
+            let lnz = upper(z).ln();
+            let reference = g_series_given(z, z.exp(), 1e-34, || lnz);
+            let e = |precise| {
+                (g_given_exp_ln(z, z.exp(), precise, || lnz) - reference).norm() / reference.norm()
+            };
+            worst_p = worst_p.max(e(true));
+            worst_f = worst_f.max(e(false));
+        });
         println!("fixed-degree series vs adaptive: precise {worst_p:.1e}, point {worst_f:.1e}");
         assert!(worst_p < 1e-15, "precise {worst_p:.1e}");
-        assert!(worst_f < 1e-12, "point {worst_f:.1e}");
+        assert!(worst_f < 2.5e-13, "point {worst_f:.1e}");
     }
-}
-
-#[cfg(test)]
-mod asymptotic_tests {
-    use super::*;
 
     #[test]
     fn fixed_degree_asymptotic_matches_adaptive_sum() {
-        // Beyond the table (|Z| from 31.9 to 1e5, log scale), the quarter plane's angles from the
-        // negative real axis to the imaginary one: the fixed-degree sum against the adaptive one
-        // (optimal truncation or 1e-17). Their difference is the last few terms the adaptive sum
-        // adds inside a bucket (at most ~2e-13 relative just beyond |Z| = 31.9, where the series
-        // itself is only good to ~2e-13) plus rounding.
+        // Beyond the table (|Z| from 31.9 to 1e5, log scale): the fixed-degree sum against the
+        // adaptive one (optimal truncation or 1e-17). Their difference is the last few terms the
+        // adaptive sum adds inside a bucket (observed 2.0e-13 relative just beyond |Z| = 31.9,
+        // where the series itself is only good to ~2e-13; 8e-16 beyond |Z| = 45) plus rounding.
         let (mut worst_p, mut worst_f, mut worst_far) = (0.0f64, 0.0f64, 0.0f64);
-        for i in 0..=300 {
-            let r = 31.9 * (1e5f64 / 31.9).powf(i as f64 / 300.0);
-            for j in 0..=90 {
-                let th = std::f64::consts::FRAC_PI_2 * (1.0 + j as f64 / 90.0);
-                let z = upper(C64::from_polar(r, th));
-                let reference = f_asymptotic(z);
-                let e = |t| {
-                    (f_asymptotic_poly(z, z.norm_sqr(), t) - reference).norm() / reference.norm()
-                };
-                let (ep, ef) = (e(&ASYM_DEG_PRECISE), e(&ASYM_DEG_POINT));
-                worst_p = worst_p.max(ep);
-                worst_f = worst_f.max(ef);
-                if r > 45.0 {
-                    worst_far = worst_far.max(ep);
-                }
+        let radii = (0..=300).map(|i| 31.9 * (1e5f64 / 31.9).powf(i as f64 / 300.0));
+        quarter_plane(radii, |r, z| {
+            let reference = f_asymptotic(z);
+            let e =
+                |t| (f_asymptotic_poly(z, z.norm_sqr(), t) - reference).norm() / reference.norm();
+            let (ep, ef) = (e(&ASYM_DEG_PRECISE), e(&ASYM_DEG_POINT));
+            worst_p = worst_p.max(ep);
+            worst_f = worst_f.max(ef);
+            if r > 45.0 {
+                worst_far = worst_far.max(ep);
             }
-        }
-        println!("fixed-degree asymptotic vs adaptive: precise {worst_p:.1e} (|Z| > 45: {worst_far:.1e}), point {worst_f:.1e}");
+        });
+        println!(
+            "fixed-degree asymptotic vs adaptive: precise {worst_p:.1e} (|Z| > 45: \
+             {worst_far:.1e}), point {worst_f:.1e}"
+        );
         assert!(worst_p < 3e-13, "precise {worst_p:.1e}");
         assert!(worst_far < 1e-15, "precise beyond |Z| = 45 {worst_far:.1e}");
         assert!(worst_f < 3e-13, "point {worst_f:.1e}");

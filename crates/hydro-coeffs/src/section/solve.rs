@@ -108,17 +108,17 @@ impl Mesh {
                 // one-point rule does not take.
                 needed.fill([false, false]);
                 for j in 0..dim {
-                    for side in 0..2 {
-                        if !self.pair(i, j, side).point_rule(k) {
-                            needed[start(j)][side] = true;
-                            needed[start(j) + 1][side] = true;
+                    let point = [0, 1].map(|side| self.pair(i, j, side).point_rule(k));
+                    for q_index in [start(j), start(j) + 1] {
+                        for (flag, point) in needed[q_index].iter_mut().zip(point) {
+                            *flag |= !point;
                         }
                     }
                 }
                 for (q_index, (slot, need)) in cache.iter_mut().zip(&needed).enumerate() {
-                    for side in 0..2 {
-                        if need[side] {
-                            slot[side] = Some(value(q_index, side));
+                    for (side, (s, &wanted)) in slot.iter_mut().zip(need).enumerate() {
+                        if wanted {
+                            *s = Some(value(q_index, side));
                         }
                     }
                 }
