@@ -88,6 +88,8 @@ impl Mesh {
         // Per row: node values of the closed-form wave integrals (direct, mirrored).
         let mut cache: Vec<[Option<NodeValue>; 2]> = vec![[None, None]; nodes.len()];
         let mut needed: Vec<[bool; 2]> = vec![[false, false]; nodes.len()];
+        // Per row: the one-point-rule integrals of (segment, side) where the rule applies.
+        let mut points: Vec<[Option<(C64, C64)>; 2]> = vec![[None, None]; dim];
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
@@ -101,17 +103,29 @@ impl Mesh {
                 NodeValue::with_log(k, p, q, ln_z, ez)
             };
             cache.fill([None, None]);
+            points.fill([None, None]);
             if quad == Quadrature::Standard {
-                // The row's node values all together, before its pairs: independent evaluations
-                // (table look-up, then a polynomial) that the processor overlaps, where one at a
-                // time inside the pair loop it waits for each. Only those of the pairs the
-                // one-point rule does not take.
+                // The row's one-point-rule integrals, then its node values (those of the pairs
+                // the rule does not take), each stage all together before the pairs' closed
+                // forms: independent evaluations (a series or a table look-up, then a
+                // polynomial) that the processor overlaps, where one at a time inside the pair
+                // loop it waits for each.
                 needed.fill([false, false]);
-                for j in 0..dim {
-                    let point = [0, 1].map(|side| self.pair(i, j, side).point_rule(k));
-                    for q_index in [start(j), start(j) + 1] {
-                        for (flag, point) in needed[q_index].iter_mut().zip(point) {
-                            *flag |= !point;
+                for (j, point) in points.iter_mut().enumerate() {
+                    for (side, slot) in point.iter_mut().enumerate() {
+                        let geo = &self.pair(i, j, side);
+                        *slot = seg_wave_midpoint(
+                            k,
+                            ln_k,
+                            p,
+                            geo,
+                            hull_row,
+                            mid_logs.as_ref().map(|l| l[i * nc_all + j][side]),
+                            || pair_e(i, p, geo.midpoint(), side_factor(e_mids[j], side)),
+                        );
+                        if slot.is_none() {
+                            needed[start(j)][side] = true;
+                            needed[start(j) + 1][side] = true;
                         }
                     }
                 }
@@ -132,16 +146,7 @@ impl Mesh {
                     let geo = &self.pair(i, j, side);
                     match quad {
                         Quadrature::Reference => seg_wave_reference(k, ln_k, p, geo, hull_row),
-                        Quadrature::Standard => seg_wave_midpoint(
-                            k,
-                            ln_k,
-                            p,
-                            geo,
-                            hull_row,
-                            mid_logs.as_ref().map(|l| l[idx][side]),
-                            || pair_e(i, p, geo.midpoint(), side_factor(e_mids[j], side)),
-                        )
-                        .unwrap_or_else(|| {
+                        Quadrature::Standard => points[j][side].unwrap_or_else(|| {
                             let (na, nb) = (node(start(j), side), node(start(j) + 1, side));
                             geo.closed(k, ln_k, p, &na, &nb, hull_row)
                         }),
