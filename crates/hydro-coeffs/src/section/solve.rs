@@ -143,12 +143,13 @@ impl Mesh {
             for j in 0..dim {
                 let idx = i * nc_all + j;
                 let mut wave = |side: usize| -> (C64, C64) {
-                    let geo = &self.pair(i, j, side);
                     match quad {
-                        Quadrature::Reference => seg_wave_reference(k, ln_k, p, geo, hull_row),
+                        Quadrature::Reference => {
+                            seg_wave_reference(k, ln_k, p, &self.pair(i, j, side), hull_row)
+                        }
                         Quadrature::Standard => points[j][side].unwrap_or_else(|| {
                             let (na, nb) = (node(start(j), side), node(start(j) + 1, side));
-                            geo.closed(k, ln_k, p, &na, &nb, hull_row)
+                            self.pair(i, j, side).closed(k, ln_k, p, &na, &nb, hull_row)
                         }),
                     }
                 };
