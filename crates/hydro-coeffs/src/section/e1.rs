@@ -590,15 +590,16 @@ pub fn exp_e1(z: C64) -> C64 {
 }
 
 /// `g(Z) = e^Z E1(Z) + ln Z` (principal log, upper side of the cut), finite at 0 (`−γ`).
-/// Quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` only. Green-function accuracy (~1e-10 relative, far
-/// below the panel discretisation error), fewer terms than [`exp_e1`].
+/// Quarter plane `Re Z ≤ 0`, `Im Z ≥ 0` only. Point-rule accuracy (truncation bounds 1e-13;
+/// within 5e-14 of [`exp_e1`]` + ln Z` in `kernel_variant_accuracy`, far below the panel
+/// discretisation error), fewer terms than [`exp_e1`].
 #[cfg(test)]
 #[inline]
 pub(crate) fn exp_e1_plus_log(z: C64) -> C64 {
     g_and_exp(z).0
 }
 
-/// `(g(Z), e^Z)`, Green-function accuracy (~1e-10 relative), for point quadrature.
+/// `(g(Z), e^Z)`, point-rule accuracy (as [`exp_e1_plus_log`]), for point quadrature.
 #[cfg(test)]
 #[inline]
 fn g_and_exp(z: C64) -> (C64, C64) {
@@ -623,7 +624,9 @@ pub(crate) fn g_given_exp(z: C64, ez: C64, ln_z: impl FnOnce() -> C64) -> C64 {
     g_given_exp_ln(z, ez, false, ln_z)
 }
 
-/// [`g_given_exp`] to ~1e-13 relative (longer series and Taylor sums), for the closed-form
+/// [`g_given_exp`] to ~1e-15 relative (truncation bounds 1e-17 / 1e-15; within 1e-15 of
+/// [`exp_e1`]` + ln Z` on the Taylor branch, `sized_taylor_terms`; the asymptotic series
+/// itself is good to ~2e-13 just beyond the table), for the closed-form
 /// segment integrals, which take differences of `g` at the two ends of a segment; the kernel
 /// passes `ln Z = ln K + ln w` with the frequency-independent `ln w`, `Z = K w`, precomputed
 /// per mesh.
