@@ -482,6 +482,18 @@ impl PairGeometry {
         self.r1min >= 8.0 * self.len
     }
 
+    /// Whether the one-point rule ([`seg_wave_midpoint`]) applies at wavenumber `k` [1/m]: P's
+    /// image [`far`](PairGeometry::far) and `K·ℓ ≤ 0.1`, or the wave part dead (`e^{KV} < e^{−30}`).
+    #[inline]
+    pub(crate) fn point_rule(&self, k: f64) -> bool {
+        let kl = if k * self.vmax > -30.0 {
+            k * self.len
+        } else {
+            0.0
+        };
+        kl <= 0.1 && self.far()
+    }
+
     /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
     #[inline]
     pub(crate) fn midpoint(&self) -> [f64; 2] {
@@ -575,12 +587,7 @@ pub(crate) fn seg_wave_midpoint(
     ln_w: Option<C64>,
     ez: impl FnOnce() -> Option<C64>,
 ) -> Option<(C64, C64)> {
-    let kl = if k * geo.vmax > -30.0 {
-        k * geo.len
-    } else {
-        0.0
-    };
-    if kl > 0.1 || !geo.far() {
+    if !geo.point_rule(k) {
         return None;
     }
     let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w, ez());
@@ -632,7 +639,10 @@ pub(crate) fn node_log(p: [f64; 2], q: [f64; 2]) -> C64 {
 
 /// Node value at `Z = K(v + i|yy|)`; `ln_z` = `ln Z` and `ez` = `e^Z` when known (computed
 /// here otherwise). `ln Z` enters twice (`g` and `Z ln Z`) and is evaluated at most once.
-#[inline]
+/// Always inlined (with the Taylor and series polynomials), so that the assembly's loop over a
+/// row's nodes has no calls and the processor overlaps successive evaluations (5% of a
+/// finite-frequency solve).
+#[inline(always)]
 fn node_value_at(k: f64, v: f64, yy: f64, ln_z: Option<C64>, ez: Option<C64>) -> NodeValue {
     let z = C64::new(k * v, k * yy.abs());
     let e = ez.unwrap_or_else(|| upper(z).exp());

@@ -85,41 +85,71 @@ impl Mesh {
                 ExpSource::Accurate => Some(super::kernel::accurate_exp(k, p, q)),
             }
         };
-        // Per row: node values of the closed-form wave integrals (direct, mirrored), on first use.
+        // Per row: node values of the closed-form wave integrals (direct, mirrored).
         let mut cache: Vec<[Option<NodeValue>; 2]> = vec![[None, None]; nodes.len()];
+        let mut needed: Vec<[bool; 2]> = vec![[false, false]; nodes.len()];
+        // Per row: the one-point-rule integrals of (segment, side) where the rule applies.
+        let mut points: Vec<[Option<(C64, C64)>; 2]> = vec![[None, None]; dim];
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
             let hull_row = i < n;
-            cache.fill([None, None]);
-            let mut node = |q_index: usize, side: usize| -> NodeValue {
-                *cache[q_index][side].get_or_insert_with(|| {
-                    let x = nodes[q_index];
-                    let q = if side == 0 { x } else { mirrored(x) };
-                    let ez = pair_e(i, p, q, side_factor(e_nodes[q_index], side));
-                    let ln_w = logs[i * stride + q_index][side];
-                    let ln_z = C64::new(ln_w.re + ln_k, ln_w.im);
-                    NodeValue::with_log(k, p, q, ln_z, ez)
-                })
+            let value = |q_index: usize, side: usize| -> NodeValue {
+                let x = nodes[q_index];
+                let q = if side == 0 { x } else { mirrored(x) };
+                let ez = pair_e(i, p, q, side_factor(e_nodes[q_index], side));
+                let ln_w = logs[i * stride + q_index][side];
+                let ln_z = C64::new(ln_w.re + ln_k, ln_w.im);
+                NodeValue::with_log(k, p, q, ln_z, ez)
             };
-            for j in 0..dim {
-                let idx = i * nc_all + j;
-                let mut wave = |side: usize| -> (C64, C64) {
-                    let geo = &self.pair(i, j, side);
-                    match quad {
-                        Quadrature::Reference => seg_wave_reference(k, ln_k, p, geo, hull_row),
-                        Quadrature::Standard => seg_wave_midpoint(
+            cache.fill([None, None]);
+            points.fill([None, None]);
+            if quad == Quadrature::Standard {
+                // The row's one-point-rule integrals, then its node values (those of the pairs
+                // the rule does not take), each stage all together before the pairs' closed
+                // forms: independent evaluations (a series or a table look-up, then a
+                // polynomial) that the processor overlaps, where one at a time inside the pair
+                // loop it waits for each.
+                needed.fill([false, false]);
+                for (j, point) in points.iter_mut().enumerate() {
+                    for (side, slot) in point.iter_mut().enumerate() {
+                        let geo = &self.pair(i, j, side);
+                        *slot = seg_wave_midpoint(
                             k,
                             ln_k,
                             p,
                             geo,
                             hull_row,
-                            mid_logs.as_ref().map(|l| l[idx][side]),
+                            mid_logs.as_ref().map(|l| l[i * nc_all + j][side]),
                             || pair_e(i, p, geo.midpoint(), side_factor(e_mids[j], side)),
-                        )
-                        .unwrap_or_else(|| {
+                        );
+                        if slot.is_none() {
+                            needed[start(j)][side] = true;
+                            needed[start(j) + 1][side] = true;
+                        }
+                    }
+                }
+                for (q_index, (slot, need)) in cache.iter_mut().zip(&needed).enumerate() {
+                    for (side, (s, &wanted)) in slot.iter_mut().zip(need).enumerate() {
+                        if wanted {
+                            *s = Some(value(q_index, side));
+                        }
+                    }
+                }
+            }
+            let mut node = |q_index: usize, side: usize| -> NodeValue {
+                *cache[q_index][side].get_or_insert_with(|| value(q_index, side))
+            };
+            for j in 0..dim {
+                let idx = i * nc_all + j;
+                let mut wave = |side: usize| -> (C64, C64) {
+                    match quad {
+                        Quadrature::Reference => {
+                            seg_wave_reference(k, ln_k, p, &self.pair(i, j, side), hull_row)
+                        }
+                        Quadrature::Standard => points[j][side].unwrap_or_else(|| {
                             let (na, nb) = (node(start(j), side), node(start(j) + 1, side));
-                            geo.closed(k, ln_k, p, &na, &nb, hull_row)
+                            self.pair(i, j, side).closed(k, ln_k, p, &na, &nb, hull_row)
                         }),
                     }
                 };
