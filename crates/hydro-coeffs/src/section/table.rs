@@ -26,8 +26,10 @@
 //! impedance `−ω² a33 + iω b33`) and the diffraction integral `D = ∮ψ3 n3 e^{kz} ds` at `k = K`
 //! and `k = K/4` (the sectional diffraction force `ρ g √(Kk) D` against the section's long-wave
 //! exciting force `ρ g b`, so that the excitation error is relative to the force that sets the
-//! long-wave response). The interval reaching `ω = ∞` is bisected whatever its error until its
-//! midpoint passes `ξ` = [`MAX_XI`], unless the damping at the newest midpoint has decayed below
+//! long-wave response). Below `k = K/4` the diffraction integral is not controlled (the S-175
+//! midship table errs by 4.2e-3 of the long-wave force at `k = K/10`, ξ ≈ 17; docs/theory.md
+//! §2.8). The interval reaching `ω = ∞` is bisected whatever its error until its midpoint
+//! passes `ξ` = [`MAX_XI`], unless the damping at the newest midpoint has decayed below
 //! [`NEGLIGIBLE_DAMPING`] of the section's peak (then the error decides, as everywhere else: a
 //! wall-sided section, whose damping falls like `e^{−2KT}`, stops near `ξ ≈ 5–12` instead of 30);
 //! midpoints above `MAX_XI` are not solved: the last interval

@@ -20,8 +20,8 @@ fn s175() -> Hull {
 
 /// Errors of the table at frequencies off its nodes, in the scales of its error control
 /// (a33: max|a33|; b33: max(max b33, ω max|a33|); diffraction: the section's long-wave force),
-/// over `xis` (ξ = K b/2).
-fn errors(station: usize, xis: &[f64]) -> (f64, f64, f64, usize) {
+/// over `xis` (ξ = K b/2), the diffraction integral at the wave numbers `k_ratios` × K.
+fn errors(station: usize, xis: &[f64], k_ratios: &[f64]) -> (f64, f64, f64, usize) {
     let hull = s175();
     let contour = hull.stations[station].wetted_contour(hull.draft);
     let solver = SectionSolver::new(&contour, &SolverOptions::default()).expect("solver");
@@ -51,7 +51,7 @@ fn errors(station: usize, xis: &[f64]) -> (f64, f64, f64, usize) {
         ea = ea.max((a - direct.added_mass).abs() / scale_a);
         eb = eb.max((b - direct.damping).abs() / b_peak.max(w * scale_a));
         let kk = w * w / G;
-        for k in [kk, 0.5 * kk, 0.1 * kk] {
+        for k in k_ratios.iter().map(|r| r * kk) {
             let d = direct.contour_integral(|_, z, _, nz| (nz * (k * z).exp()).into());
             let t = table.diffraction_integral(w, k).unwrap();
             ed = ed.max((t - d).norm() * (kk * k).sqrt() / f0);
@@ -67,12 +67,13 @@ fn table_matches_direct_solves_between_nodes() {
     // interpolant predicts each new midpoint within DEFAULT_TOLERANCE = 1e-3 of its scale (the
     // diffraction integral checked at k = K and K/4). Here the diffraction integral is also
     // checked at k = K/2 and K/10, which the control does not see, and the estimate at a
-    // midpoint is not a bound everywhere in the interval: hence 3× the tolerance.
+    // midpoint is not a bound everywhere in the interval: hence 3× the tolerance. (At K/10 these
+    // 14 frequencies miss a 4.2e-3 excursion of station 12 at ξ ≈ 17: see the next test.)
     let xis: Vec<f64> = (0..14)
         .map(|i| MIN_XI * 1.37 * (MAX_XI / MIN_XI / 1.37).powf(i as f64 / 13.0) * 0.97)
         .collect();
     for station in [12, 21] {
-        let (ea, eb, ed, solves) = errors(station, &xis);
+        let (ea, eb, ed, solves) = errors(station, &xis, &[1.0, 0.5, 0.1]);
         println!(
             "S-175 station {station}: table of {solves} solves; max error a33 {ea:.2e}, b33 \
              {eb:.2e}, diffraction {ed:.2e} (ξ {:.1e}..{:.1})",
@@ -84,19 +85,40 @@ fn table_matches_direct_solves_between_nodes() {
 }
 
 #[test]
+fn table_matches_direct_solves_densely_where_the_control_measures() {
+    // As above at 40 frequencies (ξ 1.3e-3 … 29), the diffraction integral at k = K, K/2 and
+    // K/4: the range of k/K the error control spans (it measures K and K/4); 3× its tolerance
+    // as above. (At k = K/10, outside that range, these 40 frequencies find 4.2e-3 on station
+    // 12 at ξ ≈ 17, which the 14 of the test above miss: docs/theory.md §2.8, "The diffraction
+    // integral at low k/K"; measuring K/10 in the control too was measured at +25–35 % of a
+    // cold model build and not taken.)
+    let xis: Vec<f64> = (0..40)
+        .map(|i| MIN_XI * 1.37 * (MAX_XI / MIN_XI / 1.37).powf(i as f64 / 39.0) * 0.97)
+        .collect();
+    for station in [12, 21] {
+        let (ea, eb, ed, _) = errors(station, &xis, &[1.0, 0.5, 0.25]);
+        println!(
+            "S-175 station {station}, 40 frequencies: max error a33 {ea:.2e}, b33 {eb:.2e}, \
+             diffraction (K..K/4) {ed:.2e}"
+        );
+        assert!(ea < 3e-3 && eb < 3e-3 && ed < 3e-3, "station {station}");
+    }
+}
+
+#[test]
 fn table_tail_towards_the_infinite_frequency_limit() {
     // Above MAX_XI nothing is solved: the last interval interpolates towards the exact ω = ∞
     // limits (a33∞, b33 = 0, ψ∞). Measured against direct solves at ξ = 20 and 30 (2.5× MAX_XI
     // at most, to keep the direct solves cheap). The tail is accepted on its parent interval's
     // test only, so the bound is the looser 1 %; the figures printed are what it really is.
-    let (ea, eb, ed, _) = errors(12, &[1.7 * MAX_XI, 2.5 * MAX_XI]);
+    let (ea, eb, ed, _) = errors(12, &[1.7 * MAX_XI, 2.5 * MAX_XI], &[1.0, 0.5, 0.1]);
     println!("S-175 station 12 tail: a33 {ea:.2e}, b33 {eb:.2e}, diffraction {ed:.2e}");
     assert!(ea < 1e-2 && eb < 1e-2 && ed < 1e-2);
     // A shallow stern section (T/(b/2) = 0.5), where b33 decays slowly (≈ ξ^−0.6) and the power
     // law fitted below MAX_XI is the least accurate, at 1.5·MAX_XI = 45: measured a33 1.3e-3,
     // b33 and diffraction 4.4e-3 (of the section's peak damping and long-wave force); bound 5 %,
     // the error measured at 3.75·MAX_XI when the table stopped at ξ = 8 (3.4e-2).
-    let (ea, eb, ed, _) = errors(1, &[1.5 * MAX_XI]);
+    let (ea, eb, ed, _) = errors(1, &[1.5 * MAX_XI], &[1.0, 0.5, 0.1]);
     println!("S-175 station 1 tail: a33 {ea:.2e}, b33 {eb:.2e}, diffraction {ed:.2e}");
     assert!(ea < 1e-2 && eb < 5e-2 && ed < 5e-2);
 }
