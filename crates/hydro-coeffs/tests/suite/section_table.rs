@@ -60,28 +60,38 @@ fn errors(station: usize, xis: &[f64], k_ratios: &[f64]) -> (f64, f64, f64, usiz
     (ea, eb, ed, table.solves())
 }
 
-#[test]
-fn table_matches_direct_solves_between_nodes() {
-    // Off-node ξ = K b/2 in the solved range (geometric, not aligned with the lattice), for a
-    // midship and a fine bow section. The error control bisects until the four-point
-    // interpolant predicts each new midpoint within DEFAULT_TOLERANCE = 1e-3 of its scale (the
-    // diffraction integral checked at k = K and K/4). Here the diffraction integral is also
-    // checked at k = K/2 and K/10, which the control does not see, and the estimate at a
-    // midpoint is not a bound everywhere in the interval: hence 3× the tolerance. (At K/10 these
-    // 14 frequencies miss a 4.2e-3 excursion of station 12 at ξ ≈ 17: see the next test.)
-    let xis: Vec<f64> = (0..14)
-        .map(|i| MIN_XI * 1.37 * (MAX_XI / MIN_XI / 1.37).powf(i as f64 / 13.0) * 0.97)
+/// The tables of a midship (12) and a fine bow (21) section against direct solves at `count`
+/// off-node ξ = K b/2 in the solved range (geometric, not aligned with the lattice), the
+/// diffraction integral at `k_ratios` × K; each error below `bound`.
+fn check_between_nodes(count: usize, k_ratios: &[f64], bound: f64) {
+    let xis: Vec<f64> = (0..count)
+        .map(|i| {
+            let u = i as f64 / (count - 1) as f64;
+            MIN_XI * 1.37 * (MAX_XI / MIN_XI / 1.37).powf(u) * 0.97
+        })
         .collect();
     for station in [12, 21] {
-        let (ea, eb, ed, solves) = errors(station, &xis, &[1.0, 0.5, 0.1]);
+        let (ea, eb, ed, solves) = errors(station, &xis, k_ratios);
         println!(
-            "S-175 station {station}: table of {solves} solves; max error a33 {ea:.2e}, b33 \
-             {eb:.2e}, diffraction {ed:.2e} (ξ {:.1e}..{:.1})",
+            "S-175 station {station}: table of {solves} solves; at {count} frequencies (ξ \
+             {:.1e}..{:.1}), k/K {k_ratios:?}: max error a33 {ea:.2e}, b33 {eb:.2e}, \
+             diffraction {ed:.2e}",
             xis[0],
-            xis[xis.len() - 1]
+            xis[count - 1]
         );
-        assert!(ea < 3e-3 && eb < 3e-3 && ed < 3e-3, "station {station}");
+        assert!(ea < bound && eb < bound && ed < bound, "station {station}");
     }
+}
+
+#[test]
+fn table_matches_direct_solves_between_nodes() {
+    // The error control bisects until the four-point interpolant predicts each new midpoint
+    // within DEFAULT_TOLERANCE = 1e-3 of its scale (the diffraction integral checked at k = K
+    // and K/4). Here the diffraction integral is also checked at k = K/2 and K/10, which the
+    // control does not see, and the estimate at a midpoint is not a bound everywhere in the
+    // interval: hence 3× the tolerance. (At K/10 these 14 frequencies miss a 4.2e-3 excursion
+    // of station 12 at ξ ≈ 17: see the next test.)
+    check_between_nodes(14, &[1.0, 0.5, 0.1], 3e-3);
 }
 
 #[test]
@@ -92,17 +102,7 @@ fn table_matches_direct_solves_densely_where_the_control_measures() {
     // 12 at ξ ≈ 17, which the 14 of the test above miss: docs/theory.md §2.8, "The diffraction
     // integral at low k/K"; measuring K/10 in the control too was measured at +25–35 % of a
     // cold model build and not taken.)
-    let xis: Vec<f64> = (0..40)
-        .map(|i| MIN_XI * 1.37 * (MAX_XI / MIN_XI / 1.37).powf(i as f64 / 39.0) * 0.97)
-        .collect();
-    for station in [12, 21] {
-        let (ea, eb, ed, _) = errors(station, &xis, &[1.0, 0.5, 0.25]);
-        println!(
-            "S-175 station {station}, 40 frequencies: max error a33 {ea:.2e}, b33 {eb:.2e}, \
-             diffraction (K..K/4) {ed:.2e}"
-        );
-        assert!(ea < 3e-3 && eb < 3e-3 && ed < 3e-3, "station {station}");
-    }
+    check_between_nodes(40, &[1.0, 0.5, 0.25], 3e-3);
 }
 
 #[test]
