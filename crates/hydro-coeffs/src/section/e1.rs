@@ -218,11 +218,11 @@ fn series_degree(r2: f64, table: &[u8; SERIES_BUCKETS]) -> usize {
 }
 
 /// `S(Z) = Σ_{n=1}^{deg} (−Z)^n/(n·n!)` (`2 ≤ deg ≤ SERIES_MAX`) as a fixed polynomial by
-/// [`poly2_real`]: no convergence test, and two independent chains (the adaptive loop of
+/// [`poly2`]: no convergence test, and two independent chains (the adaptive loop of
 /// [`g_series_given`] carries one complex product and a test per term on a single chain).
 #[inline]
 fn series_poly(z: C64, deg: usize) -> C64 {
-    poly2_real(&SERIES_C[..=deg], z)
+    poly2(&SERIES_C[..=deg], z)
 }
 
 /// Asymptotic series for `f(Z) = e^Z E1(Z)`, |Z| ≥ ~30.
@@ -302,33 +302,40 @@ fn f_asymptotic_poly(z: C64, r2: f64, table: &[u8; ASYM_BUCKETS]) -> C64 {
     let b = (r2.to_bits() >> 49).saturating_sub(ASYM_BUCKET0) as usize;
     let deg = (table[b.min(ASYM_BUCKETS - 1)] as usize).max(1);
     let w = z.inv();
-    w * poly2_real(&ASYM_C[..=deg], w)
+    w * poly2(&ASYM_C[..=deg], w)
 }
 
-/// `Σ_m c_m x^m` (at least two coefficients) split into even and odd parts,
-/// `E(x²) + x·O(x²)`: two independent Horner chains with real coefficients.
+/// `Σ_m c_m x^m` split into even and odd parts, `E(x²) + x·O(x²)`: two independent Horner
+/// chains (real or complex coefficients; the same operations for both).
 #[inline(always)]
-fn poly2_real(c: &[f64], x: C64) -> C64 {
+fn poly2<T: Copy + Into<C64>>(c: &[T], x: C64) -> C64
+where
+    C64: std::ops::Add<T, Output = C64>,
+{
     let deg = c.len() - 1;
     let x2 = x * x;
     let (top_e, top_o) = if deg.is_multiple_of(2) {
-        (deg, deg - 1)
+        (deg, deg.saturating_sub(1))
     } else {
         (deg - 1, deg)
     };
-    let mut even = C64::new(c[top_e], 0.0);
+    let mut even: C64 = c[top_e].into();
     let mut m = top_e;
     while m >= 2 {
         m -= 2;
         even = even * x2 + c[m];
     }
-    let mut odd = C64::new(c[top_o], 0.0);
+    if deg == 0 {
+        return even;
+    }
+    let mut odd: C64 = c[top_o].into();
     let mut m = top_o;
     while m >= 3 {
         m -= 2;
         odd = odd * x2 + c[m];
     }
-    even + x * odd
+    // (The `Add<T>` bound above hides `C64 + C64` from inference: named explicitly.)
+    <C64 as std::ops::Add>::add(even, x * odd)
 }
 
 /// Taylor sum `Σ_{m=0}^{terms} c_m d^m·weight(m)` with `c_m = f^(m)(Z0)/m!`, from `f0 = f(Z0)` and
@@ -370,30 +377,7 @@ const G_EPS_POINT: f64 = 1e-13;
 /// so the rounding is that of Horner's rule).
 #[inline(always)]
 fn taylor_g(c: &[C64], d: C64, terms: usize) -> C64 {
-    let (g0, a) = (c[0], &c[1..]);
-    let d2 = d * d;
-    // Highest even and odd indices ≤ terms.
-    let (top_e, top_o) = if terms.is_multiple_of(2) {
-        (terms, terms.saturating_sub(1))
-    } else {
-        (terms - 1, terms)
-    };
-    let mut even = a[top_e];
-    let mut m = top_e;
-    while m >= 2 {
-        m -= 2;
-        even = even * d2 + a[m];
-    }
-    if terms == 0 {
-        return g0 + d * even;
-    }
-    let mut odd = a[top_o];
-    let mut m = top_o;
-    while m >= 3 {
-        m -= 2;
-        odd = odd * d2 + a[m];
-    }
-    g0 + d * (even + d * odd)
+    c[0] + d * poly2(&c[1..=terms + 1], d)
 }
 
 /// Where a node's `g` Taylor data start in [`Table::gc`], and the highest term index each

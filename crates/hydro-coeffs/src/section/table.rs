@@ -330,21 +330,29 @@ fn predict_damping(v: &[f64], b33: &[f64], xi: f64) -> f64 {
 /// `ln b33` where the stencil's damping is positive.
 fn interpolate_damping(v: &[f64], b33: &[f64], x: f64) -> f64 {
     let (s, l) = stencil(v, x);
-    if b33[s..s + 4].iter().all(|&b| b > 0.0) {
-        // In ln b33: positive, and exact for the exponential decay e^{−2KT} of deep sections,
-        // where a linear interpolant would overshoot below zero.
-        (0..4).map(|q| l[q] * b33[s + q].ln()).sum::<f64>().exp()
+    damping_on_stencil(&l, |q| b33[s + q])
+}
+
+/// The four-point interpolant with weights `l` of the stencil's damping `b(q)`, `q = 0..4`: in
+/// `ln b33` where all four are positive (exact for the exponential decay `e^{−2KT}` of deep
+/// sections, where a linear interpolant would overshoot below zero), else linear, clamped at 0.
+fn damping_on_stencil(l: &[f64; 4], b: impl Fn(usize) -> f64) -> f64 {
+    if (0..4).all(|q| b(q) > 0.0) {
+        (0..4).map(|q| l[q] * b(q).ln()).sum::<f64>().exp()
     } else {
-        (0..4).map(|q| l[q] * b33[s + q]).sum::<f64>().max(0.0)
+        (0..4).map(|q| l[q] * b(q)).sum::<f64>().max(0.0)
     }
 }
+
+/// The wave numbers `k/K` at which the error control measures the diffraction integral.
+const DIFFRACTION_K: [f64; 2] = [1.0, 0.25];
 
 /// What the interpolant of a stencil predicts at a bisection midpoint: `a33`, `b33` and the
 /// diffraction integral at `k = K` and `K/4` (the error control's quantities).
 struct Prediction {
     a33: f64,
     b33: f64,
-    diffraction: [C64; 2],
+    diffraction: [C64; DIFFRACTION_K.len()],
 }
 
 /// The error control's scales at a midpoint (see the module docs): `a33`, `b33`, and the
@@ -353,7 +361,21 @@ struct Prediction {
 struct ErrorScales {
     a33: f64,
     b33: f64,
-    diffraction: [f64; 2],
+    diffraction: [f64; DIFFRACTION_K.len()],
+}
+
+impl ErrorScales {
+    /// The scales at angular frequency `omega` \[rad/s\] (`kk = K`): `a33` against
+    /// `scale_a`, `b33` against `max(scale_b, ω·scale_a)` (the sectional impedance), the
+    /// diffraction integral at `k` against `long_wave_force/√(K k)` (the sectional diffraction
+    /// force `ρ g √(K k) D` against the long-wave exciting force `ρ g b`).
+    fn new(scale_a: f64, scale_b: f64, omega: f64, kk: f64, long_wave_force: f64) -> Self {
+        ErrorScales {
+            a33: scale_a,
+            b33: scale_b.max(omega * scale_a),
+            diffraction: DIFFRACTION_K.map(|r| long_wave_force / (kk * (r * kk)).sqrt()),
+        }
+    }
 }
 
 impl Prediction {
@@ -362,16 +384,23 @@ impl Prediction {
     fn at(nodes: &[Node], v: &[f64], s: usize, x: f64, kk: f64) -> Prediction {
         let l = lagrange(v, s, x);
         let st = &nodes[s..s + 4];
-        let b: Vec<f64> = st.iter().map(|n| n.b33).collect();
         Prediction {
             a33: (0..4).map(|q| l[q] * st[q].a33).sum(),
-            b33: if b.iter().all(|&x| x > 0.0) {
-                (0..4).map(|q| l[q] * b[q].ln()).sum::<f64>().exp()
-            } else {
-                (0..4).map(|q| l[q] * b[q]).sum::<f64>().max(0.0)
-            },
-            diffraction: [kk, 0.25 * kk]
-                .map(|k| (0..4).map(|q| l[q] * exp_sum(&st[q].z, &st[q].w, k)).sum()),
+            b33: damping_on_stencil(&l, |q| st[q].b33),
+            diffraction: DIFFRACTION_K.map(|r| {
+                (0..4)
+                    .map(|q| l[q] * exp_sum(&st[q].z, &st[q].w, r * kk))
+                    .sum()
+            }),
+        }
+    }
+
+    /// A solved node's own values of the same quantities (`kk = K`).
+    fn of(node: &Node, kk: f64) -> Prediction {
+        Prediction {
+            a33: node.a33,
+            b33: node.b33,
+            diffraction: DIFFRACTION_K.map(|r| exp_sum(&node.z, &node.w, r * kk)),
         }
     }
 
@@ -380,7 +409,7 @@ impl Prediction {
         let mut e = ((self.a33 - other.a33) / scales.a33)
             .abs()
             .max(((self.b33 - other.b33) / scales.b33).abs());
-        for j in 0..2 {
+        for j in 0..DIFFRACTION_K.len() {
             let d = self.diffraction[j];
             e = e.max((d - other.diffraction[j]).norm() / scales.diffraction[j].max(d.norm()));
         }
@@ -543,7 +572,7 @@ impl FrequencyTable {
                 continue;
             }
             let vs: Vec<f64> = nodes.iter().map(|n| n.v).collect();
-            let (s, l) = stencil(&vs, m);
+            let (s, _) = stencil(&vs, m);
             let omega = omega_of_v(m);
             let kk = omega * omega / g;
             {
@@ -559,11 +588,7 @@ impl FrequencyTable {
                 let i = nodes.partition_point(|n| n.v < a);
                 let finite = nodes.len() - usize::from(lattice.open_top);
                 if s + 1 == i && i >= 2 && i + 3 < finite {
-                    let scales = ErrorScales {
-                        a33: scale_a,
-                        b33: scale_b.max(omega * scale_a),
-                        diffraction: [kk, 0.25 * kk].map(|k| long_wave_force / (kk * k).sqrt()),
-                    };
+                    let scales = ErrorScales::new(scale_a, scale_b, omega, kk, long_wave_force);
                     let centred = Prediction::at(&nodes, &vs, s, m, kk);
                     let e = [s - 1, s + 1]
                         .map(|s0| centred.error(&Prediction::at(&nodes, &vs, s0, m, kk), &scales));
@@ -575,27 +600,15 @@ impl FrequencyTable {
                 }
             }
             let new = solve(m)?;
-            let pa: f64 = (0..4).map(|q| l[q] * nodes[s + q].a33).sum();
-            let b33s: Vec<f64> = nodes.iter().map(|n| n.b33).collect();
-            let pb = if lattice.open_top {
-                predict_damping(&vs, &b33s, xi_of_v(m))
-            } else {
-                interpolate_damping(&vs, &b33s, m)
-            };
-            scale_b = scale_b.max(new.b33);
-            let ea = ((pa - new.a33) / scale_a).abs();
-            let eb = ((pb - new.b33) / scale_b.max(omega * scale_a)).abs();
-            let mut err = ea.max(eb);
-            for k in [kk, 0.25 * kk] {
-                let pd: C64 = (0..4)
-                    .map(|q| l[q] * exp_sum(&nodes[s + q].z, &nodes[s + q].w, k))
-                    .sum();
-                let d = exp_sum(&new.z, &new.w, k);
-                // The sectional diffraction force is ρ ω_e ω0 D = ρ g √(K k) D; measured against
-                // the section's long-wave exciting force ρ g F(0) = ρ g b.
-                let scale_d = long_wave_force / (kk * k).sqrt();
-                err = err.max((pd - d).norm() / scale_d.max(d.norm()));
+            let mut predicted = Prediction::at(&nodes, &vs, s, m, kk);
+            if lattice.open_top {
+                // A full table: above its highest solved node b33 follows the power-law tail.
+                let b33s: Vec<f64> = nodes.iter().map(|n| n.b33).collect();
+                predicted.b33 = predict_damping(&vs, &b33s, xi_of_v(m));
             }
+            scale_b = scale_b.max(new.b33);
+            let scales = ErrorScales::new(scale_a, scale_b, omega, kk, long_wave_force);
+            let err = Prediction::of(&new, kk).error(&predicted, &scales);
             let new_b33 = new.b33;
             let pos = nodes.partition_point(|n| n.v < m);
             nodes.insert(pos, new);
