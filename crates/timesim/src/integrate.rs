@@ -211,11 +211,62 @@ impl Convolution {
     }
 }
 
-/// [`far_parts_lanes`] compiled for AVX (4 doubles a register instead of SSE2's 2).
+/// [`far_parts_lanes`] with AVX intrinsics: the same multiplications and additions in the same
+/// order (no fused multiply-add), 4 steps a register, so both give the same bits.
+///
+/// # Safety
+/// The CPU must support AVX.
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx")]
-fn far_parts_avx(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
-    far_parts_lanes(conv, cols)
+unsafe fn far_parts_avx(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
+    use std::arch::x86_64::{
+        __m256d, _mm256_add_pd, _mm256_broadcast_sd, _mm256_loadu_pd, _mm256_mul_pd,
+        _mm256_setzero_pd, _mm256_storeu_pd,
+    };
+    let len = cols[0].len();
+    let shared = shared_blocks(conv, len);
+    let mut acc: [[__m256d; LANES]; 2] = [[_mm256_setzero_pd(); LANES]; 2];
+    if shared > 0 {
+        // Lags 0 .. 4·shared − 1 plus STEPS − 1 newer samples are read.
+        let span = shared * LANES + STEPS - 1;
+        let [a3, a5, b3, b5] = cols.map(|c| c[..span].as_ptr());
+        for (b, k) in conv.blocks[..shared].iter().enumerate() {
+            for l in 0..LANES {
+                let i = b * LANES + l;
+                // SAFETY: i + STEPS ≤ span, within the columns (checked by the slicing above).
+                let (xa3, xa5, xb3, xb5) = unsafe {
+                    (
+                        _mm256_loadu_pd(a3.add(i)),
+                        _mm256_loadu_pd(a5.add(i)),
+                        _mm256_loadu_pd(b3.add(i)),
+                        _mm256_loadu_pd(b5.add(i)),
+                    )
+                };
+                for (r, acc) in acc.iter_mut().enumerate() {
+                    let kk = |c: usize| _mm256_broadcast_sd(&k[c][l]);
+                    let mut t = _mm256_mul_pd(kk(r), xb3);
+                    t = _mm256_add_pd(t, _mm256_mul_pd(kk(2 + r), xb5));
+                    t = _mm256_add_pd(t, _mm256_mul_pd(kk(4 + r), xa3));
+                    t = _mm256_add_pd(t, _mm256_mul_pd(kk(6 + r), xa5));
+                    acc[l] = _mm256_add_pd(acc[l], t);
+                }
+            }
+        }
+    }
+    let mut sums = [[[0.0f64; STEPS]; LANES]; 2];
+    for (sum, acc) in sums.iter_mut().zip(&acc) {
+        for (s, a) in sum.iter_mut().zip(acc) {
+            // SAFETY: `s` holds 4 doubles.
+            unsafe { _mm256_storeu_pd(s.as_mut_ptr(), *a) };
+        }
+    }
+    finish(conv, cols, shared, sums)
+}
+
+/// Blocks whose lags all have their samples for every m: 4b + 3 + (STEPS − 1) < L.
+#[inline(always)]
+fn shared_blocks(conv: &Convolution, len: usize) -> usize {
+    ((len + 1).saturating_sub(STEPS) / LANES).min(conv.blocks.len())
 }
 
 /// Sample `i` of the window columns `cols` (x3, x5, v3, v5).
@@ -224,53 +275,62 @@ fn sample(cols: [&[f64]; 4], i: usize) -> [f64; 4] {
     [cols[0][i], cols[1][i], cols[2][i], cols[3][i]]
 }
 
-/// One block of lags into the lanes `acc` of both rows: kernels `k`, samples `x` = x3, x5, v3, v5.
-#[inline(always)]
-fn lanes(acc: &mut [[f64; LANES]; 2], k: &[[f64; LANES]; 8], x: [&[f64; LANES]; 4]) {
-    let [a3, a5, b3, b5] = x;
-    for r in 0..2 {
-        for l in 0..LANES {
-            acc[r][l] +=
-                k[r][l] * b3[l] + k[2 + r][l] * b5[l] + k[4 + r][l] * a3[l] + k[6 + r][l] * a5[l];
-        }
-    }
-}
-
 /// `far[m] = Σ_{i < L − m} K_i W[i + m]` for m < [`STEPS`] over the window columns `cols`
 /// (x3, x5, v3, v5), see [`Convolution`].
-#[inline(always)]
+///
+/// The accumulators are `acc[r][l][m]`: row `r`, lags ≡ `l` (mod 4), step `m`. For lag `i` the
+/// samples of the four steps, `W[i..i + 4]`, are contiguous, so the AVX build
+/// ([`far_parts_avx`]) loads them as one register per column and broadcasts each kernel value:
+/// 8 accumulator registers, which leave room in the 16 AVX registers (holding 4 lags of the
+/// kernels a register instead needs 8 more and spills). Each entry sees the products, sums and
+/// order that the layout of [`Convolution`] defines, so every build gives the same bits.
+#[inline]
 fn far_parts_lanes(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
     let len = cols[0].len();
-    // Blocks whose lags all have their samples for every m: 4b + 3 + (STEPS − 1) < L.
-    let shared = ((len + 1).saturating_sub(STEPS) / LANES).min(conv.blocks.len());
-    let view = |m: usize, c: usize| &cols[c][m.min(len)..].as_chunks::<LANES>().0[..shared];
-    let w = |m| [view(m, 0), view(m, 1), view(m, 2), view(m, 3)];
-    let views: [[&[[f64; LANES]]; 4]; STEPS] = [w(0), w(1), w(2), w(3)];
-    let zero = [[0.0f64; LANES]; 2];
-    let (mut acc0, mut acc1, mut acc2, mut acc3) = (zero, zero, zero, zero);
-    let x = |m: usize, b: usize| {
-        let v = &views[m];
-        [&v[0][b], &v[1][b], &v[2][b], &v[3][b]]
-    };
+    let shared = shared_blocks(conv, len);
+    let mut acc = [[[0.0f64; STEPS]; LANES]; 2];
+    let [a3, a5, b3, b5] = cols;
     for (b, k) in conv.blocks[..shared].iter().enumerate() {
-        lanes(&mut acc0, k, x(0, b));
-        lanes(&mut acc1, k, x(1, b));
-        lanes(&mut acc2, k, x(2, b));
-        lanes(&mut acc3, k, x(3, b));
+        for l in 0..LANES {
+            let i = b * LANES + l;
+            for (r, acc) in acc.iter_mut().enumerate() {
+                for m in 0..STEPS {
+                    let j = i + m;
+                    acc[l][m] += k[r][l] * b3[j]
+                        + k[2 + r][l] * b5[j]
+                        + k[4 + r][l] * a3[j]
+                        + k[6 + r][l] * a5[j];
+                }
+            }
+        }
     }
-    let acc = [acc0, acc1, acc2, acc3];
+    finish(conv, cols, shared, acc)
+}
+
+/// The far parts from the accumulators `acc[r][l][m]` of the `shared` blocks: each step's
+/// remaining lags one by one into lane 0, then the lanes combined in a fixed order.
+#[inline(always)]
+fn finish(
+    conv: &Convolution,
+    cols: [&[f64]; 4],
+    shared: usize,
+    acc: [[[f64; STEPS]; LANES]; 2],
+) -> [[f64; 2]; STEPS] {
+    let len = cols[0].len();
     std::array::from_fn(|m| {
-        let mut acc = acc[m];
-        // The remaining lags of this sum one by one (lane 0).
+        let mut lanes = [[0.0f64; LANES]; 2];
+        for (r, lane) in lanes.iter_mut().enumerate() {
+            *lane = std::array::from_fn(|l| acc[r][l][m]);
+        }
         for i in shared * LANES..len.saturating_sub(m) {
             let k = conv.lag(i);
             let [x3, x5, v3, v5] = sample(cols, i + m);
-            for (r, acc) in acc.iter_mut().enumerate() {
+            for (r, acc) in lanes.iter_mut().enumerate() {
                 acc[0] += k[r] * v3 + k[2 + r] * v5 + k[4 + r] * x3 + k[6 + r] * x5;
             }
         }
         let total = |a: [f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
-        [total(acc[0]), total(acc[1])]
+        [total(lanes[0]), total(lanes[1])]
     })
 }
 
@@ -644,6 +704,62 @@ fn check_finite(step: usize, time: f64, values: &[(&'static str, f64)]) -> Resul
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The lag-per-lane form of the far parts (the layout's definition in [`Convolution`]):
+    /// one register of 4 lags per kernel column and step.
+    fn far_parts_by_lag(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
+        let len = cols[0].len();
+        let shared = ((len + 1).saturating_sub(STEPS) / LANES).min(conv.blocks.len());
+        let mut acc = [[[0.0f64; LANES]; 2]; STEPS];
+        for (b, k) in conv.blocks[..shared].iter().enumerate() {
+            for (m, acc) in acc.iter_mut().enumerate() {
+                let x = |c: usize| &cols[c][m + b * LANES..m + b * LANES + LANES];
+                let (a3, a5, b3, b5) = (x(0), x(1), x(2), x(3));
+                for r in 0..2 {
+                    for l in 0..LANES {
+                        acc[r][l] += k[r][l] * b3[l]
+                            + k[2 + r][l] * b5[l]
+                            + k[4 + r][l] * a3[l]
+                            + k[6 + r][l] * a5[l];
+                    }
+                }
+            }
+        }
+        std::array::from_fn(|m| {
+            let mut acc = acc[m];
+            for i in shared * LANES..len.saturating_sub(m) {
+                let k = conv.lag(i);
+                let [x3, x5, v3, v5] = sample(cols, i + m);
+                for (r, acc) in acc.iter_mut().enumerate() {
+                    acc[0] += k[r] * v3 + k[2 + r] * v5 + k[4 + r] * x3 + k[6 + r] * x5;
+                }
+            }
+            let total = |a: [f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
+            [total(acc[0]), total(acc[1])]
+        })
+    }
+
+    #[test]
+    fn step_lanes_equal_lag_lanes_to_the_bit() {
+        let kernel = |i: usize| -> [f64; 8] {
+            std::array::from_fn(|c| ((i * 11 + c * 5) as f64 * 0.29).cos() * (1.0 + c as f64))
+        };
+        for len in [0, 1, 3, 4, 5, 6, 7, 8, 9, 15, 16, 17, 100, 1601] {
+            let conv = Convolution::from_lags(len, false, kernel);
+            let mut h = History::new(len);
+            for n in 0..2 * len + 9 {
+                h.push(std::array::from_fn(|c| ((n * 3 + c) as f64 * 0.17).sin() * 10f64.powi(c as i32 - 1)));
+                let cols = h.columns();
+                let want = far_parts_by_lag(&conv, cols);
+                assert_eq!(far_parts_lanes(&conv, cols), want, "len {len}, n {n}");
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx") {
+                    // SAFETY: the CPU reports AVX.
+                    assert_eq!(unsafe { far_parts_avx(&conv, cols) }, want, "len {len}, n {n}");
+                }
+            }
+        }
+    }
 
     #[test]
     fn grouped_convolution_equals_the_direct_sum() {

@@ -120,8 +120,7 @@ impl WettedSurface {
                 .and_then(IncidentPressureTables::single)
                 .filter(|_| dynamic && tables.is_some_and(|tb| tb.matches(phase.components)));
             if let Some(single) = single {
-                let q = |slot: usize| phases.station(slot)[0];
-                return single.force(self, (heave, pitch), q, rotors[0], factor);
+                return single.force(self, (heave, pitch), phases.all(), rotors[0], factor);
             }
             // Several components in Variant F on shared Hermite grids (module `sea`).
             let sea = tables

@@ -7,6 +7,12 @@
 //! Inside a piece `a_s` is quadratic and `q_s` cubic in `z` (straight offsets), so their power
 //! series about the piece foot are the exact polynomials of [`super::tables`] re-expanded (equal to
 //! rounding); `E_k` is the cubic Hermite interpolant of [`IncidentPressureTables`] in power form.
+//!
+//! The three polynomials are stored as one of 4-vectors `[a_s, q_s, E_k, 0]` per power of `t`, so
+//! one Horner recurrence on 4 lanes evaluates them together (one AVX register a step where the CPU
+//! has AVX); lane by lane it performs the very operations of three scalar Horner evaluations
+//! (`a_s`'s cubic coefficient is 0, and `0·t + a2 = a2`), so the results are the same bits. The
+//! four station sums are one 4-vector too: `[w, w x, w, w] · [f, f, q_s, a_s]`.
 
 use std::sync::atomic::{AtomicU32, Ordering};
 
@@ -23,16 +29,20 @@ struct Piece {
     z1: f64,
     /// `1/h` \[1/m\].
     inv_h: f64,
-    /// `a_s` \[m²\] (quadratic, last coefficient 0), `q_s` \[m³\] and `E_k` \[m²\]: the
-    /// coefficients of `1, t, t², t³`.
-    poly: [[f64; 4]; 3],
 }
+
+/// The polynomials of a piece: row `i` holds the coefficients of `tⁱ` of `[a_s, q_s, E_k, 0]`
+/// (\[m², m³, m², –\]; `a_s` is quadratic, its row 3 entry 0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(align(32))]
+struct Polynomials([[f64; 4]; 4]);
 
 /// A station of the fast path (copied from its [`SectionTable`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Station {
     x: f64,
-    weight: f64,
+    /// The sums' weights `[w, w x, w, w]` (`w` the quadrature weight).
+    weights: [f64; 4],
     z_keel: f64,
     z_deck: f64,
     first_piece: usize,
@@ -46,7 +56,11 @@ struct Station {
 pub(super) struct SinglePieces {
     stations: Vec<Station>,
     pieces: Vec<Piece>,
+    /// The polynomials of `pieces`, one to one.
+    polynomials: Vec<Polynomials>,
     wavenumber: f64,
+    /// Whether the CPU runs the AVX build of the force (same arithmetic, wider registers).
+    avx: bool,
     /// Per station the piece of its last evaluation, where the next search starts (the
     /// immersion moves little between RK4 stages). Only a starting point: the piece found is the
     /// unique one holding the immersion, so results never depend on it.
@@ -58,7 +72,9 @@ impl Clone for SinglePieces {
         SinglePieces {
             stations: self.stations.clone(),
             pieces: self.pieces.clone(),
+            polynomials: self.polynomials.clone(),
             wavenumber: self.wavenumber,
+            avx: self.avx,
             hints: self
                 .stations
                 .iter()
@@ -72,6 +88,7 @@ impl PartialEq for SinglePieces {
     fn eq(&self, other: &Self) -> bool {
         self.stations == other.stations
             && self.pieces == other.pieces
+            && self.polynomials == other.polynomials
             && self.wavenumber == other.wavenumber
     }
 }
@@ -86,6 +103,7 @@ impl SinglePieces {
     ) -> Self {
         let mut stations = Vec::with_capacity(surface.sections.len());
         let mut pieces = Vec::new();
+        let mut polynomials = Vec::new();
         for (slot, s) in surface.sections.iter().enumerate() {
             let first = pieces.len();
             for (j, seg) in s.segments.iter().enumerate() {
@@ -108,22 +126,23 @@ impl SinglePieces {
                         z0,
                         z1,
                         inv_h: 1.0 / h,
-                        poly: [
-                            [a0, 2.0 * y * h, sl * h * h, 0.0],
-                            [
-                                q0,
-                                2.0 * y * z0 * h,
-                                (y + sl * z0) * h * h,
-                                (2.0 / 3.0) * sl * h * h * h,
-                            ],
-                            [
-                                e0,
-                                d0,
-                                3.0 * (e1 - e0) - 2.0 * d0 - d1,
-                                2.0 * (e0 - e1) + d0 + d1,
-                            ],
-                        ],
                     });
+                    let a = [a0, 2.0 * y * h, sl * h * h, 0.0];
+                    let q = [
+                        q0,
+                        2.0 * y * z0 * h,
+                        (y + sl * z0) * h * h,
+                        (2.0 / 3.0) * sl * h * h * h,
+                    ];
+                    let e = [
+                        e0,
+                        d0,
+                        3.0 * (e1 - e0) - 2.0 * d0 - d1,
+                        2.0 * (e0 - e1) + d0 + d1,
+                    ];
+                    polynomials.push(Polynomials(std::array::from_fn(|i| {
+                        [a[i], q[i], e[i], 0.0]
+                    })));
                 }
             }
             stations.push(station(s, first, pieces.len() - 1));
@@ -135,7 +154,12 @@ impl SinglePieces {
                 .collect(),
             stations,
             pieces,
+            polynomials,
             wavenumber,
+            #[cfg(target_arch = "x86_64")]
+            avx: std::arch::is_x86_feature_detected!("avx"),
+            #[cfg(not(target_arch = "x86_64"))]
+            avx: false,
         }
     }
 
@@ -146,16 +170,50 @@ impl SinglePieces {
     pub(super) fn force(
         &self,
         surface: &WettedSurface,
+        pose: (f64, f64),
+        q: &[C64],
+        rotor: C64,
+        factor: f64,
+    ) -> HydrostaticForce {
+        #[cfg(target_arch = "x86_64")]
+        if self.avx {
+            // SAFETY: `avx` is set only where the CPU reports AVX (`SinglePieces::new`).
+            return unsafe { self.force_avx(surface, pose, q, rotor, factor) };
+        }
+        self.force_portable(surface, pose, q, rotor, factor)
+    }
+
+    /// [`SinglePieces::force_portable`] compiled for AVX (the 4-lane steps in one register).
+    ///
+    /// # Safety
+    /// The CPU must support AVX.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx")]
+    unsafe fn force_avx(
+        &self,
+        surface: &WettedSurface,
+        pose: (f64, f64),
+        q: &[C64],
+        rotor: C64,
+        factor: f64,
+    ) -> HydrostaticForce {
+        self.force_portable(surface, pose, q, rotor, factor)
+    }
+
+    /// The force's arithmetic, any instruction set (see the module docs).
+    #[inline(always)]
+    fn force_portable(
+        &self,
+        surface: &WettedSurface,
         (heave, pitch): (f64, f64),
-        q: impl Fn(usize) -> C64,
+        q: &[C64],
         rotor: C64,
         factor: f64,
     ) -> HydrostaticForce {
         let k = self.wavenumber;
         let mut sums = [0.0f64; 4];
         let mut clipping = Clipping::default();
-        for (slot, s) in self.stations.iter().enumerate() {
-            let qs = q(slot);
+        for (slot, (s, qs)) in self.stations.iter().zip(q).enumerate() {
             let zeta = factor * (qs.re * rotor.re - qs.im * rotor.im);
             let z_star = zeta - (heave - s.x * pitch);
             let limits = (s.z_keel, s.z_deck);
@@ -175,18 +233,19 @@ impl SinglePieces {
             hint.store(p as u32, Ordering::Relaxed);
             let piece = &self.pieces[p];
             let t = ((z - piece.z0) * piece.inv_h).max(0.0);
-            let [[a0, a1, a2, _], [q0, q1, q2, q3], [e0, e1, e2, e3]] = piece.poly;
-            let a = a0 + t * (a1 + t * a2);
-            let m = q0 + t * (q1 + t * (q2 + t * q3));
-            let mut e = e0 + t * (e1 + t * (e2 + t * e3));
+            // Horner on [a_s, q_s, E_k, 0]: v ← v t + c_i from the cubic row down.
+            let c = &self.polynomials[p].0;
+            let mut v = c[3];
+            for row in c[..3].iter().rev() {
+                v = std::array::from_fn(|l| v[l] * t + row[l]);
+            }
+            let [a, m, mut e, _] = v;
             if above {
                 e *= (k * (z - z_star)).exp();
             }
             let f = a - k * zeta * e;
-            sums[0] += s.weight * f;
-            sums[1] += s.weight * s.x * f;
-            sums[2] += s.weight * m;
-            sums[3] += s.weight * a;
+            let terms = [f, f, m, a];
+            sums = std::array::from_fn(|l| sums[l] + s.weights[l] * terms[l]);
         }
         surface.total(pitch, sums, clipping.0)
     }
@@ -195,7 +254,7 @@ impl SinglePieces {
 fn station(s: &SectionTable, first_piece: usize, last_piece: usize) -> Station {
     Station {
         x: s.x,
-        weight: s.weight,
+        weights: [s.weight, s.weight * s.x, s.weight, s.weight],
         z_keel: s.z_keel,
         z_deck: s.z_deck,
         first_piece,
