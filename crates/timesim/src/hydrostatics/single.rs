@@ -51,6 +51,19 @@ struct Station {
     has_area: bool,
 }
 
+/// Four consecutive stations as lanes, for the AVX2 build's front part (elevation, immersion
+/// and clipping of four stations in one register each).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(align(32))]
+struct Quad {
+    x: [f64; 4],
+    z_keel: [f64; 4],
+    z_deck: [f64; 4],
+    /// Bit `l`: station `l` is wet at rest / has any area.
+    wet_at_rest: u32,
+    has_area: u32,
+}
+
 /// Per-station pieces for one wave component (see the module docs).
 #[derive(Debug)]
 pub(super) struct SinglePieces {
@@ -59,8 +72,11 @@ pub(super) struct SinglePieces {
     /// The polynomials of `pieces`, one to one.
     polynomials: Vec<Polynomials>,
     wavenumber: f64,
-    /// Whether the CPU runs the AVX build of the force (same arithmetic, wider registers).
-    avx: bool,
+    /// The stations by fours (the last `len % 4` are not in a quad).
+    quads: Vec<Quad>,
+    /// Whether the CPU runs the AVX2 build of the force (same arithmetic, four stations at a
+    /// time in the front part and the polynomials' lanes in one register).
+    avx2: bool,
     /// Per station the piece of its last evaluation, where the next search starts (the
     /// immersion moves little between RK4 stages). Only a starting point: the piece found is the
     /// unique one holding the immersion, so results never depend on it.
@@ -74,7 +90,8 @@ impl Clone for SinglePieces {
             pieces: self.pieces.clone(),
             polynomials: self.polynomials.clone(),
             wavenumber: self.wavenumber,
-            avx: self.avx,
+            quads: self.quads.clone(),
+            avx2: self.avx2,
             hints: self
                 .stations
                 .iter()
@@ -147,7 +164,18 @@ impl SinglePieces {
             }
             stations.push(station(s, first, pieces.len() - 1));
         }
+        let quads = stations
+            .chunks_exact(4)
+            .map(|c| Quad {
+                x: std::array::from_fn(|l| c[l].x),
+                z_keel: std::array::from_fn(|l| c[l].z_keel),
+                z_deck: std::array::from_fn(|l| c[l].z_deck),
+                wet_at_rest: (0..4).map(|l| u32::from(c[l].wet_at_rest) << l).sum(),
+                has_area: (0..4).map(|l| u32::from(c[l].has_area) << l).sum(),
+            })
+            .collect();
         SinglePieces {
+            quads,
             hints: stations
                 .iter()
                 .map(|s| AtomicU32::new(s.first_piece as u32))
@@ -157,9 +185,9 @@ impl SinglePieces {
             polynomials,
             wavenumber,
             #[cfg(target_arch = "x86_64")]
-            avx: std::arch::is_x86_feature_detected!("avx"),
+            avx2: std::arch::is_x86_feature_detected!("avx2"),
             #[cfg(not(target_arch = "x86_64"))]
-            avx: false,
+            avx2: false,
         }
     }
 
@@ -176,20 +204,15 @@ impl SinglePieces {
         factor: f64,
     ) -> HydrostaticForce {
         #[cfg(target_arch = "x86_64")]
-        if self.avx {
-            // SAFETY: `avx` is set only where the CPU reports AVX (`SinglePieces::new`).
-            return unsafe { self.force_avx(surface, pose, q, rotor, factor) };
+        if self.avx2 {
+            // SAFETY: `avx2` is set only where the CPU reports AVX2 (`SinglePieces::new`).
+            return unsafe { self.force_avx2(surface, pose, q, rotor, factor) };
         }
         self.force_portable(surface, pose, q, rotor, factor)
     }
 
-    /// [`SinglePieces::force_portable`] compiled for AVX (the 4-lane steps in one register).
-    ///
-    /// # Safety
-    /// The CPU must support AVX.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx")]
-    unsafe fn force_avx(
+    /// The force station by station, any instruction set.
+    pub(super) fn force_portable(
         &self,
         surface: &WettedSurface,
         pose: (f64, f64),
@@ -197,12 +220,80 @@ impl SinglePieces {
         rotor: C64,
         factor: f64,
     ) -> HydrostaticForce {
-        self.force_portable(surface, pose, q, rotor, factor)
+        let mut sums = [0.0f64; 4];
+        let mut clipping = Clipping::default();
+        for (slot, qs) in q.iter().enumerate().take(self.stations.len()) {
+            self.add_station(slot, *qs, pose, (rotor, factor), &mut sums, &mut clipping);
+        }
+        surface.total(pose.1, sums, clipping.0)
     }
 
-    /// The force's arithmetic, any instruction set (see the module docs).
+    /// Station slot `slot`'s terms `[w f, w x f, w q_s, w a_s]` into `sums` and its clipping
+    /// into `clipping`, for the station phase `qs` (see [`SinglePieces::force`]).
     #[inline(always)]
-    fn force_portable(
+    fn add_station(
+        &self,
+        slot: usize,
+        qs: C64,
+        (heave, pitch): (f64, f64),
+        (rotor, factor): (C64, f64),
+        sums: &mut [f64; 4],
+        clipping: &mut Clipping,
+    ) {
+        let k = self.wavenumber;
+        let s = &self.stations[slot];
+        let zeta = factor * (qs.re * rotor.re - qs.im * rotor.im);
+        let z_star = zeta - (heave - s.x * pitch);
+        let limits = (s.z_keel, s.z_deck);
+        let Some((z, above)) = clipping.clip(z_star, limits, (s.wet_at_rest, s.has_area)) else {
+            return;
+        };
+        let p = self.piece_at(slot, z);
+        let piece = &self.pieces[p];
+        let t = ((z - piece.z0) * piece.inv_h).max(0.0);
+        // Horner on [a_s, q_s, E_k, 0]: v ← v t + c_i from the cubic row down.
+        let c = &self.polynomials[p].0;
+        let mut v = c[3];
+        for row in c[..3].iter().rev() {
+            v = std::array::from_fn(|l| v[l] * t + row[l]);
+        }
+        let [a, m, mut e, _] = v;
+        if above {
+            e *= (k * (z - z_star)).exp();
+        }
+        let f = a - k * zeta * e;
+        let terms = [f, f, m, a];
+        *sums = std::array::from_fn(|l| sums[l] + s.weights[l] * terms[l]);
+    }
+
+    /// The piece `z0 < z ≤ z1` of station slot `slot` (they partition the station from keel to
+    /// deck), searched from the piece of the station's last evaluation.
+    #[inline(always)]
+    fn piece_at(&self, slot: usize, z: f64) -> usize {
+        let s = &self.stations[slot];
+        let hint = &self.hints[slot];
+        let mut p = hint.load(Ordering::Relaxed) as usize;
+        while p < s.last_piece && self.pieces[p].z1 < z {
+            p += 1;
+        }
+        while p > s.first_piece && self.pieces[p].z0 >= z {
+            p -= 1;
+        }
+        hint.store(p as u32, Ordering::Relaxed);
+        p
+    }
+
+    /// [`SinglePieces::force_portable`] with AVX2 intrinsics: the elevation, immersion and
+    /// clipping of four stations a register, then per station the Horner steps on
+    /// `[a_s, q_s, E_k, 0]` and the sums `[w, w x, w, w] · [f, f, q_s, a_s]` one register each.
+    /// The same multiplications, additions and comparisons in the same order, station after
+    /// station (no fused multiply-add), so both give the same bits.
+    ///
+    /// # Safety
+    /// The CPU must support AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    unsafe fn force_avx2(
         &self,
         surface: &WettedSurface,
         (heave, pitch): (f64, f64),
@@ -210,44 +301,113 @@ impl SinglePieces {
         rotor: C64,
         factor: f64,
     ) -> HydrostaticForce {
+        use std::arch::x86_64::{
+            _mm256_add_pd, _mm256_and_pd, _mm256_blendv_pd, _mm256_castpd128_pd256,
+            _mm256_castpd256_pd128, _mm256_castsi256_pd, _mm256_cmp_pd, _mm256_extractf128_pd,
+            _mm256_insertf128_pd, _mm256_loadu_pd, _mm256_movemask_pd, _mm256_mul_pd,
+            _mm256_permute4x64_pd, _mm256_set1_epi64x, _mm256_set1_pd, _mm256_setzero_pd,
+            _mm256_storeu_pd, _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpacklo_pd,
+            _mm_cvtsd_f64, _mm_set1_pd, _mm_shuffle_pd, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
+        };
         let k = self.wavenumber;
-        let mut sums = [0.0f64; 4];
+        let n = self.stations.len().min(q.len());
+        let groups = (n / 4).min(self.quads.len());
         let mut clipping = Clipping::default();
-        for (slot, (s, qs)) in self.stations.iter().zip(q).enumerate() {
-            let zeta = factor * (qs.re * rotor.re - qs.im * rotor.im);
-            let z_star = zeta - (heave - s.x * pitch);
-            let limits = (s.z_keel, s.z_deck);
-            let Some((z, above)) = clipping.clip(z_star, limits, (s.wet_at_rest, s.has_area))
-            else {
-                continue;
+        let (rr, ri) = (_mm256_set1_pd(rotor.re), _mm256_set1_pd(rotor.im));
+        let (fac, hv, pv, kv) = (
+            _mm256_set1_pd(factor),
+            _mm256_set1_pd(heave),
+            _mm256_set1_pd(pitch),
+            _mm256_set1_pd(k),
+        );
+        let magnitude = _mm256_castsi256_pd(_mm256_set1_epi64x(i64::MAX));
+        let infinity = _mm256_set1_pd(f64::INFINITY);
+        let mut sums = _mm256_setzero_pd();
+        for (g, quad) in self.quads[..groups].iter().enumerate() {
+            let pair = &q[4 * g..4 * g + 4];
+            // SAFETY: `pair` holds 8 doubles (C64 is two f64, `repr(C)`); the quad's arrays 4.
+            let (lo, hi, x, z_keel, z_deck) = unsafe {
+                let p = pair.as_ptr().cast::<f64>();
+                (
+                    _mm256_loadu_pd(p),
+                    _mm256_loadu_pd(p.add(4)),
+                    _mm256_loadu_pd(quad.x.as_ptr()),
+                    _mm256_loadu_pd(quad.z_keel.as_ptr()),
+                    _mm256_loadu_pd(quad.z_deck.as_ptr()),
+                )
             };
-            // The piece z0 < z ≤ z1 (they partition the station from keel to deck).
-            let hint = &self.hints[slot];
-            let mut p = hint.load(Ordering::Relaxed) as usize;
-            while p < s.last_piece && self.pieces[p].z1 < z {
-                p += 1;
+            // [re0, re2, re1, re3] → [re0, re1, re2, re3] (and the same for im).
+            const ORDER: i32 = 0b11_01_10_00;
+            let re = _mm256_permute4x64_pd::<ORDER>(_mm256_unpacklo_pd(lo, hi));
+            let im = _mm256_permute4x64_pd::<ORDER>(_mm256_unpackhi_pd(lo, hi));
+            let zeta = _mm256_mul_pd(fac, _mm256_sub_pd(_mm256_mul_pd(re, rr), _mm256_mul_pd(im, ri)));
+            let z_star = _mm256_sub_pd(zeta, _mm256_sub_pd(hv, _mm256_mul_pd(x, pv)));
+            // The clipping of `Clipping::clip`, as lane masks.
+            let finite = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(
+                _mm256_and_pd(z_star, magnitude),
+                infinity,
+            )) as u32;
+            let dry = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LE_OQ>(z_star, z_keel)) as u32;
+            let above_mask = _mm256_cmp_pd::<_CMP_GT_OQ>(z_star, z_deck);
+            let above = _mm256_movemask_pd(above_mask) as u32;
+            let wet = finite & !dry;
+            clipping.0[2] += (!finite & 0xf).count_ones();
+            clipping.0[0] += (finite & dry & quad.wet_at_rest).count_ones();
+            clipping.0[1] += (wet & above & quad.has_area).count_ones();
+            let mut z = [0.0f64; 4];
+            let mut zs = [0.0f64; 4];
+            let mut kz = [0.0f64; 4];
+            // SAFETY: each array holds 4 doubles.
+            unsafe {
+                _mm256_storeu_pd(z.as_mut_ptr(), _mm256_blendv_pd(z_star, z_deck, above_mask));
+                _mm256_storeu_pd(zs.as_mut_ptr(), z_star);
+                _mm256_storeu_pd(kz.as_mut_ptr(), _mm256_mul_pd(kv, zeta));
             }
-            while p > s.first_piece && self.pieces[p].z0 >= z {
-                p -= 1;
+            for l in 0..4 {
+                if wet >> l & 1 == 0 {
+                    continue;
+                }
+                let slot = 4 * g + l;
+                let p = self.piece_at(slot, z[l]);
+                let piece = &self.pieces[p];
+                let t = ((z[l] - piece.z0) * piece.inv_h).max(0.0);
+                let tv = _mm256_set1_pd(t);
+                let c = &self.polynomials[p].0;
+                // SAFETY: each row holds 4 doubles, and so do the weights.
+                let (c0, c1, c2, c3, weights) = unsafe {
+                    (
+                        _mm256_loadu_pd(c[0].as_ptr()),
+                        _mm256_loadu_pd(c[1].as_ptr()),
+                        _mm256_loadu_pd(c[2].as_ptr()),
+                        _mm256_loadu_pd(c[3].as_ptr()),
+                        _mm256_loadu_pd(self.stations[slot].weights.as_ptr()),
+                    )
+                };
+                let mut v = _mm256_add_pd(_mm256_mul_pd(c3, tv), c2);
+                v = _mm256_add_pd(_mm256_mul_pd(v, tv), c1);
+                v = _mm256_add_pd(_mm256_mul_pd(v, tv), c0);
+                let am = _mm256_castpd256_pd128(v);
+                let a = _mm_cvtsd_f64(am);
+                let mut e = _mm_cvtsd_f64(_mm256_extractf128_pd::<1>(v));
+                if above >> l & 1 != 0 {
+                    e *= (k * (z[l] - zs[l])).exp();
+                }
+                let f = a - kz[l] * e;
+                // [f, f, q_s, a_s]
+                let terms = _mm256_insertf128_pd::<1>(
+                    _mm256_castpd128_pd256(_mm_set1_pd(f)),
+                    _mm_shuffle_pd::<0b01>(am, am),
+                );
+                sums = _mm256_add_pd(sums, _mm256_mul_pd(weights, terms));
             }
-            hint.store(p as u32, Ordering::Relaxed);
-            let piece = &self.pieces[p];
-            let t = ((z - piece.z0) * piece.inv_h).max(0.0);
-            // Horner on [a_s, q_s, E_k, 0]: v ← v t + c_i from the cubic row down.
-            let c = &self.polynomials[p].0;
-            let mut v = c[3];
-            for row in c[..3].iter().rev() {
-                v = std::array::from_fn(|l| v[l] * t + row[l]);
-            }
-            let [a, m, mut e, _] = v;
-            if above {
-                e *= (k * (z - z_star)).exp();
-            }
-            let f = a - k * zeta * e;
-            let terms = [f, f, m, a];
-            sums = std::array::from_fn(|l| sums[l] + s.weights[l] * terms[l]);
         }
-        surface.total(pitch, sums, clipping.0)
+        let mut total = [0.0f64; 4];
+        // SAFETY: `total` holds 4 doubles.
+        unsafe { _mm256_storeu_pd(total.as_mut_ptr(), sums) };
+        for (slot, qs) in q.iter().enumerate().take(n).skip(4 * groups) {
+            self.add_station(slot, *qs, (heave, pitch), (rotor, factor), &mut total, &mut clipping);
+        }
+        surface.total(pitch, total, clipping.0)
     }
 }
 
