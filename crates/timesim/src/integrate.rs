@@ -748,14 +748,20 @@ mod tests {
             let conv = Convolution::from_lags(len, false, kernel);
             let mut h = History::new(len);
             for n in 0..2 * len + 9 {
-                h.push(std::array::from_fn(|c| ((n * 3 + c) as f64 * 0.17).sin() * 10f64.powi(c as i32 - 1)));
+                h.push(std::array::from_fn(|c| {
+                    ((n * 3 + c) as f64 * 0.17).sin() * 10f64.powi(c as i32 - 1)
+                }));
                 let cols = h.columns();
                 let want = far_parts_by_lag(&conv, cols);
                 assert_eq!(far_parts_lanes(&conv, cols), want, "len {len}, n {n}");
                 #[cfg(target_arch = "x86_64")]
                 if std::arch::is_x86_feature_detected!("avx") {
                     // SAFETY: the CPU reports AVX.
-                    assert_eq!(unsafe { far_parts_avx(&conv, cols) }, want, "len {len}, n {n}");
+                    assert_eq!(
+                        unsafe { far_parts_avx(&conv, cols) },
+                        want,
+                        "len {len}, n {n}"
+                    );
                 }
             }
         }

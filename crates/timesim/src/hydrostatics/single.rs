@@ -306,8 +306,8 @@ impl SinglePieces {
             _mm256_castpd256_pd128, _mm256_castsi256_pd, _mm256_cmp_pd, _mm256_extractf128_pd,
             _mm256_insertf128_pd, _mm256_loadu_pd, _mm256_movemask_pd, _mm256_mul_pd,
             _mm256_permute4x64_pd, _mm256_set1_epi64x, _mm256_set1_pd, _mm256_setzero_pd,
-            _mm256_storeu_pd, _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpacklo_pd,
-            _mm_cvtsd_f64, _mm_set1_pd, _mm_shuffle_pd, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
+            _mm256_storeu_pd, _mm256_sub_pd, _mm256_unpackhi_pd, _mm256_unpacklo_pd, _mm_cvtsd_f64,
+            _mm_set1_pd, _mm_shuffle_pd, _CMP_GT_OQ, _CMP_LE_OQ, _CMP_LT_OQ,
         };
         let k = self.wavenumber;
         let n = self.stations.len().min(q.len());
@@ -340,7 +340,10 @@ impl SinglePieces {
             const ORDER: i32 = 0b11_01_10_00;
             let re = _mm256_permute4x64_pd::<ORDER>(_mm256_unpacklo_pd(lo, hi));
             let im = _mm256_permute4x64_pd::<ORDER>(_mm256_unpackhi_pd(lo, hi));
-            let zeta = _mm256_mul_pd(fac, _mm256_sub_pd(_mm256_mul_pd(re, rr), _mm256_mul_pd(im, ri)));
+            let zeta = _mm256_mul_pd(
+                fac,
+                _mm256_sub_pd(_mm256_mul_pd(re, rr), _mm256_mul_pd(im, ri)),
+            );
             let z_star = _mm256_sub_pd(zeta, _mm256_sub_pd(hv, _mm256_mul_pd(x, pv)));
             // The clipping of `Clipping::clip`, as lane masks.
             let finite = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(
@@ -405,7 +408,14 @@ impl SinglePieces {
         // SAFETY: `total` holds 4 doubles.
         unsafe { _mm256_storeu_pd(total.as_mut_ptr(), sums) };
         for (slot, qs) in q.iter().enumerate().take(n).skip(4 * groups) {
-            self.add_station(slot, *qs, (heave, pitch), (rotor, factor), &mut total, &mut clipping);
+            self.add_station(
+                slot,
+                *qs,
+                (heave, pitch),
+                (rotor, factor),
+                &mut total,
+                &mut clipping,
+            );
         }
         surface.total(pitch, total, clipping.0)
     }
@@ -428,5 +438,66 @@ impl IncidentPressureTables {
     /// Whether the single-component fast path applies (one component, Hermite-tabulated).
     pub(super) fn single(&self) -> Option<&SinglePieces> {
         self.single.as_ref()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::wave::WaveComponent;
+    use hydro_coeffs::hull::Hull;
+
+    #[test]
+    fn avx2_and_portable_forces_give_the_same_bits() {
+        // The tanker in a regular wave of λ = 2.4 L, at poses that also emerge the ends and
+        // immerse the deck (the clipping and the exp of the dynamic decay above the deck).
+        let path =
+            std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../hulls/tanker.toml");
+        let hull = Hull::from_toml_file(&path).unwrap_or_else(|e| panic!("{e}"));
+        let ws = WettedSurface::new(&hull, 0.0).unwrap();
+        let k = 2.0 * std::f64::consts::PI / (2.4 * hull.lpp);
+        let component = WaveComponent {
+            amplitude: 6.0,
+            omega0: (9.81 * k).sqrt(),
+            wavenumber: k,
+            omega_e: 0.5,
+            phase: 0.3,
+        };
+        let tables = ws.incident_pressure_tables(&[k]).unwrap();
+        let single = tables.single().expect("one Hermite-tabulated component");
+        let phases = ws.station_phases(&[component]);
+        let (mut emerged, mut deck, mut non_finite) = (0, 0, 0);
+        for i in 0..2000 {
+            let t = i as f64 * 0.23;
+            let rotor = C64::from_polar(1.0, 0.5 * t);
+            let mut pose = (9.0 * (0.3 * t).sin(), 0.08 * (0.21 * t).cos());
+            if i == 5 {
+                // A non-finite immersion at every station: counted, never summed.
+                pose.0 = f64::NAN;
+            }
+            let factor = if i % 7 == 0 { 0.5 } else { 1.0 };
+            let portable = single.force_portable(&ws, pose, phases.all(), rotor, factor);
+            let dispatched = single.force(&ws, pose, phases.all(), rotor, factor);
+            let bits = |f: &HydrostaticForce| [f.heave, f.pitch, f.wetted_volume].map(f64::to_bits);
+            assert_eq!(bits(&portable), bits(&dispatched), "pose {i}");
+            assert_eq!(portable.emerged_sections, dispatched.emerged_sections);
+            assert_eq!(
+                portable.deck_immersed_sections,
+                dispatched.deck_immersed_sections
+            );
+            assert_eq!(portable.non_finite_sections, dispatched.non_finite_sections);
+            non_finite += portable.non_finite_sections;
+            emerged += portable.emerged_sections;
+            deck += portable.deck_immersed_sections;
+        }
+        assert!(
+            emerged > 0 && deck > 0,
+            "the poses must reach the keel and the deck"
+        );
+        assert_eq!(non_finite as usize, ws.station_count());
+        #[cfg(target_arch = "x86_64")]
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            println!("no AVX2 on this CPU: both calls ran the portable build");
+        }
     }
 }
