@@ -294,9 +294,9 @@ fn far_parts_lanes(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
         for l in 0..LANES {
             let i = b * LANES + l;
             for (r, acc) in acc.iter_mut().enumerate() {
-                for m in 0..STEPS {
+                for (m, acc) in acc[l].iter_mut().enumerate() {
                     let j = i + m;
-                    acc[l][m] += k[r][l] * b3[j]
+                    *acc += k[r][l] * b3[j]
                         + k[2 + r][l] * b5[j]
                         + k[4 + r][l] * a3[j]
                         + k[6 + r][l] * a5[j];
