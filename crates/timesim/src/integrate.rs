@@ -725,18 +725,13 @@ mod tests {
                 }
             }
         }
-        std::array::from_fn(|m| {
-            let mut acc = acc[m];
-            for i in shared * LANES..len.saturating_sub(m) {
-                let k = conv.lag(i);
-                let [x3, x5, v3, v5] = sample(cols, i + m);
-                for (r, acc) in acc.iter_mut().enumerate() {
-                    acc[0] += k[r] * v3 + k[2 + r] * v5 + k[4 + r] * x3 + k[6 + r] * x5;
-                }
-            }
-            let total = |a: [f64; LANES]| (a[0] + a[1]) + (a[2] + a[3]);
-            [total(acc[0]), total(acc[1])]
-        })
+        // The same tail (the remaining lags into lane 0, the lanes combined) for both forms.
+        finish(
+            conv,
+            cols,
+            shared,
+            std::array::from_fn(|r| std::array::from_fn(|l| std::array::from_fn(|m| acc[m][r][l]))),
+        )
     }
 
     #[test]

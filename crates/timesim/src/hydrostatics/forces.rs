@@ -6,6 +6,7 @@ use hydro_coeffs::C64;
 use super::incident::decay_integral_untabulated;
 use super::phases::elevation;
 use super::sea::Eval;
+use super::single::SingleEval;
 use super::tables::SectionTable;
 use super::{
     HydrostaticForce, HydrostaticsError, IncidentPressureTables, PressureVariant, StationPhases,
@@ -120,7 +121,13 @@ impl WettedSurface {
                 .and_then(IncidentPressureTables::single)
                 .filter(|_| dynamic && tables.is_some_and(|tb| tb.matches(phase.components)));
             if let Some(single) = single {
-                return single.force(self, (heave, pitch), phases.all(), rotors[0], factor);
+                return single.force(SingleEval {
+                    surface: self,
+                    pose: (heave, pitch),
+                    q: phases.all(),
+                    rotor: rotors[0],
+                    factor,
+                });
             }
             // Several components in Variant F on shared Hermite grids (module `sea`).
             let sea = tables

@@ -51,6 +51,18 @@ struct Station {
     has_area: bool,
 }
 
+/// One evaluation of the fast path: the surface, the pose `(heave [m], pitch [rad])` and the
+/// single component at that time: the station phases `q` (`a e^{i(k x_s + ε)}`, one per station
+/// slot), the rotor `e^{iω_e t}` and the ramp factor.
+#[derive(Clone, Copy)]
+pub(super) struct SingleEval<'a> {
+    pub(super) surface: &'a WettedSurface,
+    pub(super) pose: (f64, f64),
+    pub(super) q: &'a [C64],
+    pub(super) rotor: C64,
+    pub(super) factor: f64,
+}
+
 /// Four consecutive stations as lanes, for the AVX2 build's front part (elevation, immersion
 /// and clipping of four stations in one register each).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -192,40 +204,27 @@ impl SinglePieces {
     }
 
     /// Variant F's force for the heave `heave` \[m\] and pitch `pitch` \[rad\] in the single
-    /// component with station phases `q` (`a e^{i(k x_s + ε)}`, one per station slot), rotor
-    /// `rotor` (`e^{iω_e t}`) and ramp factor `factor`; as the general evaluation in `forces`.
+    /// component `wave` (its station phases, rotor and ramp factor); as the general evaluation
+    /// in `forces`.
     #[inline]
-    pub(super) fn force(
-        &self,
-        surface: &WettedSurface,
-        pose: (f64, f64),
-        q: &[C64],
-        rotor: C64,
-        factor: f64,
-    ) -> HydrostaticForce {
+    pub(super) fn force(&self, at: SingleEval<'_>) -> HydrostaticForce {
         #[cfg(target_arch = "x86_64")]
         if self.avx2 {
             // SAFETY: `avx2` is set only where the CPU reports AVX2 (`SinglePieces::new`).
-            return unsafe { self.force_avx2(surface, pose, q, rotor, factor) };
+            return unsafe { self.force_avx2(at) };
         }
-        self.force_portable(surface, pose, q, rotor, factor)
+        self.force_portable(at)
     }
 
     /// The force station by station, any instruction set.
-    pub(super) fn force_portable(
-        &self,
-        surface: &WettedSurface,
-        pose: (f64, f64),
-        q: &[C64],
-        rotor: C64,
-        factor: f64,
-    ) -> HydrostaticForce {
+    pub(super) fn force_portable(&self, at: SingleEval<'_>) -> HydrostaticForce {
         let mut sums = [0.0f64; 4];
         let mut clipping = Clipping::default();
-        for (slot, qs) in q.iter().enumerate().take(self.stations.len()) {
-            self.add_station(slot, *qs, pose, (rotor, factor), &mut sums, &mut clipping);
+        let rotated = (at.rotor, at.factor);
+        for (slot, qs) in at.q.iter().enumerate().take(self.stations.len()) {
+            self.add_station(slot, *qs, at.pose, rotated, &mut sums, &mut clipping);
         }
-        surface.total(pose.1, sums, clipping.0)
+        at.surface.total(at.pose.1, sums, clipping.0)
     }
 
     /// Station slot `slot`'s terms `[w f, w x f, w q_s, w a_s]` into `sums` and its clipping
@@ -293,14 +292,14 @@ impl SinglePieces {
     /// The CPU must support AVX2.
     #[cfg(target_arch = "x86_64")]
     #[target_feature(enable = "avx2")]
-    unsafe fn force_avx2(
-        &self,
-        surface: &WettedSurface,
-        (heave, pitch): (f64, f64),
-        q: &[C64],
-        rotor: C64,
-        factor: f64,
-    ) -> HydrostaticForce {
+    unsafe fn force_avx2(&self, at: SingleEval<'_>) -> HydrostaticForce {
+        let SingleEval {
+            surface,
+            pose: (heave, pitch),
+            q,
+            rotor,
+            factor,
+        } = at;
         use std::arch::x86_64::{
             _mm256_add_pd, _mm256_and_pd, _mm256_blendv_pd, _mm256_castpd128_pd256,
             _mm256_castpd256_pd128, _mm256_castsi256_pd, _mm256_cmp_pd, _mm256_extractf128_pd,
@@ -476,8 +475,15 @@ mod tests {
                 pose.0 = f64::NAN;
             }
             let factor = if i % 7 == 0 { 0.5 } else { 1.0 };
-            let portable = single.force_portable(&ws, pose, phases.all(), rotor, factor);
-            let dispatched = single.force(&ws, pose, phases.all(), rotor, factor);
+            let at = SingleEval {
+                surface: &ws,
+                pose,
+                q: phases.all(),
+                rotor,
+                factor,
+            };
+            let portable = single.force_portable(at);
+            let dispatched = single.force(at);
             let bits = |f: &HydrostaticForce| [f.heave, f.pitch, f.wetted_volume].map(f64::to_bits);
             assert_eq!(bits(&portable), bits(&dispatched), "pose {i}");
             assert_eq!(portable.emerged_sections, dispatched.emerged_sections);
