@@ -6,7 +6,6 @@ use hydro_coeffs::C64;
 use super::incident::decay_integral_untabulated;
 use super::phases::elevation;
 use super::sea::Eval;
-use super::single::SingleEval;
 use super::tables::SectionTable;
 use super::{
     HydrostaticForce, HydrostaticsError, IncidentPressureTables, PressureVariant, StationPhases,
@@ -121,13 +120,8 @@ impl WettedSurface {
                 .and_then(IncidentPressureTables::single)
                 .filter(|_| dynamic && tables.is_some_and(|tb| tb.matches(phase.components)));
             if let Some(single) = single {
-                return single.force(SingleEval {
-                    surface: self,
-                    pose: (heave, pitch),
-                    q: phases.all(),
-                    rotor: rotors[0],
-                    factor,
-                });
+                let q = |slot: usize| phases.station(slot)[0];
+                return single.force(self, (heave, pitch), q, rotors[0], factor);
             }
             // Several components in Variant F on shared Hermite grids (module `sea`).
             let sea = tables

@@ -22,12 +22,6 @@ impl StationPhases {
         self.components.as_slice() == components
     }
 
-    /// All phases, station-major (for one component: one per station slot).
-    #[inline]
-    pub(super) fn all(&self) -> &[C64] {
-        &self.q
-    }
-
     /// The phases of station slot `slot`, one per component.
     #[inline]
     pub(super) fn station(&self, slot: usize) -> &[C64] {
