@@ -86,11 +86,10 @@ impl Mesh {
     }
 
     /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, shared by
-    /// all the frequencies this mesh serves. A refined mesh (built right before its first solve)
+    /// all the frequencies this mesh serves. Every mesh (built on the first solve that needs it)
     /// has them from [`Mesh::new`], formed from the image-node logarithms and angles it computes
-    /// anyway ([`NodeLog::wave_log`]); a base-level mesh, which may be built long before a
-    /// finite-frequency solve (`ω = ∞`), computes them the same way (so to the same bits) on
-    /// the first one, as after [`Mesh::release_node_logs`].
+    /// anyway ([`NodeLog::wave_log`]); after [`Mesh::release_node_logs`] the next solve computes
+    /// them the same way (so to the same bits) again.
     pub(super) fn node_logs(&self) -> Arc<Vec<[C64; 2]>> {
         let mut slot = self.node_logs.lock().unwrap_or_else(|e| e.into_inner());
         let logs = slot.get_or_insert_with(|| {
@@ -179,20 +178,23 @@ impl Mesh {
         // mirrored image, shared by the two segments meeting at the node.
         let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
         // The wave part's frequency-independent `ln w` from the image-node values (see
-        // `Mesh::node_logs`; kept for refined meshes only).
-        let mut wave_logs: Vec<[C64; 2]> =
-            Vec::with_capacity(if infinite { 0 } else { nc * chain_nodes.len() });
+        // `Mesh::node_logs`): every mesh's first finite-frequency solve follows its build.
+        let mut wave_logs: Vec<[C64; 2]> = Vec::with_capacity(nc * chain_nodes.len());
         for i in 0..nc {
             let p = all[i].mid;
             logs.clear();
             // A lid row's point is on z = +0, where P − image(Q) is P − Q reflected in z: the
             // image values follow from the direct ones ([`NodeLog::reflected`]).
+            // Likewise for a node on z = 0 and P below it (`p_z ≠ 0`): `p_z − (−0) = p_z − 0`,
+            // the image node's differences are the node's own.
             let on_surface = i >= n && p[1].to_bits() == 0;
             logs.extend(chain_nodes.iter().map(|&q| {
                 let m = mirrored(q);
                 let (d, dm) = (NodeLog::new(p, q), NodeLog::new(p, m));
                 if on_surface {
                     [d, dm, d.reflected(q[1]), dm.reflected(q[1])]
+                } else if q[1] == 0.0 && p[1] != 0.0 {
+                    [d, dm, d, dm]
                 } else {
                     [
                         d,
@@ -202,14 +204,12 @@ impl Mesh {
                     ]
                 }
             }));
-            if !infinite {
-                wave_logs.extend(
-                    chain_nodes
-                        .iter()
-                        .zip(&logs)
-                        .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
-                );
-            }
+            wave_logs.extend(
+                chain_nodes
+                    .iter()
+                    .zip(&logs)
+                    .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
+            );
             for j in 0..nc {
                 let s = &all[j];
                 let (na, nb) = (&logs[start(j)], &logs[start(j) + 1]);
@@ -254,7 +254,7 @@ impl Mesh {
             pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
-            node_logs: Mutex::new((!infinite).then(|| Arc::new(wave_logs))),
+            node_logs: Mutex::new(Some(Arc::new(wave_logs))),
             keep_midpoint_logs: infinite,
             midpoint_logs: Mutex::new(None),
         };
