@@ -377,7 +377,7 @@ fn wave_point_ln(
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Quadrature {
     /// Production: the wave part in closed form ([`PairGeometry::closed`]), one point on far pairs of
-    /// short panels ([`seg_wave_midpoint`]).
+    /// short panels ([`point_value`]).
     Standard,
     /// Graded 8-point Gauss everywhere ([`seg_wave_reference`]; for verification).
     Reference,
@@ -425,6 +425,10 @@ pub(crate) struct PairGeometry {
     r1min: f64,
     /// Shallowest `z_P + ζ` of the pair [m] (the wave part carries `e^{K V}`).
     vmax: f64,
+    /// Segment midpoint `(a + b)/2` [m], formed as [`Panel::mid`] is: the one-point rule's
+    /// source point of segment j is bit for bit row j's collocation point (or its mirror
+    /// image), which makes the rule's integrand symmetric in the two ([`point_value`]).
+    mid: [f64; 2],
 }
 
 /// The per-pair part of a [`PairGeometry`] (what depends on both the field point and the
@@ -463,6 +467,7 @@ impl PairGeometry {
             sfoot: foot.sfoot,
             r1min: foot.r1min,
             vmax: p[1] + a[1].max(b[1]),
+            mid: [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
         }
     }
 
@@ -476,13 +481,13 @@ impl PairGeometry {
     }
 
     /// Whether P's image is at least 8 segment lengths away, the frequency-independent condition
-    /// of the one-point rule ([`seg_wave_midpoint`]).
+    /// of the one-point rule ([`point_value`]).
     #[inline]
     pub(crate) fn far(&self) -> bool {
         self.r1min >= 8.0 * self.len
     }
 
-    /// Whether the one-point rule ([`seg_wave_midpoint`]) applies at wavenumber `k` [1/m]: P's
+    /// Whether the one-point rule ([`point_value`]) applies at wavenumber `k` [1/m]: P's
     /// image [`far`](PairGeometry::far) and `K·ℓ ≤ 0.1`, or the wave part dead (`e^{KV} < e^{−30}`).
     #[inline]
     pub(crate) fn point_rule(&self, k: f64) -> bool {
@@ -494,11 +499,17 @@ impl PairGeometry {
         kl <= 0.1 && self.far()
     }
 
-    /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
+    /// The segment's midpoint (the point of the one-point rule, [`point_value`]) [m]:
+    /// `(a + b)/2`, the segment's [`Panel::mid`] (or its mirror image) to the bit.
     #[inline]
     pub(crate) fn midpoint(&self) -> [f64; 2] {
-        let s = 0.5 * self.len;
-        [self.a[0] + self.t[0] * s, self.a[1] + self.t[1] * s]
+        self.mid
+    }
+
+    /// Segment length [m].
+    #[inline]
+    pub(crate) fn len(&self) -> f64 {
+        self.len
     }
 
     /// [`PairGeometry::new`] with the segment's unit tangent `t` and length `len` precomputed.
@@ -528,6 +539,7 @@ impl PairGeometry {
                 (dy * dy + dz * dz).sqrt()
             },
             vmax: p[1] + a[1].max(b[1]),
+            mid: [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
         }
     }
 }
@@ -571,27 +583,29 @@ pub(crate) fn seg_wave_reference(
     acc
 }
 
-/// `(∫_S H ds, ∫_S R_y ds)` by the one-point (midpoint) rule when it is accurate enough: P's image
-/// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
-/// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
-/// `None` otherwise: use [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, geo.midpoint())`
-/// when precomputed; `ez` gives `e^Z` for `p` and `geo.midpoint()` when known (called only if
-/// the rule applies).
+/// The one-point (midpoint) rule's integrand `(H, R_y)` for field point `p` and source point
+/// `q`, a segment's [`PairGeometry::midpoint`]; the rule's integrals over the segment are these
+/// times its length. It applies where [`PairGeometry::point_rule`] holds: P's image at least 8
+/// panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where it errs
+/// by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution); elsewhere
+/// [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, q)` when precomputed, `ez` = `e^Z` when
+/// known.
+///
+/// Symmetric when `p` and `q` are collocation points (or `q` the mirror image of one): with the
+/// two exchanged (mirror images exchanged as mirror images), `Z`, `ln w` and the separable `e^Z`
+/// ([`pair_exp`]) are the same bits, so is `H`, and `R_y` changes sign with `y_P − y_Q` (where
+/// `y_P ≠ y_Q`; for `y_P = y_Q` the two separable `e^Z` are conjugates to rounding, not equal).
+/// The assembly evaluates each such pair once.
 #[inline]
-pub(crate) fn seg_wave_midpoint(
+pub(crate) fn point_value(
     k: f64,
     ln_k: f64,
     p: [f64; 2],
-    geo: &PairGeometry,
-    want_ry: bool,
+    q: [f64; 2],
     ln_w: Option<C64>,
-    ez: impl FnOnce() -> Option<C64>,
-) -> Option<(C64, C64)> {
-    if !geo.point_rule(k) {
-        return None;
-    }
-    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w, ez());
-    Some((h * geo.len, ry * geo.len))
+    ez: Option<C64>,
+) -> (C64, C64) {
+    wave_point_ln(k, ln_k, p, q, true, ln_w, ez)
 }
 
 /// The antiderivative of the wave part at one node Q for field point P, with

@@ -48,7 +48,7 @@ pub(super) struct Mesh {
 impl Mesh {
     /// The wave-part geometry of row `i`'s collocation point and segment `j` (`side` 0) or its
     /// mirror image (`side` 1), rebuilt from the stored per-pair part.
-    #[inline]
+    #[inline(always)]
     pub(super) fn pair(&self, i: usize, j: usize, side: usize) -> PairGeometry {
         let n = self.hull.len();
         let panel = |k: usize| {

@@ -3,8 +3,7 @@
 //! and the reciprocal-condition estimate (THEORY §2.2–2.7).
 
 use super::kernel::{
-    exp_factor, mirrored, pair_exp, seg_wave_midpoint, seg_wave_reference, NodeValue, Panel,
-    Quadrature,
+    exp_factor, mirrored, pair_exp, point_value, seg_wave_reference, NodeValue, Panel, Quadrature,
 };
 use super::linalg::lu_solve_complex;
 use super::mesh::Mesh;
@@ -90,6 +89,15 @@ impl Mesh {
         let mut needed: Vec<[bool; 2]> = vec![[false, false]; nodes.len()];
         // Per row: the one-point-rule integrals of (segment, side) where the rule applies.
         let mut points: Vec<[Option<(C64, C64)>; 2]> = vec![[None, None]; dim];
+        // The rule's integrands `(H, R_y)` of row i and segment j > i, evaluated in row i and
+        // taken by row j for segment i where the rule applies there too ([`point_value`]:
+        // the same bits, `R_y` of the direct side negated); row-major `dim × dim`.
+        let n_shared = if quad == Quadrature::Standard { dim * dim } else { 0 };
+        let mut shared_set: Vec<[bool; 2]> = vec![[false, false]; n_shared];
+        let zero = C64::new(0.0, 0.0);
+        let mut shared: Vec<[(C64, C64); 2]> = Vec::with_capacity(n_shared);
+        // (Written before read: `shared_set` says which entries hold a value.)
+        shared.resize(n_shared, [(zero, zero); 2]);
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
@@ -114,15 +122,32 @@ impl Mesh {
                 for (j, point) in points.iter_mut().enumerate() {
                     for (side, slot) in point.iter_mut().enumerate() {
                         let geo = &self.pair(i, j, side);
-                        *slot = seg_wave_midpoint(
-                            k,
-                            ln_k,
-                            p,
-                            geo,
-                            hull_row,
-                            mid_logs.as_ref().map(|l| l[i * nc_all + j][side]),
-                            || pair_e(i, p, geo.midpoint(), side_factor(e_mids[j], side)),
-                        );
+                        *slot = None;
+                        if geo.point_rule(k) {
+                            let q = geo.midpoint();
+                            let yy = p[0] - q[0];
+                            let earlier = (j < i
+                                && (side == 1 || yy != 0.0)
+                                && shared_set[j * dim + i][side])
+                                .then(|| shared[j * dim + i][side]);
+                            let (h, ry) = match earlier {
+                                Some((h, ry)) if side == 0 => (h, -ry),
+                                Some(v) => v,
+                                None => {
+                                    let ln_w = mid_logs.as_ref().map(|l| l[i * nc_all + j][side]);
+                                    let ez = pair_e(i, p, q, side_factor(e_mids[j], side));
+                                    let v = point_value(k, ln_k, p, q, ln_w, ez);
+                                    if j > i {
+                                        shared[i * dim + j][side] = v;
+                                        shared_set[i * dim + j][side] = true;
+                                    }
+                                    v
+                                }
+                            };
+                            let len = geo.len();
+                            let ry = if hull_row { ry * len } else { C64::new(0.0, 0.0) };
+                            *slot = Some((h * len, ry));
+                        }
                         if slot.is_none() {
                             needed[start(j)][side] = true;
                             needed[start(j) + 1][side] = true;
