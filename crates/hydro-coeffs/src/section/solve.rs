@@ -65,14 +65,11 @@ impl Mesh {
         let mid_logs = self.midpoint_logs();
         let stride = nodes.len();
         let start = |j: usize| if j < n { j } else { j + 1 };
-        // Per-point factors e^{K(z + iy)} of e^Z: rows (collocation points), nodes and segment
-        // midpoints (the one-point rule's source points; a mirrored point has the conjugate).
+        // Per-point factors e^{K(z + iy)} of e^Z: rows (collocation points, which are also the
+        // segment midpoints, the one-point rule's source points) and nodes; a mirrored point has
+        // the conjugate.
         let e_rows: Vec<C64> = (0..dim).map(|i| exp_factor(k, all(i).mid)).collect();
         let e_nodes: Vec<C64> = nodes.iter().map(|&q| exp_factor(k, q)).collect();
-        // Segment j's midpoint is the same in every row of `pairs`; row 0 holds it.
-        let e_mids: Vec<C64> = (0..dim)
-            .map(|j| exp_factor(k, self.pair(0, j, 0).midpoint()))
-            .collect();
         let side_factor = |e: C64, side: usize| if side == 0 { e } else { e.conj() };
         // e^Z of row i's point p and source point q, whose (side-adjusted) factor is `eq`.
         let pair_e = |i: usize, p: [f64; 2], q: [f64; 2], eq: C64| -> Option<C64> {
@@ -135,7 +132,7 @@ impl Mesh {
                                 Some(v) => v,
                                 None => {
                                     let ln_w = mid_logs.as_ref().map(|l| l[i * nc_all + j][side]);
-                                    let ez = pair_e(i, p, q, side_factor(e_mids[j], side));
+                                    let ez = pair_e(i, p, q, side_factor(e_rows[j], side));
                                     let v = point_value(k, ln_k, p, q, ln_w, ez);
                                     if j > i {
                                         shared[i * dim + j][side] = v;
