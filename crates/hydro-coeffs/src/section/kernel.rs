@@ -148,9 +148,16 @@ impl NodeLog {
     #[inline]
     pub(crate) fn new(p: [f64; 2], q: [f64; 2]) -> NodeLog {
         let (dy, dz) = (p[0] - q[0], p[1] - q[1]);
+        NodeLog::from_parts(dy, dz, atan2(dz, dy))
+    }
+
+    /// The values from the differences `dy`, `dz` and `phi` = [`atan2`]`(dz, dy)` (computed in
+    /// a batch by [`atan2_many`]): the same bits as [`NodeLog::new`].
+    #[inline]
+    pub(crate) fn from_parts(dy: f64, dz: f64, phi: f64) -> NodeLog {
         NodeLog {
             ln_r2: (dy * dy + dz * dz).ln(),
-            phi: dz.atan2(dy),
+            phi,
         }
     }
 
@@ -191,6 +198,89 @@ impl NodeLog {
         };
         C64::new(0.5 * self.ln_r2, arg)
     }
+}
+
+/// Coefficients of Cephes' `atan`, `atan u = u + u·z·P(z)/Q(z)`, `z = u²`, `|u| ≤ 0.66`
+/// (relative error ≤ 2e-16 there): `P` highest power first, `Q` monic, highest power first.
+#[allow(clippy::excessive_precision)]
+const ATAN_P: [f64; 5] = [
+    -8.750_608_600_031_904_122_785e-1,
+    -1.615_753_718_733_365_076_637e1,
+    -7.500_855_792_314_704_667_340e1,
+    -1.228_866_684_490_136_173_410e2,
+    -6.485_021_904_942_025_371_773e1,
+];
+#[allow(clippy::excessive_precision)]
+const ATAN_Q: [f64; 5] = [
+    2.485_846_490_142_306_297_962e1,
+    1.650_270_098_316_988_542_046e2,
+    4.328_810_604_912_902_668_951e2,
+    4.853_903_996_359_136_964_868e2,
+    1.945_506_571_482_613_964_425e2,
+];
+/// `π/2 − fl(π/2)`: the part of π/2 a double does not hold (`π − fl(π)` is twice it).
+const PIO2_LO: f64 = 6.123_233_995_736_766e-17;
+
+/// `atan2(y, x)` (the angle of `(x, y)`, in `[−π, π]`, with the signs of zeros of the IEEE
+/// function: `±0` for `x ≥ +0`, `±π` for `x ≤ −0`, the sign of `y`) to within 2 ulp of the
+/// libm value (`atan2_matches_libm`). Branch free, so that a loop over many points
+/// ([`atan2_many`]) runs in vector registers; the same operations whatever the vector width
+/// (no fused multiply-add), so the same bits as this scalar call. For finite arguments.
+#[inline(always)]
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay > ax;
+    let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
+    // t = min/max ∈ [0, 1] (0 for x = y = 0).
+    let t = if den > 0.0 { num / den } else { 0.0 };
+    // atan t = π/4 + atan((t − 1)/(t + 1)) above 0.66 (Cephes' reduction).
+    let big = t > 0.66;
+    let u = if big { (t - 1.0) / (t + 1.0) } else { t };
+    let z = u * u;
+    let [p0, p1, p2, p3, p4] = ATAN_P;
+    let [q0, q1, q2, q3, q4] = ATAN_Q;
+    let pz = (((p0 * z + p1) * z + p2) * z + p3) * z + p4;
+    let qz = ((((z + q0) * z + q1) * z + q2) * z + q3) * z + q4;
+    let r = u * (z * pz / qz) + u;
+    let a = if big {
+        std::f64::consts::FRAC_PI_4 + (r + 0.5 * PIO2_LO)
+    } else {
+        r
+    };
+    let a = if swap {
+        std::f64::consts::FRAC_PI_2 + (PIO2_LO - a)
+    } else {
+        a
+    };
+    let a = if x.is_sign_negative() {
+        PI + (2.0 * PIO2_LO - a)
+    } else {
+        a
+    };
+    a.copysign(y)
+}
+
+/// [`atan2`]`(y[i], x[i])` into `out[i]` (equal lengths): with 256-bit vectors where the
+/// processor has them (the same bits either way).
+pub(crate) fn atan2_many(y: &[f64], x: &[f64], out: &mut [f64]) {
+    fn run(y: &[f64], x: &[f64], out: &mut [f64]) {
+        for ((o, &y), &x) in out.iter_mut().zip(y).zip(x) {
+            *o = atan2(y, x);
+        }
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        fn run_avx2(y: &[f64], x: &[f64], out: &mut [f64]) {
+            run(y, x, out)
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the feature was detected at run time.
+            unsafe { run_avx2(y, x, out) };
+            return;
+        }
+    }
+    run(y, x, out)
 }
 
 /// A straight segment as (start, unit tangent, length) [m, –, m].
@@ -737,6 +827,70 @@ pub(crate) fn imaged(a: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Distance in units in the last place between two finite doubles of the same sign (or
+    /// zeros): the difference of their bit patterns.
+    fn ulps(a: f64, b: f64) -> u64 {
+        if a == b {
+            return 0;
+        }
+        assert_eq!(a.is_sign_negative(), b.is_sign_negative(), "{a} vs {b}");
+        a.to_bits().abs_diff(b.to_bits())
+    }
+
+    #[test]
+    fn atan2_matches_libm() {
+        // Points on a grid of angles and radii over all four quadrants, near the axes, the
+        // diagonals and the reduction threshold (t = 0.66), pseudo-random ones, and the signed
+        // zeros and axes whose IEEE results (±0, ±π/2, ±π) the mesh's angle wrapping relies on.
+        let mut pts = Vec::new();
+        for i in 0..=2000 {
+            let th = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * i as f64 / 2000.0;
+            for r in [1e-9, 3e-3, 0.7, 1.0, 45.0, 3e7] {
+                pts.push((r * th.sin(), r * th.cos()));
+            }
+        }
+        for t in [0.66, 0.66 * (1.0 + 1e-15), 0.66 * (1.0 - 1e-15), 1.0, 1e-17, 1e-300] {
+            for (sy, sx) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                pts.push((sy * t, sx * 1.0));
+                pts.push((sy * 1.0, sx * t));
+            }
+        }
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let v = ((state >> 3) % 1_000_003) as f64 / 1_000_003.0;
+            pts.push((60.0 * (u - 0.5), 60.0 * (v - 0.5)));
+        }
+        for y in [0.0, -0.0, 1.0, -1.0] {
+            for x in [0.0, -0.0, 2.0, -2.0] {
+                pts.push((y, x));
+            }
+        }
+        let mut worst = 0;
+        for &(y, x) in &pts {
+            let (a, b) = (atan2(y, x), y.atan2(x));
+            if b == 0.0 || b.abs() == PI {
+                // Signed zeros and ±π exactly, as IEEE atan2.
+                assert_eq!(a.to_bits(), b.to_bits(), "atan2({y:e}, {x:e})");
+            }
+            worst = worst.max(ulps(a, b));
+        }
+        println!("atan2 vs libm over {} points: worst {worst} ulp", pts.len());
+        // Cephes' rational approximation is within ~1 ulp; the reductions (π/4 + …, π/2 − …,
+        // π − …) add one rounding each.
+        assert!(worst <= 2, "worst {worst} ulp");
+        // The batch (vector) form gives the scalar function's bits.
+        let (ys, xs): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
+        let mut out = vec![0.0; pts.len()];
+        atan2_many(&ys, &xs, &mut out);
+        for ((&y, &x), o) in ys.iter().zip(&xs).zip(&out) {
+            assert_eq!(o.to_bits(), atan2(y, x).to_bits(), "atan2({y:e}, {x:e})");
+        }
+    }
 
     #[test]
     fn reflected_node_log_is_the_image_node_log() {

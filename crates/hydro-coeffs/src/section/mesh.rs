@@ -3,8 +3,8 @@
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
 use super::kernel::{
-    imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog, PairFoot,
-    PairGeometry, Panel,
+    atan2_many, imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog,
+    PairFoot, PairGeometry, Panel,
 };
 use super::linalg::lu_solve_real;
 use crate::C64;
@@ -180,28 +180,39 @@ impl Mesh {
         // The wave part's frequency-independent `ln w` from the image-node values (see
         // `Mesh::node_logs`): every mesh's first finite-frequency solve follows its build.
         let mut wave_logs: Vec<[C64; 2]> = Vec::with_capacity(nc * chain_nodes.len());
+        // Per row: the differences P − Q of every node's four images (direct, mirrored, image,
+        // mirrored image) and their directions, as one batch ([`atan2_many`]).
+        let four = 4 * chain_nodes.len();
+        let (mut dys, mut dzs, mut phis) = (vec![0.0; four], vec![0.0; four], vec![0.0; four]);
         for i in 0..nc {
             let p = all[i].mid;
             logs.clear();
+            let quads = dys.chunks_exact_mut(4).zip(dzs.chunks_exact_mut(4));
+            for (&q, (y4, z4)) in chain_nodes.iter().zip(quads) {
+                let m = mirrored(q);
+                for (v, r) in [q, m, imaged(q), imaged(m)].into_iter().enumerate() {
+                    y4[v] = p[0] - r[0];
+                    z4[v] = p[1] - r[1];
+                }
+            }
+            atan2_many(&dzs, &dys, &mut phis);
+            let node_at = |c: usize, v: usize| {
+                let x = 4 * c + v;
+                NodeLog::from_parts(dys[x], dzs[x], phis[x])
+            };
             // A lid row's point is on z = +0, where P − image(Q) is P − Q reflected in z: the
             // image values follow from the direct ones ([`NodeLog::reflected`]).
             // Likewise for a node on z = 0 and P below it (`p_z ≠ 0`): `p_z − (−0) = p_z − 0`,
             // the image node's differences are the node's own.
             let on_surface = i >= n && p[1].to_bits() == 0;
-            logs.extend(chain_nodes.iter().map(|&q| {
-                let m = mirrored(q);
-                let (d, dm) = (NodeLog::new(p, q), NodeLog::new(p, m));
+            logs.extend(chain_nodes.iter().enumerate().map(|(c, &q)| {
+                let (d, dm) = (node_at(c, 0), node_at(c, 1));
                 if on_surface {
                     [d, dm, d.reflected(q[1]), dm.reflected(q[1])]
                 } else if q[1] == 0.0 && p[1] != 0.0 {
                     [d, dm, d, dm]
                 } else {
-                    [
-                        d,
-                        dm,
-                        NodeLog::new(p, imaged(q)),
-                        NodeLog::new(p, imaged(m)),
-                    ]
+                    [d, dm, node_at(c, 2), node_at(c, 3)]
                 }
             }));
             wave_logs.extend(
