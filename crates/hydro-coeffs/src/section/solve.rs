@@ -89,7 +89,11 @@ impl Mesh {
         // The rule's integrands `(H, R_y)` of row i and segment j > i, evaluated in row i and
         // taken by row j for segment i where the rule applies there too ([`point_value`]:
         // the same bits, `R_y` of the direct side negated); row-major `dim × dim`.
-        let n_shared = if quad == Quadrature::Standard { dim * dim } else { 0 };
+        let n_shared = if quad == Quadrature::Standard {
+            dim * dim
+        } else {
+            0
+        };
         let mut shared_set: Vec<[bool; 2]> = vec![[false, false]; n_shared];
         let zero = C64::new(0.0, 0.0);
         let mut shared: Vec<[(C64, C64); 2]> = Vec::with_capacity(n_shared);
@@ -142,7 +146,11 @@ impl Mesh {
                                 }
                             };
                             let len = geo.len();
-                            let ry = if hull_row { ry * len } else { C64::new(0.0, 0.0) };
+                            let ry = if hull_row {
+                                ry * len
+                            } else {
+                                C64::new(0.0, 0.0)
+                            };
                             *slot = Some((h * len, ry));
                         }
                         if slot.is_none() {
