@@ -88,17 +88,17 @@ impl Mesh {
         let mut points: Vec<[Option<(C64, C64)>; 2]> = vec![[None, None]; dim];
         // The rule's integrands `(H, R_y)` of row i and segment j > i, evaluated in row i and
         // taken by row j for segment i where the rule applies there too ([`point_value`]:
-        // the same bits, `R_y` of the direct side negated); row-major `dim × dim`.
-        let n_shared = if quad == Quadrature::Standard {
-            dim * dim
+        // the same bits, `R_y` of the direct side negated); the pairs i < j packed row by row
+        // (`upper(i, j)`), with a flag for the entries that hold a value.
+        let n_upper = if quad == Quadrature::Standard {
+            dim * dim.saturating_sub(1) / 2
         } else {
             0
         };
-        let mut shared_set: Vec<[bool; 2]> = vec![[false, false]; n_shared];
+        let upper = |i: usize, j: usize| i * (2 * dim - i - 1) / 2 + (j - i - 1);
+        let mut shared_set: Vec<[bool; 2]> = vec![[false, false]; n_upper];
         let zero = C64::new(0.0, 0.0);
-        let mut shared: Vec<[(C64, C64); 2]> = Vec::with_capacity(n_shared);
-        // (Written before read: `shared_set` says which entries hold a value.)
-        shared.resize(n_shared, [(zero, zero); 2]);
+        let mut shared: Vec<[(C64, C64); 2]> = vec![[(zero, zero); 2]; n_upper];
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
@@ -129,8 +129,8 @@ impl Mesh {
                             let yy = p[0] - q[0];
                             let earlier = (j < i
                                 && (side == 1 || yy != 0.0)
-                                && shared_set[j * dim + i][side])
-                                .then(|| shared[j * dim + i][side]);
+                                && shared_set[upper(j, i)][side])
+                                .then(|| shared[upper(j, i)][side]);
                             let (h, ry) = match earlier {
                                 Some((h, ry)) if side == 0 => (h, -ry),
                                 Some(v) => v,
@@ -139,8 +139,8 @@ impl Mesh {
                                     let ez = pair_e(i, p, q, side_factor(e_rows[j], side));
                                     let v = point_value(k, ln_k, p, q, ln_w, ez);
                                     if j > i {
-                                        shared[i * dim + j][side] = v;
-                                        shared_set[i * dim + j][side] = true;
+                                        shared[upper(i, j)][side] = v;
+                                        shared_set[upper(i, j)][side] = true;
                                     }
                                     v
                                 }
