@@ -11,7 +11,7 @@
 //! Cost structure of the assembly (`Mesh::assemble`): every (collocation point P, node or
 //! segment midpoint Q) pair and its mirror image needs `g(Z)` and `e^Z` at
 //! `Z = K(z_P + z_Q + i|y_P − y_Q|)`. The frequency-independent part of `ln Z` (`ln w`,
-//! `Z = K w`) is formed once per mesh ([`NodeLog::wave_log`], [`node_log`]), and `e^Z` is
+//! `Z = K w`) is formed once per mesh ([`NodeLog::wave_log`], [`log_from_parts`]), and `e^Z` is
 //! separable: `e^Z = e_P·conj(e_Q)` (`y_P ≥ y_Q`) or `conj(e_P)·e_Q`, with the per-point factors
 //! `e = e^{K(z + iy)}` ([`exp_factor`], `z ≤ 0`) computed once per frequency; a mirrored point
 //! has the factor `conj(e)` ([`pair_exp`]). So the pair loop has no `exp`, `sincos` or `ln`;
@@ -178,7 +178,7 @@ impl NodeLog {
         }
     }
 
-    /// [`node_log`]`(p, q)` from this pair's values for P and the IMAGE of Q
+    /// `ln w` of `(p, q)` from this pair's values for P and the IMAGE of Q
     /// (`NodeLog::new(p, imaged(q))`, which the mesh computes anyway): with
     /// `w = v + i|yy|`, `v = z_P + z_Q ≤ 0`, `yy = y_P − y_Q`, `ln|w| = ln r²/2` and
     /// `arg w = π/2 − φ` (`yy ≥ 0`) or `3π/2 + φ` (`yy < 0`), `φ = atan2(v, yy)`: no logarithm
@@ -424,7 +424,7 @@ fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C6
     wave_point_ln(k, ln_k, p, q, want_ry, None, None)
 }
 
-/// [`wave_point`] with `ln_w` = [`node_log`]`(p, q)` when known (`ln Z = ln K + ln w`, so the
+/// [`wave_point`] with `ln_w` = `ln w` of `(p, q)` when known (`ln Z = ln K + ln w`, so the
 /// series branch needs no logarithm) and `ez = e^Z` when known (the assembly forms it by
 /// [`pair_exp`]: one complex product instead of `exp` and `sincos`).
 #[inline]
@@ -678,7 +678,7 @@ pub(crate) fn seg_wave_reference(
 /// times its length. It applies where [`PairGeometry::point_rule`] holds: P's image at least 8
 /// panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where it errs
 /// by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution); elsewhere
-/// [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, q)` when precomputed, `ez` = `e^Z` when
+/// [`PairGeometry::closed`]. `ln_w` = `ln w` of `(p, q)` when precomputed, `ez` = `e^Z` when
 /// known.
 ///
 /// Symmetric when `p` and `q` are collocation points (or `q` the mirror image of one): with the
@@ -720,7 +720,7 @@ impl NodeValue {
     }
 
     /// [`NodeValue::new`] with `ln_z = ln Z` given (the assembly adds `ln K` to the
-    /// precomputed, frequency-independent `ln w` = [`node_log`]`(p, q)`), and `ez = e^Z` if
+    /// precomputed, frequency-independent `ln w` = `ln w` of `(p, q)`), and `ez = e^Z` if
     /// known (the assembly forms it by [`pair_exp`]; computed here otherwise).
     #[inline]
     pub(crate) fn with_log(k: f64, p: [f64; 2], q: [f64; 2], ln_z: C64, ez: Option<C64>) -> Self {
@@ -729,8 +729,23 @@ impl NodeValue {
     }
 }
 
+/// `ln w` from `w = re + i·im` and `arg` = [`atan2`]`(im, re)` (a batch computes the arguments,
+/// [`atan2_many`]): `ln|w|²/2 + i·arg`, `0` for `w = 0`; within a few ulp of [`node_log`]
+/// (`node_log_from_parts_matches_node_log`).
+#[inline]
+pub(crate) fn log_from_parts(re: f64, im: f64, arg: f64) -> C64 {
+    let r2 = re * re + im * im;
+    if r2 > 0.0 {
+        C64::new(0.5 * r2.ln(), arg)
+    } else {
+        C64::new(0.0, 0.0)
+    }
+}
+
 /// `ln w`, `w = z_P + z_Q + i|y_P − y_Q|` (upper side of the cut; `0` for `w = 0`): the part of
-/// `ln Z` that does not depend on the frequency (`Z = K w`).
+/// `ln Z` that does not depend on the frequency (`Z = K w`); the reference for the mesh's
+/// ([`NodeLog::wave_log`], [`log_from_parts`]).
+#[cfg(test)]
 #[inline]
 pub(crate) fn node_log(p: [f64; 2], q: [f64; 2]) -> C64 {
     let w = C64::new(p[1] + q[1], (p[0] - q[0]).abs());
@@ -897,6 +912,26 @@ mod tests {
         for ((&y, &x), o) in ys.iter().zip(&xs).zip(&out) {
             assert_eq!(o.to_bits(), atan2(y, x).to_bits(), "atan2({y:e}, {x:e})");
         }
+    }
+
+    #[test]
+    fn node_log_from_parts_matches_node_log() {
+        // The one-point rule's `ln w` as the mesh forms it (`ln|w|²/2`, the batch `atan2`)
+        // against the complex logarithm, over points below, on and level with each other.
+        let mut worst = 0.0f64;
+        for i in 0..60 {
+            for j in 0..60 {
+                let p = [0.4 * i as f64, -0.2 * (i % 7) as f64];
+                let q = [0.37 * j as f64 - 5.0, -0.15 * (j % 11) as f64];
+                let (re, im) = (p[1] + q[1], (p[0] - q[0]).abs());
+                let a = log_from_parts(re, im, atan2(im, re));
+                let b = node_log(p, q);
+                worst = worst.max((a - b).norm());
+            }
+        }
+        println!("ln w from parts vs node_log: worst {worst:.1e}");
+        // ln|w| within ~1 ulp of a few units, arg w ∈ [π/2, π] within 2 ulp of π.
+        assert!(worst < 2e-15, "worst {worst:.1e}");
     }
 
     #[test]

@@ -3,8 +3,8 @@
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
 use super::kernel::{
-    atan2_many, imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog,
-    PairFoot, PairGeometry, Panel,
+    atan2_many, imaged, log_from_parts, mirrored, seg_atan_nodes, seg_log_nodes, seg_log_t,
+    NodeLog, PairFoot, PairGeometry, Panel,
 };
 use super::linalg::lu_solve_real;
 use crate::C64;
@@ -121,23 +121,35 @@ impl Mesh {
         let mut slot = self.midpoint_logs.lock().unwrap_or_else(|e| e.into_inner());
         let logs = slot.get_or_insert_with(|| {
             let nc = self.ncols();
-            let rows = self.hull.iter().chain(&self.lid);
-            let v = rows
-                .enumerate()
-                .flat_map(|(i, row)| {
-                    let p = row.mid;
-                    (0..nc).map(move |j| {
-                        [0, 1].map(|side| {
-                            let s = self.pair(i, j, side);
-                            if s.far() {
-                                node_log(p, s.midpoint())
-                            } else {
-                                C64::new(0.0, 0.0)
-                            }
-                        })
+            let mut v = Vec::with_capacity(nc * nc);
+            // Per row: `w = z_P + z_Q + i|y_P − y_Q|` of the far pairs (0 elsewhere), then
+            // `ln w = ln|w|² / 2 + i·arg w` with the arguments as one batch ([`atan2_many`];
+            // [`log_from_parts`]).
+            let (mut re, mut im, mut arg) =
+                (vec![0.0; 2 * nc], vec![0.0; 2 * nc], vec![0.0; 2 * nc]);
+            for (i, row) in self.hull.iter().chain(&self.lid).enumerate() {
+                let p = row.mid;
+                for j in 0..nc {
+                    for side in 0..2 {
+                        let s = self.pair(i, j, side);
+                        let (a, b) = if s.far() {
+                            let q = s.midpoint();
+                            (p[1] + q[1], (p[0] - q[0]).abs())
+                        } else {
+                            (0.0, 0.0)
+                        };
+                        re[2 * j + side] = a;
+                        im[2 * j + side] = b;
+                    }
+                }
+                atan2_many(&im, &re, &mut arg);
+                v.extend((0..nc).map(|j| {
+                    [0, 1].map(|side| {
+                        let x = 2 * j + side;
+                        log_from_parts(re[x], im[x], arg[x])
                     })
-                })
-                .collect();
+                }));
+            }
             Arc::new(v)
         });
         Some(logs.clone())
