@@ -11,7 +11,7 @@
 //! Cost structure of the assembly (`Mesh::assemble`): every (collocation point P, node or
 //! segment midpoint Q) pair and its mirror image needs `g(Z)` and `e^Z` at
 //! `Z = K(z_P + z_Q + i|y_P − y_Q|)`. The frequency-independent part of `ln Z` (`ln w`,
-//! `Z = K w`) is formed once per mesh ([`NodeLog::wave_log`], [`node_log`]), and `e^Z` is
+//! `Z = K w`) is formed once per mesh ([`NodeLog::wave_log`], [`log_from_parts`]), and `e^Z` is
 //! separable: `e^Z = e_P·conj(e_Q)` (`y_P ≥ y_Q`) or `conj(e_P)·e_Q`, with the per-point factors
 //! `e = e^{K(z + iy)}` ([`exp_factor`], `z ≤ 0`) computed once per frequency; a mirrored point
 //! has the factor `conj(e)` ([`pair_exp`]). So the pair loop has no `exp`, `sincos` or `ln`;
@@ -148,9 +148,16 @@ impl NodeLog {
     #[inline]
     pub(crate) fn new(p: [f64; 2], q: [f64; 2]) -> NodeLog {
         let (dy, dz) = (p[0] - q[0], p[1] - q[1]);
+        NodeLog::from_parts(dy, dz, atan2(dz, dy))
+    }
+
+    /// The values from the differences `dy`, `dz` and `phi` = [`atan2`]`(dz, dy)` (computed in
+    /// a batch by [`atan2_many`]): the same bits as [`NodeLog::new`].
+    #[inline]
+    pub(crate) fn from_parts(dy: f64, dz: f64, phi: f64) -> NodeLog {
         NodeLog {
             ln_r2: (dy * dy + dz * dz).ln(),
-            phi: dz.atan2(dy),
+            phi,
         }
     }
 
@@ -171,7 +178,7 @@ impl NodeLog {
         }
     }
 
-    /// [`node_log`]`(p, q)` from this pair's values for P and the IMAGE of Q
+    /// `ln w` of `(p, q)` from this pair's values for P and the IMAGE of Q
     /// (`NodeLog::new(p, imaged(q))`, which the mesh computes anyway): with
     /// `w = v + i|yy|`, `v = z_P + z_Q ≤ 0`, `yy = y_P − y_Q`, `ln|w| = ln r²/2` and
     /// `arg w = π/2 − φ` (`yy ≥ 0`) or `3π/2 + φ` (`yy < 0`), `φ = atan2(v, yy)`: no logarithm
@@ -191,6 +198,89 @@ impl NodeLog {
         };
         C64::new(0.5 * self.ln_r2, arg)
     }
+}
+
+/// Coefficients of Cephes' `atan`, `atan u = u + u·z·P(z)/Q(z)`, `z = u²`, `|u| ≤ 0.66`
+/// (relative error ≤ 2e-16 there): `P` highest power first, `Q` monic, highest power first.
+#[allow(clippy::excessive_precision)]
+const ATAN_P: [f64; 5] = [
+    -8.750_608_600_031_904_122_785e-1,
+    -1.615_753_718_733_365_076_637e1,
+    -7.500_855_792_314_704_667_340e1,
+    -1.228_866_684_490_136_173_410e2,
+    -6.485_021_904_942_025_371_773e1,
+];
+#[allow(clippy::excessive_precision)]
+const ATAN_Q: [f64; 5] = [
+    2.485_846_490_142_306_297_962e1,
+    1.650_270_098_316_988_542_046e2,
+    4.328_810_604_912_902_668_951e2,
+    4.853_903_996_359_136_964_868e2,
+    1.945_506_571_482_613_964_425e2,
+];
+/// `π/2 − fl(π/2)`: the part of π/2 a double does not hold (`π − fl(π)` is twice it).
+const PIO2_LO: f64 = 6.123_233_995_736_766e-17;
+
+/// `atan2(y, x)` (the angle of `(x, y)`, in `[−π, π]`, with the signs of zeros of the IEEE
+/// function: `±0` for `x ≥ +0`, `±π` for `x ≤ −0`, the sign of `y`) to within 2 ulp of the
+/// libm value (`atan2_matches_libm`). Branch free, so that a loop over many points
+/// ([`atan2_many`]) runs in vector registers; the same operations whatever the vector width
+/// (no fused multiply-add), so the same bits as this scalar call. For finite arguments.
+#[inline(always)]
+pub(crate) fn atan2(y: f64, x: f64) -> f64 {
+    let (ax, ay) = (x.abs(), y.abs());
+    let swap = ay > ax;
+    let (num, den) = if swap { (ax, ay) } else { (ay, ax) };
+    // t = min/max ∈ [0, 1] (0 for x = y = 0).
+    let t = if den > 0.0 { num / den } else { 0.0 };
+    // atan t = π/4 + atan((t − 1)/(t + 1)) above 0.66 (Cephes' reduction).
+    let big = t > 0.66;
+    let u = if big { (t - 1.0) / (t + 1.0) } else { t };
+    let z = u * u;
+    let [p0, p1, p2, p3, p4] = ATAN_P;
+    let [q0, q1, q2, q3, q4] = ATAN_Q;
+    let pz = (((p0 * z + p1) * z + p2) * z + p3) * z + p4;
+    let qz = ((((z + q0) * z + q1) * z + q2) * z + q3) * z + q4;
+    let r = u * (z * pz / qz) + u;
+    let a = if big {
+        std::f64::consts::FRAC_PI_4 + (r + 0.5 * PIO2_LO)
+    } else {
+        r
+    };
+    let a = if swap {
+        std::f64::consts::FRAC_PI_2 + (PIO2_LO - a)
+    } else {
+        a
+    };
+    let a = if x.is_sign_negative() {
+        PI + (2.0 * PIO2_LO - a)
+    } else {
+        a
+    };
+    a.copysign(y)
+}
+
+/// [`atan2`]`(y[i], x[i])` into `out[i]` (equal lengths): with 256-bit vectors where the
+/// processor has them (the same bits either way).
+pub(crate) fn atan2_many(y: &[f64], x: &[f64], out: &mut [f64]) {
+    fn run(y: &[f64], x: &[f64], out: &mut [f64]) {
+        for ((o, &y), &x) in out.iter_mut().zip(y).zip(x) {
+            *o = atan2(y, x);
+        }
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        #[target_feature(enable = "avx2")]
+        fn run_avx2(y: &[f64], x: &[f64], out: &mut [f64]) {
+            run(y, x, out)
+        }
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the feature was detected at run time.
+            unsafe { run_avx2(y, x, out) };
+            return;
+        }
+    }
+    run(y, x, out)
 }
 
 /// A straight segment as (start, unit tangent, length) [m, –, m].
@@ -334,7 +424,7 @@ fn wave_point(k: f64, ln_k: f64, p: [f64; 2], q: [f64; 2], want_ry: bool) -> (C6
     wave_point_ln(k, ln_k, p, q, want_ry, None, None)
 }
 
-/// [`wave_point`] with `ln_w` = [`node_log`]`(p, q)` when known (`ln Z = ln K + ln w`, so the
+/// [`wave_point`] with `ln_w` = `ln w` of `(p, q)` when known (`ln Z = ln K + ln w`, so the
 /// series branch needs no logarithm) and `ez = e^Z` when known (the assembly forms it by
 /// [`pair_exp`]: one complex product instead of `exp` and `sincos`).
 #[inline]
@@ -377,7 +467,7 @@ fn wave_point_ln(
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub(crate) enum Quadrature {
     /// Production: the wave part in closed form ([`PairGeometry::closed`]), one point on far pairs of
-    /// short panels ([`seg_wave_midpoint`]).
+    /// short panels ([`point_value`]).
     Standard,
     /// Graded 8-point Gauss everywhere ([`seg_wave_reference`]; for verification).
     Reference,
@@ -425,6 +515,10 @@ pub(crate) struct PairGeometry {
     r1min: f64,
     /// Shallowest `z_P + ζ` of the pair [m] (the wave part carries `e^{K V}`).
     vmax: f64,
+    /// Segment midpoint `(a + b)/2` [m], formed as [`Panel::mid`] is: the one-point rule's
+    /// source point of segment j is bit for bit row j's collocation point (or its mirror
+    /// image), which makes the rule's integrand symmetric in the two ([`point_value`]).
+    mid: [f64; 2],
 }
 
 /// The per-pair part of a [`PairGeometry`] (what depends on both the field point and the
@@ -463,6 +557,7 @@ impl PairGeometry {
             sfoot: foot.sfoot,
             r1min: foot.r1min,
             vmax: p[1] + a[1].max(b[1]),
+            mid: [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
         }
     }
 
@@ -476,13 +571,13 @@ impl PairGeometry {
     }
 
     /// Whether P's image is at least 8 segment lengths away, the frequency-independent condition
-    /// of the one-point rule ([`seg_wave_midpoint`]).
+    /// of the one-point rule ([`point_value`]).
     #[inline]
     pub(crate) fn far(&self) -> bool {
         self.r1min >= 8.0 * self.len
     }
 
-    /// Whether the one-point rule ([`seg_wave_midpoint`]) applies at wavenumber `k` [1/m]: P's
+    /// Whether the one-point rule ([`point_value`]) applies at wavenumber `k` [1/m]: P's
     /// image [`far`](PairGeometry::far) and `K·ℓ ≤ 0.1`, or the wave part dead (`e^{KV} < e^{−30}`).
     #[inline]
     pub(crate) fn point_rule(&self, k: f64) -> bool {
@@ -494,11 +589,17 @@ impl PairGeometry {
         kl <= 0.1 && self.far()
     }
 
-    /// The segment's midpoint (the point of the one-point rule, [`seg_wave_midpoint`]) [m].
+    /// The segment's midpoint (the point of the one-point rule, [`point_value`]) [m]:
+    /// `(a + b)/2`, the segment's [`Panel::mid`] (or its mirror image) to the bit.
     #[inline]
     pub(crate) fn midpoint(&self) -> [f64; 2] {
-        let s = 0.5 * self.len;
-        [self.a[0] + self.t[0] * s, self.a[1] + self.t[1] * s]
+        self.mid
+    }
+
+    /// Segment length [m].
+    #[inline]
+    pub(crate) fn len(&self) -> f64 {
+        self.len
     }
 
     /// [`PairGeometry::new`] with the segment's unit tangent `t` and length `len` precomputed.
@@ -528,6 +629,7 @@ impl PairGeometry {
                 (dy * dy + dz * dz).sqrt()
             },
             vmax: p[1] + a[1].max(b[1]),
+            mid: [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])],
         }
     }
 }
@@ -571,27 +673,29 @@ pub(crate) fn seg_wave_reference(
     acc
 }
 
-/// `(∫_S H ds, ∫_S R_y ds)` by the one-point (midpoint) rule when it is accurate enough: P's image
-/// at least 8 panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where
-/// it errs by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution).
-/// `None` otherwise: use [`PairGeometry::closed`]. `ln_w` = [`node_log`]`(p, geo.midpoint())`
-/// when precomputed; `ez` gives `e^Z` for `p` and `geo.midpoint()` when known (called only if
-/// the rule applies).
+/// The one-point (midpoint) rule's integrand `(H, R_y)` for field point `p` and source point
+/// `q`, a segment's [`PairGeometry::midpoint`]; the rule's integrals over the segment are these
+/// times its length. It applies where [`PairGeometry::point_rule`] holds: P's image at least 8
+/// panel lengths away and `K·ℓ ≤ 0.1` (or the wave part dead, `e^{KV} < e^{−30}`), where it errs
+/// by ~(Kℓ)²/24 and (ℓ/r1)²/24 (≤ 7e-4 of the pair's own, small, contribution); elsewhere
+/// [`PairGeometry::closed`]. `ln_w` = `ln w` of `(p, q)` when precomputed, `ez` = `e^Z` when
+/// known.
+///
+/// Symmetric when `p` and `q` are collocation points (or `q` the mirror image of one): with the
+/// two exchanged (mirror images exchanged as mirror images), `Z`, `ln w` and the separable `e^Z`
+/// ([`pair_exp`]) are the same bits, so is `H`, and `R_y` changes sign with `y_P − y_Q` (where
+/// `y_P ≠ y_Q`; for `y_P = y_Q` the two separable `e^Z` are conjugates to rounding, not equal).
+/// The assembly evaluates each such pair once.
 #[inline]
-pub(crate) fn seg_wave_midpoint(
+pub(crate) fn point_value(
     k: f64,
     ln_k: f64,
     p: [f64; 2],
-    geo: &PairGeometry,
-    want_ry: bool,
+    q: [f64; 2],
     ln_w: Option<C64>,
-    ez: impl FnOnce() -> Option<C64>,
-) -> Option<(C64, C64)> {
-    if !geo.point_rule(k) {
-        return None;
-    }
-    let (h, ry) = wave_point_ln(k, ln_k, p, geo.midpoint(), want_ry, ln_w, ez());
-    Some((h * geo.len, ry * geo.len))
+    ez: Option<C64>,
+) -> (C64, C64) {
+    wave_point_ln(k, ln_k, p, q, true, ln_w, ez)
 }
 
 /// The antiderivative of the wave part at one node Q for field point P, with
@@ -616,7 +720,7 @@ impl NodeValue {
     }
 
     /// [`NodeValue::new`] with `ln_z = ln Z` given (the assembly adds `ln K` to the
-    /// precomputed, frequency-independent `ln w` = [`node_log`]`(p, q)`), and `ez = e^Z` if
+    /// precomputed, frequency-independent `ln w` = `ln w` of `(p, q)`), and `ez = e^Z` if
     /// known (the assembly forms it by [`pair_exp`]; computed here otherwise).
     #[inline]
     pub(crate) fn with_log(k: f64, p: [f64; 2], q: [f64; 2], ln_z: C64, ez: Option<C64>) -> Self {
@@ -625,8 +729,23 @@ impl NodeValue {
     }
 }
 
+/// `ln w` from `w = re + i·im` and `arg` = [`atan2`]`(im, re)` (a batch computes the arguments,
+/// [`atan2_many`]): `ln|w|²/2 + i·arg`, `0` for `w = 0`; within a few ulp of [`node_log`]
+/// (`node_log_from_parts_matches_node_log`).
+#[inline]
+pub(crate) fn log_from_parts(re: f64, im: f64, arg: f64) -> C64 {
+    let r2 = re * re + im * im;
+    if r2 > 0.0 {
+        C64::new(0.5 * r2.ln(), arg)
+    } else {
+        C64::new(0.0, 0.0)
+    }
+}
+
 /// `ln w`, `w = z_P + z_Q + i|y_P − y_Q|` (upper side of the cut; `0` for `w = 0`): the part of
-/// `ln Z` that does not depend on the frequency (`Z = K w`).
+/// `ln Z` that does not depend on the frequency (`Z = K w`); the reference for the mesh's
+/// ([`NodeLog::wave_log`], [`log_from_parts`]).
+#[cfg(test)]
 #[inline]
 pub(crate) fn node_log(p: [f64; 2], q: [f64; 2]) -> C64 {
     let w = C64::new(p[1] + q[1], (p[0] - q[0]).abs());
@@ -723,6 +842,97 @@ pub(crate) fn imaged(a: [f64; 2]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Distance in units in the last place between two finite doubles of the same sign (or
+    /// zeros): the difference of their bit patterns.
+    fn ulps(a: f64, b: f64) -> u64 {
+        if a == b {
+            return 0;
+        }
+        assert_eq!(a.is_sign_negative(), b.is_sign_negative(), "{a} vs {b}");
+        a.to_bits().abs_diff(b.to_bits())
+    }
+
+    #[test]
+    fn atan2_matches_libm() {
+        // Points on a grid of angles and radii over all four quadrants, near the axes, the
+        // diagonals and the reduction threshold (t = 0.66), pseudo-random ones, and the signed
+        // zeros and axes whose IEEE results (±0, ±π/2, ±π) the mesh's angle wrapping relies on.
+        let mut pts = Vec::new();
+        for i in 0..=2000 {
+            let th = -std::f64::consts::PI + 2.0 * std::f64::consts::PI * i as f64 / 2000.0;
+            for r in [1e-9, 3e-3, 0.7, 1.0, 45.0, 3e7] {
+                pts.push((r * th.sin(), r * th.cos()));
+            }
+        }
+        for t in [
+            0.66,
+            0.66 * (1.0 + 1e-15),
+            0.66 * (1.0 - 1e-15),
+            1.0,
+            1e-17,
+            1e-300,
+        ] {
+            for (sy, sx) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+                pts.push((sy * t, sx * 1.0));
+                pts.push((sy * 1.0, sx * t));
+            }
+        }
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for _ in 0..200_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let v = ((state >> 3) % 1_000_003) as f64 / 1_000_003.0;
+            pts.push((60.0 * (u - 0.5), 60.0 * (v - 0.5)));
+        }
+        for y in [0.0, -0.0, 1.0, -1.0] {
+            for x in [0.0, -0.0, 2.0, -2.0] {
+                pts.push((y, x));
+            }
+        }
+        let mut worst = 0;
+        for &(y, x) in &pts {
+            let (a, b) = (atan2(y, x), y.atan2(x));
+            if b == 0.0 || b.abs() == PI {
+                // Signed zeros and ±π exactly, as IEEE atan2.
+                assert_eq!(a.to_bits(), b.to_bits(), "atan2({y:e}, {x:e})");
+            }
+            worst = worst.max(ulps(a, b));
+        }
+        println!("atan2 vs libm over {} points: worst {worst} ulp", pts.len());
+        // Cephes' rational approximation is within ~1 ulp; the reductions (π/4 + …, π/2 − …,
+        // π − …) add one rounding each.
+        assert!(worst <= 2, "worst {worst} ulp");
+        // The batch (vector) form gives the scalar function's bits.
+        let (ys, xs): (Vec<f64>, Vec<f64>) = pts.iter().copied().unzip();
+        let mut out = vec![0.0; pts.len()];
+        atan2_many(&ys, &xs, &mut out);
+        for ((&y, &x), o) in ys.iter().zip(&xs).zip(&out) {
+            assert_eq!(o.to_bits(), atan2(y, x).to_bits(), "atan2({y:e}, {x:e})");
+        }
+    }
+
+    #[test]
+    fn node_log_from_parts_matches_node_log() {
+        // The one-point rule's `ln w` as the mesh forms it (`ln|w|²/2`, the batch `atan2`)
+        // against the complex logarithm, over points below, on and level with each other.
+        let mut worst = 0.0f64;
+        for i in 0..60 {
+            for j in 0..60 {
+                let p = [0.4 * i as f64, -0.2 * (i % 7) as f64];
+                let q = [0.37 * j as f64 - 5.0, -0.15 * (j % 11) as f64];
+                let (re, im) = (p[1] + q[1], (p[0] - q[0]).abs());
+                let a = log_from_parts(re, im, atan2(im, re));
+                let b = node_log(p, q);
+                worst = worst.max((a - b).norm());
+            }
+        }
+        println!("ln w from parts vs node_log: worst {worst:.1e}");
+        // ln|w| within ~1 ulp of a few units, arg w ∈ [π/2, π] within 2 ulp of π.
+        assert!(worst < 2e-15, "worst {worst:.1e}");
+    }
 
     #[test]
     fn reflected_node_log_is_the_image_node_log() {

@@ -3,8 +3,8 @@
 //! the `atan2` part of `∂H/∂y`, and the `ω = ∞` solution (THEORY §2.2–2.4).
 
 use super::kernel::{
-    imaged, mirrored, node_log, seg_atan_nodes, seg_log_nodes, seg_log_t, NodeLog, PairFoot,
-    PairGeometry, Panel,
+    atan2_many, imaged, log_from_parts, mirrored, seg_atan_nodes, seg_log_nodes, seg_log_t,
+    NodeLog, PairFoot, PairGeometry, Panel,
 };
 use super::linalg::lu_solve_real;
 use crate::C64;
@@ -48,7 +48,7 @@ pub(super) struct Mesh {
 impl Mesh {
     /// The wave-part geometry of row `i`'s collocation point and segment `j` (`side` 0) or its
     /// mirror image (`side` 1), rebuilt from the stored per-pair part.
-    #[inline]
+    #[inline(always)]
     pub(super) fn pair(&self, i: usize, j: usize, side: usize) -> PairGeometry {
         let n = self.hull.len();
         let panel = |k: usize| {
@@ -86,11 +86,10 @@ impl Mesh {
     }
 
     /// `ln w` for every (row midpoint, node, side) pair, row stride `nodes().len()`, shared by
-    /// all the frequencies this mesh serves. A refined mesh (built right before its first solve)
+    /// all the frequencies this mesh serves. Every mesh (built on the first solve that needs it)
     /// has them from [`Mesh::new`], formed from the image-node logarithms and angles it computes
-    /// anyway ([`NodeLog::wave_log`]); a base-level mesh, which may be built long before a
-    /// finite-frequency solve (`ω = ∞`), computes them the same way (so to the same bits) on
-    /// the first one, as after [`Mesh::release_node_logs`].
+    /// anyway ([`NodeLog::wave_log`]); after [`Mesh::release_node_logs`] the next solve computes
+    /// them the same way (so to the same bits) again.
     pub(super) fn node_logs(&self) -> Arc<Vec<[C64; 2]>> {
         let mut slot = self.node_logs.lock().unwrap_or_else(|e| e.into_inner());
         let logs = slot.get_or_insert_with(|| {
@@ -122,23 +121,35 @@ impl Mesh {
         let mut slot = self.midpoint_logs.lock().unwrap_or_else(|e| e.into_inner());
         let logs = slot.get_or_insert_with(|| {
             let nc = self.ncols();
-            let rows = self.hull.iter().chain(&self.lid);
-            let v = rows
-                .enumerate()
-                .flat_map(|(i, row)| {
-                    let p = row.mid;
-                    (0..nc).map(move |j| {
-                        [0, 1].map(|side| {
-                            let s = self.pair(i, j, side);
-                            if s.far() {
-                                node_log(p, s.midpoint())
-                            } else {
-                                C64::new(0.0, 0.0)
-                            }
-                        })
+            let mut v = Vec::with_capacity(nc * nc);
+            // Per row: `w = z_P + z_Q + i|y_P − y_Q|` of the far pairs (0 elsewhere), then
+            // `ln w = ln|w|² / 2 + i·arg w` with the arguments as one batch ([`atan2_many`];
+            // [`log_from_parts`]).
+            let (mut re, mut im, mut arg) =
+                (vec![0.0; 2 * nc], vec![0.0; 2 * nc], vec![0.0; 2 * nc]);
+            for (i, row) in self.hull.iter().chain(&self.lid).enumerate() {
+                let p = row.mid;
+                for j in 0..nc {
+                    for side in 0..2 {
+                        let s = self.pair(i, j, side);
+                        let (a, b) = if s.far() {
+                            let q = s.midpoint();
+                            (p[1] + q[1], (p[0] - q[0]).abs())
+                        } else {
+                            (0.0, 0.0)
+                        };
+                        re[2 * j + side] = a;
+                        im[2 * j + side] = b;
+                    }
+                }
+                atan2_many(&im, &re, &mut arg);
+                v.extend((0..nc).map(|j| {
+                    [0, 1].map(|side| {
+                        let x = 2 * j + side;
+                        log_from_parts(re[x], im[x], arg[x])
                     })
-                })
-                .collect();
+                }));
+            }
             Arc::new(v)
         });
         Some(logs.clone())
@@ -179,37 +190,49 @@ impl Mesh {
         // mirrored image, shared by the two segments meeting at the node.
         let mut logs: Vec<[NodeLog; 4]> = Vec::with_capacity(chain_nodes.len());
         // The wave part's frequency-independent `ln w` from the image-node values (see
-        // `Mesh::node_logs`; kept for refined meshes only).
-        let mut wave_logs: Vec<[C64; 2]> =
-            Vec::with_capacity(if infinite { 0 } else { nc * chain_nodes.len() });
+        // `Mesh::node_logs`): every mesh's first finite-frequency solve follows its build.
+        let mut wave_logs: Vec<[C64; 2]> = Vec::with_capacity(nc * chain_nodes.len());
+        // Per row: the differences P − Q of every node's four images (direct, mirrored, image,
+        // mirrored image) and their directions, as one batch ([`atan2_many`]).
+        let four = 4 * chain_nodes.len();
+        let (mut dys, mut dzs, mut phis) = (vec![0.0; four], vec![0.0; four], vec![0.0; four]);
         for i in 0..nc {
             let p = all[i].mid;
             logs.clear();
+            let quads = dys.chunks_exact_mut(4).zip(dzs.chunks_exact_mut(4));
+            for (&q, (y4, z4)) in chain_nodes.iter().zip(quads) {
+                let m = mirrored(q);
+                for (v, r) in [q, m, imaged(q), imaged(m)].into_iter().enumerate() {
+                    y4[v] = p[0] - r[0];
+                    z4[v] = p[1] - r[1];
+                }
+            }
+            atan2_many(&dzs, &dys, &mut phis);
+            let node_at = |c: usize, v: usize| {
+                let x = 4 * c + v;
+                NodeLog::from_parts(dys[x], dzs[x], phis[x])
+            };
             // A lid row's point is on z = +0, where P − image(Q) is P − Q reflected in z: the
             // image values follow from the direct ones ([`NodeLog::reflected`]).
+            // Likewise for a node on z = 0 and P below it (`p_z ≠ 0`): `p_z − (−0) = p_z − 0`,
+            // the image node's differences are the node's own.
             let on_surface = i >= n && p[1].to_bits() == 0;
-            logs.extend(chain_nodes.iter().map(|&q| {
-                let m = mirrored(q);
-                let (d, dm) = (NodeLog::new(p, q), NodeLog::new(p, m));
+            logs.extend(chain_nodes.iter().enumerate().map(|(c, &q)| {
+                let (d, dm) = (node_at(c, 0), node_at(c, 1));
                 if on_surface {
                     [d, dm, d.reflected(q[1]), dm.reflected(q[1])]
+                } else if q[1] == 0.0 && p[1] != 0.0 {
+                    [d, dm, d, dm]
                 } else {
-                    [
-                        d,
-                        dm,
-                        NodeLog::new(p, imaged(q)),
-                        NodeLog::new(p, imaged(m)),
-                    ]
+                    [d, dm, node_at(c, 2), node_at(c, 3)]
                 }
             }));
-            if !infinite {
-                wave_logs.extend(
-                    chain_nodes
-                        .iter()
-                        .zip(&logs)
-                        .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
-                );
-            }
+            wave_logs.extend(
+                chain_nodes
+                    .iter()
+                    .zip(&logs)
+                    .map(|(&q, l)| [l[2].wave_log(p, q), l[3].wave_log(p, mirrored(q))]),
+            );
             for j in 0..nc {
                 let s = &all[j];
                 let (na, nb) = (&logs[start(j)], &logs[start(j) + 1]);
@@ -254,7 +277,7 @@ impl Mesh {
             pairs,
             a33_inf_per_rho: 0.0,
             psi_inf: Vec::new(),
-            node_logs: Mutex::new((!infinite).then(|| Arc::new(wave_logs))),
+            node_logs: Mutex::new(Some(Arc::new(wave_logs))),
             keep_midpoint_logs: infinite,
             midpoint_logs: Mutex::new(None),
         };

@@ -3,8 +3,7 @@
 //! and the reciprocal-condition estimate (THEORY §2.2–2.7).
 
 use super::kernel::{
-    exp_factor, mirrored, pair_exp, seg_wave_midpoint, seg_wave_reference, NodeValue, Panel,
-    Quadrature,
+    exp_factor, mirrored, pair_exp, point_value, seg_wave_reference, NodeValue, Panel, Quadrature,
 };
 use super::linalg::lu_solve_complex;
 use super::mesh::Mesh;
@@ -66,14 +65,11 @@ impl Mesh {
         let mid_logs = self.midpoint_logs();
         let stride = nodes.len();
         let start = |j: usize| if j < n { j } else { j + 1 };
-        // Per-point factors e^{K(z + iy)} of e^Z: rows (collocation points), nodes and segment
-        // midpoints (the one-point rule's source points; a mirrored point has the conjugate).
+        // Per-point factors e^{K(z + iy)} of e^Z: rows (collocation points, which are also the
+        // segment midpoints, the one-point rule's source points) and nodes; a mirrored point has
+        // the conjugate.
         let e_rows: Vec<C64> = (0..dim).map(|i| exp_factor(k, all(i).mid)).collect();
         let e_nodes: Vec<C64> = nodes.iter().map(|&q| exp_factor(k, q)).collect();
-        // Segment j's midpoint is the same in every row of `pairs`; row 0 holds it.
-        let e_mids: Vec<C64> = (0..dim)
-            .map(|j| exp_factor(k, self.pair(0, j, 0).midpoint()))
-            .collect();
         let side_factor = |e: C64, side: usize| if side == 0 { e } else { e.conj() };
         // e^Z of row i's point p and source point q, whose (side-adjusted) factor is `eq`.
         let pair_e = |i: usize, p: [f64; 2], q: [f64; 2], eq: C64| -> Option<C64> {
@@ -90,6 +86,19 @@ impl Mesh {
         let mut needed: Vec<[bool; 2]> = vec![[false, false]; nodes.len()];
         // Per row: the one-point-rule integrals of (segment, side) where the rule applies.
         let mut points: Vec<[Option<(C64, C64)>; 2]> = vec![[None, None]; dim];
+        // The rule's integrands `(H, R_y)` of row i and segment j > i, evaluated in row i and
+        // taken by row j for segment i where the rule applies there too ([`point_value`]:
+        // the same bits, `R_y` of the direct side negated); the pairs i < j packed row by row
+        // (`upper(i, j)`), with a flag for the entries that hold a value.
+        let n_upper = if quad == Quadrature::Standard {
+            dim * dim.saturating_sub(1) / 2
+        } else {
+            0
+        };
+        let upper = |i: usize, j: usize| i * (2 * dim - i - 1) / 2 + (j - i - 1);
+        let mut shared_set: Vec<[bool; 2]> = vec![[false, false]; n_upper];
+        let zero = C64::new(0.0, 0.0);
+        let mut shared: Vec<[(C64, C64); 2]> = vec![[(zero, zero); 2]; n_upper];
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
@@ -114,15 +123,36 @@ impl Mesh {
                 for (j, point) in points.iter_mut().enumerate() {
                     for (side, slot) in point.iter_mut().enumerate() {
                         let geo = &self.pair(i, j, side);
-                        *slot = seg_wave_midpoint(
-                            k,
-                            ln_k,
-                            p,
-                            geo,
-                            hull_row,
-                            mid_logs.as_ref().map(|l| l[i * nc_all + j][side]),
-                            || pair_e(i, p, geo.midpoint(), side_factor(e_mids[j], side)),
-                        );
+                        *slot = None;
+                        if geo.point_rule(k) {
+                            let q = geo.midpoint();
+                            let yy = p[0] - q[0];
+                            let earlier = (j < i
+                                && (side == 1 || yy != 0.0)
+                                && shared_set[upper(j, i)][side])
+                                .then(|| shared[upper(j, i)][side]);
+                            let (h, ry) = match earlier {
+                                Some((h, ry)) if side == 0 => (h, -ry),
+                                Some(v) => v,
+                                None => {
+                                    let ln_w = mid_logs.as_ref().map(|l| l[i * nc_all + j][side]);
+                                    let ez = pair_e(i, p, q, side_factor(e_rows[j], side));
+                                    let v = point_value(k, ln_k, p, q, ln_w, ez);
+                                    if j > i {
+                                        shared[upper(i, j)][side] = v;
+                                        shared_set[upper(i, j)][side] = true;
+                                    }
+                                    v
+                                }
+                            };
+                            let len = geo.len();
+                            let ry = if hull_row {
+                                ry * len
+                            } else {
+                                C64::new(0.0, 0.0)
+                            };
+                            *slot = Some((h * len, ry));
+                        }
                         if slot.is_none() {
                             needed[start(j)][side] = true;
                             needed[start(j) + 1][side] = true;
