@@ -128,6 +128,29 @@ pub(crate) fn validate(contour: &[[f64; 2]]) -> Result<Validated, SectionError> 
     Ok(Validated::Contour(CleanContour { points: clean }))
 }
 
+/// Samples between fresh `exp` evaluations in [`add_gaussian`]: the ratio's rounding adds up in
+/// the ratio and again in the product, so the error grows like (samples since restart)²·ulp; 32
+/// keeps every sample within ~4e-14 of the Gaussian's peak (measured 3.5e-14).
+const GAUSSIAN_ANCHOR: usize = 32;
+
+/// `acc[j] += weight · exp(−(j·ds − centre)²/two_s2)` for every sample `j`, by the exact
+/// recurrence `g_{j+1} = g_j ρ_j`, `ρ_{j+1} = ρ_j e^{−2ds²/two_s2}` (the ratio of successive
+/// Gaussians), restarted from `exp` every [`GAUSSIAN_ANCHOR`] samples: two multiplications per
+/// sample instead of an `exp` (tested against the direct form).
+fn add_gaussian(acc: &mut [f64], ds: f64, centre: f64, two_s2: f64, weight: f64) {
+    let step = (-2.0 * ds * ds / two_s2).exp();
+    for (block, chunk) in acc.chunks_mut(GAUSSIAN_ANCHOR).enumerate() {
+        let d = (block * GAUSSIAN_ANCHOR) as f64 * ds - centre;
+        let mut g = (-(d * d) / two_s2).exp();
+        let mut ratio = (-(2.0 * d * ds + ds * ds) / two_s2).exp();
+        for a in chunk {
+            *a += weight * g;
+            g *= ratio;
+            ratio *= step;
+        }
+    }
+}
+
 /// Re-panel: `n` (even) panels along the cleaned contour, nodes keel → waterline.
 ///
 /// Corners (turning angle > 25°) are kept as nodes; each corner-delimited piece receives an even
@@ -168,24 +191,28 @@ pub(crate) fn repanel(c: &CleanContour, n: usize) -> Vec<f64> {
     let sigma = 0.06 * girth;
     let ns = 4000;
     let ds = girth / ns as f64;
-    let density = |x: f64| -> f64 {
-        let mut curv = 0.0;
-        let mut bump = 0.0;
-        for k in 1..m - 1 {
-            let g = (-(x - s[k]).powi(2) / (2.0 * sigma * sigma)).exp();
-            if turn[k] > CORNER_ANGLE {
-                bump += 1.5 * g;
-            } else {
-                curv += turn[k] * g / (sigma * (2.0 * std::f64::consts::PI).sqrt());
-            }
+    // The Gaussian sums of the density on the sample grid x_j = j·ds, vertex by vertex
+    // ([`add_gaussian`]: a product recurrence instead of one `exp` per sample and vertex).
+    let two_s2 = 2.0 * sigma * sigma;
+    let norm = sigma * (2.0 * std::f64::consts::PI).sqrt();
+    let mut curv = vec![0.0; ns + 1];
+    let mut bump = vec![0.0; ns + 1];
+    for k in 1..m - 1 {
+        if turn[k] > CORNER_ANGLE {
+            add_gaussian(&mut bump, ds, s[k], two_s2, 1.5);
+        } else {
+            add_gaussian(&mut curv, ds, s[k], two_s2, turn[k] / norm);
         }
+    }
+    let density = |j: usize| -> f64 {
+        let x = j as f64 * ds;
         let wl = (-(girth - x) / (0.12 * girth)).exp();
-        1.0 + (curv * girth / std::f64::consts::PI + wl + bump).min(1.5)
+        1.0 + (curv[j] * girth / std::f64::consts::PI + wl + bump[j]).min(1.5)
     };
     let mut cum = vec![0.0; ns + 1];
-    let mut prev = density(0.0);
+    let mut prev = density(0);
     for k in 1..=ns {
-        let cur = density(k as f64 * ds);
+        let cur = density(k);
         cum[k] = cum[k - 1] + 0.5 * (prev + cur) * ds;
         prev = cur;
     }
@@ -377,4 +404,42 @@ pub(crate) fn full_area(points: &[[f64; 2]]) -> f64 {
     let q = points[0];
     a += 0.0 * q[1] - q[0] * 0.0;
     (a).abs()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn gaussian_recurrence_matches_direct_exp() {
+        // The re-panelling density's grid (4000 samples, σ = 0.06·girth) with centres at, before
+        // and beyond the ends: the recurrence must stay within 1e-13 of the direct `exp` per
+        // sample, relative to the Gaussian's peak. With 32 samples between restarts the error
+        // grows to ~32²/2 ulp at worst (measured 3.5e-14); 1e-13 leaves ~3× for other contours,
+        // and is far below what moves the meshes (node positions shift by the same relative
+        // amount, the coefficients by ~1e-13).
+        let (girth, ns) = (23.7, 4000);
+        let ds = girth / ns as f64;
+        let sigma = 0.06 * girth;
+        let two_s2 = 2.0 * sigma * sigma;
+        let mut worst = 0.0f64;
+        for centre in [
+            0.0,
+            0.37 * girth,
+            0.5 * girth,
+            girth,
+            1.3 * girth,
+            -0.2 * girth,
+        ] {
+            let mut acc = vec![0.0; ns + 1];
+            add_gaussian(&mut acc, ds, centre, two_s2, 2.5);
+            for (j, a) in acc.iter().enumerate() {
+                let d = j as f64 * ds - centre;
+                let direct = 2.5 * (-(d * d) / two_s2).exp();
+                worst = worst.max((a - direct).abs() / 2.5);
+            }
+        }
+        println!("Gaussian recurrence vs exp: worst {worst:.1e} of the peak");
+        assert!(worst < 1e-13, "{worst:e}");
+    }
 }
