@@ -708,8 +708,7 @@ mod tests {
     /// The lag-per-lane form of the far parts (the layout's definition in [`Convolution`]):
     /// one register of 4 lags per kernel column and step.
     fn far_parts_by_lag(conv: &Convolution, cols: [&[f64]; 4]) -> [[f64; 2]; STEPS] {
-        let len = cols[0].len();
-        let shared = ((len + 1).saturating_sub(STEPS) / LANES).min(conv.blocks.len());
+        let shared = shared_blocks(conv, cols[0].len());
         let mut acc = [[[0.0f64; LANES]; 2]; STEPS];
         for (b, k) in conv.blocks[..shared].iter().enumerate() {
             for (m, acc) in acc.iter_mut().enumerate() {

@@ -89,16 +89,14 @@ impl Mesh {
         // The rule's integrands `(H, R_y)` of row i and segment j > i, evaluated in row i and
         // taken by row j for segment i where the rule applies there too ([`point_value`]:
         // the same bits, `R_y` of the direct side negated); the pairs i < j packed row by row
-        // (`upper(i, j)`), with a flag for the entries that hold a value.
+        // (`upper(i, j)`; `None` where the rule did not apply in row i).
         let n_upper = if quad == Quadrature::Standard {
             dim * dim.saturating_sub(1) / 2
         } else {
             0
         };
         let upper = |i: usize, j: usize| i * (2 * dim - i - 1) / 2 + (j - i - 1);
-        let mut shared_set: Vec<[bool; 2]> = vec![[false, false]; n_upper];
-        let zero = C64::new(0.0, 0.0);
-        let mut shared: Vec<[(C64, C64); 2]> = vec![[(zero, zero); 2]; n_upper];
+        let mut shared: Vec<[Option<(C64, C64)>; 2]> = vec![[None, None]; n_upper];
         for i in 0..dim {
             let pi_panel = all(i);
             let p = pi_panel.mid;
@@ -127,10 +125,11 @@ impl Mesh {
                         if geo.point_rule(k) {
                             let q = geo.midpoint();
                             let yy = p[0] - q[0];
-                            let earlier = (j < i
-                                && (side == 1 || yy != 0.0)
-                                && shared_set[upper(j, i)][side])
-                                .then(|| shared[upper(j, i)][side]);
+                            let earlier = if j < i && (side == 1 || yy != 0.0) {
+                                shared[upper(j, i)][side]
+                            } else {
+                                None
+                            };
                             let (h, ry) = match earlier {
                                 Some((h, ry)) if side == 0 => (h, -ry),
                                 Some(v) => v,
@@ -139,8 +138,7 @@ impl Mesh {
                                     let ez = pair_e(i, p, q, side_factor(e_rows[j], side));
                                     let v = point_value(k, ln_k, p, q, ln_w, ez);
                                     if j > i {
-                                        shared[upper(i, j)][side] = v;
-                                        shared_set[upper(i, j)][side] = true;
+                                        shared[upper(i, j)][side] = Some(v);
                                     }
                                     v
                                 }
